@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.22)
+project(cograsp VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(COGRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(COGRASP_BUILD_DDS "Build the DDS messages, agent and referee" ON)
+option(COGRASP_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+
+if(COGRASP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(CograspHelpers)
+
+# Dependencies: every one from a Debian package (launch_scripts/setup.sh).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+find_package(Qhull REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fcl REQUIRED)
+find_package(assimp REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(PNG REQUIRED)
+if(COGRASP_BUILD_DDS)
+  find_package(fastcdr REQUIRED)
+  find_package(fastrtps REQUIRED)
+endif()
+find_package(GTest REQUIRED)
+if(COGRASP_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+# Source directory of the project, compiled into programs that look up
+# default config files (config/tasks.yaml) when run from the build tree.
+set(COGRASP_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(quality)
+add_subdirectory(common)
+if(COGRASP_BUILD_DDS)
+  foreach(dir idl agent observer)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+      add_subdirectory(${dir})
+    endif()
+  endforeach()
+endif()
+
+enable_testing()
+include(GoogleTest)
+add_subdirectory(tests)

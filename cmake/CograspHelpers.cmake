@@ -1,0 +1,36 @@
+# Helpers shared by every CMakeLists.txt of the project.
+
+# cograsp_warnings(TARGET): our own code builds with -Wall -Wextra -Werror.
+# Generated code (fastddsgen) does not call this.
+function(cograsp_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+endfunction()
+
+# cograsp_gtest(NAME SOURCES... LIBS libs... [LABELS labels...]):
+# one gtest executable per unit, registered with gtest_discover_tests.
+function(cograsp_gtest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE COGRASP_SOURCE_DIR="${COGRASP_SOURCE_DIR}")
+  cograsp_warnings(${name})
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  gtest_discover_tests(${name}
+    WORKING_DIRECTORY ${COGRASP_SOURCE_DIR}
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 300)
+endfunction()
+
+# cograsp_benchmark(NAME SOURCES... LIBS libs...): a Google Benchmark program.
+function(cograsp_benchmark name)
+  if(NOT COGRASP_BUILD_BENCHMARKS)
+    return()
+  endif()
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE COGRASP_SOURCE_DIR="${COGRASP_SOURCE_DIR}")
+  cograsp_warnings(${name})
+endfunction()

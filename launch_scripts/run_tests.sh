@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# The whole test suite: installs and builds (Release) through setup.sh, runs every
+# ctest test, then builds the unit tests with ASan+UBSan into build-asan/ and runs them.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+jobs="$(nproc)"
+
+bash "$root/launch_scripts/setup.sh"
+echo "== Release build: all tests" >&2
+ctest --test-dir "$root/build" --output-on-failure -j"$jobs" --timeout 900
+
+echo "== ASan+UBSan build: unit tests" >&2
+cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCOGRASP_SANITIZE=ON -DCOGRASP_BUILD_DDS=OFF -DCOGRASP_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$root/build-asan" -j"$jobs"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir "$root/build-asan" -L unit --output-on-failure -j"$jobs" --timeout 900

@@ -1,0 +1,55 @@
+#pragma once
+/// @file Grasp quality: force closure, epsilon (DESIGN §4.2) and Q-distance (DESIGN §4.3).
+/// Every function is reentrant and safe to call from several threads at once.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "cograsp/quality/contact.h"
+#include "cograsp/quality/task.h"
+
+namespace cograsp {
+
+/// Epsilon of a wrench set: radius of the largest origin-centred ball in co(W).
+struct EpsilonResult {
+  bool force_closure = false;  ///< 0 strictly inside co(W) and W spans R^6.
+  double epsilon = 0.0;        ///< 0 when not force closure.
+};
+
+/// Task quality of a wrench set for one task.
+struct TaskQuality {
+  double rho = 0.0;            ///< d_Q^-(0, co W); 0 when not force closure.
+  double signed_quality = 0.0; ///< rho - d_Q^+ : positive iff force closure.
+};
+
+/// Epsilon by reentrant qhull (libqhull_r), joggled where exact merging fails.
+EpsilonResult ComputeEpsilon(const WrenchMatrix& wrenches);
+
+/// rho_Q by the LP route: one ray-shooting LP per vertex of Q, rho = min_k t_k.
+double TaskRhoLp(const WrenchMatrix& wrenches, const Task& task);
+
+/// d_Q^+(0, co W) by LP: 0 when 0 is in co(W).
+double TaskDistancePlus(const WrenchMatrix& wrenches, const Task& task);
+
+/// rho and the signed quality for one task (LP route).
+TaskQuality EvaluateTask(const WrenchMatrix& wrenches, const Task& task);
+
+/// Facets {x : n_j^T x <= b_j} of co(W) (unit n_j), from a full qhull hull.
+struct HullFacets {
+  Eigen::Matrix<double, 6, Eigen::Dynamic> normals;  ///< unit outward normals n_j.
+  Eigen::VectorXd offsets;                           ///< b_j (> 0 iff 0 strictly inside).
+  bool full_dimensional = false;                     ///< false: W does not span R^6.
+};
+
+/// The full convex hull of W (qhull options "Qx QJ C-0.0001" as GraspIt!).
+HullFacets ComputeHullFacets(const WrenchMatrix& wrenches);
+
+/// rho_Q by the hull-facet route: min_j b_j / max_k n_j^T q_k (0 if not closure).
+double TaskRhoFromHull(const HullFacets& hull, const Task& task);
+
+/// Support function h_W(u) = max_i u^T w_i for each column u of @p directions.
+Eigen::VectorXd SupportFunction(const WrenchMatrix& wrenches,
+                                const Eigen::Matrix<double, 6, Eigen::Dynamic>& directions);
+
+}  // namespace cograsp
