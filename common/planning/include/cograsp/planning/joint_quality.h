@@ -1,0 +1,93 @@
+#pragma once
+/// @file The joint quality of a tuple of grasps and the oracle interface the
+/// post-planning strategies (DESIGN §6) are written against.
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace cograsp {
+
+/// Why a joint grasp has the quality it has.
+enum class JointStatus : std::uint8_t {
+  kOk,          ///< force closure; rho > 0.
+  kNotClosure,  ///< feasible, but not force closure; rho = 0, signed = -d_Q^+.
+  kCollision,   ///< two hands collide: infeasible.
+};
+
+/// "ok", "not_closure" or "collision".
+const char* ToString(JointStatus status);
+
+/// Quality of one joint grasp (a union of several grasps' contacts).
+struct JointQuality {
+  double rho = 0.0;             ///< task quality (or epsilon for NTS); 0 unless kOk.
+  double signed_quality = 0.0;  ///< rho - d_Q^+; -infinity for kCollision.
+  JointStatus status = JointStatus::kNotClosure;
+};
+
+/// A collision: rho 0, signed quality -infinity (it loses every tie).
+JointQuality InfeasibleQuality();
+
+/// True when @p a ranks strictly above @p b: larger rho, then larger signed quality.
+/// (The lower index rule of DESIGN §4.5 is applied by the callers.)
+bool RanksAbove(const JointQuality& a, const JointQuality& b);
+
+/// Indices of grasps, one per slot.
+using Tuple = std::vector<int>;
+
+/// Joint quality of tuples of grasp hypotheses, with exact upper bounds for
+/// branch and bound (DESIGN §9). The meaning of a slot is the oracle's: for the
+/// referee's GO, slot s indexes agent s's hypotheses (true hands); for an agent's
+/// own planning, every slot indexes that agent's own hypotheses, evaluated with its
+/// own hand, together with the grasps it has observed (a fixed context).
+class JointQualityOracle {
+ public:
+  virtual ~JointQualityOracle() = default;
+
+  /// Number of hypotheses slot @p slot may take.
+  virtual int SlotSize(int slot) const = 0;
+
+  /// Joint quality of @p tuple (one index per slot, tuple.size() slots).
+  virtual JointQuality Evaluate(const Tuple& tuple) const = 0;
+
+  /// Evaluates many tuples (implementations may use several threads).
+  virtual std::vector<JointQuality> EvaluateBatch(const std::vector<Tuple>& tuples) const;
+
+  /// An upper bound on Evaluate(tuple).rho; +infinity when none is known.
+  virtual double UpperBound(const Tuple& tuple) const;
+
+  /// An upper bound on the rho of every completion of @p prefix to
+  /// @p total_slots slots; +infinity when none is known.
+  virtual double UpperBoundOfCompletions(const Tuple& prefix, int total_slots) const;
+};
+
+/// An oracle over explicit values, for tests and for exported matrices:
+/// one slot (a vector of qualities) or two slots (a matrix, row = slot 0).
+/// Optional bounds (same shape) let tests exercise pruning.
+class DenseOracle final : public JointQualityOracle {
+ public:
+  /// One slot: quality of each single grasp.
+  explicit DenseOracle(std::vector<JointQuality> single);
+
+  /// Two slots: values[i][j] for slot-0 index i and slot-1 index j.
+  explicit DenseOracle(std::vector<std::vector<JointQuality>> pairs);
+
+  /// Sets bounds[i][j] >= values[i][j].rho (two slots) used by UpperBound.
+  void SetPairBounds(std::vector<std::vector<double>> bounds);
+
+  int SlotSize(int slot) const override;
+  JointQuality Evaluate(const Tuple& tuple) const override;
+  double UpperBound(const Tuple& tuple) const override;
+
+  /// Number of Evaluate calls so far (to check that pruning prunes).
+  long evaluations() const { return evaluations_; }
+
+ private:
+  std::vector<std::vector<JointQuality>> values_;  // one row when single.
+  std::vector<std::vector<double>> bounds_;
+  bool single_ = false;
+  mutable long evaluations_ = 0;
+};
+
+}  // namespace cograsp

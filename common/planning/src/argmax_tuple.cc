@@ -1,0 +1,134 @@
+// Exact arg-max over tuples by branch and bound (DESIGN §6 GO, §9).
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "cograsp/planning/strategy.h"
+#include "pruning.h"
+
+namespace cograsp {
+namespace {
+
+// A candidate tuple with the bound on its quality.
+struct Candidate {
+  double bound;
+  Tuple tuple;
+};
+
+// Tracks the best (quality, tuple) under the ranking of DESIGN §4.5.
+class BestTracker {
+ public:
+  void Offer(const Tuple& tuple, const JointQuality& quality) {
+    if (!has_ || RanksAbove(quality, best_.quality) ||
+        (!RanksAbove(best_.quality, quality) && tuple < best_.tuple)) {
+      best_.tuple = tuple;
+      best_.quality = quality;
+      has_ = true;
+    }
+  }
+  // True when a tuple whose rho is at most @p bound cannot beat the best.
+  bool Dominates(double bound) const { return has_ && CannotReach(bound, best_.quality); }
+  TupleChoice& best() { return best_; }
+
+ private:
+  TupleChoice best_;
+  bool has_ = false;
+};
+
+// Evaluates sorted candidates in batches until the rest cannot win.
+void Scan(const JointQualityOracle& oracle, std::vector<Candidate>* candidates,
+          const SearchOptions& options, BestTracker* tracker, long* evaluations) {
+  if (options.prune) {
+    std::stable_sort(candidates->begin(), candidates->end(),
+                     [](const Candidate& a, const Candidate& b) { return a.bound > b.bound; });
+  }
+  const std::size_t batch = static_cast<std::size_t>(std::max(1, options.batch));
+  std::size_t next = 0;
+  while (next < candidates->size()) {
+    std::vector<Tuple> tuples;
+    while (next < candidates->size() && tuples.size() < batch) {
+      const Candidate& c = (*candidates)[next];
+      if (options.prune && tracker->Dominates(c.bound)) {
+        next = candidates->size();  // sorted: nothing after can win either.
+        break;
+      }
+      tuples.push_back(c.tuple);
+      ++next;
+    }
+    if (tuples.empty()) break;
+    const std::vector<JointQuality> values = oracle.EvaluateBatch(tuples);
+    *evaluations += static_cast<long>(tuples.size());
+    for (std::size_t k = 0; k < tuples.size(); ++k) tracker->Offer(tuples[k], values[k]);
+  }
+}
+
+// Depth-first branch and bound over slots; the last slot is scanned in batches.
+void Search(const JointQualityOracle& oracle, int num_slots, const SearchOptions& options,
+            Tuple* prefix, BestTracker* tracker, long* evaluations) {
+  const int slot = static_cast<int>(prefix->size());
+  const int size = oracle.SlotSize(slot);
+  if (slot + 1 == num_slots) {
+    std::vector<Candidate> leaves;
+    leaves.reserve(size);
+    for (int i = 0; i < size; ++i) {
+      Tuple t = *prefix;
+      t.push_back(i);
+      const double bound = options.prune ? oracle.UpperBound(t) : 0.0;
+      leaves.push_back({bound, std::move(t)});
+    }
+    Scan(oracle, &leaves, options, tracker, evaluations);
+    return;
+  }
+  std::vector<Candidate> branches;
+  for (int i = 0; i < size; ++i) {
+    Tuple t = *prefix;
+    t.push_back(i);
+    const double bound = options.prune ? oracle.UpperBoundOfCompletions(t, num_slots) : 0.0;
+    branches.push_back({bound, std::move(t)});
+  }
+  if (options.prune) {
+    std::stable_sort(branches.begin(), branches.end(),
+                     [](const Candidate& a, const Candidate& b) { return a.bound > b.bound; });
+  }
+  for (Candidate& branch : branches) {
+    if (options.prune && tracker->Dominates(branch.bound)) break;
+    Search(oracle, num_slots, options, &branch.tuple, tracker, evaluations);
+  }
+}
+
+}  // namespace
+
+TupleChoice ArgMaxTuple(const JointQualityOracle& oracle, int num_slots,
+                        const SearchOptions& options) {
+  if (num_slots < 1) throw std::invalid_argument("ArgMaxTuple: num_slots < 1");
+  long candidates = 1;
+  for (int s = 0; s < num_slots; ++s) {
+    if (oracle.SlotSize(s) < 1) throw std::invalid_argument("ArgMaxTuple: empty slot");
+    candidates *= oracle.SlotSize(s);
+  }
+  BestTracker tracker;
+  long evaluations = 0;
+  if (num_slots == 2) {
+    // Flatten pairs so that one global bound order prunes best.
+    std::vector<Candidate> pairs;
+    pairs.reserve(static_cast<std::size_t>(candidates));
+    for (int i = 0; i < oracle.SlotSize(0); ++i) {
+      for (int j = 0; j < oracle.SlotSize(1); ++j) {
+        Tuple t{i, j};
+        const double bound = options.prune ? oracle.UpperBound(t) : 0.0;
+        pairs.push_back({bound, std::move(t)});
+      }
+    }
+    Scan(oracle, &pairs, options, &tracker, &evaluations);
+  } else {
+    Tuple prefix;
+    Search(oracle, num_slots, options, &prefix, &tracker, &evaluations);
+  }
+  TupleChoice choice = tracker.best();
+  choice.evaluations = evaluations;
+  choice.candidates = candidates;
+  return choice;
+}
+
+}  // namespace cograsp

@@ -1,0 +1,1 @@
+cograsp_gtest(test_strategy SOURCES test_strategy.cc LIBS cograsp_planning)

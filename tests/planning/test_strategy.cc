@@ -1,0 +1,218 @@
+// Strategies of DESIGN §6 on small hand-made oracles with known answers.
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "cograsp/planning/strategy.h"
+
+namespace cograsp {
+namespace {
+
+JointQuality Ok(double rho) { return {rho, rho, JointStatus::kOk}; }
+JointQuality Open(double signed_quality) { return {0.0, signed_quality, JointStatus::kNotClosure}; }
+
+std::vector<std::vector<JointQuality>> Matrix(const std::vector<std::vector<double>>& rho) {
+  std::vector<std::vector<JointQuality>> m;
+  for (const auto& row : rho) {
+    m.emplace_back();
+    for (double v : row) m.back().push_back(v > 0 ? Ok(v) : Open(-1.0));
+  }
+  return m;
+}
+
+TEST(ArgMaxTuple, PicksTheLargestPair) {
+  DenseOracle q(Matrix({{0.1, 0.2, 0.0}, {0.3, 0.05, 0.9}, {0.4, 0.0, 0.2}}));
+  const TupleChoice c = ArgMaxTuple(q, 2);
+  EXPECT_EQ(c.tuple, (Tuple{1, 2}));
+  EXPECT_DOUBLE_EQ(c.quality.rho, 0.9);
+  EXPECT_EQ(c.candidates, 9);
+}
+
+TEST(ArgMaxTuple, TiesGoToSignedQualityThenLowerIndex) {
+  // No closure anywhere: the signed quality (closest to closure) decides.
+  DenseOracle open({Open(-0.5), Open(-0.1), InfeasibleQuality(), Open(-0.1)});
+  EXPECT_EQ(ArgMaxTuple(open, 1).tuple, (Tuple{1}));
+  // Equal in everything: the lower index.
+  DenseOracle equal(Matrix({{0.0, 0.7}, {0.7, 0.7}}));
+  EXPECT_EQ(ArgMaxTuple(equal, 2).tuple, (Tuple{0, 1}));
+  // A collision never beats a feasible non-closure grasp.
+  DenseOracle collide({InfeasibleQuality(), Open(-3.0)});
+  EXPECT_EQ(ArgMaxTuple(collide, 1).tuple, (Tuple{1}));
+}
+
+TEST(ChooseByExpectation, DaMaximisesTheRowMean) {
+  // Row 0 has the single best entry, row 1 the best mean.
+  DenseOracle q(Matrix({{1.0, 0.0, 0.0}, {0.5, 0.5, 0.4}, {0.2, 0.2, 0.2}}));
+  ExpectationOptions o;
+  o.model = FutureModel::kUniform;
+  const ExpectationChoice c = ChooseByExpectation(q, 1, o);
+  EXPECT_EQ(c.index, 1);
+  EXPECT_NEAR(c.expected_quality, 1.4 / 3.0, 1e-15);
+  EXPECT_TRUE(c.exact);
+}
+
+TEST(ChooseByExpectation, DeWeighsTheRankingGeometrically) {
+  // P_S = 0.5: weights 1/2, 1/4, 1/8 on each row sorted in decreasing order.
+  // Row 0: 0.5*1.0 = 0.5.  Row 1: 0.5*0.6 + 0.25*0.6 + 0.125*0.6 = 0.525.
+  DenseOracle q(Matrix({{1.0, 0.0, 0.0}, {0.6, 0.6, 0.6}}));
+  ExpectationOptions o;
+  o.model = FutureModel::kGeometric;
+  o.success_probability = 0.5;
+  ExpectationChoice c = ChooseByExpectation(q, 1, o);
+  EXPECT_EQ(c.index, 1);
+  EXPECT_NEAR(c.expected_quality, 0.525, 1e-15);
+  // P_S = 1: the later agent surely gets its best: max of each row decides.
+  o.success_probability = 1.0;
+  c = ChooseByExpectation(q, 1, o);
+  EXPECT_EQ(c.index, 0);
+  EXPECT_DOUBLE_EQ(c.expected_quality, 1.0);
+}
+
+TEST(ChooseByExpectation, ExpectedGeometricByHand) {
+  EXPECT_NEAR(ExpectedGeometric({0.2, 0.8, 0.4}, 0.25),
+              0.25 * 0.8 + 0.1875 * 0.4 + 0.140625 * 0.2, 1e-15);
+}
+
+TEST(ChooseByExpectation, RejectsBadProbability) {
+  DenseOracle q(Matrix({{1.0}}));
+  ExpectationOptions o;
+  o.success_probability = 0.0;
+  EXPECT_THROW(ChooseByExpectation(q, 1, o), std::invalid_argument);
+  o.success_probability = 1.5;
+  EXPECT_THROW(ChooseByExpectation(q, 1, o), std::invalid_argument);
+}
+
+TEST(PostPlanner, LastAgentBestRespondsWhateverTheMethod) {
+  DenseOracle row({Ok(0.1), Ok(0.3), Ok(0.2)});
+  for (Method m : {Method::kDI, Method::kDA, Method::kDE}) {
+    PostPlanningProblem p;
+    p.oracle = &row;
+    p.later_agents = 0;
+    const auto planner = MakePostPlanner(m);
+    EXPECT_EQ(planner->name(), ToString(m));
+    EXPECT_EQ(planner->Choose(p).index, 1) << planner->name();
+  }
+}
+
+TEST(PostPlanner, ParseMethod) {
+  EXPECT_EQ(ParseMethod("DE"), Method::kDE);
+  EXPECT_THROW(ParseMethod("GO"), std::invalid_argument);
+  EXPECT_THROW(ParseMethod("de"), std::invalid_argument);
+}
+
+// Random matrices with loose but valid bounds: pruning changes only the work.
+class RandomPairs : public ::testing::TestWithParam<int> {};
+
+TEST_P(RandomPairs, PruningIsExact) {
+  std::mt19937_64 rng(static_cast<std::uint64_t>(GetParam()));
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int n = 30;
+  std::vector<std::vector<JointQuality>> values(n);
+  std::vector<std::vector<double>> bounds(n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const double r = u(rng);
+      JointQuality q = r < 0.2 ? InfeasibleQuality() : r < 0.4 ? Open(-u(rng)) : Ok(u(rng));
+      values[i].push_back(q);
+      bounds[i].push_back(q.rho + 0.3 * u(rng));
+    }
+  }
+  DenseOracle brute(values), pruned(values);
+  pruned.SetPairBounds(bounds);
+  SearchOptions off;
+  off.prune = false;
+  const TupleChoice a = ArgMaxTuple(brute, 2, off);
+  const TupleChoice b = ArgMaxTuple(pruned, 2);
+  EXPECT_EQ(a.tuple, b.tuple);
+  EXPECT_EQ(a.quality.rho, b.quality.rho);
+  EXPECT_EQ(a.evaluations, n * n);
+  EXPECT_LT(b.evaluations, n * n);
+  for (FutureModel model : {FutureModel::kUniform, FutureModel::kGeometric}) {
+    ExpectationOptions o;
+    o.model = model;
+    o.success_probability = 0.3;
+    o.search.prune = false;
+    const ExpectationChoice ea = ChooseByExpectation(brute, 1, o);
+    o.search.prune = true;
+    const ExpectationChoice eb = ChooseByExpectation(pruned, 1, o);
+    EXPECT_EQ(ea.index, eb.index);
+    EXPECT_EQ(ea.expected_quality, eb.expected_quality);
+    EXPECT_LE(eb.evaluations, ea.evaluations);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, RandomPairs, ::testing::Range(1, 9));
+
+// An additive tuple quality: rho(t) = sum_s v[s][t_s]; exact completion bounds.
+class AdditiveOracle : public JointQualityOracle {
+ public:
+  explicit AdditiveOracle(std::vector<std::vector<double>> v) : v_(std::move(v)) {}
+  int SlotSize(int slot) const override { return static_cast<int>(v_.at(slot).size()); }
+  JointQuality Evaluate(const Tuple& t) const override {
+    ++evaluations;
+    return Ok(Sum(t));
+  }
+  double UpperBound(const Tuple& t) const override { return Sum(t); }
+  double UpperBoundOfCompletions(const Tuple& prefix, int total) const override {
+    double b = Sum(prefix);
+    for (int s = static_cast<int>(prefix.size()); s < total; ++s) {
+      b += *std::max_element(v_[s].begin(), v_[s].end());
+    }
+    return b;
+  }
+  mutable long evaluations = 0;
+
+ private:
+  double Sum(const Tuple& t) const {
+    double s = 0.0;
+    for (std::size_t k = 0; k < t.size(); ++k) s += v_[k][t[k]];
+    return s;
+  }
+  std::vector<std::vector<double>> v_;
+};
+
+TEST(ArgMaxTuple, ThreeSlotsBranchAndBoundEqualsBruteForce) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<std::vector<double>> v(3, std::vector<double>(12));
+  for (auto& s : v) for (double& x : s) x = u(rng);
+  AdditiveOracle q(v);
+  const TupleChoice c = ArgMaxTuple(q, 3);
+  Tuple expected;
+  for (const auto& s : v) expected.push_back(static_cast<int>(std::max_element(s.begin(), s.end()) - s.begin()));
+  EXPECT_EQ(c.tuple, expected);
+  EXPECT_EQ(c.candidates, 12 * 12 * 12);
+  EXPECT_LT(c.evaluations, 12 * 12 * 12 / 4);
+  SearchOptions off;
+  off.prune = false;
+  EXPECT_EQ(ArgMaxTuple(q, 3, off).tuple, expected);
+}
+
+TEST(ChooseByExpectation, MonteCarloWithTwoLaterAgents) {
+  // rho(i, j, k) = a_i + b_j + b_k: every candidate's estimate shares the same
+  // sampled b terms (common random numbers), so the arg-max of a is exact.
+  const std::vector<double> a{0.1, 0.5, 0.3, 0.45};
+  const std::vector<double> b{0.2, 0.0, 0.4, 0.1};
+  AdditiveOracle q({a, b, b});
+  // Slots 1 and 2 range over b: a stand-in for "my own hypotheses".
+  ExpectationOptions o;
+  o.model = FutureModel::kUniform;
+  o.monte_carlo_samples = 200;
+  o.seed = 11;
+  const ExpectationChoice c = ChooseByExpectation(q, 2, o);
+  EXPECT_EQ(c.index, 1);
+  EXPECT_FALSE(c.exact);
+  EXPECT_EQ(c.samples, 200);
+  // E = a_1 + 2 mean(b) = 0.5 + 0.35, up to Monte Carlo error.
+  EXPECT_NEAR(c.expected_quality, 0.85, 0.05);
+  // Same seed, same answer; DE rollouts run too.
+  EXPECT_EQ(ChooseByExpectation(q, 2, o).expected_quality, c.expected_quality);
+  o.model = FutureModel::kGeometric;
+  o.success_probability = 1.0;  // later agents surely take their best: b = 0.4 each.
+  const ExpectationChoice d = ChooseByExpectation(q, 2, o);
+  EXPECT_EQ(d.index, 1);
+  EXPECT_NEAR(d.expected_quality, 0.5 + 0.8, 1e-12);
+}
+
+}  // namespace
+}  // namespace cograsp
