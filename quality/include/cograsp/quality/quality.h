@@ -11,6 +11,10 @@
 
 namespace cograsp {
 
+/// Force closure needs the origin at least this far (relative to the largest wrench
+/// norm) inside co(W); see quality/README.md, "Tolerances".
+constexpr double kClosureTolerance = 1e-10;
+
 /// Epsilon of a wrench set: radius of the largest origin-centred ball in co(W).
 struct EpsilonResult {
   bool force_closure = false;  ///< 0 strictly inside co(W) and W spans R^6.
@@ -24,6 +28,8 @@ struct TaskQuality {
 };
 
 /// Epsilon by reentrant qhull (libqhull_r), joggled where exact merging fails.
+/// W not spanning R^6 (or fewer than 7 columns) is not force closure.
+/// @throws std::runtime_error only if qhull fails even joggled on a full-rank set.
 EpsilonResult ComputeEpsilon(const WrenchMatrix& wrenches);
 
 /// rho_Q by the LP route: one ray-shooting LP per vertex of Q, rho = min_k t_k.
