@@ -10,7 +10,7 @@ packages=(
   libeigen3-dev libfcl-dev libccd-dev libassimp-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libqhull-dev coinor-libclp-dev liburdfdom-dev liburdfdom-headers-dev
-  libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libpng-dev
+  libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libpng-dev libfreetype-dev fonts-dejavu-core
   iproute2 nftables procps
 )
 
