@@ -1,0 +1,237 @@
+#include <cmath>
+#include <random>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "cograsp/quality/quality.h"
+#include "quality_test_util.h"
+
+namespace cograsp {
+namespace {
+
+using test::BruteForceEpsilon;
+using test::ClpRayT;
+using test::CrossPolytope;
+using test::RandomGraspWrenches;
+using test::RandomSphereContacts;
+
+// Contacts of a box grasp: a grid of k x k contacts on each of the given faces of the box
+// [-0.1, 0.1]^3 (inward normals), mu 0.5. Many coplanar contacts: qhull's hard case.
+std::vector<Contact> BoxGridContacts(const std::vector<int>& faces, int k) {
+  std::vector<Contact> contacts;
+  for (int face : faces) {  // 0..5 = +x, -x, +y, -y, +z, -z
+    const int axis = face / 2;
+    const double side = face % 2 == 0 ? 1.0 : -1.0;
+    for (int a = 0; a < k; ++a) {
+      for (int b = 0; b < k; ++b) {
+        Contact c;
+        c.position = Eigen::Vector3d::Zero();
+        c.position(axis) = 0.1 * side;
+        c.position((axis + 1) % 3) = k == 1 ? 0.0 : -0.05 + 0.1 * a / (k - 1);
+        c.position((axis + 2) % 3) = k == 1 ? 0.0 : -0.05 + 0.1 * b / (k - 1);
+        c.normal = Eigen::Vector3d::Zero();
+        c.normal(axis) = -side;
+        c.friction = 0.5;
+        contacts.push_back(c);
+      }
+    }
+  }
+  return contacts;
+}
+
+WrenchFrame Frame(double max_radius) {
+  WrenchFrame frame;
+  frame.max_radius = max_radius;
+  return frame;
+}
+
+TEST(ComputeEpsilon, CrossPolytopeClosedForm) {
+  // co{+-a e_i} = {|x|_1 <= a}: facets x.s = a with s in {-1,1}^6, distance a / sqrt(6).
+  for (double a : {0.5, 1.0, 3.0}) {
+    const EpsilonResult result = ComputeEpsilon(CrossPolytope(a));
+    EXPECT_TRUE(result.force_closure);
+    EXPECT_NEAR(result.epsilon, a / std::sqrt(6.0), 1e-12 * a);
+  }
+}
+
+TEST(ComputeEpsilon, HypercubeClosedForm) {
+  // The 64 vertices of [-a, a]^6: facets x_i = +-a, epsilon = a.
+  WrenchMatrix w(6, 64);
+  for (int v = 0; v < 64; ++v) {
+    for (int i = 0; i < 6; ++i) w(i, v) = (v >> i) & 1 ? 0.7 : -0.7;
+  }
+  const EpsilonResult result = ComputeEpsilon(w);
+  EXPECT_TRUE(result.force_closure);
+  EXPECT_NEAR(result.epsilon, 0.7, 1e-12);
+}
+
+TEST(ComputeEpsilon, MatchesBruteForceFacetEnumeration) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  int closures = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    WrenchMatrix w(6, 11);
+    for (int j = 0; j < 11; ++j) {
+      for (int i = 0; i < 6; ++i) w(i, j) = gauss(rng) + (trial % 3 == 0 ? 0.8 : 0.0);
+    }
+    const double expected = BruteForceEpsilon(w);
+    const EpsilonResult result = ComputeEpsilon(w);
+    EXPECT_EQ(result.force_closure, expected > 0.0) << "trial " << trial;
+    EXPECT_NEAR(result.epsilon, expected, 1e-10) << "trial " << trial;
+    closures += result.force_closure;
+  }
+  // Both outcomes occur, so the test checks closure detection too.
+  EXPECT_GT(closures, 3);
+  EXPECT_LT(closures, 27);
+}
+
+// An independent certificate by Clp: the ball of radius epsilon lies inside co(W) iff the
+// ray-shooting LP along every direction u reaches at least epsilon; it is tight along the
+// normal of the nearest facet.
+TEST(ComputeEpsilon, BallCertificateByClpOnRandomGrasps) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  for (int contacts : {5, 6, 10}) {
+    const WrenchMatrix w = RandomGraspWrenches(contacts, &rng);
+    const EpsilonResult result = ComputeEpsilon(w);
+    ASSERT_TRUE(result.force_closure) << contacts;
+    for (int d = 0; d < 20; ++d) {
+      Eigen::Matrix<double, 6, 1> u;
+      for (int i = 0; i < 6; ++i) u(i) = gauss(rng);
+      u.normalize();
+      EXPECT_GE(ClpRayT(w, u), result.epsilon * (1 - 1e-9));
+    }
+    const HullFacets hull = ComputeHullFacets(w);
+    Eigen::Index nearest = 0;
+    hull.offsets.minCoeff(&nearest);
+    EXPECT_NEAR(ClpRayT(w, hull.normals.col(nearest)), result.epsilon, 1e-8 * result.epsilon);
+  }
+}
+
+TEST(ComputeEpsilon, InvariantUnderRigidMotionOfContactsAndCentre) {
+  std::mt19937_64 rng(3);
+  std::vector<Contact> contacts = RandomSphereContacts(5, &rng);
+  for (Contact& c : contacts) c.tangent = DefaultTangent(c.normal);
+  WrenchFrame frame = Frame(0.12);
+  frame.center = Eigen::Vector3d(0.01, -0.02, 0.005);
+  const double before = ComputeEpsilon(PrimitiveWrenches(contacts, frame)).epsilon;
+  ASSERT_GT(before, 0.0);
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(1.1, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+  const Eigen::Vector3d t(0.4, -1.0, 2.5);
+  for (Contact& c : contacts) {
+    c.position = R * c.position + t;
+    c.normal = R * c.normal;
+    c.tangent = R * *c.tangent;
+  }
+  frame.center = R * frame.center + t;
+  const double after = ComputeEpsilon(PrimitiveWrenches(contacts, frame)).epsilon;
+  EXPECT_NEAR(after, before, 1e-10 * before);
+}
+
+TEST(ComputeEpsilon, MaxRadiusScaling) {
+  std::mt19937_64 rng(5);
+  std::vector<Contact> contacts = RandomSphereContacts(5, &rng);
+  const double base = ComputeEpsilon(PrimitiveWrenches(contacts, Frame(0.1))).epsilon;
+  ASSERT_GT(base, 0.0);
+  // Scaling the whole grasp (positions, centre, R_max) leaves every wrench unchanged.
+  std::vector<Contact> scaled = contacts;
+  for (Contact& c : scaled) c.position *= 3.0;
+  EXPECT_NEAR(ComputeEpsilon(PrimitiveWrenches(scaled, Frame(0.3))).epsilon, base, 1e-10);
+  // Only R_max grows by s > 1: torques shrink by 1/s, so co(W_s) = D co(W) with
+  // D = diag(1,1,1,1/s,1/s,1/s) and eps/s <= eps_s <= eps.
+  for (double s : {2.0, 5.0}) {
+    const double eps_s = ComputeEpsilon(PrimitiveWrenches(contacts, Frame(0.1 * s))).epsilon;
+    EXPECT_LE(eps_s, base * (1 + 1e-12));
+    EXPECT_GE(eps_s, base / s * (1 - 1e-12));
+    EXPECT_LT(eps_s, base * (1 - 1e-6));  // torque-limited grasp: strictly smaller
+  }
+}
+
+TEST(ComputeEpsilon, MonotoneUnderAddingWrenches) {
+  std::mt19937_64 rng(9);
+  WrenchMatrix w = RandomGraspWrenches(4, &rng);
+  double previous = ComputeEpsilon(w).epsilon;
+  for (int step = 0; step < 4; ++step) {
+    w = UniteWrenches(w, RandomGraspWrenches(1, &rng));
+    const double now = ComputeEpsilon(w).epsilon;
+    EXPECT_GE(now, previous * (1 - 1e-12));
+    previous = now;
+  }
+  // Duplicating every wrench changes nothing.
+  EXPECT_NEAR(ComputeEpsilon(UniteWrenches(w, w)).epsilon, previous, 1e-12);
+}
+
+TEST(ComputeEpsilon, NotForceClosureCases) {
+  // All contacts on one face: every force pushes along -z.
+  const WrenchMatrix one_face = PrimitiveWrenches(BoxGridContacts({4}, 3), Frame(0.2));
+  EXPECT_FALSE(ComputeEpsilon(one_face).force_closure);
+  EXPECT_EQ(ComputeEpsilon(one_face).epsilon, 0.0);
+  // Too few wrenches to span R^6 (6 columns) and none at all.
+  EXPECT_FALSE(ComputeEpsilon(CrossPolytope(1.0).leftCols(6)).force_closure);
+  EXPECT_FALSE(ComputeEpsilon(WrenchMatrix(6, 0)).force_closure);
+  // Coplanar frictionless contacts (plane z = 0, in-plane normals): rank 3.
+  std::vector<Contact> planar;
+  for (int i = 0; i < 6; ++i) {
+    Contact c;
+    const double angle = 2 * M_PI * i / 6;
+    c.position = 0.1 * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0);
+    c.normal = -c.position.normalized();
+    c.friction = 0.0;
+    c.cone_edges = 1;
+    planar.push_back(c);
+  }
+  EXPECT_FALSE(ComputeEpsilon(PrimitiveWrenches(planar, Frame(0.1))).force_closure);
+  // Origin on the boundary: the cross-polytope shifted so that 0 lies on a facet.
+  WrenchMatrix shifted = CrossPolytope(1.0);
+  shifted.colwise() += Eigen::Matrix<double, 6, 1>::Constant(1.0 / 6.0);
+  EXPECT_FALSE(ComputeEpsilon(shifted).force_closure);
+}
+
+TEST(ComputeEpsilon, StructuredSetsDoNotCrashAndAgreeWithCertificate) {
+  // Box grasps with grids of coplanar contacts on opposite faces (exact qhull struggles).
+  for (int k : {1, 2, 3}) {
+    const WrenchMatrix w = PrimitiveWrenches(BoxGridContacts({0, 1, 2, 3}, k), Frame(0.2));
+    EpsilonResult result;
+    ASSERT_NO_THROW(result = ComputeEpsilon(w));
+    ASSERT_TRUE(result.force_closure) << k;
+    // Tight along the nearest facet normal, never below epsilon along random rays.
+    const HullFacets hull = ComputeHullFacets(w);
+    Eigen::Index nearest = 0;
+    hull.offsets.minCoeff(&nearest);
+    EXPECT_NEAR(ClpRayT(w, hull.normals.col(nearest)), result.epsilon, 1e-7 * result.epsilon);
+    std::mt19937_64 rng(k);
+    std::normal_distribution<double> gauss(0.0, 1.0);
+    for (int d = 0; d < 10; ++d) {
+      Eigen::Matrix<double, 6, 1> u;
+      for (int i = 0; i < 6; ++i) u(i) = gauss(rng);
+      EXPECT_GE(ClpRayT(w, u.normalized()), result.epsilon * (1 - 1e-7));
+    }
+  }
+  // Near-duplicate points (1e-13 apart) and exactly repeated points.
+  WrenchMatrix w = CrossPolytope(1.0);
+  WrenchMatrix noisy = w;
+  noisy.row(0).array() += 1e-13;
+  EXPECT_NEAR(ComputeEpsilon(UniteWrenches(UniteWrenches(w, w), noisy)).epsilon,
+              1.0 / std::sqrt(6.0), 1e-9);
+}
+
+TEST(ComputeEpsilon, ConcurrentCallsGiveTheSameResults) {
+  std::mt19937_64 rng(21);
+  std::vector<WrenchMatrix> sets;
+  for (int i = 0; i < 8; ++i) sets.push_back(RandomGraspWrenches(6, &rng));
+  std::vector<double> serial;
+  for (const WrenchMatrix& w : sets) serial.push_back(ComputeEpsilon(w).epsilon);
+  std::vector<double> a(sets.size()), b(sets.size());
+  std::thread t1([&] { for (std::size_t i = 0; i < sets.size(); ++i) a[i] = ComputeEpsilon(sets[i]).epsilon; });
+  std::thread t2([&] { for (std::size_t i = 0; i < sets.size(); ++i) b[i] = ComputeEpsilon(sets[i]).epsilon; });
+  t1.join();
+  t2.join();
+  EXPECT_EQ(a, serial);
+  EXPECT_EQ(b, serial);
+}
+
+}  // namespace
+}  // namespace cograsp
