@@ -1,0 +1,32 @@
+#pragma once
+// Internal helpers shared by the model's sources: FCL geometry and transforms,
+// checksums, file paths.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <Eigen/Geometry>
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/math/bv/OBBRSS.h>
+
+#include "cograsp/model/mesh.h"
+
+namespace cograsp::internal {
+
+/// An FCL BVH (OBBRSS) of @p mesh.
+std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> MakeBvh(const TriangleMesh& mesh);
+
+/// 64-bit FNV-1a of @p bytes, continuing from @p hash.
+uint64_t Fnv1a(const std::string& bytes, uint64_t hash = 14695981039346656037ull);
+
+/// 16 lower-case hex digits.
+std::string Hex64(uint64_t value);
+
+/// The whole content of a file. @throws std::runtime_error "FILE: FIELD: cannot read".
+std::string ReadFileBytes(const std::string& path, const std::string& field);
+
+/// @p relative resolved against the directory of @p base_file (absolute stays).
+std::string ResolveRelative(const std::string& base_file, const std::string& relative);
+
+}  // namespace cograsp::internal
