@@ -1,0 +1,151 @@
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "chart_common.h"
+#include "cograsp/plot/plot.h"
+
+namespace cograsp {
+namespace {
+
+using internal::AxisMap;
+
+void Validate(const LinePlotSpec& spec) {
+  internal::ValidateChartSize("line plot", spec.width, spec.height);
+  if (spec.series.empty()) throw std::invalid_argument("plot: line plot needs a series");
+  for (const LineSeries& s : spec.series) {
+    if (s.x.empty() || s.x.size() != s.y.size()) {
+      throw std::invalid_argument("plot: line series '" + s.name +
+                                  "' needs x and y of the same, non-zero length");
+    }
+    if (!s.y_error.empty() && s.y_error.size() != s.y.size()) {
+      throw std::invalid_argument("plot: line series '" + s.name +
+                                  "' y_error must be empty or one per point");
+    }
+    for (size_t k = 0; k < s.x.size(); ++k) {
+      const double e = s.y_error.empty() ? 0.0 : s.y_error[k];
+      if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k]) || !std::isfinite(e) || e < 0) {
+        throw std::invalid_argument("plot: line series '" + s.name +
+                                    "' has a non-finite coordinate or a negative error");
+      }
+    }
+  }
+  if ((spec.x_min && spec.x_max && !(*spec.x_min < *spec.x_max)) ||
+      (spec.y_min && spec.y_max && !(*spec.y_min < *spec.y_max))) {
+    throw std::invalid_argument("plot: line plot axis minimum must be below its maximum");
+  }
+}
+
+double ErrorAt(const LineSeries& s, size_t k) {
+  return s.y_error.empty() || s.error_style == ErrorStyle::kNone ? 0.0 : s.y_error[k];
+}
+
+/// Nice ranges of the data (y including the errors), unless the spec sets them.
+AxisMap DataRanges(const LinePlotSpec& spec) {
+  double x_lo = INFINITY, x_hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY;
+  for (const LineSeries& s : spec.series) {
+    for (size_t k = 0; k < s.x.size(); ++k) {
+      x_lo = std::min(x_lo, s.x[k]);
+      x_hi = std::max(x_hi, s.x[k]);
+      y_lo = std::min(y_lo, s.y[k] - ErrorAt(s, k));
+      y_hi = std::max(y_hi, s.y[k] + ErrorAt(s, k));
+    }
+  }
+  const auto x = internal::NiceRange(x_lo, x_hi);
+  const auto y = internal::NiceRange(y_lo, y_hi);
+  return AxisMap{PixelRect{}, spec.x_min.value_or(x.first), spec.x_max.value_or(x.second),
+                 spec.y_min.value_or(y.first), spec.y_max.value_or(y.second)};
+}
+
+/// Shaded band between y - e and y + e, filled column by column.
+void DrawBand(Canvas& canvas, const AxisMap& map, const LineSeries& s, Rgb color) {
+  std::vector<size_t> order(s.x.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&s](size_t a, size_t b) { return s.x[a] < s.x[b]; });
+  for (size_t n = 0; n + 1 < order.size(); ++n) {
+    const size_t a = order[n], b = order[n + 1];
+    const double xa = map.X(s.x[a]), xb = map.X(s.x[b]);
+    const bool last = n + 2 == order.size();
+    const int c0 = static_cast<int>(std::ceil(xa - 0.5));
+    const int c1 = static_cast<int>(std::ceil(xb - 0.5)) + (last ? 1 : 0);
+    for (int col = c0; col < c1; ++col) {
+      const double f = xb > xa ? std::clamp((col + 0.5 - xa) / (xb - xa), 0.0, 1.0) : 0.0;
+      const double y = s.y[a] + f * (s.y[b] - s.y[a]);
+      const double e = s.y_error[a] + f * (s.y_error[b] - s.y_error[a]);
+      const int r0 = static_cast<int>(std::ceil(map.Y(y + e) - 0.5));
+      const int r1 = static_cast<int>(std::ceil(map.Y(y - e) - 0.5));
+      canvas.BlendRect(PixelRect{col, r0, col + 1, r1}, color, 0.22);
+    }
+  }
+}
+
+void DrawErrorBars(Canvas& canvas, const AxisMap& map, const LineSeries& s, Rgb color) {
+  for (size_t k = 0; k < s.x.size(); ++k) {
+    const double x = map.X(s.x[k]);
+    const double lo = map.Y(s.y[k] - s.y_error[k]), hi = map.Y(s.y[k] + s.y_error[k]);
+    canvas.DrawLine(x, lo, x, hi, color, 1.5);
+    canvas.DrawLine(x - 5, lo, x + 5, lo, color, 1.5);
+    canvas.DrawLine(x - 5, hi, x + 5, hi, color, 1.5);
+  }
+}
+
+void DrawSeries(Canvas& canvas, const AxisMap& map, const LineSeries& s, Rgb color) {
+  if (!s.y_error.empty() && s.error_style == ErrorStyle::kBand) DrawBand(canvas, map, s, color);
+  if (!s.y_error.empty() && s.error_style == ErrorStyle::kBars) {
+    DrawErrorBars(canvas, map, s, color);
+  }
+  if (s.line_width > 0) {
+    for (size_t k = 0; k + 1 < s.x.size(); ++k) {
+      canvas.DrawLine(map.X(s.x[k]), map.Y(s.y[k]), map.X(s.x[k + 1]), map.Y(s.y[k + 1]), color,
+                      s.line_width);
+    }
+  }
+  for (size_t k = 0; k < s.x.size(); ++k) {
+    internal::DrawPointMarker(canvas, s.marker, map.X(s.x[k]), map.Y(s.y[k]), 4.0, color);
+  }
+}
+
+}  // namespace
+
+ChartLayout WriteLinePlot(const std::string& path, const LinePlotSpec& spec) {
+  Validate(spec);
+  AxisMap map = DataRanges(spec);
+  const std::vector<double> x_ticks = NiceTicks(map.x_min, map.x_max, 8);
+  const std::vector<double> y_ticks = NiceTicks(map.y_min, map.y_max, 7);
+  std::vector<internal::LegendEntry> entries;
+  for (size_t s = 0; s < spec.series.size(); ++s) {
+    if (spec.series[s].name.empty()) continue;
+    entries.push_back({spec.series[s].name,
+                       spec.series[s].color.value_or(SeriesColor(static_cast<int>(s))), false,
+                       spec.series[s].marker, {}});
+  }
+  ChartLayout layout;
+  layout.image_width = spec.width;
+  layout.image_height = spec.height;
+  const int legend_w = entries.empty() ? 0 : internal::LegendSize(entries).first;
+  map.plot = internal::ChartPlotRect(spec.width, spec.height, spec.title, spec.x_label,
+                                     spec.y_label, internal::TickLabels(y_ticks), legend_w);
+  layout.plot = map.plot;
+  layout.x_min = map.x_min;
+  layout.x_max = map.x_max;
+  layout.y_min = map.y_min;
+  layout.y_max = map.y_max;
+
+  Canvas canvas(spec.width, spec.height);
+  internal::DrawYTicks(canvas, map, y_ticks);
+  internal::DrawXTicks(canvas, map, x_ticks);
+  for (size_t s = 0; s < spec.series.size(); ++s) {
+    DrawSeries(canvas, map, spec.series[s],
+               spec.series[s].color.value_or(SeriesColor(static_cast<int>(s))));
+  }
+  internal::DrawFrame(canvas, layout.plot);
+  internal::DrawChartLabels(canvas, layout.plot, spec.title, spec.x_label, spec.y_label);
+  if (!entries.empty()) {
+    layout.legend = internal::DrawLegend(canvas, entries, layout.plot.x1 + 16, layout.plot.y0);
+  }
+  canvas.WritePng(path);
+  return layout;
+}
+
+}  // namespace cograsp
