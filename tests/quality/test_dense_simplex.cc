@@ -1,0 +1,116 @@
+#include "dense_simplex.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "quality_test_util.h"
+
+namespace cograsp {
+namespace internal {
+namespace {
+
+using test::ClpSolveEquality;
+
+TEST(DenseSimplex, RandomFeasibleLpsMatchClp) {
+  std::mt19937_64 rng(51);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.1, 2.0);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int m = 2 + trial % 6;
+    const int n = m + 3 + trial;
+    Eigen::MatrixXd A(m, n);
+    for (int i = 0; i < m; ++i) {
+      for (int j = 0; j < n; ++j) A(i, j) = gauss(rng);
+    }
+    Eigen::VectorXd x0(n), c(n);
+    for (int j = 0; j < n; ++j) {
+      x0(j) = j % 3 == 0 ? uniform(rng) : 0.0;  // sparse: degenerate vertices
+      c(j) = uniform(rng);
+    }
+    const Eigen::VectorXd b = A * x0;
+    DenseSimplex simplex(A, c);
+    ASSERT_EQ(simplex.Solve(b), SimplexStatus::kOptimal) << trial;
+    double expected = 0.0;
+    ASSERT_TRUE(ClpSolveEquality(A, b, c, &expected));
+    EXPECT_NEAR(simplex.objective(), expected, 1e-9 * (1 + std::abs(expected))) << trial;
+    const Eigen::VectorXd x = simplex.solution();
+    EXPECT_GE(x.minCoeff(), 0.0);
+    EXPECT_LT((A * x - b).norm(), 1e-9 * (1 + b.norm()));
+    EXPECT_NEAR(c.dot(x), simplex.objective(), 1e-12 * (1 + std::abs(expected)));
+  }
+}
+
+TEST(DenseSimplex, WarmStartedSequenceMatchesClp) {
+  // Same A and c, many right-hand sides (the pattern of the rho LPs), some infeasible.
+  std::mt19937_64 rng(53);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  const int m = 6;
+  const int n = 40;
+  Eigen::MatrixXd A(m, n);
+  for (int i = 0; i < m; ++i) {
+    for (int j = 0; j < n; ++j) A(i, j) = gauss(rng) + (i == 0 ? 1.5 : 0.0);  // row 0 mostly > 0
+  }
+  const Eigen::VectorXd c = Eigen::VectorXd::Ones(n);
+  DenseSimplex simplex(A, c);
+  int infeasible = 0;
+  for (int k = 0; k < 60; ++k) {
+    Eigen::VectorXd b(m);
+    for (int i = 0; i < m; ++i) b(i) = gauss(rng);
+    double expected = 0.0;
+    bool clp_infeasible = false;
+    const bool clp_optimal = ClpSolveEquality(A, b, c, &expected, &clp_infeasible);
+    const SimplexStatus status = simplex.Solve(b);
+    if (clp_optimal) {
+      ASSERT_EQ(status, SimplexStatus::kOptimal) << k;
+      EXPECT_NEAR(simplex.objective(), expected, 1e-9 * (1 + expected)) << k;
+    } else {
+      ASSERT_TRUE(clp_infeasible);
+      EXPECT_EQ(status, SimplexStatus::kInfeasible) << k;
+      ++infeasible;
+    }
+  }
+  EXPECT_GT(infeasible, 0);
+  EXPECT_LT(infeasible, 60);
+}
+
+TEST(DenseSimplex, BealeCyclingExample) {
+  // Beale's example (cycles under textbook Dantzig pricing from the slack basis).
+  Eigen::MatrixXd A(3, 7);
+  A << 1, 0, 0, 0.25, -8, -1, 9,
+       0, 1, 0, 0.5, -12, -0.5, 3,
+       0, 0, 1, 0, 0, 1, 0;
+  Eigen::VectorXd b(3);
+  b << 0, 0, 1;
+  Eigen::VectorXd c(7);
+  c << 0, 0, 0, -0.75, 20, -0.5, 6;
+  DenseSimplex simplex(A, c);
+  ASSERT_EQ(simplex.Solve(b), SimplexStatus::kOptimal);
+  double expected = 0.0;
+  ASSERT_TRUE(ClpSolveEquality(A, b, c, &expected));
+  EXPECT_NEAR(simplex.objective(), expected, 1e-12);
+  EXPECT_NEAR(expected, -1.25, 1e-12);
+}
+
+TEST(DenseSimplex, InfeasibleUnboundedAndRedundantRows) {
+  Eigen::MatrixXd A(2, 3);
+  A << 1, 1, 1,
+       1, 1, 1;  // redundant rows
+  Eigen::VectorXd c(3);
+  c << 1, 2, 3;
+  DenseSimplex consistent(A, c);
+  ASSERT_EQ(consistent.Solve(Eigen::Vector2d(2, 2)), SimplexStatus::kOptimal);
+  EXPECT_NEAR(consistent.objective(), 2.0, 1e-12);
+  DenseSimplex inconsistent(A, c);
+  EXPECT_EQ(inconsistent.Solve(Eigen::Vector2d(1, 2)), SimplexStatus::kInfeasible);
+  DenseSimplex negative(A, c);
+  EXPECT_EQ(negative.Solve(Eigen::Vector2d(-1, -1)), SimplexStatus::kInfeasible);
+  Eigen::MatrixXd B(1, 2);
+  B << 1, -1;
+  DenseSimplex unbounded(B, Eigen::Vector2d(0, -1));
+  EXPECT_EQ(unbounded.Solve(Eigen::VectorXd::Ones(1)), SimplexStatus::kUnbounded);
+}
+
+}  // namespace
+}  // namespace internal
+}  // namespace cograsp

@@ -1,0 +1,208 @@
+#include <cmath>
+#include <random>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "cograsp/quality/quality.h"
+#include "quality_test_util.h"
+
+namespace cograsp {
+namespace {
+
+using test::ClpDistancePlus;
+using test::ClpRho;
+using test::CrossPolytope;
+using test::RandomGraspWrenches;
+using test::RelativeDifference;
+
+TaskLibrary Standard() {
+  return LoadTaskLibrary(std::string(COGRASP_SOURCE_DIR) + "/config/tasks.yaml");
+}
+
+WrenchFrame Frame(double max_radius) {
+  WrenchFrame frame;
+  frame.max_radius = max_radius;
+  return frame;
+}
+
+TEST(TaskRhoLp, CrossPolytopeClosedForm) {
+  // A = {|x|_1 <= a}: t_k = a / |q_k|_1, so rho = a / max_k |q_k|_1:
+  // T1..T3 have |e_fy +- e_tau|_1 = 2 -> a/2; T4..T6 have 3 -> a/3.
+  const TaskLibrary tasks = Standard();
+  for (double a : {0.5, 2.0}) {
+    const WrenchMatrix w = CrossPolytope(a);
+    for (int t = 0; t < 6; ++t) {
+      const double expected = a / (t < 3 ? 2.0 : 3.0);
+      EXPECT_NEAR(TaskRhoLp(w, tasks[t]), expected, 1e-12 * a) << tasks[t].name;
+      const TaskQuality quality = EvaluateTask(w, tasks[t]);
+      EXPECT_NEAR(quality.rho, expected, 1e-12 * a);
+      EXPECT_EQ(quality.signed_quality, quality.rho);
+      EXPECT_EQ(TaskDistancePlus(w, tasks[t]), 0.0);
+    }
+  }
+}
+
+TEST(TaskDistancePlus, ShiftedCrossPolytopeClosedForm) {
+  // A = {|x - c|_1 <= a} with 0 outside, Q = {|x|_1 <= delta} (background only):
+  // d+ = L1-distance(0, A) / delta = (|c|_1 - a) / delta.
+  const double a = 0.5;
+  const double delta = 0.2;
+  const Task octahedron = MakeCustomTask("oct", WrenchMatrix(6, 0), delta);
+  for (const Eigen::Matrix<double, 6, 1>& c :
+       {(Eigen::Matrix<double, 6, 1>() << 3 * a, 0, 0, 0, 0, 0).finished(),
+        (Eigen::Matrix<double, 6, 1>() << 0, a, -a, 0, 0, 2 * a).finished()}) {
+    WrenchMatrix w = CrossPolytope(a);
+    w.colwise() += c;
+    const double expected = (c.lpNorm<1>() - a) / delta;
+    EXPECT_NEAR(TaskDistancePlus(w, octahedron), expected, 1e-12);
+    const TaskQuality quality = EvaluateTask(w, octahedron);
+    EXPECT_EQ(quality.rho, 0.0);
+    EXPECT_NEAR(quality.signed_quality, -expected, 1e-12);
+  }
+}
+
+TEST(TaskRhoLp, MatchesClpAndHullOnRandomGrasps) {
+  std::mt19937_64 rng(17);
+  const TaskLibrary tasks = Standard();
+  int closures = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    const WrenchMatrix w = RandomGraspWrenches(3 + trial % 6, &rng);
+    const HullFacets hull = ComputeHullFacets(w);
+    for (const Task& task : tasks) {
+      const double lp = TaskRhoLp(w, task);
+      const double clp = ClpRho(w, task);
+      const double from_hull = TaskRhoFromHull(hull, task);
+      EXPECT_LT(RelativeDifference(lp, clp), 1e-9) << trial << task.name << " " << lp << " " << clp;
+      EXPECT_LT(RelativeDifference(lp, from_hull), 1e-9) << trial << task.name;
+      closures += lp > 0.0;
+      if (lp == 0.0) {
+        const double d_plus = TaskDistancePlus(w, task);
+        EXPECT_LT(RelativeDifference(d_plus, ClpDistancePlus(w, task)), 1e-9) << trial;
+        EXPECT_LT(EvaluateTask(w, task).signed_quality, 0.0);
+      }
+    }
+  }
+  EXPECT_GT(closures, 24);       // both closure and non-closure sets occur
+  EXPECT_LT(closures, 24 * 6);
+}
+
+TEST(TaskRhoLp, CombinedTorquesAreHarder) {
+  // Q(T1) and Q(T2) lie inside Q(T4), etc.: rho(T4) <= min(rho(T1), rho(T2)).
+  std::mt19937_64 rng(23);
+  const TaskLibrary tasks = Standard();
+  int closures = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const WrenchMatrix w = RandomGraspWrenches(6 + trial % 5, &rng);
+    std::vector<double> rho;
+    for (const Task& task : tasks) rho.push_back(TaskRhoLp(w, task));
+    closures += rho[0] > 0.0;
+    EXPECT_LE(rho[3], std::min(rho[0], rho[1]) * (1 + 1e-12));
+    EXPECT_LE(rho[4], std::min(rho[0], rho[2]) * (1 + 1e-12));
+    EXPECT_LE(rho[5], std::min(rho[1], rho[2]) * (1 + 1e-12));
+  }
+  EXPECT_GE(closures, 10);
+}
+
+TEST(TaskRhoLp, MonotoneUnderAddingWrenchesAndScaleFree) {
+  std::mt19937_64 rng(29);
+  const Task task = Standard()[3];
+  WrenchMatrix w = RandomGraspWrenches(4, &rng);
+  double previous = TaskRhoLp(w, task);
+  for (int step = 0; step < 5; ++step) {
+    w = UniteWrenches(w, RandomGraspWrenches(1, &rng));
+    const double now = TaskRhoLp(w, task);
+    EXPECT_GE(now, previous * (1 - 1e-12));
+    previous = now;
+  }
+  EXPECT_GT(previous, 0.0);
+  // The grasp scaled as a whole (positions, centre, R_max) has the same wrenches.
+  std::vector<Contact> contacts = test::RandomSphereContacts(6, &rng);
+  const double base = TaskRhoLp(PrimitiveWrenches(contacts, Frame(0.1)), task);
+  for (Contact& c : contacts) c.position *= 4.0;
+  EXPECT_NEAR(TaskRhoLp(PrimitiveWrenches(contacts, Frame(0.4)), task), base, 1e-12);
+}
+
+TEST(TaskRhoLp, NotForceClosureGivesZeroAndNegativeSigned) {
+  const Task task = Standard()[0];
+  // All contacts on the top face of a box (normals -z): no upward force.
+  std::vector<Contact> top;
+  for (double x : {-0.05, 0.05}) {
+    for (double y : {-0.05, 0.05}) {
+      Contact c;
+      c.position = Eigen::Vector3d(x, y, 0.1);
+      c.normal = -Eigen::Vector3d::UnitZ();
+      top.push_back(c);
+    }
+  }
+  const WrenchMatrix w = PrimitiveWrenches(top, Frame(0.15));
+  EXPECT_EQ(TaskRhoLp(w, task), 0.0);
+  const TaskQuality quality = EvaluateTask(w, task);
+  EXPECT_EQ(quality.rho, 0.0);
+  EXPECT_LT(quality.signed_quality, 0.0);
+  EXPECT_NEAR(-quality.signed_quality, ClpDistancePlus(w, task), 1e-9);
+  // Too few wrenches; and the origin exactly on the boundary (d+ = 0, rho = 0).
+  EXPECT_EQ(TaskRhoLp(CrossPolytope(1.0).leftCols(6), task), 0.0);
+  WrenchMatrix shifted = CrossPolytope(1.0);
+  shifted.colwise() += Eigen::Matrix<double, 6, 1>::Constant(1.0 / 6.0);
+  EXPECT_EQ(TaskRhoLp(shifted, task), 0.0);
+  EXPECT_NEAR(TaskDistancePlus(shifted, task), 0.0, 1e-12);
+}
+
+TEST(TaskRhoLp, DegenerateSetsMatchClp) {
+  // Every wrench three times, plus a box grasp with grids of coplanar contacts:
+  // highly degenerate LPs (many ties in the ratio tests).
+  const TaskLibrary tasks = Standard();
+  std::mt19937_64 rng(31);
+  const WrenchMatrix base = RandomGraspWrenches(6, &rng);
+  const WrenchMatrix tripled = UniteWrenches(UniteWrenches(base, base), base);
+  std::vector<Contact> grid;
+  for (int face = 0; face < 4; ++face) {
+    for (double u : {-0.05, 0.0, 0.05}) {
+      for (double v : {-0.05, 0.0, 0.05}) {
+        Contact c;
+        const int axis = face / 2;
+        const double side = face % 2 ? -1.0 : 1.0;
+        c.position(axis) = 0.1 * side;
+        c.position(1 - axis) = u;
+        c.position(2) = v;
+        c.normal = Eigen::Vector3d::Zero();
+        c.normal(axis) = -side;
+        grid.push_back(c);
+      }
+    }
+  }
+  const WrenchMatrix box = PrimitiveWrenches(grid, Frame(0.15));
+  for (const WrenchMatrix* w : {&tripled, &box, &base}) {
+    for (const Task& task : tasks) {
+      const double lp = TaskRhoLp(*w, task);
+      EXPECT_GT(lp, 0.0);
+      EXPECT_LT(RelativeDifference(lp, ClpRho(*w, task)), 1e-9) << task.name;
+    }
+  }
+  EXPECT_NEAR(TaskRhoLp(tripled, tasks[2]), TaskRhoLp(base, tasks[2]), 1e-12);
+}
+
+TEST(TaskRhoLp, ConcurrentCallsGiveTheSameResults) {
+  std::mt19937_64 rng(37);
+  const TaskLibrary tasks = Standard();
+  std::vector<WrenchMatrix> sets;
+  for (int i = 0; i < 20; ++i) sets.push_back(RandomGraspWrenches(8, &rng));
+  auto run = [&](std::vector<double>* out) {
+    for (const WrenchMatrix& w : sets) {
+      for (const Task& task : tasks) out->push_back(EvaluateTask(w, task).signed_quality);
+    }
+  };
+  std::vector<double> serial, a, b;
+  run(&serial);
+  std::thread t1(run, &a);
+  std::thread t2(run, &b);
+  t1.join();
+  t2.join();
+  EXPECT_EQ(a, serial);
+  EXPECT_EQ(b, serial);
+}
+
+}  // namespace
+}  // namespace cograsp
