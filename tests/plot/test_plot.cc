@@ -188,6 +188,19 @@ TEST(Canvas, HorizontalLineCoversItsRowsOnly) {
   EXPECT_EQ(canvas.At(20, 11), colors::kWhite);
 }
 
+TEST(Canvas, ClipRectangleLimitsDrawing) {
+  Canvas canvas(30, 30);
+  canvas.SetClip(PixelRect{10, 10, 20, 20});
+  canvas.FillRect(PixelRect{0, 0, 30, 30}, colors::kBlack);
+  EXPECT_EQ(canvas.At(10, 10), colors::kBlack);
+  EXPECT_EQ(canvas.At(19, 19), colors::kBlack);
+  EXPECT_EQ(canvas.At(9, 15), colors::kWhite);
+  EXPECT_EQ(canvas.At(20, 15), colors::kWhite);
+  canvas.ResetClip();
+  canvas.SetPixel(0, 0, colors::kBlack);
+  EXPECT_EQ(canvas.At(0, 0), colors::kBlack);
+}
+
 TEST(Text, InkLiesInsideTheReturnedBox) {
   Canvas canvas(300, 120);
   TextStyle style;
@@ -508,13 +521,45 @@ TEST(LinePlot, PointsAndBandsAreWhereTheDataSays) {
   for (int k : {1, 5, 9}) {
     EXPECT_EQ(image.At(static_cast<int>(px(k)), static_cast<int>(py(2.0 * k))), *line.color) << k;
   }
-  // Inside the band (0.6 above the line at x = 3) the pixel is a light tint of
-  // the colour; well outside (3 above) it is background.
-  const Rgb tint = image.At(static_cast<int>(px(3.0)), static_cast<int>(py(6.6)));
+  // Inside the band (0.6 above the line at x = 2.5, between grid lines) the
+  // pixel is a light tint of the colour; well outside (3 above) it is background.
+  const int x = static_cast<int>(px(2.5));
+  for (double tick : NiceTicks(0.0, 10.0, 8)) ASSERT_GT(std::abs(px(tick) - x), 2.0);
+  const Rgb tint = image.At(x, static_cast<int>(py(5.6)));
   EXPECT_NEAR(tint.r, 255 + 0.22 * (200 - 255), 3);
   EXPECT_NEAR(tint.g, 255 + 0.22 * (30 - 255), 3);
-  EXPECT_EQ(image.At(static_cast<int>(px(3.0)), static_cast<int>(py(9.0))), colors::kWhite);
+  EXPECT_EQ(image.At(x, static_cast<int>(py(8.0))), colors::kWhite);
   EXPECT_GT(CountColor(image, layout.legend, *line.color), 20);
+}
+
+TEST(LinePlot, DataOutsideAGivenRangeIsClippedToThePlot) {
+  const std::string path = TestDir() + "/clipped.png";
+  LinePlotSpec spec;
+  LineSeries line{"steep", {0, 1, 2, 3}, {0, 10, 20, 30}, {}, ErrorStyle::kNone,
+                  PointMarker::kSquare, Rgb{0, 150, 0}, 3.0};
+  spec.series.push_back(line);
+  spec.y_min = 0.0;
+  spec.y_max = 12.0;
+  spec.show_legend = false;
+  const ChartLayout layout = WriteLinePlot(path, spec);
+  const Image image = ReadPng(path);
+  const PixelRect& p = layout.plot;
+  EXPECT_GT(CountColor(image, p, Rgb{0, 150, 0}), 50);
+  EXPECT_EQ(CountColor(image, PixelRect{0, 0, image.width, p.y0 - 1}, Rgb{0, 150, 0}), 0);
+}
+
+TEST(LinePlot, DefaultRangeLeavesRoomAroundTheData) {
+  const std::string path = TestDir() + "/auto.png";
+  LinePlotSpec spec;
+  spec.series.push_back(LineSeries{"a", {1, 2, 4}, {10, -5, 3}, {1, 1, 2}, ErrorStyle::kBars,
+                                   PointMarker::kCircle, std::nullopt, 2.0});
+  const ChartLayout layout = WriteLinePlot(path, spec);
+  EXPECT_LT(layout.x_min, 1.0);
+  EXPECT_GT(layout.x_max, 4.0);
+  EXPECT_LT(layout.y_min, -6.0);  // -5 - error 1
+  EXPECT_GT(layout.y_max, 11.0);  // 10 + error 1
+  EXPECT_LT(layout.x_max - layout.x_min, 4.0);
+  EXPECT_LT(layout.y_max - layout.y_min, 22.0);
 }
 
 TEST(LinePlot, BadSpecThrows) {

@@ -113,12 +113,12 @@ ChartLayout WriteBarChart(const std::string& path, const BarChartSpec& spec) {
   const auto [y_min, y_max] = YRange(spec);
   const std::vector<double> y_ticks = NiceTicks(y_min, y_max, 7);
   std::vector<internal::LegendEntry> entries;
-  for (size_t s = 0; s < spec.series.size(); ++s) {
+  for (size_t s = 0; spec.show_legend && s < spec.series.size(); ++s) {
     entries.push_back({spec.series[s].name,
                        spec.series[s].color.value_or(SeriesColor(static_cast<int>(s))), true,
                        PointMarker::kNone, {}});
   }
-  const int legend_w = internal::LegendSize(entries).first;
+  const int legend_w = entries.empty() ? 0 : internal::LegendSize(entries).first;
   ChartLayout layout;
   layout.image_width = spec.width;
   layout.image_height = spec.height;
@@ -132,16 +132,20 @@ ChartLayout WriteBarChart(const std::string& path, const BarChartSpec& spec) {
 
   Canvas canvas(spec.width, spec.height);
   internal::DrawYTicks(canvas, map, y_ticks);
+  canvas.SetClip(layout.plot);
   DrawBars(canvas, map, spec);
   if (y_min < 0.0 && y_max > 0.0) {
     canvas.DrawHLine(layout.plot.x0, layout.plot.x1 - 1,
                      static_cast<int>(std::lround(map.Y(0.0))) , colors::kText);
   }
   DrawErrorBars(canvas, map, spec);
+  canvas.ResetClip();
   internal::DrawFrame(canvas, layout.plot);
   DrawGroupLabels(canvas, map, spec.groups);
   internal::DrawChartLabels(canvas, layout.plot, spec.title, spec.x_label, spec.y_label);
-  layout.legend = internal::DrawLegend(canvas, entries, layout.plot.x1 + 16, layout.plot.y0);
+  if (!entries.empty()) {
+    layout.legend = internal::DrawLegend(canvas, entries, layout.plot.x1 + 16, layout.plot.y0);
+  }
   canvas.WritePng(path);
   return layout;
 }

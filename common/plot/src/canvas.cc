@@ -25,7 +25,8 @@ double DistanceToSegment(double px, double py, double x0, double y0, double x1, 
 
 }  // namespace
 
-Canvas::Canvas(int width, int height, Rgb background) : width_(width), height_(height) {
+Canvas::Canvas(int width, int height, Rgb background)
+    : width_(width), height_(height), clip_{0, 0, width, height} {
   if (width < 1 || height < 1 || width > 20000 || height > 20000) {
     throw std::invalid_argument("plot: canvas size " + std::to_string(width) + "x" +
                                 std::to_string(height) + " is outside [1, 20000]");
@@ -47,8 +48,15 @@ Rgb Canvas::At(int x, int y) const {
   return Rgb{rgb_[i], rgb_[i + 1], rgb_[i + 2]};
 }
 
+void Canvas::SetClip(const PixelRect& rect) {
+  clip_ = PixelRect{std::max(0, rect.x0), std::max(0, rect.y0), std::min(width_, rect.x1),
+                    std::min(height_, rect.y1)};
+}
+
+void Canvas::ResetClip() { clip_ = PixelRect{0, 0, width_, height_}; }
+
 void Canvas::SetPixel(int x, int y, Rgb color) {
-  if (x < 0 || y < 0 || x >= width_ || y >= height_) return;
+  if (!clip_.Contains(x, y)) return;
   const size_t i = (static_cast<size_t>(y) * width_ + x) * 3;
   rgb_[i] = color.r;
   rgb_[i + 1] = color.g;
@@ -56,7 +64,7 @@ void Canvas::SetPixel(int x, int y, Rgb color) {
 }
 
 void Canvas::BlendPixel(int x, int y, Rgb color, double alpha) {
-  if (x < 0 || y < 0 || x >= width_ || y >= height_) return;
+  if (!clip_.Contains(x, y)) return;
   alpha = Clamp01(alpha);
   if (alpha <= 0.0) return;
   const size_t i = (static_cast<size_t>(y) * width_ + x) * 3;

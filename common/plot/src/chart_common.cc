@@ -8,12 +8,11 @@
 namespace cograsp {
 namespace {
 
-/// The nice step (1, 2, 2.5, 5 x 10^k) at or above @p raw.
+/// The nice step (1, 2, 2.5, 5 x 10^k) nearest to @p raw (on a log scale).
 double NiceStep(double raw) {
-  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw) + 1e-12));
   const double f = raw / magnitude;
-  const double nice = f <= 1.0 + 1e-9 ? 1.0 : f <= 2.0 + 1e-9 ? 2.0 : f <= 2.5 + 1e-9 ? 2.5
-                      : f <= 5.0 + 1e-9 ? 5.0 : 10.0;
+  const double nice = f < 1.45 ? 1.0 : f < 2.25 ? 2.0 : f < 3.5 ? 2.5 : f < 7.5 ? 5.0 : 10.0;
   return nice * magnitude;
 }
 

@@ -86,7 +86,11 @@ Rgb CellColor(const HeatmapCell& cell, double lo, double hi) {
 /// Integer indices in [0, n-1] for axis ticks.
 std::vector<double> IndexTicks(int n) {
   std::vector<double> ticks;
-  for (double t : NiceTicks(0.0, n - 1, 6)) {
+  if (n <= 16) {
+    for (int k = 0; k < n; ++k) ticks.push_back(k);
+    return ticks;
+  }
+  for (double t : NiceTicks(0.0, n - 1, 8)) {
     if (std::abs(t - std::round(t)) < 1e-9) ticks.push_back(std::round(t));
   }
   return ticks;

@@ -41,7 +41,14 @@ double ErrorAt(const LineSeries& s, size_t k) {
   return s.y_error.empty() || s.error_style == ErrorStyle::kNone ? 0.0 : s.y_error[k];
 }
 
-/// Nice ranges of the data (y including the errors), unless the spec sets them.
+/// [lo, hi] widened by @p margin of its span on each side (a nice range
+/// around the value when the span is zero), so no point sits on the frame.
+std::pair<double, double> PaddedRange(double lo, double hi, double margin) {
+  if (hi - lo <= 1e-12 * std::max(1.0, std::abs(lo))) return internal::NiceRange(lo, hi);
+  return {lo - margin * (hi - lo), hi + margin * (hi - lo)};
+}
+
+/// Padded ranges of the data (y including the errors), unless the spec sets them.
 AxisMap DataRanges(const LinePlotSpec& spec) {
   double x_lo = INFINITY, x_hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY;
   for (const LineSeries& s : spec.series) {
@@ -52,8 +59,8 @@ AxisMap DataRanges(const LinePlotSpec& spec) {
       y_hi = std::max(y_hi, s.y[k] + ErrorAt(s, k));
     }
   }
-  const auto x = internal::NiceRange(x_lo, x_hi);
-  const auto y = internal::NiceRange(y_lo, y_hi);
+  const auto x = PaddedRange(x_lo, x_hi, 0.03);
+  const auto y = PaddedRange(y_lo, y_hi, 0.06);
   return AxisMap{PixelRect{}, spec.x_min.value_or(x.first), spec.x_max.value_or(x.second),
                  spec.y_min.value_or(y.first), spec.y_max.value_or(y.second)};
 }
@@ -115,7 +122,7 @@ ChartLayout WriteLinePlot(const std::string& path, const LinePlotSpec& spec) {
   const std::vector<double> y_ticks = NiceTicks(map.y_min, map.y_max, 7);
   std::vector<internal::LegendEntry> entries;
   for (size_t s = 0; s < spec.series.size(); ++s) {
-    if (spec.series[s].name.empty()) continue;
+    if (!spec.show_legend || spec.series[s].name.empty()) continue;
     entries.push_back({spec.series[s].name,
                        spec.series[s].color.value_or(SeriesColor(static_cast<int>(s))), false,
                        spec.series[s].marker, {}});
@@ -135,10 +142,12 @@ ChartLayout WriteLinePlot(const std::string& path, const LinePlotSpec& spec) {
   Canvas canvas(spec.width, spec.height);
   internal::DrawYTicks(canvas, map, y_ticks);
   internal::DrawXTicks(canvas, map, x_ticks);
+  canvas.SetClip(layout.plot);
   for (size_t s = 0; s < spec.series.size(); ++s) {
     DrawSeries(canvas, map, spec.series[s],
                spec.series[s].color.value_or(SeriesColor(static_cast<int>(s))));
   }
+  canvas.ResetClip();
   internal::DrawFrame(canvas, layout.plot);
   internal::DrawChartLabels(canvas, layout.plot, spec.title, spec.x_label, spec.y_label);
   if (!entries.empty()) {

@@ -84,7 +84,8 @@ TextExtent MeasureText(const std::string& text, double size_px);
 
 /// An RGB8 raster image with simple drawing operations. Coordinates are pixels,
 /// x to the right, y downward; pixel (x, y) covers [x, x+1) x [y, y+1), so its
-/// centre is (x + 0.5, y + 0.5). Drawing outside the image is clipped.
+/// centre is (x + 0.5, y + 0.5). Drawing outside the image or the clip
+/// rectangle (SetClip) is dropped.
 class Canvas {
  public:
   /// A @p width x @p height image filled with @p background. Throws
@@ -102,6 +103,13 @@ class Canvas {
   void SetPixel(int x, int y, Rgb color);
   /// Mixes @p color into pixel (x, y) with opacity @p alpha in [0, 1].
   void BlendPixel(int x, int y, Rgb color, double alpha);
+
+  /// Restricts all later drawing to @p rect (intersected with the image).
+  void SetClip(const PixelRect& rect);
+  /// Allows drawing on the whole image again.
+  void ResetClip();
+  /// The current clip rectangle.
+  const PixelRect& clip() const { return clip_; }
 
   /// Fills @p rect (clipped) with @p color.
   void FillRect(const PixelRect& rect, Rgb color);
@@ -134,6 +142,7 @@ class Canvas {
  private:
   int width_;
   int height_;
+  PixelRect clip_;
   std::vector<std::uint8_t> rgb_;  // row-major, 3 bytes per pixel
 };
 
@@ -242,6 +251,7 @@ struct BarChartSpec {
   std::vector<std::string> groups;  ///< group labels, e.g. "T1".."T6".
   std::vector<BarSeries> series;    ///< bars within each group, left to right.
   std::optional<double> y_min, y_max;  ///< unset: nice range covering 0 and the data.
+  bool show_legend = true;          ///< legend of the series to the right of the plot.
   int width = 1000;                 ///< image width in pixels.
   int height = 600;                 ///< image height in pixels.
 };
@@ -275,7 +285,9 @@ struct LinePlotSpec {
   std::string x_label;              ///< below the axis.
   std::string y_label;              ///< rotated, left of the axis.
   std::vector<LineSeries> series;   ///< drawn in order.
-  std::optional<double> x_min, x_max, y_min, y_max;  ///< unset: nice data range.
+  /// Axis ranges; unset: the data range (y including errors) plus a small margin.
+  std::optional<double> x_min, x_max, y_min, y_max;
+  bool show_legend = true;          ///< legend of the named series to the right of the plot.
   int width = 1000;                 ///< image width in pixels.
   int height = 600;                 ///< image height in pixels.
 };
