@@ -1,14 +1,35 @@
 # cograsp_planning: pre-planners, the pair engine, post-planning strategies,
-# observation model and trial files. See README.md.
+# observation model, trial files and records. See README.md.
 add_library(cograsp_planning
-  src/joint_quality.cc
+  src/agent_planner.cc
   src/argmax_tuple.cc
+  src/engine.cc
   src/expectation.cc
-  src/post_planner.cc
-  src/planner_di.cc
+  src/hypothesis.cc
+  src/in_process_trial.cc
+  src/joint_quality.cc
+  src/matrices.cc
+  src/metric.cc
+  src/observation.cc
   src/planner_da.cc
   src/planner_de.cc
+  src/planner_di.cc
+  src/post_planner.cc
+  src/preplanner.cc
+  src/preplanner_primitive.cc
+  src/preplanner_trajectory.cc
+  src/referee.cc
+  src/result.cc
+  src/trial.cc
+  src/worker_pool.cc
 )
 target_include_directories(cograsp_planning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(cograsp_planning PUBLIC Threads::Threads)
+target_link_libraries(cograsp_planning
+  PUBLIC cograsp_model cograsp_quality Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE yaml-cpp)
+target_compile_definitions(cograsp_planning PRIVATE COGRASP_SOURCE_DIR="${COGRASP_SOURCE_DIR}")
 cograsp_warnings(cograsp_planning)
+
+add_executable(cograsp-plan tools/cograsp_plan.cc tools/plan_exports.cc)
+target_link_libraries(cograsp-plan PRIVATE cograsp_planning cograsp_plot CLI11::CLI11)
+cograsp_warnings(cograsp-plan)

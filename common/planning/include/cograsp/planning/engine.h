@@ -1,0 +1,93 @@
+#pragma once
+/// @file The pair (tuple) engine: JointQualityOracle implementations over
+/// hypothesis sets, with cached, parallel, exactly bounded evaluation (DESIGN §4.5, §9).
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "cograsp/planning/hypothesis.h"
+#include "cograsp/planning/joint_quality.h"
+#include "cograsp/planning/metric.h"
+#include "cograsp/planning/worker_pool.h"
+
+namespace cograsp {
+
+/// Shared machinery of the oracles: a cache of joint qualities keyed by tuple,
+/// batch evaluation on a worker pool, and counters.
+class CachedOracle : public JointQualityOracle {
+ public:
+  /// @p pool may be null (serial); not owned.
+  CachedOracle(const GraspMetric& metric, WorkerPool* pool);
+
+  JointQuality Evaluate(const Tuple& tuple) const final;
+  std::vector<JointQuality> EvaluateBatch(const std::vector<Tuple>& tuples) const final;
+
+  /// Distinct joint grasps evaluated exactly so far.
+  long evaluated() const { return evaluated_.load(); }
+
+ protected:
+  /// The canonical cache key of @p tuple (e.g. sorted when slots are interchangeable).
+  virtual Tuple Key(const Tuple& tuple) const { return tuple; }
+  /// The entries (hand, hypothesis) of the joint grasp, context included.
+  virtual void Entries(const Tuple& tuple, std::vector<const Hand*>* hands,
+                       std::vector<const Hypothesis*>* grasps) const = 0;
+  /// Joint quality of explicit entries: infeasible if any two hands collide,
+  /// else the metric of the union of their wrenches.
+  JointQuality Compute(const Tuple& tuple) const;
+  /// The bound of the metric for the union of @p grasps' support tables.
+  double BoundOf(const std::vector<const Hypothesis*>& grasps,
+                 const SupportTable* extra = nullptr) const;
+
+  const GraspMetric& metric_;
+
+ private:
+  WorkerPool* pool_;
+  mutable std::mutex mutex_;
+  mutable std::map<Tuple, JointQuality> cache_;
+  mutable std::atomic<long> evaluated_{0};
+};
+
+/// The referee's oracle (complete information): slot s indexes agent s's
+/// hypotheses, each executed by agent s's true hand. GO maximises it.
+class TrueHandsOracle final : public CachedOracle {
+ public:
+  /// @p sets: one per agent, in turn order (not owned; must outlive the oracle).
+  TrueHandsOracle(std::vector<const HypothesisSet*> sets, const GraspMetric& metric,
+                  WorkerPool* pool);
+  int SlotSize(int slot) const override;
+  double UpperBound(const Tuple& tuple) const override;
+  double UpperBoundOfCompletions(const Tuple& prefix, int total_slots) const override;
+
+ private:
+  void Entries(const Tuple& tuple, std::vector<const Hand*>* hands,
+               std::vector<const Hypothesis*>* grasps) const override;
+  std::vector<const HypothesisSet*> sets_;
+};
+
+/// What agent x can compute alone: every slot indexes x's own hypotheses, all
+/// executed by x's own hand, joined with a fixed context (the grasps x observed,
+/// re-created with x's own hand). Slots are interchangeable (the cache is symmetric);
+/// a tuple that repeats a hypothesis is infeasible (one pose, two hands).
+class OwnHandOracle final : public CachedOracle {
+ public:
+  /// @p own and @p context are not owned and must outlive the oracle.
+  OwnHandOracle(const HypothesisSet* own, std::vector<const Hypothesis*> context,
+                const GraspMetric& metric, WorkerPool* pool);
+  int SlotSize(int slot) const override;
+  double UpperBound(const Tuple& tuple) const override;
+  double UpperBoundOfCompletions(const Tuple& prefix, int total_slots) const override;
+
+ protected:
+  Tuple Key(const Tuple& tuple) const override;
+
+ private:
+  void Entries(const Tuple& tuple, std::vector<const Hand*>* hands,
+               std::vector<const Hypothesis*>* grasps) const override;
+  const HypothesisSet* own_;
+  std::vector<const Hypothesis*> context_;
+};
+
+}  // namespace cograsp

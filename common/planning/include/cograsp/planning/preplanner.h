@@ -1,0 +1,74 @@
+#pragma once
+/// @file Pre-planners (DESIGN §5.3): samplers of approach poses, and the loop
+/// that closes the hand at each, scores it and keeps the best N hypotheses.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "cograsp/model/hand.h"
+#include "cograsp/model/object.h"
+#include "cograsp/planning/hypothesis.h"
+#include "cograsp/planning/metric.h"
+#include "cograsp/planning/trial.h"
+#include "cograsp/planning/worker_pool.h"
+
+namespace cograsp {
+
+/// A start pose for an approach: the palm frame in the object frame, with the
+/// palm's approach axis pointing at the object, and the preshape to open to.
+struct ApproachCandidate {
+  Eigen::Isometry3d X_OP_start = Eigen::Isometry3d::Identity();  ///< palm start pose.
+  std::string preshape;                                          ///< "" = open.
+};
+
+/// A sampler of approach poses (OMPL style: a new sampler is one new subclass).
+class PrePlanner {
+ public:
+  virtual ~PrePlanner() = default;
+  /// "primitive" or "trajectory".
+  virtual std::string name() const = 0;
+  /// Approach candidates for @p hand on @p object; random draws only from @p rng.
+  virtual std::vector<ApproachCandidate> Propose(const Object& object, const Hand& hand,
+                                                 std::mt19937_64* rng) const = 0;
+};
+
+/// The sampler a trial names. @throws std::invalid_argument for an unknown kind.
+std::unique_ptr<PrePlanner> MakePrePlanner(const PreplannerSpec& spec);
+
+/// The palm orientation whose approach axis points along @p approach_O and whose
+/// thumb axis points along @p thumb_O (made perpendicular to the approach).
+Eigen::Matrix3d PalmOrientation(const Hand& hand, const Eigen::Vector3d& approach_O,
+                                const Eigen::Vector3d& thumb_O);
+
+/// The preshape grasps start from: "two_opposite_one" where the hand has it
+/// (the primitive planner's preshape, DESIGN §5.3), else open ("").
+std::string DefaultGraspPreshape(const Hand& hand);
+
+/// The widest the open hand reaches across its approach axis, doubled: objects
+/// wider than this along the closing direction cannot be enclosed.
+double OpenAperture(const Hand& hand);
+
+/// Progress of a long loop: (done, total).
+using ProgressFn = std::function<void(int, int)>;
+
+/// Approaches and closes @p hand at every candidate (in parallel), scores each
+/// grasp that touches the object with @p metric and keeps the best @p keep by
+/// single-hand quality (rho, then signed, then candidate order). Deterministic.
+HypothesisSet GenerateHypotheses(const PrePlanner& planner, const Hand& hand,
+                                 const Object& object, const GraspMetric& metric, int keep,
+                                 std::uint64_t seed, WorkerPool* pool,
+                                 const ProgressFn& progress = {});
+
+/// Re-creates a grasp seen at @p X_OP_seen with @p hand: closes it there, and if
+/// that pose starts in collision, backs off along the approach axis and approaches.
+/// Returns a hypothesis with no contacts when nothing could be closed.
+Hypothesis GraspAtObservedPose(const Hand& hand, const Object& object,
+                               const Eigen::Isometry3d& X_OP_seen, const GraspMetric& metric);
+
+}  // namespace cograsp

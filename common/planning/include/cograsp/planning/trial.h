@@ -1,0 +1,104 @@
+#pragma once
+/// @file The trial file shared by cograsp-plan, the referee and the agents.
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "cograsp/planning/strategy.h"
+
+namespace cograsp {
+
+/// A bad trial file: the message is one line, "FILE: trial.key: problem".
+class TrialError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// What an agent learns of another's executed grasp (DESIGN §7).
+enum class ObservationModel : std::uint8_t {
+  kPose,      ///< noisy palm pose; the observer places its own hand there and closes it.
+  kContacts,  ///< noisy contact points projected onto the surface, with its normals.
+};
+
+/// "pose" or "contacts".
+const char* ToString(ObservationModel model);
+
+/// Noise of observations.
+struct ObservationSpec {
+  ObservationModel model = ObservationModel::kPose;
+  double sigma_position = 0.005;     ///< sigma_p, metres, per axis.
+  double sigma_rotation_deg = 2.0;   ///< sigma_r, degrees, angle about a uniform axis.
+  double sigma_contact = 0.003;      ///< sigma_c, metres (contacts model).
+};
+
+/// One agent of the team: an id and the hand file it runs.
+struct AgentSpec {
+  std::string id;         ///< unique within the trial.
+  std::string hand_path;  ///< resolved hand YAML path.
+};
+
+/// Which pre-planner generates hypotheses, and its parameters.
+struct PreplannerSpec {
+  std::string kind = "primitive";  ///< "primitive" or "trajectory".
+  int rings = 6;                   ///< trajectory: rings per principal axis.
+  int samples_per_ring = 16;       ///< trajectory: poses per ring.
+  int rolls = 4;                   ///< trajectory: rolls about the approach axis.
+};
+
+/// Time-outs of the distributed run (seconds).
+struct TimeoutSpec {
+  double discovery = 30.0;  ///< waiting for the agents to appear and be ready.
+  double preplan = 120.0;   ///< an agent's pre-planning.
+  double turn = 60.0;       ///< one agent's post-planning turn.
+};
+
+/// A whole trial (see config/trials/*.yaml and docs in common/planning/README.md).
+struct TrialSpec {
+  std::string source;               ///< the file it came from.
+  std::string id;                   ///< trial id.
+  std::string object_path;          ///< resolved object YAML or mesh.
+  std::string metric;               ///< a task name, or "NTS" for epsilon.
+  Method method = Method::kDE;      ///< DI | DA | DE (GO is always computed).
+  double ps = 0.5;                  ///< P_S of DE, in (0, 1].
+  std::uint64_t seed = 0;           ///< every random draw derives from it.
+  int hypotheses = 60;              ///< N kept per agent.
+  PreplannerSpec preplanner;        ///< sampler and its parameters.
+  ObservationSpec observation;      ///< noise model.
+  std::vector<AgentSpec> agents;    ///< in turn order; at least two, unique ids.
+  int monte_carlo_samples = 64;     ///< rollouts per candidate when 2+ agents remain.
+  bool prune = true;                ///< branch and bound (exact either way).
+  std::string tasks_path;           ///< the task library (default config/tasks.yaml).
+  TimeoutSpec timeouts;             ///< distributed run only.
+
+  /// True when the metric is epsilon (NTS).
+  bool metric_is_epsilon() const { return metric == "NTS"; }
+};
+
+/// Loads and validates a trial. @throws TrialError naming file and key.
+TrialSpec LoadTrial(const std::string& path);
+
+/// Parses a trial from YAML text; @p source names it in errors and anchors
+/// relative paths. @throws TrialError.
+TrialSpec ParseTrial(const std::string& yaml_text, const std::string& source);
+
+/// Resolves a path named in a config file: as given if it exists (absolute, or
+/// relative to the working directory), else relative to @p anchor_file's folder,
+/// else relative to the project's source tree. Returns the first that exists, or
+/// the path as given.
+std::string ResolveConfigPath(const std::string& path, const std::string& anchor_file);
+
+/// The seed of an independent stream for a purpose and two indices
+/// (SplitMix64 of the trial seed mixed with them).
+std::uint64_t DeriveSeed(std::uint64_t trial_seed, std::uint64_t purpose, std::uint64_t a,
+                         std::uint64_t b = 0);
+
+/// Purposes of derived seeds.
+enum SeedPurpose : std::uint64_t {
+  kSeedPreplan = 1,      ///< a = agent index.
+  kSeedObservation = 2,  ///< a = observed agent index, b = recipient agent index.
+  kSeedRollouts = 3,     ///< a = deciding agent index.
+};
+
+}  // namespace cograsp

@@ -1,0 +1,43 @@
+#pragma once
+/// @file A fixed pool of worker threads for data-parallel loops (both cores).
+
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace cograsp {
+
+/// Runs ParallelFor loops on a fixed set of threads. One loop at a time; the
+/// calling thread takes part. Exceptions thrown by the body are rethrown (the
+/// first one) by ParallelFor after every index has been handed out.
+class WorkerPool {
+ public:
+  /// @p threads total threads including the caller; 0 = hardware concurrency.
+  explicit WorkerPool(int threads = 0);
+  ~WorkerPool();
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+
+  /// Calls body(i) for every i in [0, n), spread over the threads.
+  void ParallelFor(int n, const std::function<void(int)>& body);
+
+  /// Threads that run a loop, the caller included.
+  int size() const { return static_cast<int>(workers_.size()) + 1; }
+
+ private:
+  void WorkerLoop();
+  void RunIndices();
+
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  const std::function<void(int)>* body_ = nullptr;
+  int n_ = 0, next_ = 0, active_ = 0;
+  long generation_ = 0;
+  bool stop_ = false;
+  std::exception_ptr error_;
+};
+
+}  // namespace cograsp

@@ -1,0 +1,152 @@
+#include "cograsp/planning/engine.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace cograsp {
+
+CachedOracle::CachedOracle(const GraspMetric& metric, WorkerPool* pool)
+    : metric_(metric), pool_(pool) {}
+
+JointQuality CachedOracle::Compute(const Tuple& tuple) const {
+  std::vector<const Hand*> hands;
+  std::vector<const Hypothesis*> grasps;
+  Entries(tuple, &hands, &grasps);
+  for (std::size_t a = 0; a < grasps.size(); ++a) {
+    for (std::size_t b = a + 1; b < grasps.size(); ++b) {
+      if (grasps[a] == grasps[b] ||
+          HypothesesCollide(*hands[a], *grasps[a], *hands[b], *grasps[b])) {
+        return InfeasibleQuality();
+      }
+    }
+  }
+  int columns = 0;
+  for (const Hypothesis* g : grasps) columns += static_cast<int>(g->wrenches.cols());
+  WrenchMatrix united(6, columns);
+  int at = 0;
+  for (const Hypothesis* g : grasps) {
+    united.middleCols(at, g->wrenches.cols()) = g->wrenches;
+    at += static_cast<int>(g->wrenches.cols());
+  }
+  return metric_.Evaluate(united);
+}
+
+double CachedOracle::BoundOf(const std::vector<const Hypothesis*>& grasps,
+                             const SupportTable* extra) const {
+  SupportTable h = extra ? *extra : grasps.front()->support;
+  for (const Hypothesis* g : grasps) h = h.cwiseMax(g->support);
+  return metric_.UpperBound(h);
+}
+
+JointQuality CachedOracle::Evaluate(const Tuple& tuple) const {
+  return EvaluateBatch({tuple}).front();
+}
+
+std::vector<JointQuality> CachedOracle::EvaluateBatch(const std::vector<Tuple>& tuples) const {
+  std::vector<JointQuality> out(tuples.size());
+  std::vector<int> missing;
+  std::vector<Tuple> keys(tuples.size());
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (std::size_t k = 0; k < tuples.size(); ++k) {
+      keys[k] = Key(tuples[k]);
+      const auto it = cache_.find(keys[k]);
+      if (it == cache_.end()) {
+        missing.push_back(static_cast<int>(k));
+      } else {
+        out[k] = it->second;
+      }
+    }
+  }
+  auto compute = [&](int m) {
+    const std::size_t k = static_cast<std::size_t>(missing[static_cast<std::size_t>(m)]);
+    out[k] = Compute(tuples[k]);
+  };
+  if (pool_ && missing.size() > 1) {
+    pool_->ParallelFor(static_cast<int>(missing.size()), compute);
+  } else {
+    for (int m = 0; m < static_cast<int>(missing.size()); ++m) compute(m);
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (int m : missing) {
+    const std::size_t k = static_cast<std::size_t>(m);
+    if (cache_.emplace(keys[k], out[k]).second) ++evaluated_;
+  }
+  return out;
+}
+
+TrueHandsOracle::TrueHandsOracle(std::vector<const HypothesisSet*> sets,
+                                 const GraspMetric& metric, WorkerPool* pool)
+    : CachedOracle(metric, pool), sets_(std::move(sets)) {}
+
+int TrueHandsOracle::SlotSize(int slot) const {
+  return slot < static_cast<int>(sets_.size()) ? static_cast<int>(sets_[slot]->items.size()) : 0;
+}
+
+void TrueHandsOracle::Entries(const Tuple& tuple, std::vector<const Hand*>* hands,
+                              std::vector<const Hypothesis*>* grasps) const {
+  if (tuple.size() > sets_.size()) throw std::out_of_range("TrueHandsOracle: too many slots");
+  for (std::size_t s = 0; s < tuple.size(); ++s) {
+    hands->push_back(sets_[s]->hand);
+    grasps->push_back(&sets_[s]->items.at(static_cast<std::size_t>(tuple[s])));
+  }
+}
+
+double TrueHandsOracle::UpperBound(const Tuple& tuple) const {
+  std::vector<const Hand*> hands;
+  std::vector<const Hypothesis*> grasps;
+  Entries(tuple, &hands, &grasps);
+  return BoundOf(grasps);
+}
+
+double TrueHandsOracle::UpperBoundOfCompletions(const Tuple& prefix, int total_slots) const {
+  std::vector<const Hand*> hands;
+  std::vector<const Hypothesis*> grasps;
+  Entries(prefix, &hands, &grasps);
+  SupportTable h = sets_[prefix.size()]->envelope;
+  for (int s = static_cast<int>(prefix.size()) + 1; s < total_slots; ++s) {
+    h = h.cwiseMax(sets_[static_cast<std::size_t>(s)]->envelope);
+  }
+  return BoundOf(grasps, &h);
+}
+
+OwnHandOracle::OwnHandOracle(const HypothesisSet* own, std::vector<const Hypothesis*> context,
+                             const GraspMetric& metric, WorkerPool* pool)
+    : CachedOracle(metric, pool), own_(own), context_(std::move(context)) {}
+
+int OwnHandOracle::SlotSize(int) const { return static_cast<int>(own_->items.size()); }
+
+Tuple OwnHandOracle::Key(const Tuple& tuple) const {
+  Tuple key = tuple;
+  std::sort(key.begin(), key.end());
+  return key;
+}
+
+void OwnHandOracle::Entries(const Tuple& tuple, std::vector<const Hand*>* hands,
+                            std::vector<const Hypothesis*>* grasps) const {
+  for (const Hypothesis* c : context_) {
+    hands->push_back(own_->hand);
+    grasps->push_back(c);
+  }
+  for (int i : tuple) {
+    hands->push_back(own_->hand);
+    grasps->push_back(&own_->items.at(static_cast<std::size_t>(i)));
+  }
+}
+
+double OwnHandOracle::UpperBound(const Tuple& tuple) const {
+  std::vector<const Hand*> hands;
+  std::vector<const Hypothesis*> grasps;
+  Entries(tuple, &hands, &grasps);
+  return BoundOf(grasps);
+}
+
+double OwnHandOracle::UpperBoundOfCompletions(const Tuple& prefix, int total_slots) const {
+  std::vector<const Hand*> hands;
+  std::vector<const Hypothesis*> grasps;
+  Entries(prefix, &hands, &grasps);
+  if (static_cast<int>(prefix.size()) >= total_slots) return BoundOf(grasps);
+  return BoundOf(grasps, &own_->envelope);
+}
+
+}  // namespace cograsp

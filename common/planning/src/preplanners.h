@@ -1,0 +1,35 @@
+#pragma once
+// Internal: the samplers behind MakePrePlanner, one file each, and the helper
+// that turns (target point, approach, thumb direction) into start poses.
+
+#include <memory>
+#include <vector>
+
+#include "cograsp/planning/preplanner.h"
+
+namespace cograsp {
+
+/// Collects approach candidates: the palm starts a hand's reach (plus margin)
+/// back from the target along the approach direction, facing it.
+class ApproachSampler {
+ public:
+  ApproachSampler(const Hand& hand, const Object& object);
+  /// Adds an approach onto @p target_O along @p approach_O with the thumb along
+  /// @p thumb_O, if the object's @p extent along the thumb fits the open hand.
+  void Add(const Eigen::Vector3d& target_O, const Eigen::Vector3d& approach_O,
+           const Eigen::Vector3d& thumb_O, double extent);
+  /// The candidates collected so far.
+  std::vector<ApproachCandidate> Take() { return std::move(candidates_); }
+
+ private:
+  const Hand& hand_;
+  double standoff_;
+  double aperture_;
+  std::string preshape_;
+  std::vector<ApproachCandidate> candidates_;
+};
+
+std::unique_ptr<PrePlanner> MakePrimitivePlanner();
+std::unique_ptr<PrePlanner> MakeTrajectoryPlanner(const PreplannerSpec& spec);
+
+}  // namespace cograsp

@@ -1,0 +1,86 @@
+// cograsp-plan: a whole multi-agent trial in one process (see README.md).
+#include <filesystem>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "cograsp/planning/engine.h"
+#include "cograsp/planning/in_process_trial.h"
+#include "cograsp/planning/matrices.h"
+#include "cograsp/planning/result.h"
+#include "plan_exports.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace cograsp;
+
+void Log(const std::string& line) { std::cerr << "cograsp-plan: " << line << std::endl; }
+
+// Hypothesis CSVs, matrices and pictures beside result.json.
+void WriteArtifacts(InProcessTrial& trial, const std::string& out, bool matrices) {
+  const auto sets = trial.hypothesis_sets();
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    WriteHypothesesCsv(out + "/hypotheses/" + trial.spec().agents[k].id + ".csv", *sets[k]);
+  }
+  if (matrices) {
+    Log("exporting joint-quality matrices");
+    TrueHandsOracle qt({sets[0], sets[1]}, trial.metric(), trial.pool());
+    const QualityMatrix m = EvaluateAllPairs(qt);
+    WriteRhoCsv(out + "/matrices/QT.csv", m);
+    WriteStatusCsv(out + "/matrices/status_QT.csv", m);
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+      OwnHandOracle own(sets[k], {}, trial.metric(), trial.pool());
+      WriteRhoCsv(out + "/matrices/Q_" + trial.spec().agents[k].id + ".csv",
+                  EvaluateAllPairs(own));
+    }
+    WriteHeatmap(trial, m, out + "/heatmap_QT.png");
+  }
+  WriteScene(trial, out + "/scene.glb");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"cograsp-plan: run a multi-agent grasp-planning trial in one process"};
+  std::string trial_path, out;
+  bool matrices = false;
+  int threads = 0;
+  std::string append;
+  app.add_option("--trial", trial_path, "trial YAML")->required();
+  app.add_option("--out", out, "output directory")->required();
+  app.add_flag("--export-matrices", matrices, "write QT/Q_<agent>/status CSVs and heatmap_QT.png");
+  app.add_option("--threads", threads, "worker threads (0 = all cores)");
+  app.add_option("--append", append, "also append the result as one line to this JSONL file");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "cograsp-plan: " << e.what() << std::endl;
+    return 2;
+  }
+  std::unique_ptr<InProcessTrial> trial;
+  try {
+    trial = std::make_unique<InProcessTrial>(LoadTrial(trial_path), threads);
+  } catch (const std::exception& e) {
+    std::cerr << "cograsp-plan: " << e.what() << std::endl;
+    return 2;
+  }
+  try {
+    TrialRecord record = trial->Run(Log);
+    const nlohmann::json json = ToJson(record);
+    WriteJsonFile(out + "/result.json", json);
+    if (!append.empty()) AppendJsonLine(append, json);
+    Log("GO " + std::to_string(record.verdict.go.quality.rho) + ", achieved " +
+        std::to_string(record.verdict.achieved.rho) + " (" +
+        std::to_string(record.verdict.percent_from_go) + " % from GO), " +
+        std::to_string(record.verdict.pairs_evaluated) + " of " +
+        std::to_string(record.verdict.pairs_total) + " joint grasps evaluated for GO");
+    WriteArtifacts(*trial, out, matrices);
+    std::cout << json.dump() << std::endl;
+  } catch (const std::exception& e) {
+    std::cerr << "cograsp-plan: " << e.what() << std::endl;
+    return 1;
+  }
+  return 0;
+}
