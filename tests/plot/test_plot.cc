@@ -242,6 +242,23 @@ TEST(Text, AlignmentMovesTheBox) {
   EXPECT_NEAR(right.x1, 280, 2);
 }
 
+TEST(Text, GreekAndSymbolsRenderWithInk) {
+  // UTF-8 input is decoded: one two-byte character has the width of one
+  // glyph, two characters are wider, and the glyph leaves ink.
+  const TextExtent rho = MeasureText("\u03c1", 20), delta = MeasureText("\u03b4\u00b1", 20);
+  EXPECT_GT(rho.width, 5);
+  EXPECT_GT(delta.width, rho.width);
+  Canvas canvas(60, 40);
+  TextStyle style;
+  style.size_px = 20;
+  const PixelRect box = canvas.DrawText("\u03c1", 10, 30, style);
+  int ink = 0;
+  for (int y = box.y0; y < box.y1; ++y) {
+    for (int x = box.x0; x < box.x1; ++x) ink += canvas.At(x, y) != colors::kWhite;
+  }
+  EXPECT_GT(ink, 10);
+}
+
 TEST(Text, RotatedTextIsTallAndInsideItsBox) {
   Canvas canvas(100, 300);
   TextStyle style;

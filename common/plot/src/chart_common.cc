@@ -105,7 +105,11 @@ void DrawTitle(Canvas& canvas, const std::string& title, int x0, int x1, int top
   style.size_px = kTitleSize;
   style.align = TextAlign::kCenter;
   style.valign = TextVAlign::kTop;
-  canvas.DrawText(title, 0.5 * (x0 + x1), top, style);
+  // Centred over the plot, but kept inside the image when it is wider.
+  const double half = 0.5 * MeasureText(title, kTitleSize).width;
+  const double centre = std::min(canvas.width() - half - 4.0,
+                                 std::max(half + 4.0, 0.5 * (x0 + x1)));
+  canvas.DrawText(title, centre, top, style);
 }
 
 void DrawYTicks(Canvas& canvas, const AxisMap& map, const std::vector<double>& ticks) {
