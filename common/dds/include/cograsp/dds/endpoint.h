@@ -1,0 +1,164 @@
+#pragma once
+/// @file
+/// Untyped halves of Writer and Reader (internal; use writer.h and reader.h).
+
+#include <array>
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "cograsp/dds/participant.h"
+#include "cograsp/dds/qos.h"
+
+namespace cograsp {
+namespace dds {
+
+/// Identifies one DataWriter (its GUID, as Fast DDS's instance handle bytes).
+using WriterHandle = std::array<std::uint8_t, 16>;
+
+/// Hexadecimal text of a writer handle, for logs.
+std::string ToString(const WriterHandle& writer);
+
+/// Why a reader considers a writer gone.
+enum class WriterLossKind {
+  /// The writer missed its liveliness lease (e.g. its process was killed).
+  kLivelinessLost,
+  /// The writer was unmatched (deleted, or its participant left or expired).
+  kUnmatched,
+};
+
+/// Where and when a sample came from.
+struct SampleMeta {
+  /// The DataWriter that wrote it.
+  WriterHandle writer{};
+  /// Writer's clock when written.
+  std::chrono::system_clock::time_point source_time;
+  /// Reader's clock when received.
+  std::chrono::system_clock::time_point reception_time;
+};
+
+namespace internal {
+
+/// Converts a Fast DDS instance handle to a WriterHandle.
+WriterHandle ToWriterHandle(const eprosima::fastrtps::rtps::InstanceHandle_t& handle);
+
+/// Converts a Fast DDS time stamp to a system-clock time point.
+std::chrono::system_clock::time_point ToTimePoint(const eprosima::fastrtps::rtps::Time_t& time);
+
+/// Converts milliseconds to a Fast DDS duration.
+eprosima::fastrtps::Duration_t ToDuration(std::chrono::milliseconds duration);
+
+/// Waits on `state` (with `lock` held) until `done()`, the participant is
+/// interrupted, or `timeout` passes; returns done().
+template <class Done>
+bool WaitUntil(WaitState& state, std::unique_lock<std::mutex>& lock, const ParticipantCore& core,
+               std::chrono::milliseconds timeout, Done done) {
+  state.changed.wait_for(lock, timeout, [&] { return done() || core.interrupted(); });
+  return done();
+}
+
+/// A DataWriter on a shared topic, with its matched-reader count.
+class WriterEndpoint : private eprosima::fastdds::dds::DataWriterListener {
+ public:
+  /// Creates the writer of `topic_name` (type `type`) with QoS `qos`; throws
+  /// std::runtime_error naming the topic when Fast DDS refuses.
+  WriterEndpoint(std::shared_ptr<ParticipantCore> core, const std::string& topic_name,
+                 const eprosima::fastdds::dds::TypeSupport& type, const TopicQos& qos);
+  /// Deletes the DataWriter, then releases the topic.
+  ~WriterEndpoint() override;
+  WriterEndpoint(const WriterEndpoint&) = delete;
+  WriterEndpoint& operator=(const WriterEndpoint&) = delete;
+
+  /// Writes one sample (a pointer to the generated type); false on failure.
+  bool Write(void* sample);
+  /// Number of readers currently matched.
+  std::size_t matched_readers() const;
+  /// Waits until at least `count` readers are matched; false on time-out or interrupt.
+  bool WaitForReaders(std::size_t count, std::chrono::milliseconds timeout) const;
+  /// Waits until every matched reader acknowledged every sample; false on time-out.
+  bool WaitForAcknowledgments(std::chrono::milliseconds timeout);
+  /// Topic name.
+  const std::string& topic_name() const { return topic_name_; }
+  /// The Fast DDS writer.
+  eprosima::fastdds::dds::DataWriter& native() const { return *writer_; }
+
+ private:
+  void on_publication_matched(eprosima::fastdds::dds::DataWriter* writer,
+                              const eprosima::fastdds::dds::PublicationMatchedStatus& info) override;
+  // Asserts liveliness every `period` until stop_asserting_.
+  void AssertLiveliness(std::chrono::milliseconds period);
+
+  std::shared_ptr<ParticipantCore> core_;
+  std::string topic_name_;
+  std::shared_ptr<WaitState> wait_state_;
+  std::size_t matched_readers_ = 0;  // guarded by wait_state_->mutex
+  bool stop_asserting_ = false;      // guarded by wait_state_->mutex
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  std::thread liveliness_thread_;
+};
+
+/// Callbacks a ReaderEndpoint makes from Fast DDS threads.
+struct ReaderCallbacks {
+  /// Data is available on the reader: take it.
+  std::function<void(eprosima::fastdds::dds::DataReader&)> on_data;
+  /// A writer was lost.
+  std::function<void(WriterLossKind, const WriterHandle&)> on_writer_lost;
+};
+
+/// A DataReader on a shared topic, with its matched-writer count.
+class ReaderEndpoint : private eprosima::fastdds::dds::DataReaderListener {
+ public:
+  /// Creates the reader of `topic_name` (type `type`) with QoS `qos`; the
+  /// callbacks run on Fast DDS threads from then on. Throws std::runtime_error
+  /// naming the topic when Fast DDS refuses.
+  ReaderEndpoint(std::shared_ptr<ParticipantCore> core, const std::string& topic_name,
+                 const eprosima::fastdds::dds::TypeSupport& type, const TopicQos& qos,
+                 ReaderCallbacks callbacks);
+  /// Deletes the DataReader (no callback runs afterwards), then releases the topic.
+  ~ReaderEndpoint() override;
+  ReaderEndpoint(const ReaderEndpoint&) = delete;
+  ReaderEndpoint& operator=(const ReaderEndpoint&) = delete;
+
+  /// Number of writers currently matched.
+  std::size_t matched_writers() const;
+  /// Waits until at least `count` writers are matched; false on time-out or interrupt.
+  bool WaitForWriters(std::size_t count, std::chrono::milliseconds timeout) const;
+  /// Mutex and condition variable guarding the typed reader's state.
+  WaitState& wait_state() const { return *wait_state_; }
+  /// The participant core.
+  const ParticipantCore& core() const { return *core_; }
+  /// Topic name.
+  const std::string& topic_name() const { return topic_name_; }
+  /// The Fast DDS reader.
+  eprosima::fastdds::dds::DataReader& native() const { return *reader_; }
+
+ private:
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
+  void on_subscription_matched(eprosima::fastdds::dds::DataReader* reader,
+                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
+  void on_liveliness_changed(eprosima::fastdds::dds::DataReader* reader,
+                             const eprosima::fastdds::dds::LivelinessChangedStatus& status) override;
+
+  std::shared_ptr<ParticipantCore> core_;
+  std::string topic_name_;
+  std::shared_ptr<WaitState> wait_state_;
+  ReaderCallbacks callbacks_;
+  std::size_t matched_writers_ = 0;  // guarded by wait_state_->mutex
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+};
+
+}  // namespace internal
+}  // namespace dds
+}  // namespace cograsp

@@ -1,0 +1,74 @@
+#pragma once
+/// @file
+/// The QoS of every cograsp topic, named in this one place (DESIGN section 8).
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+
+#include "cograsp/dds/participant.h"
+
+namespace cograsp {
+namespace dds {
+
+/// Whether late-joining readers receive samples written before they matched.
+enum class Durability {
+  /// Only samples written after matching.
+  kVolatile,
+  /// The writer keeps its history for late joiners.
+  kTransientLocal,
+};
+
+/// The QoS of one topic, the same for its writers and readers. Every cograsp
+/// topic is reliable.
+struct TopicQos {
+  /// Durability of writers and readers.
+  Durability durability = Durability::kVolatile;
+  /// Keep-last depth per instance; 0 means keep-all (nothing is dropped).
+  std::int32_t history_depth = 0;
+  /// Liveliness lease (writers offer it, readers request it); empty = none.
+  /// Kind MANUAL_BY_TOPIC: each Writer asserts its own liveliness from a
+  /// thread every lease/4 (see qos.cc for why not AUTOMATIC), so a writer is
+  /// alive exactly while its process runs.
+  std::optional<std::chrono::milliseconds> liveliness_lease;
+};
+
+/// Default liveliness lease of the agent status topic.
+inline constexpr std::chrono::milliseconds kDefaultStatusLease{2000};
+
+/// Keep-last depth per agent of the agent status topic: a live reader sees
+/// every transition unless an agent publishes more than this many unread.
+inline constexpr std::int32_t kStatusHistoryDepth = 16;
+
+/// Trial spec: reliable, transient-local, keep-last 1 (the topic is unkeyed, so
+/// a late joiner receives the trial currently announced).
+TopicQos TrialSpecQos();
+
+/// Agent status: reliable, transient-local, keep-last kStatusHistoryDepth per
+/// agent, liveliness lease `lease` (asserted every lease/4 by the writer).
+TopicQos StatusQos(std::chrono::milliseconds lease = kDefaultStatusLease);
+
+/// Hypotheses, executed grasp and observation: reliable, keep-all. Also
+/// transient-local, so a sample written just before its reader was discovered
+/// is still delivered (no discovery race between agents).
+TopicQos ReliableQos();
+
+/// Trial result: reliable, transient-local, keep-all.
+TopicQos ResultQos();
+
+/// Writer QoS for `qos`, starting from the publisher's default QoS (so XML
+/// profiles apply), with unlimited resource limits, dynamic payload memory and,
+/// for Transport::kUdp, data-sharing off.
+eprosima::fastdds::dds::DataWriterQos MakeWriterQos(const internal::ParticipantCore& core,
+                                                    const TopicQos& qos);
+
+/// Reader QoS for `qos`, starting from the subscriber's default QoS, with the
+/// same adjustments as MakeWriterQos.
+eprosima::fastdds::dds::DataReaderQos MakeReaderQos(const internal::ParticipantCore& core,
+                                                    const TopicQos& qos);
+
+}  // namespace dds
+}  // namespace cograsp

@@ -1,0 +1,88 @@
+#pragma once
+/// @file
+/// Topic names (ROS 2 convention: "rt/" prefix) and the type traits that tie
+/// each generated message type to its PubSubType and default topic.
+
+#include <cograsp/msg/AgentStatusPubSubTypes.h>
+#include <cograsp/msg/ExecutedGraspPubSubTypes.h>
+#include <cograsp/msg/HypothesesPubSubTypes.h>
+#include <cograsp/msg/ObservationPubSubTypes.h>
+#include <cograsp/msg/TrialResultPubSubTypes.h>
+#include <cograsp/msg/TrialSpecPubSubTypes.h>
+
+namespace cograsp {
+namespace dds {
+
+/// Referee -> all: the trial being announced.
+inline constexpr const char* kTrialSpecTopic = "rt/cograsp/trial_spec";
+/// Agent -> all: agent state, with a liveliness lease.
+inline constexpr const char* kAgentStatusTopic = "rt/cograsp/agent_status";
+/// Agent -> referee: hypothesis set (for GO only).
+inline constexpr const char* kHypothesesTopic = "rt/cograsp/hypotheses";
+/// Agent -> referee: the true executed grasp (agents never read it).
+inline constexpr const char* kExecutedGraspTopic = "rt/cograsp/executed_grasp";
+/// Agent -> later agents: one noisy observation per recipient.
+inline constexpr const char* kObservationTopic = "rt/cograsp/observation";
+/// Referee -> all: scored trial.
+inline constexpr const char* kTrialResultTopic = "rt/cograsp/trial_result";
+
+/// Maps a generated message type to its PubSubType and default topic name.
+template <class T>
+struct MessageTraits;
+
+/// Trial spec traits.
+template <>
+struct MessageTraits<msg::TrialSpec> {
+  /// Generated (de)serialiser.
+  using PubSubType = msg::TrialSpecPubSubType;
+  /// Default topic.
+  static constexpr const char* kTopic = kTrialSpecTopic;
+};
+
+/// Agent status traits.
+template <>
+struct MessageTraits<msg::AgentStatus> {
+  /// Generated (de)serialiser.
+  using PubSubType = msg::AgentStatusPubSubType;
+  /// Default topic.
+  static constexpr const char* kTopic = kAgentStatusTopic;
+};
+
+/// Hypotheses traits.
+template <>
+struct MessageTraits<msg::Hypotheses> {
+  /// Generated (de)serialiser.
+  using PubSubType = msg::HypothesesPubSubType;
+  /// Default topic.
+  static constexpr const char* kTopic = kHypothesesTopic;
+};
+
+/// Executed grasp traits.
+template <>
+struct MessageTraits<msg::ExecutedGrasp> {
+  /// Generated (de)serialiser.
+  using PubSubType = msg::ExecutedGraspPubSubType;
+  /// Default topic.
+  static constexpr const char* kTopic = kExecutedGraspTopic;
+};
+
+/// Observation traits.
+template <>
+struct MessageTraits<msg::Observation> {
+  /// Generated (de)serialiser.
+  using PubSubType = msg::ObservationPubSubType;
+  /// Default topic.
+  static constexpr const char* kTopic = kObservationTopic;
+};
+
+/// Trial result traits.
+template <>
+struct MessageTraits<msg::TrialResult> {
+  /// Generated (de)serialiser.
+  using PubSubType = msg::TrialResultPubSubType;
+  /// Default topic.
+  static constexpr const char* kTopic = kTrialResultTopic;
+};
+
+}  // namespace dds
+}  // namespace cograsp

@@ -1,0 +1,144 @@
+#include "cograsp/dds/participant.h"
+
+#include <stdexcept>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
+
+namespace cograsp {
+namespace dds {
+
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+Transport ParseTransport(const std::string& text) {
+  if (text == "default") return Transport::kDefault;
+  if (text == "udp") return Transport::kUdp;
+  throw std::invalid_argument("transport: expected \"default\" or \"udp\", got \"" + text + "\"");
+}
+
+std::string ToString(Transport transport) {
+  return transport == Transport::kUdp ? "udp" : "default";
+}
+
+namespace {
+
+// UDPv4 only; no shared memory. Intra-process delivery is a library-wide
+// setting in Fast DDS 2.9, so a udp participant turns it off for the process.
+void SelectUdpOnly(fdds::DomainParticipantQos& qos) {
+  qos.transport().use_builtin_transports = false;
+  qos.transport().user_transports.clear();
+  qos.transport().user_transports.push_back(
+      std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+  eprosima::fastrtps::LibrarySettingsAttributes library;
+  library.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
+  eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(library);
+}
+
+void CheckDomainId(int domain_id) {
+  if (domain_id < 0 || domain_id > 232) {
+    throw std::invalid_argument("domain id: expected 0..232, got " + std::to_string(domain_id));
+  }
+}
+
+}  // namespace
+
+namespace internal {
+
+ParticipantCore::ParticipantCore(const ParticipantOptions& options) : options_(options) {
+  CheckDomainId(options.domain_id);
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  // Reads FASTRTPS_DEFAULT_PROFILES_FILE (once per process) so that the
+  // default QoS below are the XML defaults; Fast DDS would otherwise load the
+  // profiles only inside create_participant, after we copied the defaults.
+  factory->load_profiles();
+  fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
+  qos.name(options.name);
+  if (options.transport == Transport::kUdp) SelectUdpOnly(qos);
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(options.domain_id), qos);
+  if (participant_ == nullptr) {
+    throw std::runtime_error("dds: cannot create a participant on domain " +
+                             std::to_string(options.domain_id));
+  }
+  publisher_ = participant_->create_publisher(participant_->get_default_publisher_qos());
+  subscriber_ = participant_->create_subscriber(participant_->get_default_subscriber_qos());
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    participant_->delete_contained_entities();
+    factory->delete_participant(participant_);
+    throw std::runtime_error("dds: cannot create the publisher/subscriber");
+  }
+}
+
+ParticipantCore::~ParticipantCore() {
+  // Every Writer/Reader is gone (they hold this core), so only the publisher,
+  // subscriber and any leftover topic remain.
+  participant_->delete_contained_entities();
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+fdds::Topic* ParticipantCore::AcquireTopic(const std::string& name,
+                                           const fdds::TypeSupport& type) {
+  std::lock_guard<std::mutex> lock(topics_mutex_);
+  TopicUse& use = topics_[name];
+  if (use.topic == nullptr) {
+    if (participant_->find_type(type.get_type_name()).empty() &&
+        type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+      topics_.erase(name);
+      throw std::runtime_error("dds: cannot register type " + type.get_type_name());
+    }
+    use.topic = participant_->create_topic(name, type.get_type_name(),
+                                           participant_->get_default_topic_qos());
+    if (use.topic == nullptr) {
+      topics_.erase(name);
+      throw std::runtime_error("dds: cannot create topic " + name + " of type " +
+                               type.get_type_name());
+    }
+  } else if (use.topic->get_type_name() != type.get_type_name()) {
+    throw std::runtime_error("dds: topic " + name + " has type " + use.topic->get_type_name() +
+                             ", not " + type.get_type_name());
+  }
+  ++use.uses;
+  return use.topic;
+}
+
+void ParticipantCore::ReleaseTopic(const std::string& name) {
+  std::lock_guard<std::mutex> lock(topics_mutex_);
+  auto it = topics_.find(name);
+  if (it == topics_.end()) return;
+  if (--it->second.uses > 0) return;
+  participant_->delete_topic(it->second.topic);
+  topics_.erase(it);
+}
+
+void ParticipantCore::AddWaitState(const std::shared_ptr<WaitState>& state) {
+  std::lock_guard<std::mutex> lock(wait_states_mutex_);
+  // Drop states of endpoints already gone.
+  std::vector<std::weak_ptr<WaitState>> alive;
+  for (auto& weak : wait_states_) {
+    if (!weak.expired()) alive.push_back(weak);
+  }
+  alive.push_back(state);
+  wait_states_ = std::move(alive);
+}
+
+void ParticipantCore::Interrupt() {
+  interrupted_.store(true);
+  std::lock_guard<std::mutex> lock(wait_states_mutex_);
+  for (auto& weak : wait_states_) {
+    if (auto state = weak.lock()) {
+      // Taking the mutex orders the flag before any waiter's predicate check.
+      { std::lock_guard<std::mutex> state_lock(state->mutex); }
+      state->changed.notify_all();
+    }
+  }
+}
+
+}  // namespace internal
+
+Participant::Participant(const ParticipantOptions& options)
+    : core_(std::make_shared<internal::ParticipantCore>(options)) {}
+
+}  // namespace dds
+}  // namespace cograsp

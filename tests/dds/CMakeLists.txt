@@ -1,0 +1,25 @@
+# Tests of the DDS layer (idl/ messages and common/dds). Tests that open real
+# DDS participants are labelled `integration`; each uses its own domain ids
+# (tests/dds owns domains 150..189) so they can run side by side.
+
+# Helper child process (status writer / echo peer) for the process-level tests
+# and the latency benchmark.
+add_executable(dds_test_peer dds_test_peer.cc)
+target_link_libraries(dds_test_peer PRIVATE cograsp_dds)
+cograsp_warnings(dds_test_peer)
+
+cograsp_gtest(test_dds_messages SOURCES test_dds_messages.cc LIBS cograsp_dds)
+cograsp_gtest(test_dds_shutdown SOURCES test_dds_shutdown.cc LIBS cograsp_dds)
+
+foreach(name test_dds_pubsub test_dds_liveliness test_dds_udp test_dds_profiles)
+  cograsp_gtest(${name} SOURCES ${name}.cc peer_process.cc LIBS cograsp_dds LABELS integration)
+  target_compile_definitions(${name} PRIVATE DDS_TEST_PEER="$<TARGET_FILE:dds_test_peer>")
+  add_dependencies(${name} dds_test_peer)
+endforeach()
+
+# Round-trip latency, default vs udp transport (see common/dds/README.md).
+add_executable(bench_dds_latency bench_dds_latency.cc peer_process.cc)
+target_link_libraries(bench_dds_latency PRIVATE cograsp_dds)
+target_compile_definitions(bench_dds_latency PRIVATE DDS_TEST_PEER="$<TARGET_FILE:dds_test_peer>")
+add_dependencies(bench_dds_latency dds_test_peer)
+cograsp_warnings(bench_dds_latency)
