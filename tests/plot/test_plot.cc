@@ -500,6 +500,20 @@ TEST(BarChart, DefaultRangeCoversTheDataAndZero) {
   EXPECT_LT(layout.y_max, 12.0);
 }
 
+TEST(BarChart, LongTitleIsShrunkToStayInsideTheImage) {
+  const std::string path = TestDir() + "/long_title.png";
+  BarChartSpec spec = SmallBarChart();
+  spec.width = 400;
+  spec.height = 300;
+  spec.title = "A very long title that would never fit into a chart only four hundred pixels wide";
+  const ChartLayout layout = WriteBarChart(path, spec);
+  const Image image = ReadPng(path);
+  const PixelRect title_band{0, 0, image.width, layout.plot.y0 - 2};
+  EXPECT_GT(CountNonWhite(image, title_band), 300);
+  EXPECT_EQ(CountNonWhite(image, PixelRect{0, 0, 3, title_band.y1}), 0);
+  EXPECT_EQ(CountNonWhite(image, PixelRect{image.width - 3, 0, image.width, title_band.y1}), 0);
+}
+
 TEST(BarChart, BadSpecThrows) {
   BarChartSpec spec = SmallBarChart();
   spec.series[1].values.pop_back();

@@ -105,8 +105,13 @@ void DrawTitle(Canvas& canvas, const std::string& title, int x0, int x1, int top
   style.size_px = kTitleSize;
   style.align = TextAlign::kCenter;
   style.valign = TextVAlign::kTop;
-  // Centred over the plot, but kept inside the image when it is wider.
-  const double half = 0.5 * MeasureText(title, kTitleSize).width;
+  // Centred over the plot, but kept inside the image; a title wider than the
+  // image is set smaller (down to 10 px).
+  const int available = canvas.width() - 8;
+  while (style.size_px > 10.0 && MeasureText(title, style.size_px).width > available) {
+    style.size_px -= 1.0;  // hinted glyph widths change in whole-pixel size steps
+  }
+  const double half = 0.5 * MeasureText(title, style.size_px).width;
   const double centre = std::min(canvas.width() - half - 4.0,
                                  std::max(half + 4.0, 0.5 * (x0 + x1)));
   canvas.DrawText(title, centre, top, style);
