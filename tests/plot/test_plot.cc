@@ -201,6 +201,28 @@ TEST(Canvas, ClipRectangleLimitsDrawing) {
   EXPECT_EQ(canvas.At(0, 0), colors::kBlack);
 }
 
+/// Expects @p action to throw std::runtime_error whose message contains @p text.
+template <typename Action>
+void ExpectRuntimeErrorNaming(Action action, const std::string& text) {
+  try {
+    action();
+    ADD_FAILURE() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+  }
+}
+
+TEST(Text, MissingOrBrokenFontGivesAnErrorNamingTheFile) {
+  const std::string missing = "/nonexistent_cograsp_dir/NoSuchFont.ttf";
+  SetFontPath(missing);
+  ExpectRuntimeErrorNaming([] { MeasureText("x", 12); }, missing);
+  const std::string not_a_font = std::string(COGRASP_SOURCE_DIR) + "/tests/plot/CMakeLists.txt";
+  SetFontPath(not_a_font);
+  ExpectRuntimeErrorNaming([] { MeasureText("x", 12); }, not_a_font);
+  SetFontPath(kDefaultFontPath);
+  EXPECT_GT(MeasureText("x", 12).width, 0);
+}
+
 TEST(Text, InkLiesInsideTheReturnedBox) {
   Canvas canvas(300, 120);
   TextStyle style;

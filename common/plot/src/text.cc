@@ -26,6 +26,11 @@ class FontFace {
     if (face_ == nullptr) Load();
     return face_;
   }
+  void SetPath(const std::string& path) {
+    if (face_ != nullptr) FT_Done_Face(face_);
+    face_ = nullptr;
+    path_ = path;
+  }
   std::mutex& mutex() { return mutex_; }
 
  private:
@@ -35,7 +40,7 @@ class FontFace {
     if (library_ != nullptr) FT_Done_FreeType(library_);
   }
   void Load() {
-    const std::string path = kDefaultFontPath;
+    const std::string& path = path_;
     std::FILE* probe = std::fopen(path.c_str(), "rb");
     if (probe == nullptr) {
       throw std::runtime_error("plot: font file '" + path +
@@ -53,6 +58,7 @@ class FontFace {
   }
   FT_Library library_ = nullptr;
   FT_Face face_ = nullptr;
+  std::string path_ = kDefaultFontPath;
   std::mutex mutex_;
 };
 
@@ -162,6 +168,12 @@ TextBitmap RenderText(const std::string& text, double size_px) {
 }
 
 }  // namespace internal
+
+void SetFontPath(const std::string& path) {
+  internal::FontFace& font = internal::FontFace::Get();
+  std::lock_guard<std::mutex> lock(font.mutex());
+  font.SetPath(path);
+}
 
 TextExtent MeasureText(const std::string& text, double size_px) {
   const internal::TextBitmap bitmap = internal::RenderText(text, size_px);

@@ -78,6 +78,11 @@ struct TextExtent {
 inline constexpr const char* kDefaultFontPath =
     "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
+/// Uses the TrueType/OpenType font at @p path for all later text (default
+/// kDefaultFontPath). The file is loaded at the next text operation, which
+/// throws std::runtime_error naming it if it is missing or unreadable.
+void SetFontPath(const std::string& path);
+
 /// Width and line height of @p text (UTF-8) at @p size_px. Throws
 /// std::runtime_error naming the font file if it cannot be loaded.
 TextExtent MeasureText(const std::string& text, double size_px);
