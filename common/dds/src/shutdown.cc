@@ -97,6 +97,7 @@ bool ShutdownSignal::WaitFor(std::chrono::milliseconds timeout) const {
 void ShutdownSignal::Request() { WriteByte(pipe_write_, kRequestByte); }
 
 ShutdownSignal::Registration ShutdownSignal::OnRequest(std::function<void()> callback) {
+  std::lock_guard<std::mutex> run_lock(callback_run_mutex_);  // not while callbacks run
   std::unique_lock<std::mutex> lock(mutex_);
   if (requested_) {
     lock.unlock();
@@ -119,16 +120,20 @@ void ShutdownSignal::Watch() {
 }
 
 void ShutdownSignal::Notify() {
+  // Callbacks run first, so that once requested() is true every callback ran.
   std::lock_guard<std::mutex> run_lock(callback_run_mutex_);
   std::vector<std::function<void()>> to_run;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (requested_) return;
-    requested_ = true;
     for (auto& entry : callbacks_) to_run.push_back(entry.second);
   }
-  changed_.notify_all();
   for (auto& callback : to_run) callback();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    requested_ = true;
+  }
+  changed_.notify_all();
 }
 
 void ShutdownSignal::Unregister(int id) {

@@ -46,7 +46,8 @@ class ShutdownSignal {
   ShutdownSignal(const ShutdownSignal&) = delete;
   ShutdownSignal& operator=(const ShutdownSignal&) = delete;
 
-  /// True once a signal arrived or Request() was called.
+  /// True once a signal arrived or Request() was called and every callback
+  /// registered with OnRequest has run.
   bool requested() const;
   /// The signal that requested shutdown (SIGINT/SIGTERM), 0 for Request() or none.
   int signal_number() const;
@@ -56,7 +57,8 @@ class ShutdownSignal {
   void Request();
   /// Runs `callback` on the watcher thread when shutdown is requested (at once,
   /// on the calling thread, if it already was). Keep the Registration alive as
-  /// long as the callback's captures are.
+  /// long as the callback's captures are, and no longer than this object. Do
+  /// not call OnRequest from inside a callback.
   [[nodiscard]] Registration OnRequest(std::function<void()> callback);
 
  private:
