@@ -56,6 +56,12 @@ std::pair<double, double> NiceRange(double lo, double hi, int target_count) {
   return {std::floor(lo / step + 1e-9) * step, std::ceil(hi / step - 1e-9) * step};
 }
 
+std::string TypographicMinus(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '-' ? std::string("\u2212") : std::string(1, c);
+  return out;
+}
+
 double TickStep(const std::vector<double>& ticks) {
   return ticks.size() >= 2 ? ticks[1] - ticks[0] : 1.0;
 }
@@ -66,7 +72,7 @@ std::string FormatTick(double value, double step) {
   if (std::abs(value) < 1e-9 * std::max(step, 1e-300)) value = 0.0;
   if (std::abs(value) >= 1e6 || (step > 0 && step < 1e-5)) {
     std::snprintf(buffer, sizeof(buffer), "%g", value);
-    return buffer;
+    return TypographicMinus(buffer);
   }
   int decimals = 0;
   while (decimals < 6) {
@@ -77,13 +83,13 @@ std::string FormatTick(double value, double step) {
   std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, value);
   std::string text = buffer;
   if (text.find_first_not_of("-0.") == std::string::npos && text[0] == '-') text.erase(0, 1);
-  return text;
+  return TypographicMinus(text);
 }
 
 std::string FormatValue(double value) {
   char buffer[64];
   std::snprintf(buffer, sizeof(buffer), "%.3g", value == 0.0 ? 0.0 : value);
-  return buffer;
+  return TypographicMinus(buffer);
 }
 
 int MaxTextWidth(const std::vector<std::string>& labels, double size_px) {

@@ -23,6 +23,9 @@ inline constexpr int kTickLength = 5;
 /// or invalid span is widened around its value first.
 std::pair<double, double> NiceRange(double lo, double hi, int target_count = 6);
 
+/// @p text with every '-' replaced by the minus sign U+2212.
+std::string TypographicMinus(const std::string& text);
+
 /// Spacing of @p ticks (1 when fewer than two).
 double TickStep(const std::vector<double>& ticks);
 
