@@ -1,7 +1,7 @@
 #include "cograsp/model/grasp.h"
 
 #include <cmath>
-#include <cstdio>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -12,27 +12,259 @@
 namespace cograsp {
 namespace {
 
-Eigen::Isometry3d PalmDown(double height) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  X.translation() = Eigen::Vector3d(0, 0, height);
+using Eigen::Isometry3d;
+using Eigen::Vector3d;
+
+Isometry3d PalmDown(const Vector3d& position, double yaw = 0.0) {
+  Isometry3d X = Isometry3d::Identity();
+  X.linear() = (Eigen::AngleAxisd(yaw, Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(M_PI, Vector3d::UnitX())).toRotationMatrix();
+  X.translation() = position;
   return X;
 }
 
-TEST(Explore, GraspItBox) {
-  test::ScratchDir dir;
-  const std::string yaml = dir.Write("graspit_box.yaml",
-      "mesh: " + test::ConfigPath("objects/box.obj") + "\nscale: [0.25, 0.10, 0.10]\n");
-  const Object box = LoadObject(yaml);
-  const Hand hand = LoadHand(test::ConfigPath("hands/barrett_bh8_280.yaml"));
-  const GraspResult r = AutoGrasp(hand, box, PalmDown(0.15));
-  std::printf("status %s\n", ToString(r.status).c_str());
-  for (size_t j = 0; j < hand.joints().size(); ++j) std::printf("%s %.4f\n", hand.joints()[j].name.c_str(), r.state.joints[j]);
-  for (const auto& c : r.contacts) {
-    std::printf("%s p %.4f %.4f %.4f n %.3f %.3f %.3f\n", c.link.c_str(), c.contact.position.x(), c.contact.position.y(), c.contact.position.z(), c.contact.normal.x(), c.contact.normal.y(), c.contact.normal.z());
+// Signed distance to an axis-aligned box of half extents h at the origin.
+double BoxSdf(const Vector3d& p, const Vector3d& h) {
+  const Vector3d q = p.cwiseAbs() - h;
+  return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+}
+
+// Inward normal of the box face a surface point lies on (+-e_i), or zero on an edge.
+Vector3d BoxFaceInwardNormal(const Vector3d& p, const Vector3d& h) {
+  Vector3d n = Vector3d::Zero();
+  int faces = 0;
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(std::abs(p[i]) - h[i]) < 1e-6) {
+      n[i] = p[i] > 0 ? -1.0 : 1.0;
+      ++faces;
+    }
   }
-  const auto eps = ComputeEpsilon(PrimitiveWrenches(r.Contacts(), box.frame()));
-  std::printf("fc %d eps %.4f\n", eps.force_closure, eps.epsilon);
+  return faces == 1 ? n : Vector3d::Zero();
+}
+
+// Deepest penetration of any link box into the object box (dense samples of each
+// link box, independent of the library's contact samples).
+double MaxPenetration(const Hand& hand, const HandState& state, const Vector3d& h) {
+  const std::vector<Isometry3d> X_OL = hand.LinkPoses(state);
+  double deepest = 0.0;
+  const int n = 21;
+  for (size_t l = 0; l < hand.links().size(); ++l) {
+    for (const LinkGeometry& g : hand.links()[l].geometries) {
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) {
+          for (int k = 0; k < n; ++k) {
+            const Vector3d u(i / (n - 1.0) - 0.5, j / (n - 1.0) - 0.5, k / (n - 1.0) - 0.5);
+            const Vector3d p = X_OL[l] * g.X_LG * Vector3d(u.cwiseProduct(g.size));
+            deepest = std::max(deepest, -BoxSdf(p, h));
+          }
+        }
+      }
+    }
+  }
+  return deepest;
+}
+
+class GraspTest : public ::testing::Test {
+ protected:
+  Object MakeBox(const Vector3d& size) {
+    const std::string yaml = dir_.Write(
+        "box" + std::to_string(count_++) + ".yaml",
+        "mesh: " + test::ConfigPath("objects/box.obj") + "\nscale: [" + std::to_string(size.x()) +
+            ", " + std::to_string(size.y()) + ", " + std::to_string(size.z()) + "]\n");
+    return LoadObject(yaml);
+  }
+  test::ScratchDir dir_;
+  int count_ = 0;
+  const Hand barrett = LoadHand(test::ConfigPath("hands/barrett_bh8_280.yaml"));
+  const Hand jaw = LoadHand(test::ConfigPath("hands/parallel_jaw.yaml"));
+};
+
+// DESIGN §5.2: GraspIt!'s Barrett on a 250 x 100 x 100 mm box, palm 150 mm above its
+// centre facing down: two contacts per distal link on the +-y faces at z ~ 47 mm.
+TEST_F(GraspTest, BarrettAcrossTheGraspItBoxGivesSixDistalContacts) {
+  const Vector3d h(0.125, 0.05, 0.05);
+  const Object box = MakeBox(2 * h);
+  const GraspResult r = AutoGrasp(barrett, box, PalmDown(Vector3d(0, 0, 0.15)));
+  ASSERT_EQ(r.status, GraspStatus::kOk);
+  ASSERT_EQ(r.contacts.size(), 6u);
+  std::map<std::string, int> per_link;
+  for (const HandContact& c : r.contacts) {
+    ++per_link[c.link];
+    EXPECT_NEAR(std::abs(c.contact.position.y()), 0.05, 1e-9);
+    EXPECT_NEAR(c.contact.position.z(), 0.047, 0.002);
+    EXPECT_TRUE(c.contact.normal.isApprox(BoxFaceInwardNormal(c.contact.position, h), 1e-9));
+    EXPECT_DOUBLE_EQ(c.contact.friction, 0.4);
+  }
+  EXPECT_EQ(per_link["f1_distal"], 2);
+  EXPECT_EQ(per_link["f2_distal"], 2);
+  EXPECT_EQ(per_link["f3_distal"], 2);
+  // The two points of a distal link are the ends of its 0.02 m wide edge.
+  for (const std::string link : {"f1_distal", "f3_distal"}) {
+    std::vector<Vector3d> p;
+    for (const HandContact& c : r.contacts) {
+      if (c.link == link) p.push_back(c.contact.position);
+    }
+    EXPECT_NEAR((p[0] - p[1]).norm(), 0.02, 1e-6) << link;
+  }
+}
+
+// GraspIt! reports eps = 0.0619 for that grasp. Our box fingers touch with the full
+// 0.02 m finger width; GraspIt's curved Barrett links touch at slightly different
+// points, so we accept 10 % (we get 0.0582, 6 % lower).
+TEST_F(GraspTest, GraspItBoxEpsilonIsCloseToGraspIts) {
+  const Object box = MakeBox(Vector3d(0.25, 0.10, 0.10));
+  const GraspResult r = AutoGrasp(barrett, box, PalmDown(Vector3d(0, 0, 0.15)));
+  const EpsilonResult eps = ComputeEpsilon(PrimitiveWrenches(r.Contacts(), box.frame()));
+  EXPECT_TRUE(eps.force_closure);
+  EXPECT_NEAR(eps.epsilon, 0.0619, 0.1 * 0.0619);
+}
+
+TEST_F(GraspTest, ContactsLieOnTheSurfaceAndNoLinkPenetrates) {
+  const Vector3d h(0.2, 0.05, 0.05);
+  const Object box = LoadObject(test::ConfigPath("objects/box.yaml"));
+  int checked = 0;
+  for (const double x : {-0.1, 0.0, 0.07}) {
+    for (const double height : {0.11, 0.13, 0.15, 0.17}) {
+      for (const double yaw : {0.0, 0.3, M_PI / 2}) {
+        for (const Hand* hand : {&barrett, &jaw}) {
+          const GraspResult r = AutoGrasp(*hand, box, PalmDown(Vector3d(x, 0, height), yaw));
+          if (r.status == GraspStatus::kStartInCollision) continue;
+          ++checked;
+          EXPECT_LE(MaxPenetration(*hand, r.state, h), 1e-4) << x << " " << height << " " << yaw;
+          for (const HandContact& c : r.contacts) {
+            EXPECT_LE(std::abs(BoxSdf(c.contact.position, h)), 5e-4);
+            const Vector3d n = BoxFaceInwardNormal(c.contact.position, h);
+            if (n.norm() > 0) {
+              EXPECT_TRUE(c.contact.normal.isApprox(n, 1e-6));
+            }
+            // Fingers close in front of the palm.
+            EXPECT_GT((r.state.X_OP.inverse() * c.contact.position).z(), 0.0);
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 50);
+}
+
+TEST_F(GraspTest, BarrettGraspAcrossTheShippedBoxIsForceClosure) {
+  const Object box = LoadObject(test::ConfigPath("objects/box.yaml"));
+  for (const double x : {-0.12, 0.0, 0.12}) {
+    const GraspResult r = AutoGrasp(barrett, box, PalmDown(Vector3d(x, 0, 0.15)));
+    ASSERT_EQ(r.status, GraspStatus::kOk);
+    const EpsilonResult eps = ComputeEpsilon(PrimitiveWrenches(r.Contacts(), box.frame()));
+    EXPECT_TRUE(eps.force_closure) << x;
+    EXPECT_GT(eps.epsilon, 0.0);
+  }
+}
+
+TEST_F(GraspTest, ParallelJawPadsGiveAreaContactCorners) {
+  // Jaws across the 0.10 m width, palm 0.10 above the centre: each pad overlaps the
+  // side face over x in [-0.01, 0.01], z in [0.02, 0.05].
+  const Vector3d h(0.2, 0.05, 0.05);
+  const Object box = LoadObject(test::ConfigPath("objects/box.yaml"));
+  const GraspResult r = AutoGrasp(jaw, box, PalmDown(Vector3d(0, 0, 0.10)));
+  ASSERT_EQ(r.status, GraspStatus::kOk);
+  ASSERT_EQ(r.contacts.size(), 8u);
+  for (const HandContact& c : r.contacts) {
+    EXPECT_NEAR(std::abs(c.contact.position.y()), 0.05, 1e-9);
+    EXPECT_NEAR(std::abs(c.contact.position.x()), 0.01, 1e-9);
+    EXPECT_GE(c.contact.position.z(), 0.02 - 1e-9);
+    EXPECT_LE(c.contact.position.z(), 0.05 + 1e-9);
+    EXPECT_TRUE(c.contact.normal.isApprox(BoxFaceInwardNormal(c.contact.position, h), 1e-9));
+    EXPECT_DOUBLE_EQ(c.contact.friction, 0.5);
+  }
+  // Both jaws moved in by 5 mm (pads were at |y| = 0.055), within the freeze distance.
+  EXPECT_NEAR(r.state.joints[0], 0.005, 1.5e-4);
+  EXPECT_NEAR(r.state.joints[1], 0.005, 1.5e-4);
+  const EpsilonResult eps = ComputeEpsilon(PrimitiveWrenches(r.Contacts(), box.frame()));
+  EXPECT_TRUE(eps.force_closure);
+}
+
+TEST_F(GraspTest, BreakawayLetsTheDistalCloseAfterTheProximalStops) {
+  // A 0.02 m square bar along x, 0.04 m from the knuckles of fingers 1 and 2 at
+  // 60 deg in their flexion plane: only the proximal links can reach it (every
+  // distal point is >= 0.06 m from the knuckle), so they stop on it and the distal
+  // joints break away and close on to their limit.
+  const Object bar = MakeBox(Vector3d(0.3, 0.02, 0.02));
+  Isometry3d X_OP = Isometry3d::Identity();
+  X_OP.translation() = -Vector3d(0, 0.05 + 0.04 * std::cos(M_PI / 3), -0.001 + 0.04 * std::sin(M_PI / 3));
+  const GraspResult r = AutoGrasp(barrett, bar, X_OP);
+  ASSERT_EQ(r.status, GraspStatus::kOk);
+  for (int f = 1; f <= 2; ++f) {
+    const std::string name = "f" + std::to_string(f);
+    const double proximal = r.state.joints[barrett.FindJoint(name + "_proximal_joint")];
+    const double distal = r.state.joints[barrett.FindJoint(name + "_distal_joint")];
+    EXPECT_LT(proximal, 1.2) << name;                 // stopped by the bar
+    EXPECT_NEAR(distal, 2.513 / 3, 1e-9) << name;     // kept closing to its limit
+    bool proximal_contact = false;
+    for (const HandContact& c : r.contacts) {
+      proximal_contact |= c.link == name + "_proximal";
+      EXPECT_NE(c.link, name + "_distal");
+    }
+    EXPECT_TRUE(proximal_contact) << name;
+  }
+  EXPECT_LE(MaxPenetration(barrett, r.state, Vector3d(0.15, 0.01, 0.01)), 1e-4);
+}
+
+TEST_F(GraspTest, StatusesForCollisionAndEmptySpace) {
+  const Object box = LoadObject(test::ConfigPath("objects/box.yaml"));
+  const GraspResult inside = AutoGrasp(barrett, box, PalmDown(Vector3d(0, 0, 0.03)));
+  EXPECT_EQ(inside.status, GraspStatus::kStartInCollision);
+  EXPECT_TRUE(inside.contacts.empty());
+  const GraspResult far = AutoGrasp(barrett, box, PalmDown(Vector3d(0, 0, 1.0)));
+  EXPECT_EQ(far.status, GraspStatus::kNoContact);
+  EXPECT_TRUE(far.contacts.empty());
+  // Every flexing finger closed to its limit in free space.
+  EXPECT_NEAR(far.state.joints[barrett.FindJoint("f1_proximal_joint")], 2.513, 1e-9);
+  EXPECT_NEAR(far.state.joints[barrett.FindJoint("f3_distal_joint")], 2.513 / 3, 1e-9);
+  EXPECT_EQ(ToString(GraspStatus::kOk), "ok");
+  EXPECT_EQ(ToString(GraspStatus::kStartInCollision), "start_in_collision");
+  EXPECT_EQ(ToString(GraspStatus::kNoContact), "no_contact");
+}
+
+TEST_F(GraspTest, ApproachStopsAtFirstContactAndBacksOff) {
+  const Object box = LoadObject(test::ConfigPath("objects/box.yaml"));
+  GraspOptions options;
+  const Isometry3d start = PalmDown(Vector3d(0.05, 0.0, 0.40));
+  const GraspResult r = ApproachAndGrasp(barrett, box, start, options);
+  ASSERT_EQ(r.status, GraspStatus::kOk);
+  // The palm moved straight down (its approach axis) and the open hand there is
+  // backoff away from the box.
+  EXPECT_TRUE(r.state.X_OP.linear().isApprox(start.linear()));
+  EXPECT_NEAR(r.state.X_OP.translation().x(), 0.05, 1e-12);
+  EXPECT_LT(r.state.X_OP.translation().z(), 0.40);
+  const HandState open = barrett.MakeState(r.state.X_OP);
+  EXPECT_NEAR(HandObjectDistance(barrett, open, box), options.approach_backoff, 1.5e-4);
+  // Pointing away from the object: nothing is hit.
+  const GraspResult away = ApproachAndGrasp(barrett, box, PalmDown(Vector3d(0, 0, -0.3)), options);
+  EXPECT_EQ(away.status, GraspStatus::kNoContact);
+}
+
+TEST_F(GraspTest, TwoThreadsGetTheSameAnswersAsOne) {
+  const Object box = LoadObject(test::ConfigPath("objects/box.yaml"));
+  std::vector<Isometry3d> poses;
+  for (int i = 0; i < 24; ++i) {
+    poses.push_back(PalmDown(Vector3d(-0.15 + 0.013 * i, 0.002 * (i % 5), 0.12 + 0.002 * i), 0.1 * i));
+  }
+  auto run = [&](std::vector<GraspResult>* out) {
+    for (const Isometry3d& X : poses) out->push_back(AutoGrasp(barrett, box, X));
+  };
+  std::vector<GraspResult> serial, a, b;
+  run(&serial);
+  std::thread ta(run, &a), tb(run, &b);
+  ta.join();
+  tb.join();
+  for (size_t i = 0; i < poses.size(); ++i) {
+    for (const std::vector<GraspResult>* other : {&a, &b}) {
+      ASSERT_EQ((*other)[i].status, serial[i].status);
+      EXPECT_EQ((*other)[i].state.joints, serial[i].state.joints);
+      ASSERT_EQ((*other)[i].contacts.size(), serial[i].contacts.size());
+      for (size_t c = 0; c < serial[i].contacts.size(); ++c) {
+        EXPECT_EQ((*other)[i].contacts[c].contact.position, serial[i].contacts[c].contact.position);
+      }
+    }
+  }
 }
 
 }  // namespace
