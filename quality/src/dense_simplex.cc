@@ -11,15 +11,22 @@ namespace internal {
 namespace {
 // Pricing switches from Dantzig to Bland's rule after this many iterations of one solve.
 constexpr int kBlandAfter = 50;
+// Warm solves refactor the basis from scratch after this many pivots.
+constexpr int kRefactorEvery = 100;
+// Ratios closer than this count as ties.
+constexpr double kTie = 1e-12;
 }  // namespace
 
 DenseSimplex::DenseSimplex(const Eigen::MatrixXd& A, const Eigen::VectorXd& c,
                            SimplexTolerances tolerances)
     : A_(A), c_(c), tol_(tolerances), m_(static_cast<int>(A.rows())),
       n_(static_cast<int>(A.cols())) {
-  T_.resize(m_, n_ + m_);
+  Binv_.resize(m_, m_);
+  art_sign_ = SmallVector::Ones(m_);
   x_.resize(m_);
   d_.resize(n_ + m_);
+  row_.resize(n_ + m_);
+  column_.resize(m_);
   basis_.assign(m_, 0);
 }
 
@@ -41,38 +48,60 @@ SimplexStatus DenseSimplex::Solve(const Eigen::VectorXd& b) {
   return ColdSolve(b);
 }
 
-void DenseSimplex::Pivot(int row, int col) {
-  const double inverse = 1.0 / T_(row, col);
-  T_.row(row) *= inverse;
-  x_(row) *= inverse;
-  T_(row, col) = 1.0;
-  for (int i = 0; i < m_; ++i) {
-    if (i == row) continue;
-    const double factor = T_(i, col);
-    if (factor == 0.0) continue;
-    T_.row(i) -= factor * T_.row(row);
-    x_(i) -= factor * x_(row);
-    T_(i, col) = 0.0;
+// row_ = e_r^T B^-1 [A | D].
+void DenseSimplex::ComputeRow(int row) {
+  row_.head(n_).noalias() = A_.transpose() * Binv_.row(row).transpose();
+  for (int i = 0; i < m_; ++i) row_(n_ + i) = Binv_(row, i) * art_sign_(i);
+}
+
+// column_ = B^-1 a_col.
+void DenseSimplex::ComputeColumn(int col) {
+  if (IsArtificial(col)) {
+    column_ = Binv_.col(col - n_) * art_sign_(col - n_);
+  } else {
+    column_.noalias() = Binv_ * A_.col(col);
   }
-  const double dj = d_(col);
-  if (dj != 0.0) d_ -= dj * T_.row(row).transpose();
+}
+
+// Pivot on (row, col); row_ must hold row @p row and column_ column @p col.
+void DenseSimplex::Pivot(int row, int col) {
+  const double pivot = column_(row);
+  const double dual_step = d_(col) / row_(col);
+  d_ -= dual_step * row_;
   d_(col) = 0.0;
+  const double primal_step = x_(row) / pivot;
+  x_ -= primal_step * column_;
+  x_(row) = primal_step;
+  Binv_.row(row) /= pivot;
+  for (int i = 0; i < m_; ++i) {
+    if (i != row && column_(i) != 0.0) Binv_.row(i) -= column_(i) * Binv_.row(row);
+  }
   basis_[row] = col;
   ++pivots_;
+  ++pivots_since_refactor_;
   ++iterations_;
 }
 
-void DenseSimplex::SetPhaseTwoCosts() {
-  d_.head(n_) = c_;
-  d_.tail(m_).setZero();
+// Reduced costs d = c - A^T y, y = B^-T c_B, for phase 1 (artificials cost 1) or 2.
+void DenseSimplex::ComputeReducedCosts(bool phase_one) {
+  SmallVector cost_basic(m_);
   for (int r = 0; r < m_; ++r) {
-    const double cb = Cost(basis_[r]);
-    if (cb != 0.0) d_ -= cb * T_.row(r).transpose();
+    const int j = basis_[r];
+    cost_basic(r) = IsArtificial(j) ? (phase_one ? 1.0 : 0.0) : (phase_one ? 0.0 : c_(j));
   }
+  const SmallVector y = Binv_.transpose() * cost_basic;
+  if (phase_one) {
+    d_.head(n_).noalias() = -(A_.transpose() * y);
+  } else {
+    d_.head(n_) = c_;
+    d_.head(n_).noalias() -= A_.transpose() * y;
+  }
+  for (int i = 0; i < m_; ++i) d_(n_ + i) = (phase_one ? 1.0 : 0.0) - art_sign_(i) * y(i);
+  for (int r = 0; r < m_; ++r) d_(basis_[r]) = 0.0;
 }
 
-// Primal simplex on the current tableau and reduced costs d_. Artificial columns may
-// enter only in phase 1 (allow_artificials).
+// Primal simplex from a primal feasible basis. Artificial columns may enter only in
+// phase 1 (allow_artificials).
 SimplexStatus DenseSimplex::PrimalIterate(bool allow_artificials) {
   const int limit = 50 * (n_ + m_) + 100;
   const int cols = allow_artificials ? n_ + m_ : n_;
@@ -88,15 +117,16 @@ SimplexStatus DenseSimplex::PrimalIterate(bool allow_artificials) {
       }
     }
     if (enter < 0) return SimplexStatus::kOptimal;
+    ComputeColumn(enter);
     int leave = -1;
     double best_ratio = std::numeric_limits<double>::infinity();
     for (int r = 0; r < m_; ++r) {
-      const double a = T_(r, enter);
+      const double a = column_(r);
       if (a <= tol_.pivot) continue;
       const double ratio = std::max(0.0, x_(r)) / a;
-      bool take = leave < 0 || ratio < best_ratio - 1e-12;
-      if (!take && ratio <= best_ratio + 1e-12) {
-        take = bland ? basis_[r] < basis_[leave] : a > T_(leave, enter);
+      bool take = leave < 0 || ratio < best_ratio - kTie;
+      if (!take && ratio <= best_ratio + kTie) {
+        take = bland ? basis_[r] < basis_[leave] : a > column_(leave);
       }
       if (take) {
         best_ratio = std::min(best_ratio, ratio);
@@ -104,94 +134,119 @@ SimplexStatus DenseSimplex::PrimalIterate(bool allow_artificials) {
       }
     }
     if (leave < 0) return SimplexStatus::kUnbounded;
+    ComputeRow(leave);
     Pivot(leave, enter);
   }
   return SimplexStatus::kIterationLimit;
 }
 
-// Dual simplex on a dual-feasible tableau (structural columns only may enter).
+// Dual simplex from a dual feasible basis (structural columns only may enter).
 SimplexStatus DenseSimplex::DualIterate() {
   const int limit = 50 * (n_ + m_) + 100;
   while (iterations_ < limit) {
     const bool bland = iterations_ >= kBlandAfter;
     int leave = -1;
-    double most_negative = -tol_.feasibility;
+    double best_score = 0.0;
     for (int r = 0; r < m_; ++r) {
       if (x_(r) >= -tol_.feasibility) continue;
       if (bland) {
         if (leave < 0 || basis_[r] < basis_[leave]) leave = r;
-      } else if (x_(r) < most_negative) {
-        most_negative = x_(r);
+        continue;
+      }
+      // Infeasibility scaled by the row norm of B^-1 (a cheap dual steepest edge).
+      const double score = x_(r) * x_(r) / (1e-12 + Binv_.row(r).squaredNorm());
+      if (score > best_score) {
+        best_score = score;
         leave = r;
       }
     }
     if (leave < 0) return SimplexStatus::kOptimal;
+    ComputeRow(leave);
     int enter = -1;
     double best_ratio = std::numeric_limits<double>::infinity();
     for (int j = 0; j < n_; ++j) {
-      const double a = T_(leave, j);
+      const double a = row_(j);
       if (a >= -tol_.pivot) continue;
       const double ratio = std::max(0.0, d_(j)) / -a;
-      if (enter < 0 || ratio < best_ratio - 1e-12 ||
-          (ratio <= best_ratio + 1e-12 && !bland && -a > -T_(leave, enter))) {
+      bool take = enter < 0 || ratio < best_ratio - kTie;
+      if (!take && !bland && ratio <= best_ratio + kTie) take = -a > -row_(enter);
+      if (take) {
         best_ratio = std::min(best_ratio, ratio);
         enter = j;
       }
     }
     if (enter < 0) return SimplexStatus::kInfeasible;
+    ComputeColumn(enter);
     Pivot(leave, enter);
   }
   return SimplexStatus::kIterationLimit;
 }
 
-// Recomputes T_, x_ and d_ from scratch for the current basis (removes drift).
+// Recomputes B^-1, x_B and the phase-2 reduced costs for the current basis.
 bool DenseSimplex::Refactor(const Eigen::VectorXd& b) {
-  Eigen::MatrixXd B(m_, m_);
+  SmallMatrix B(m_, m_);
   for (int r = 0; r < m_; ++r) {
-    if (IsArtificial(basis_[r])) {
-      B.col(r) = Eigen::VectorXd::Unit(m_, basis_[r] - n_);
+    const int j = basis_[r];
+    if (IsArtificial(j)) {
+      B.col(r) = SmallVector::Unit(m_, j - n_) * art_sign_(j - n_);
     } else {
-      B.col(r) = A_.col(basis_[r]);
+      B.col(r) = A_.col(j);
     }
   }
-  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(B);
-  const double det = std::abs(lu.determinant());
-  if (!(det > 1e-14)) return false;
-  T_.leftCols(n_) = lu.solve(A_);
-  T_.rightCols(m_) = lu.inverse();
-  x_ = lu.solve(b);
-  for (int r = 0; r < m_; ++r) {
-    T_.col(basis_[r]).setZero();
-    T_(r, basis_[r]) = 1.0;
-  }
-  SetPhaseTwoCosts();
-  for (int r = 0; r < m_; ++r) d_(basis_[r]) = 0.0;
+  const Eigen::PartialPivLU<SmallMatrix> lu(B);
+  if (!(std::abs(lu.determinant()) > 1e-14)) return false;
+  Binv_ = lu.inverse();
+  x_.noalias() = Binv_ * b;
+  ComputeReducedCosts(false);
+  pivots_since_refactor_ = 0;
   return true;
 }
 
-SimplexStatus DenseSimplex::WarmSolve(const Eigen::VectorXd& b) {
-  if (!Refactor(b)) return SimplexStatus::kIterationLimit;
-  for (int j = 0; j < n_; ++j) {
-    if (d_(j) < -tol_.optimality) return SimplexStatus::kIterationLimit;  // lost dual feasibility
+bool DenseSimplex::ResidualOk(const Eigen::VectorXd& b) const {
+  SmallVector residual = b;
+  for (int r = 0; r < m_; ++r) {
+    if (IsArtificial(basis_[r])) return false;
+    residual -= A_.col(basis_[r]) * x_(r);
   }
-  const SimplexStatus status = DualIterate();
-  if (status == SimplexStatus::kOptimal) Finish();
-  if (status == SimplexStatus::kInfeasible) warm_ = true;  // basis stays dual feasible
-  return status;
+  return residual.lpNorm<Eigen::Infinity>() <= 1e-10 * (1.0 + b.lpNorm<Eigen::Infinity>());
+}
+
+SimplexStatus DenseSimplex::WarmSolve(const Eigen::VectorXd& b) {
+  // Only b changed: the basis stays dual feasible and x_B = B^-1 b.
+  if (pivots_since_refactor_ >= kRefactorEvery) {
+    if (!Refactor(b)) return SimplexStatus::kIterationLimit;
+  } else {
+    x_.noalias() = Binv_ * b;
+  }
+  for (int round = 0; round < 2; ++round) {
+    const SimplexStatus status = DualIterate();
+    if (status != SimplexStatus::kOptimal) return status;  // kInfeasible: basis stays warm
+    if (ResidualOk(b)) {
+      Finish();
+      return SimplexStatus::kOptimal;
+    }
+    if (!Refactor(b)) return SimplexStatus::kIterationLimit;
+    for (int j = 0; j < n_; ++j) {
+      if (d_(j) < -tol_.optimality) return SimplexStatus::kIterationLimit;
+    }
+  }
+  return SimplexStatus::kIterationLimit;
 }
 
 // After phase 1: pivot basic artificials (at zero level) out for structural columns.
 bool DenseSimplex::DriveOutArtificials() {
   for (int r = 0; r < m_; ++r) {
     if (!IsArtificial(basis_[r])) continue;
+    ComputeRow(r);
     int best = -1;
     for (int j = 0; j < n_; ++j) {
-      if (std::abs(T_(r, j)) > tol_.pivot &&
-          (best < 0 || std::abs(T_(r, j)) > std::abs(T_(r, best)))) {
+      if (std::abs(row_(j)) > tol_.pivot &&
+          (best < 0 || std::abs(row_(j)) > std::abs(row_(best)))) {
         best = j;
       }
     }
     if (best < 0) return false;  // redundant row
+    ComputeColumn(best);
     Pivot(r, best);
   }
   return true;
@@ -199,19 +254,16 @@ bool DenseSimplex::DriveOutArtificials() {
 
 SimplexStatus DenseSimplex::ColdSolve(const Eigen::VectorXd& b) {
   warm_ = false;
-  T_.leftCols(n_) = A_;
-  T_.rightCols(m_).setIdentity();
-  x_ = b;
+  // Start from the artificial basis B = D = diag(sign b): x_B = |b| >= 0.
   for (int r = 0; r < m_; ++r) {
-    if (b(r) < 0.0) {
-      T_.row(r).head(n_) *= -1.0;
-      x_(r) = -b(r);
-    }
+    art_sign_(r) = b(r) < 0.0 ? -1.0 : 1.0;
     basis_[r] = n_ + r;
   }
+  Binv_ = art_sign_.asDiagonal();
+  x_ = b.cwiseAbs();
+  pivots_since_refactor_ = 0;
   // Phase 1: minimise the sum of artificials.
-  d_.head(n_) = -T_.leftCols(n_).colwise().sum().transpose();
-  d_.tail(m_).setZero();
+  ComputeReducedCosts(true);
   SimplexStatus status = PrimalIterate(true);
   if (status != SimplexStatus::kOptimal) return status;
   double infeasibility = 0.0;
@@ -221,29 +273,35 @@ SimplexStatus DenseSimplex::ColdSolve(const Eigen::VectorXd& b) {
   const double scale = 1.0 + b.lpNorm<Eigen::Infinity>();
   if (infeasibility > tol_.feasibility * scale) return SimplexStatus::kInfeasible;
   const bool full_rank = DriveOutArtificials();
-  // Phase 2 (basic artificials of redundant rows stay at zero: never re-enter).
-  SetPhaseTwoCosts();
-  for (int r = 0; r < m_; ++r) d_(basis_[r]) = 0.0;
+  // Phase 2 (basic artificials of redundant rows stay at zero: they never re-enter).
+  ComputeReducedCosts(false);
   status = PrimalIterate(false);
   if (status != SimplexStatus::kOptimal) return status;
-  if (full_rank && Refactor(b)) {
-    // Clean up drift: a few more primal pivots if the refactored tableau asks for them.
+  const bool refactored = full_rank && Refactor(b);
+  if (refactored) {
+    // Clean up drift: more primal pivots if the refactored basis asks for them.
     bool primal_ok = true;
     for (int r = 0; r < m_; ++r) primal_ok = primal_ok && x_(r) >= -tol_.feasibility;
     if (primal_ok) status = PrimalIterate(false);
   }
   if (status == SimplexStatus::kOptimal) {
     Finish();
-    warm_ = full_rank;
+    warm_ = warm_ && refactored;
   }
   return status;
 }
 
 void DenseSimplex::Finish() {
   objective_ = 0.0;
-  for (int r = 0; r < m_; ++r) objective_ += Cost(basis_[r]) * std::max(0.0, x_(r));
   warm_ = true;
-  for (int r = 0; r < m_; ++r) warm_ = warm_ && !IsArtificial(basis_[r]);
+  for (int r = 0; r < m_; ++r) {
+    const int j = basis_[r];
+    if (IsArtificial(j)) {
+      warm_ = false;
+    } else {
+      objective_ += c_(j) * std::max(0.0, x_(r));
+    }
+  }
 }
 
 }  // namespace internal

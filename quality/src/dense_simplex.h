@@ -19,14 +19,17 @@ struct SimplexTolerances {
 /// Outcome of one solve.
 enum class SimplexStatus { kOptimal, kInfeasible, kUnbounded, kIterationLimit };
 
-/// Dense tableau simplex. Solve(b) cold-starts with a two-phase primal simplex; a later
-/// Solve(b') on the same A, c warm-starts from the last optimal basis with the dual simplex
-/// (the basis stays dual feasible because only b changed). Dantzig pricing, switching to
-/// Bland's rule after a number of iterations so that degenerate problems cannot cycle.
+/// Revised simplex with an explicit basis inverse (m <= 8 rows). Solve(b) cold-starts with a
+/// two-phase primal simplex; a later Solve(b') on the same A, c warm-starts from the last
+/// optimal basis with the dual simplex (the basis stays dual feasible because only b
+/// changed). Pricing is Dantzig (primal) / scaled most-infeasible (dual), switching to
+/// Bland's rule after kBlandAfter iterations of a solve, so degenerate problems cannot cycle.
+/// The basis is refactored from scratch after every cold solve, every 100 warm pivots and
+/// whenever the residual |B x_B - b| of a result is too large.
 /// Not thread safe per object; use one object per thread (they are cheap).
 class DenseSimplex {
  public:
-  /// @pre A has at most a few rows; c.size() == A.cols().
+  /// @pre 1 <= A.rows() <= 8; c.size() == A.cols().
   DenseSimplex(const Eigen::MatrixXd& A, const Eigen::VectorXd& c,
                SimplexTolerances tolerances = {});
 
@@ -43,18 +46,21 @@ class DenseSimplex {
   int pivots() const { return pivots_; }
 
  private:
-  using Tableau = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 8>;
+  using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 8, 1>;
 
   SimplexStatus ColdSolve(const Eigen::VectorXd& b);
   SimplexStatus WarmSolve(const Eigen::VectorXd& b);
   bool Refactor(const Eigen::VectorXd& b);
-  void SetPhaseTwoCosts();
+  void ComputeReducedCosts(bool phase_one);
+  void ComputeRow(int row);
+  void ComputeColumn(int col);
   SimplexStatus PrimalIterate(bool allow_artificials);
   SimplexStatus DualIterate();
   bool DriveOutArtificials();
   void Pivot(int row, int col);
   bool IsArtificial(int col) const { return col >= n_; }
-  double Cost(int col) const { return IsArtificial(col) ? 0.0 : c_(col); }
+  bool ResidualOk(const Eigen::VectorXd& b) const;
   void Finish();
 
   Eigen::MatrixXd A_;
@@ -62,14 +68,18 @@ class DenseSimplex {
   SimplexTolerances tol_;
   int m_ = 0;
   int n_ = 0;
-  Tableau T_;             // m x (n + m): B^-1 [A | I].
-  Eigen::VectorXd x_;     // basic values B^-1 b.
-  Eigen::VectorXd d_;     // reduced costs, size n + m.
+  SmallMatrix Binv_;          // B^-1; artificial column i is art_sign_(i) e_i.
+  SmallVector art_sign_;
+  SmallVector x_;             // basic values B^-1 b.
+  Eigen::VectorXd d_;         // reduced costs, size n + m.
+  Eigen::VectorXd row_;       // row r of B^-1 [A | D], size n + m.
+  SmallVector column_;        // B^-1 a_j.
   std::vector<int> basis_;
-  bool warm_ = false;     // basis_ is an optimal, all-structural basis.
+  bool warm_ = false;         // basis_ is an optimal, all-structural, refactored basis.
   double objective_ = 0.0;
   int pivots_ = 0;
-  int iterations_ = 0;    // in the current solve.
+  int iterations_ = 0;        // in the current solve.
+  int pivots_since_refactor_ = 0;
 };
 
 }  // namespace internal

@@ -5,15 +5,16 @@ namespace cograsp {
 QualityReport EvaluateGrasp(const WrenchMatrix& wrenches, const std::vector<Task>& tasks) {
   QualityReport report;
   report.epsilon = ComputeEpsilon(wrenches);
-  for (const Task& task : tasks) {
+  const std::vector<double> rho = report.epsilon.force_closure
+                                      ? TaskRhoLp(wrenches, tasks)
+                                      : std::vector<double>(tasks.size(), 0.0);
+  for (std::size_t t = 0; t < tasks.size(); ++t) {
+    // Force closure by the hull decides; rho = 0 there only at the tolerance edge.
     TaskQuality quality;
-    if (report.epsilon.force_closure) {
-      quality = EvaluateTask(wrenches, task);
-    } else {
-      quality.rho = 0.0;
-      quality.signed_quality = -TaskDistancePlus(wrenches, task);
-    }
-    report.tasks.emplace_back(task.name, quality);
+    quality.rho = rho[t];
+    quality.signed_quality =
+        rho[t] > 0.0 ? rho[t] : -TaskDistancePlus(wrenches, tasks[t]);
+    report.tasks.emplace_back(tasks[t].name, quality);
   }
   return report;
 }

@@ -88,6 +88,19 @@ TEST(TaskRhoLp, MatchesClpAndHullOnRandomGrasps) {
   EXPECT_LT(closures, 24 * 6);
 }
 
+TEST(TaskRhoLp, ManyTasksAtOnceEqualsOneByOne) {
+  std::mt19937_64 rng(19);
+  const TaskLibrary tasks = Standard();
+  for (int trial = 0; trial < 8; ++trial) {
+    const WrenchMatrix w = RandomGraspWrenches(4 + trial, &rng);
+    const std::vector<double> together = TaskRhoLp(w, tasks);
+    ASSERT_EQ(together.size(), tasks.size());
+    for (std::size_t t = 0; t < tasks.size(); ++t) {
+      EXPECT_LT(RelativeDifference(together[t], TaskRhoLp(w, tasks[t])), 1e-10);
+    }
+  }
+}
+
 TEST(TaskRhoLp, CombinedTorquesAreHarder) {
   // Q(T1) and Q(T2) lie inside Q(T4), etc.: rho(T4) <= min(rho(T1), rho(T2)).
   std::mt19937_64 rng(23);

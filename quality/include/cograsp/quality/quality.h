@@ -35,6 +35,10 @@ EpsilonResult ComputeEpsilon(const WrenchMatrix& wrenches);
 /// rho_Q by the LP route: one ray-shooting LP per vertex of Q, rho = min_k t_k.
 double TaskRhoLp(const WrenchMatrix& wrenches, const Task& task);
 
+/// rho_Q for several tasks at once (LP route): each distinct vertex among the tasks is
+/// solved once (the background vertices are shared), in one warm-started sequence.
+std::vector<double> TaskRhoLp(const WrenchMatrix& wrenches, const std::vector<Task>& tasks);
+
 /// d_Q^+(0, co W) by LP: 0 when 0 is in co(W).
 double TaskDistancePlus(const WrenchMatrix& wrenches, const Task& task);
 

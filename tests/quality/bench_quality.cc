@@ -1,0 +1,149 @@
+/// @file Speed of the grasp-quality library on wrench sets of two-hand size
+/// (6, 10, 14 contacts x 8 edges): epsilon, rho for one task and for all six tasks,
+/// d+ (non-closure), and the full qhull hull under GraspIt!'s options as the baseline.
+/// Run: bench_quality --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "cograsp/quality/quality.h"
+#include "cograsp/quality/report.h"
+#include "hull.h"
+
+namespace cograsp {
+namespace {
+
+// Contacts on a sphere of radius 0.1 (inward normals tilted), mu 0.5, 8 edges; the first
+// force-closure set drawn from a fixed seed.
+WrenchMatrix SphereGrasp(int num_contacts) {
+  std::mt19937_64 rng(1000 + num_contacts);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  WrenchFrame frame;
+  frame.max_radius = 0.1;
+  while (true) {
+    std::vector<Contact> contacts;
+    for (int i = 0; i < num_contacts; ++i) {
+      Eigen::Vector3d p(gauss(rng), gauss(rng), gauss(rng));
+      p = 0.1 * p.normalized();
+      Eigen::Vector3d tilt(gauss(rng), gauss(rng), gauss(rng));
+      Contact c;
+      c.position = p;
+      c.normal = (-p.normalized() + 0.15 * tilt).normalized();
+      c.friction = 0.5;
+      contacts.push_back(c);
+    }
+    const WrenchMatrix w = PrimitiveWrenches(contacts, frame);
+    if (ComputeEpsilon(w).force_closure) return w;
+  }
+}
+
+// Two hands on a 0.25 x 0.1 x 0.1 box: contacts in pairs on the +-y faces (as finger pads
+// give), spread along x: a structured set with many coplanar wrenches.
+WrenchMatrix BoxGrasp(int num_contacts) {
+  WrenchFrame frame;
+  frame.max_radius = 0.1436;
+  std::vector<Contact> contacts;
+  for (int i = 0; i < num_contacts; ++i) {
+    Contact c;
+    const double side = i % 2 == 0 ? 1.0 : -1.0;
+    const double x = -0.11 + 0.22 * (i / 2) / std::max(1, num_contacts / 2 - 1);
+    c.position = Eigen::Vector3d(x, 0.05 * side, i % 4 < 2 ? 0.047 : 0.02);
+    c.normal = Eigen::Vector3d(0, -side, 0);
+    c.friction = 0.4;
+    contacts.push_back(c);
+  }
+  return PrimitiveWrenches(contacts, frame);
+}
+
+const TaskLibrary& Tasks() {
+  static const TaskLibrary tasks =
+      LoadTaskLibrary(std::string(COGRASP_SOURCE_DIR) + "/config/tasks.yaml");
+  return tasks;
+}
+
+WrenchMatrix SetFor(const benchmark::State& state) {
+  const int contacts = static_cast<int>(state.range(0));
+  return state.range(1) == 0 ? SphereGrasp(contacts) : BoxGrasp(contacts);
+}
+
+void BM_Epsilon(benchmark::State& state) {
+  const WrenchMatrix w = SetFor(state);
+  for (auto _ : state) benchmark::DoNotOptimize(ComputeEpsilon(w));
+}
+
+void BM_RhoOneTask(benchmark::State& state) {
+  const WrenchMatrix w = SetFor(state);
+  const Task& task = Tasks()[3];  // T4: 16 vertices, the largest standard task
+  for (auto _ : state) benchmark::DoNotOptimize(TaskRhoLp(w, task));
+}
+
+// All six tasks in one call: the 12 shared background vertices are solved once.
+void BM_RhoAllTasks(benchmark::State& state) {
+  const WrenchMatrix w = SetFor(state);
+  for (auto _ : state) benchmark::DoNotOptimize(TaskRhoLp(w, Tasks()));
+}
+
+// All six tasks, one call per task.
+void BM_RhoAllTasksSeparately(benchmark::State& state) {
+  const WrenchMatrix w = SetFor(state);
+  for (auto _ : state) {
+    for (const Task& task : Tasks()) benchmark::DoNotOptimize(TaskRhoLp(w, task));
+  }
+}
+
+void BM_EvaluateGraspAllTasks(benchmark::State& state) {
+  const WrenchMatrix w = SetFor(state);
+  for (auto _ : state) benchmark::DoNotOptimize(EvaluateGrasp(w, Tasks()));
+}
+
+void BM_DistancePlusNonClosure(benchmark::State& state) {
+  WrenchMatrix w = SetFor(state);
+  w.colwise() += Eigen::Matrix<double, 6, 1>::Constant(0.5);  // push 0 outside
+  for (auto _ : state) benchmark::DoNotOptimize(TaskDistancePlus(w, Tasks()[0]));
+}
+
+// Baseline: the full hull with GraspIt!'s options, facets collected.
+void BM_FullHullGraspIt(benchmark::State& state) {
+  const WrenchMatrix w = SetFor(state);
+  HullFacets facets;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(internal::RunQhull(w, "Qx QJ C-0.0001", &facets));
+  }
+  state.counters["facets"] = static_cast<double>(facets.offsets.size());
+}
+
+// Alternatives for the epsilon hull: qhull's default merging (what ComputeEpsilon tries
+// first), triangulated, and joggle only.
+void BM_HullOptions(benchmark::State& state, const char* options) {
+  const WrenchMatrix w = SetFor(state);
+  internal::HullRun run;
+  for (auto _ : state) benchmark::DoNotOptimize(run = internal::RunQhull(w, options, nullptr));
+  state.counters["ok"] = run.ok;
+  state.counters["facets"] = run.num_facets;
+}
+
+void Sizes(benchmark::internal::Benchmark* b) {
+  for (int kind : {0, 1}) {
+    for (int contacts : {6, 10, 14}) b->Args({contacts, kind});
+  }
+  b->ArgNames({"contacts", "box"})->Unit(benchmark::kMicrosecond);
+}
+
+BENCHMARK(BM_Epsilon)->Apply(Sizes);
+BENCHMARK(BM_RhoOneTask)->Apply(Sizes);
+BENCHMARK(BM_RhoAllTasks)->Apply(Sizes);
+BENCHMARK(BM_RhoAllTasksSeparately)->Apply(Sizes);
+BENCHMARK(BM_EvaluateGraspAllTasks)->Apply(Sizes);
+BENCHMARK(BM_DistancePlusNonClosure)->Apply(Sizes);
+BENCHMARK(BM_FullHullGraspIt)->Apply(Sizes);
+BENCHMARK_CAPTURE(BM_HullOptions, default_merge, "")->Apply(Sizes);
+BENCHMARK_CAPTURE(BM_HullOptions, Q0_no_merge, "Q0")->Apply(Sizes);
+BENCHMARK_CAPTURE(BM_HullOptions, QJ, "QJ")->Apply(Sizes);
+
+}  // namespace
+}  // namespace cograsp
+
+BENCHMARK_MAIN();
