@@ -147,3 +147,39 @@ TEST(Object, FlatClosedMeshHasNoVolume) {
 
 }  // namespace
 }  // namespace cograsp
+
+namespace cograsp {
+namespace {
+
+// The shipped aeroplane: closed, and its volume is the sum of its parts computed
+// independently from the generator's dimensions (octagonal frusta and prisms).
+TEST(Object, ShippedAeroplaneIsClosedWithTheDesignedVolume) {
+  const Object plane = LoadObject(test::ConfigPath("objects/aeroplane.yaml"));
+  EXPECT_EQ(plane.name(), "aeroplane");
+  // Octagon of circumradius r: area 2 sqrt(2) r^2. Frustum of similar sections:
+  // L/3 (A1 + A2 + sqrt(A1 A2)).
+  auto octagon = [](double r) { return 2 * std::sqrt(2.0) * r * r; };
+  auto frustum = [&](double l, double r1, double r2) {
+    return l / 3 * (octagon(r1) + octagon(r2) + std::sqrt(octagon(r1) * octagon(r2)));
+  };
+  const double fuselage = frustum(0.07, 0.012, 0.042) + frustum(0.07, 0.042, 0.055) +
+                          octagon(0.055) * 0.53 + frustum(0.13, 0.055, 0.025);
+  const double apothem = 0.055 * std::cos(M_PI / 8);
+  // A prism of constant thickness whose chord tapers linearly: thickness * trapezoid.
+  auto fin = [](double thick, double length, double root, double tip) {
+    return thick * length * (root + tip) / 2;
+  };
+  const double parts = 2 * fin(0.024, 0.40 - apothem, 0.15, 0.10) +
+                       2 * fin(0.016, 0.15 - apothem, 0.10, 0.06) +
+                       fin(0.016, 0.16 - apothem, 0.10, 0.05);
+  EXPECT_NEAR(plane.volume(), fuselage + parts, 1e-9);
+  EXPECT_NEAR(plane.aabb().half_extents.x(), 0.40, 1e-6);  // assimp reads floats
+  EXPECT_NEAR(plane.aabb().half_extents.z(), 0.40, 1e-6);
+  EXPECT_EQ(plane.primitives().size(), 8u);
+  // The centroid lies on the symmetry plane z = 0.
+  EXPECT_NEAR(plane.center().z(), 0.0, 1e-9);
+  EXPECT_GT(plane.max_radius(), 0.40);
+}
+
+}  // namespace
+}  // namespace cograsp
