@@ -1,0 +1,197 @@
+// The pair engine on real hypotheses (box, Barrett): bounds are upper bounds,
+// pruned searches equal brute force, and the observation model's statistics.
+#include <cmath>
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "cograsp/planning/engine.h"
+#include "cograsp/planning/observation.h"
+#include "cograsp/planning/preplanner.h"
+
+namespace cograsp {
+namespace {
+
+// Box + two Barrett hypothesis sets, generated once for the whole suite.
+class EngineTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    object_ = std::make_unique<Object>(LoadObject("config/objects/box.yaml"));
+    hand_ = std::make_unique<Hand>(LoadHand("config/hands/barrett_bh8_280.yaml"));
+    pool_ = std::make_unique<WorkerPool>(2);
+    task_ = std::make_unique<GraspMetric>(MakeMetric("T3", DefaultTaskLibraryPath()));
+    PreplannerSpec spec;
+    spec.kind = "trajectory";
+    spec.rings = 3;
+    spec.samples_per_ring = 8;
+    spec.rolls = 2;
+    const auto planner = MakePrePlanner(spec);
+    set_a_ = std::make_unique<HypothesisSet>(
+        GenerateHypotheses(*planner, *hand_, *object_, *task_, 24, 1, pool_.get()));
+    set_b_ = std::make_unique<HypothesisSet>(
+        GenerateHypotheses(*planner, *hand_, *object_, *task_, 24, 2, pool_.get()));
+    // Epsilon needs a hull per pair (milliseconds): its checks use the top 10.
+    small_a_ = std::make_unique<HypothesisSet>(Truncated(*set_a_, 10));
+    small_b_ = std::make_unique<HypothesisSet>(Truncated(*set_b_, 10));
+  }
+  static HypothesisSet Truncated(const HypothesisSet& set, std::size_t n) {
+    HypothesisSet t = set;
+    t.items.resize(n);
+    ComputeEnvelope(&t);
+    return t;
+  }
+  // The (a, b) sets a metric's checks run on.
+  static std::vector<const HypothesisSet*> SetsFor(const GraspMetric& metric) {
+    if (metric.is_epsilon()) return {small_a_.get(), small_b_.get()};
+    return {set_a_.get(), set_b_.get()};
+  }
+  static void TearDownTestSuite() {
+    set_a_.reset();
+    set_b_.reset();
+    small_a_.reset();
+    small_b_.reset();
+    task_.reset();
+    pool_.reset();
+    hand_.reset();
+    object_.reset();
+  }
+
+  static std::unique_ptr<Object> object_;
+  static std::unique_ptr<Hand> hand_;
+  static std::unique_ptr<WorkerPool> pool_;
+  static std::unique_ptr<GraspMetric> task_;
+  static std::unique_ptr<HypothesisSet> set_a_, set_b_, small_a_, small_b_;
+};
+
+std::unique_ptr<Object> EngineTest::object_;
+std::unique_ptr<Hand> EngineTest::hand_;
+std::unique_ptr<WorkerPool> EngineTest::pool_;
+std::unique_ptr<GraspMetric> EngineTest::task_;
+std::unique_ptr<HypothesisSet> EngineTest::set_a_, EngineTest::set_b_, EngineTest::small_a_,
+    EngineTest::small_b_;
+
+TEST_F(EngineTest, HypothesesAreRankedAndScored) {
+  ASSERT_EQ(set_a_->items.size(), 24u);
+  for (std::size_t k = 1; k < set_a_->items.size(); ++k) {
+    EXPECT_FALSE(RanksAbove(set_a_->items[k].single, set_a_->items[k - 1].single)) << k;
+  }
+  const Hypothesis& best = set_a_->items.front();
+  ASSERT_FALSE(best.contacts.empty());
+  // The cached single-hand quality is the metric of the cached wrenches.
+  EXPECT_DOUBLE_EQ(best.single.rho, task_->Evaluate(best.wrenches).rho);
+  EXPECT_EQ(best.wrenches.cols(), static_cast<int>(best.contacts.size()) * 8);
+}
+
+TEST_F(EngineTest, SupportBoundsAreUpperBounds) {
+  const GraspMetric epsilon;
+  for (const GraspMetric* metric : {static_cast<const GraspMetric*>(task_.get()), &epsilon}) {
+    TrueHandsOracle q(SetsFor(*metric), *metric, pool_.get());
+    std::vector<Tuple> all;
+    for (int i = 0; i < q.SlotSize(0); ++i) {
+      for (int j = 0; j < q.SlotSize(1); ++j) all.push_back({i, j});
+    }
+    const auto values = q.EvaluateBatch(all);
+    int closure = 0;
+    for (std::size_t k = 0; k < all.size(); ++k) {
+      EXPECT_GE(q.UpperBound(all[k]), values[k].rho - 1e-12) << metric->name();
+      EXPECT_GE(q.UpperBoundOfCompletions({all[k][0]}, 2), q.UpperBound(all[k]) - 1e-15);
+      closure += values[k].status == JointStatus::kOk;
+    }
+    EXPECT_GT(closure, 0) << metric->name();
+  }
+}
+
+TEST_F(EngineTest, PrunedGoEqualsBruteForce) {
+  const GraspMetric epsilon;
+  for (const GraspMetric* metric : {static_cast<const GraspMetric*>(task_.get()), &epsilon}) {
+    TrueHandsOracle brute(SetsFor(*metric), *metric, pool_.get());
+    TrueHandsOracle pruned(SetsFor(*metric), *metric, pool_.get());
+    const long n = brute.SlotSize(0) * brute.SlotSize(1);
+    SearchOptions off;
+    off.prune = false;
+    const TupleChoice a = ArgMaxTuple(brute, 2, off);
+    const TupleChoice b = ArgMaxTuple(pruned, 2);
+    EXPECT_EQ(a.tuple, b.tuple) << metric->name();
+    EXPECT_EQ(a.quality.rho, b.quality.rho) << metric->name();
+    EXPECT_EQ(brute.evaluated(), n);
+    EXPECT_LT(pruned.evaluated(), n) << metric->name();
+  }
+}
+
+TEST_F(EngineTest, OwnHandOracleIsSymmetricAndRejectsRepeats) {
+  OwnHandOracle q(set_a_.get(), {}, *task_, pool_.get());
+  EXPECT_EQ(q.Evaluate({0, 0}).status, JointStatus::kCollision);
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) EXPECT_EQ(q.Evaluate({i, j}).rho, q.Evaluate({j, i}).rho);
+  }
+  // One slot, no context: the single-hand quality.
+  EXPECT_DOUBLE_EQ(q.Evaluate({3}).rho, set_a_->items[3].single.rho);
+}
+
+TEST_F(EngineTest, PrunedExpectationsEqualBruteForce) {
+  for (FutureModel model : {FutureModel::kUniform, FutureModel::kGeometric}) {
+    OwnHandOracle brute(set_a_.get(), {}, *task_, pool_.get());
+    OwnHandOracle pruned(set_a_.get(), {}, *task_, pool_.get());
+    ExpectationOptions o;
+    o.model = model;
+    o.success_probability = 0.5;
+    o.search.prune = false;
+    const ExpectationChoice a = ChooseByExpectation(brute, 1, o);
+    o.search.prune = true;
+    const ExpectationChoice b = ChooseByExpectation(pruned, 1, o);
+    EXPECT_EQ(a.index, b.index);
+    EXPECT_DOUBLE_EQ(a.expected_quality, b.expected_quality);
+    EXPECT_LE(pruned.evaluated(), brute.evaluated());
+  }
+}
+
+TEST_F(EngineTest, ContextJoinsEveryEvaluation) {
+  // With hypothesis 0 as observed context, a 1-tuple {j} is the pair (0, j).
+  OwnHandOracle pair(set_a_.get(), {}, *task_, nullptr);
+  OwnHandOracle with_context(set_a_.get(), {&set_a_->items[0]}, *task_, nullptr);
+  for (int j = 1; j < 8; ++j) {
+    EXPECT_EQ(with_context.Evaluate({j}).rho, pair.Evaluate({0, j}).rho) << j;
+  }
+}
+
+TEST(Observation, ZeroNoiseIsTheTruth) {
+  ObservationSpec none;
+  none.sigma_position = 0.0;
+  none.sigma_rotation_deg = 0.0;
+  std::mt19937_64 rng(3);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  X.translation() = Eigen::Vector3d(0.1, -0.2, 0.3);
+  const Eigen::Isometry3d seen = SampleObservedPose(X, none, &rng);
+  EXPECT_TRUE(seen.isApprox(X, 1e-14));
+}
+
+TEST(Observation, NoiseHasTheStatedSpread) {
+  ObservationSpec noise;
+  noise.sigma_position = 0.005;
+  noise.sigma_rotation_deg = 2.0;
+  std::mt19937_64 rng = ObservationStream(42, 0, 1);
+  const int n = 20000;
+  double sum = 0, sum2 = 0, abs_angle = 0;
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Isometry3d seen = SampleObservedPose(Eigen::Isometry3d::Identity(), noise, &rng);
+    const double x = seen.translation().x();
+    sum += x;
+    sum2 += x * x;
+    abs_angle += Eigen::AngleAxisd(seen.rotation()).angle();
+  }
+  EXPECT_NEAR(sum / n, 0.0, 4 * 0.005 / std::sqrt(n));
+  EXPECT_NEAR(std::sqrt(sum2 / n), 0.005, 0.005 * 0.03);
+  // |N(0, s)| has mean s sqrt(2 / pi).
+  const double s = 2.0 * M_PI / 180.0;
+  EXPECT_NEAR(abs_angle / n, s * std::sqrt(2.0 / M_PI), s * 0.03);
+}
+
+TEST(Observation, StreamsDependOnObservedAndRecipient) {
+  EXPECT_EQ(ObservationStream(1, 0, 1)(), ObservationStream(1, 0, 1)());
+  EXPECT_NE(ObservationStream(1, 0, 1)(), ObservationStream(1, 0, 2)());
+  EXPECT_NE(ObservationStream(1, 0, 2)(), ObservationStream(1, 1, 2)());
+}
+
+}  // namespace
+}  // namespace cograsp
