@@ -1,1 +1,122 @@
-int main() { return 0; }
+/// @file cograsp-grasp: places a hand at a palm pose on an object, closes it
+/// (optionally after approaching along the palm axis), and prints the grasp and its
+/// quality as one JSON object. Bad arguments: a one-line error and exit code 2.
+///
+/// cograsp-grasp --object OBJECT --hand HAND --pose "x y z qw qx qy qz" [--approach]
+///               [--preshape NAME] [--task T3] [--tasks FILE] [--export scene.glb]
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cograsp/model/grasp.h"
+#include "cograsp/model/pose.h"
+#include "cograsp/model/scene_export.h"
+#include "cograsp/quality/report.h"
+#include "cograsp/quality/task.h"
+
+namespace {
+
+int Fail(const std::string& message) {
+  std::cerr << "cograsp-grasp: " << message << "\n";
+  return 2;
+}
+
+// Adding 0.0 turns -0.0 into 0.0 for tidier output.
+nlohmann::json Vector(const Eigen::Vector3d& v) { return {v.x() + 0.0, v.y() + 0.0, v.z() + 0.0}; }
+
+// The quality block: EvaluateGrasp when there are contacts; with none, the grasp is
+// not force closure and the signed quality is undefined (null).
+nlohmann::json QualityJson(const cograsp::GraspResult& grasp, const cograsp::Object& object,
+                           const std::vector<cograsp::Task>& tasks) {
+  if (!grasp.contacts.empty()) {
+    const cograsp::WrenchMatrix W = cograsp::PrimitiveWrenches(grasp.Contacts(), object.frame());
+    return cograsp::ToJson(cograsp::EvaluateGrasp(W, tasks));
+  }
+  nlohmann::json json = {{"force_closure", false}, {"epsilon", 0.0}};
+  json["tasks"] = nlohmann::json::object();
+  for (const cograsp::Task& task : tasks) json["tasks"][task.name] = {{"rho", 0.0}, {"signed", nullptr}};
+  return json;
+}
+
+nlohmann::json GraspJson(const cograsp::GraspResult& grasp, const cograsp::Hand& hand,
+                         const cograsp::Object& object, const std::vector<cograsp::Task>& tasks) {
+  nlohmann::json json;
+  json["status"] = cograsp::ToString(grasp.status);
+  json["joints"] = nlohmann::json::object();
+  for (size_t j = 0; j < hand.joints().size(); ++j) {
+    json["joints"][hand.joints()[j].name] = grasp.state.joints[j];
+  }
+  const Eigen::Vector4d q = cograsp::QuaternionWxyz(grasp.state.X_OP);
+  json["palm_pose"] = {{"position", Vector(grasp.state.X_OP.translation())},
+                       {"orientation", {q[0], q[1], q[2], q[3]}}};
+  json["contacts"] = nlohmann::json::array();
+  for (const cograsp::HandContact& c : grasp.contacts) {
+    json["contacts"].push_back({{"link", c.link},
+                                {"position", Vector(c.contact.position)},
+                                {"normal", Vector(c.contact.normal)}});
+  }
+  json["quality"] = QualityJson(grasp, object, tasks);
+  return json;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Close a hand on an object at a palm pose and print the grasp as JSON.",
+               "cograsp-grasp"};
+  std::string object_path, hand_path, pose_text, task_name, tasks_path, export_path, preshape;
+  bool approach = false;
+  app.add_option("--object", object_path, "object YAML or bare mesh file")->required();
+  app.add_option("--hand", hand_path, "hand YAML")->required();
+  app.add_option("--pose", pose_text, "palm pose in the object frame: \"x y z qw qx qy qz\"")
+      ->required();
+  app.add_flag("--approach", approach, "move along the approach axis to contact first");
+  app.add_option("--preshape", preshape, "starting preshape of the hand (default: open)");
+  app.add_option("--task", task_name, "report only this task (default: every task)");
+  app.add_option("--tasks", tasks_path, "task library (default: $COGRASP_TASKS or config/tasks.yaml)");
+  app.add_option("--export", export_path, "also write the scene as glTF binary (.glb)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return Fail(e.what());
+  }
+  Eigen::Isometry3d X_OP;
+  try {
+    X_OP = cograsp::ParsePoseString(pose_text);
+  } catch (const std::invalid_argument& e) {
+    return Fail(std::string("--pose: ") + e.what());
+  }
+  try {
+    const cograsp::Object object = cograsp::LoadObject(object_path);
+    const cograsp::Hand hand = cograsp::LoadHand(hand_path);
+    if (!preshape.empty()) hand.PreshapeDofs(preshape);  // throws for an unknown preshape
+    const cograsp::TaskLibrary library = cograsp::LoadTaskLibrary(
+        tasks_path.empty() ? cograsp::DefaultTaskLibraryPath() : tasks_path);
+    std::vector<cograsp::Task> tasks;
+    if (task_name.empty()) {
+      tasks = library;
+    } else {
+      tasks.push_back(cograsp::FindTask(library, task_name));
+    }
+    cograsp::GraspOptions options;
+    options.preshape = preshape;
+    const cograsp::GraspResult grasp = approach
+        ? cograsp::ApproachAndGrasp(hand, object, X_OP, options)
+        : cograsp::AutoGrasp(hand, object, X_OP, options);
+    if (!export_path.empty()) {
+      cograsp::ExportSceneGlb(export_path, object, {cograsp::SceneHand{&hand, grasp.state, {0.2, 0.4, 0.9, 1.0}, ""}});
+    }
+    std::cout << GraspJson(grasp, hand, object, tasks).dump(2) << "\n";
+  } catch (const std::out_of_range& e) {
+    return Fail(e.what());
+  } catch (const std::exception& e) {
+    return Fail(e.what());
+  }
+  return 0;
+}
