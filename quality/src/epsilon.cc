@@ -1,4 +1,5 @@
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -101,10 +102,12 @@ HullRun RobustHull(const WrenchMatrix& wrenches, HullFacets* facets) {
 
 }  // namespace internal
 
-EpsilonResult ComputeEpsilon(const WrenchMatrix& wrenches) {
+namespace internal {
+
+EpsilonResult EpsilonByFullHull(const WrenchMatrix& wrenches) {
   EpsilonResult result;
-  if (internal::WrenchRank(wrenches) < 6 || wrenches.cols() < 7) return result;
-  const internal::HullRun run = internal::RobustHull(wrenches, nullptr);
+  if (WrenchRank(wrenches) < 6 || wrenches.cols() < 7) return result;
+  const HullRun run = RobustHull(wrenches, nullptr);
   if (!run.ok) {
     throw std::runtime_error("ComputeEpsilon: qhull failed on a full-rank wrench set (exit " +
                              std::to_string(run.exit_code) + ")");
@@ -115,6 +118,105 @@ EpsilonResult ComputeEpsilon(const WrenchMatrix& wrenches) {
     result.epsilon = run.min_offset;
   }
   return result;
+}
+
+namespace {
+
+// Unit directions +-e_i and the 64 diagonals (+-1, ..., +-1)/sqrt(6): their extreme
+// wrenches seed the active set.
+const Eigen::Matrix<double, 6, Eigen::Dynamic>& SeedDirections() {
+  static const Eigen::Matrix<double, 6, Eigen::Dynamic> directions = [] {
+    Eigen::Matrix<double, 6, Eigen::Dynamic> d(6, 12 + 64);
+    d.setZero();
+    for (int i = 0; i < 6; ++i) {
+      d(i, 2 * i) = 1.0;
+      d(i, 2 * i + 1) = -1.0;
+    }
+    for (int s = 0; s < 64; ++s) {
+      for (int i = 0; i < 6; ++i) d(i, 12 + s) = ((s >> i) & 1 ? -1.0 : 1.0) / std::sqrt(6.0);
+    }
+    return d;
+  }();
+  return directions;
+}
+
+WrenchMatrix Columns(const WrenchMatrix& wrenches, const std::vector<int>& indices) {
+  WrenchMatrix subset(6, static_cast<Eigen::Index>(indices.size()));
+  for (std::size_t k = 0; k < indices.size(); ++k) subset.col(k) = wrenches.col(indices[k]);
+  return subset;
+}
+
+// Facets checked against all of W per round (each adds its worst violator).
+constexpr int kFacetsCheckedPerRound = 24;
+
+}  // namespace
+
+// Active-set epsilon: the hull of a subset S of W. Its nearest facet (offset b, normal u)
+// gives eps(W) >= eps(S) = b (co S is inside co W); if no wrench of W lies beyond that facet,
+// h_W(u) = b is also an upper bound, so eps(W) = b exactly. Otherwise the violators join S.
+// The same test with b <= 0 proves that 0 is not strictly inside co(W).
+EpsilonResult EpsilonByActiveSet(const WrenchMatrix& wrenches) {
+  EpsilonResult result;
+  const int n = static_cast<int>(wrenches.cols());
+  if (n < 7 || WrenchRank(wrenches) < 6) return result;
+  const double scale = wrenches.colwise().norm().maxCoeff();
+  const double violation_tol = 1e-10 * scale;
+  std::vector<bool> in_set(n, false);
+  std::vector<int> subset;
+  auto add = [&](Eigen::Index i) {
+    if (!in_set[i]) {
+      in_set[i] = true;
+      subset.push_back(static_cast<int>(i));
+    }
+  };
+  // Seeds: the extreme wrenches along +-e_i, and along the diagonals too if those few
+  // do not span R^6.
+  const Eigen::MatrixXd seeds = SeedDirections().transpose() * wrenches;
+  for (Eigen::Index d = 0; d < seeds.rows(); ++d) {
+    if (d == 12 && subset.size() >= 7 && WrenchRank(Columns(wrenches, subset)) == 6) break;
+    Eigen::Index best = 0;
+    seeds.row(d).maxCoeff(&best);
+    add(best);
+  }
+  HullFacets facets;
+  while (static_cast<int>(subset.size()) < n) {
+    const WrenchMatrix S = Columns(wrenches, subset);
+    if (S.cols() < 7 || WrenchRank(S) < 6) return EpsilonByFullHull(wrenches);
+    const HullRun run = RobustHull(S, &facets);
+    if (!run.ok) return EpsilonByFullHull(wrenches);
+    std::vector<int> order(facets.offsets.size());
+    for (std::size_t j = 0; j < order.size(); ++j) order[j] = static_cast<int>(j);
+    const int checked = std::min<int>(kFacetsCheckedPerRound, static_cast<int>(order.size()));
+    std::partial_sort(order.begin(), order.begin() + checked, order.end(),
+                      [&](int a, int b) { return facets.offsets(a) < facets.offsets(b); });
+    bool nearest_supports_w = false;
+    for (int c = 0; c < checked; ++c) {
+      const int j = order[c];
+      const Eigen::VectorXd reach = wrenches.transpose() * facets.normals.col(j);
+      Eigen::Index worst = 0;
+      const double h = reach.maxCoeff(&worst);
+      if (h <= facets.offsets(j) + violation_tol) {
+        if (c == 0) nearest_supports_w = true;
+        continue;
+      }
+      add(worst);
+    }
+    if (nearest_supports_w) {
+      const double b = facets.offsets(order[0]);
+      if (b > kClosureTolerance * scale) {
+        result.force_closure = true;
+        result.epsilon = b;
+      }
+      return result;
+    }
+  }
+  return EpsilonByFullHull(wrenches);  // S grew to all of W
+}
+
+}  // namespace internal
+
+EpsilonResult ComputeEpsilon(const WrenchMatrix& wrenches) {
+  return internal::EpsilonByActiveSet(wrenches);
 }
 
 HullFacets ComputeHullFacets(const WrenchMatrix& wrenches) {

@@ -20,6 +20,13 @@ struct HullRun {
 /// into @p facets when it is not null. Thread safe; never throws for qhull errors.
 HullRun RunQhull(const WrenchMatrix& wrenches, const char* options, HullFacets* facets);
 
+/// Epsilon from the full hull of W (the reference route).
+EpsilonResult EpsilonByFullHull(const WrenchMatrix& wrenches);
+
+/// Epsilon by an active set of hulls of subsets of W, exact (see epsilon.cc); the route
+/// of ComputeEpsilon.
+EpsilonResult EpsilonByActiveSet(const WrenchMatrix& wrenches);
+
 /// Numerical rank of W with relative tolerance (singular values of W W^T).
 int WrenchRank(const WrenchMatrix& wrenches);
 

@@ -74,6 +74,12 @@ void BM_Epsilon(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(ComputeEpsilon(w));
 }
 
+// Epsilon from the full hull (qhull default merging, joggle on error): the reference route.
+void BM_EpsilonFullHull(benchmark::State& state) {
+  const WrenchMatrix w = SetFor(state);
+  for (auto _ : state) benchmark::DoNotOptimize(internal::EpsilonByFullHull(w));
+}
+
 void BM_RhoOneTask(benchmark::State& state) {
   const WrenchMatrix w = SetFor(state);
   const Task& task = Tasks()[3];  // T4: 16 vertices, the largest standard task
@@ -133,6 +139,7 @@ void Sizes(benchmark::internal::Benchmark* b) {
 }
 
 BENCHMARK(BM_Epsilon)->Apply(Sizes);
+BENCHMARK(BM_EpsilonFullHull)->Apply(Sizes);
 BENCHMARK(BM_RhoOneTask)->Apply(Sizes);
 BENCHMARK(BM_RhoAllTasks)->Apply(Sizes);
 BENCHMARK(BM_RhoAllTasksSeparately)->Apply(Sizes);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "cograsp/quality/quality.h"
+#include "hull.h"
 #include "quality_test_util.h"
 
 namespace cograsp {
@@ -90,6 +91,18 @@ TEST(ComputeEpsilon, MatchesBruteForceFacetEnumeration) {
 // An independent certificate by Clp: the ball of radius epsilon lies inside co(W) iff the
 // ray-shooting LP along every direction u reaches at least epsilon; it is tight along the
 // normal of the nearest facet.
+TEST(ComputeEpsilon, ActiveSetEqualsFullHull) {
+  // ComputeEpsilon works on hulls of growing subsets; the full hull is the reference.
+  std::mt19937_64 rng(13);
+  for (int trial = 0; trial < 12; ++trial) {
+    const WrenchMatrix w = RandomGraspWrenches(3 + trial, &rng);
+    const EpsilonResult active = ComputeEpsilon(w);
+    const EpsilonResult full = internal::EpsilonByFullHull(w);
+    EXPECT_EQ(active.force_closure, full.force_closure) << trial;
+    EXPECT_NEAR(active.epsilon, full.epsilon, 1e-9 * std::max(1e-3, full.epsilon)) << trial;
+  }
+}
+
 TEST(ComputeEpsilon, BallCertificateByClpOnRandomGrasps) {
   std::mt19937_64 rng(11);
   std::normal_distribution<double> gauss(0.0, 1.0);
