@@ -13,7 +13,7 @@ ObservedGrasp ObserveExecutedGrasp(const TrialSpec& trial, const Object& object,
   ObservedGrasp seen;
   seen.observed_agent = observed;
   seen.recipient_agent = recipient;
-  seen.X_OP = SampleObservedPose(executed.state.X_OP, trial.observation, &rng);
+  seen.pose = ToPoseVector(SampleObservedPose(executed.state.X_OP, trial.observation, &rng));
   if (trial.observation.model == ObservationModel::kContacts) {
     seen.contacts = SampleObservedContacts(executed.contacts, object, trial.observation, &rng);
   }
@@ -52,7 +52,7 @@ void AgentPlanner::AddObservation(const ObservedGrasp& seen) {
   if (seen.observed_agent < 0 || seen.observed_agent >= index_) {
     throw std::invalid_argument("AgentPlanner: observation of an agent that is not earlier");
   }
-  Hypothesis h = GraspAtObservedPose(hand_, object_, seen.X_OP, metric_);
+  Hypothesis h = GraspAtObservedPose(hand_, object_, FromPoseVector(seen.pose), metric_);
   if (trial_.observation.model == ObservationModel::kContacts) {
     std::vector<std::string> links(seen.contacts.size(), "observed");
     h = MakeHypothesis(hand_, object_, h.state, seen.contacts, links, metric_);

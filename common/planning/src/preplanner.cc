@@ -18,15 +18,14 @@ constexpr double kStartMargin = 0.01;
 // How far back from an observed pose that starts in collision the hand retreats.
 constexpr double kObservedBackOff = 0.05;
 
-// A closed hand as a hypothesis (no contacts when the grasp failed).
+// A closed hand as a hypothesis at its canonical pose (no contacts when the
+// grasp failed), exactly as a receiver of its pose and joints rebuilds it.
 Hypothesis ToHypothesis(const Hand& hand, const Object& object, const GraspResult& g,
                         const GraspMetric& metric) {
   if (g.status != GraspStatus::kOk) {
     return MakeHypothesis(hand, object, g.state, {}, {}, metric);
   }
-  std::vector<std::string> links;
-  for (const HandContact& c : g.contacts) links.push_back(c.link);
-  return MakeHypothesis(hand, object, g.state, g.Contacts(), std::move(links), metric);
+  return RebuildHypothesis(hand, object, ToPoseVector(g.state.X_OP), g.state.joints, metric);
 }
 
 }  // namespace
@@ -100,9 +99,9 @@ HypothesisSet GenerateHypotheses(const PrePlanner& planner, const Hand& hand,
     GraspOptions options;
     options.preshape = c.preshape;
     const GraspResult g = ApproachAndGrasp(hand, object, c.X_OP_start, options);
-    touched[static_cast<std::size_t>(k)] = g.status == GraspStatus::kOk && !g.contacts.empty();
-    if (touched[static_cast<std::size_t>(k)]) {
+    if (g.status == GraspStatus::kOk && !g.contacts.empty()) {
       grasps[static_cast<std::size_t>(k)] = ToHypothesis(hand, object, g, metric);
+      touched[static_cast<std::size_t>(k)] = !grasps[static_cast<std::size_t>(k)].contacts.empty();
     }
     const int d = ++done;
     if (progress && (d % 64 == 0 || d == n)) {

@@ -24,7 +24,7 @@ namespace cograsp {
 struct ObservedGrasp {
   int observed_agent = -1;   ///< turn index of the agent observed.
   int recipient_agent = -1;  ///< turn index of the agent it is for.
-  Eigen::Isometry3d X_OP = Eigen::Isometry3d::Identity();  ///< observed palm pose.
+  PoseVector pose = PoseVector::Zero();  ///< observed palm pose, as messages carry it.
   std::vector<Contact> contacts;  ///< contacts model only: noisy contacts on the surface.
 };
 

@@ -15,8 +15,20 @@
 
 namespace cograsp {
 
+/// A pose as the 7 doubles messages carry: [x, y, z, qw, qx, qy, qz], qw >= 0.
+using PoseVector = Eigen::Matrix<double, 7, 1>;
+
+/// The 7 numbers of a pose.
+PoseVector ToPoseVector(const Eigen::Isometry3d& X);
+
+/// The pose of 7 numbers (quaternion normalised). Every process rebuilds poses
+/// with this one function, so that a pose sent as a PoseVector is the same
+/// matrix, to the last bit, on both sides.
+Eigen::Isometry3d FromPoseVector(const PoseVector& v);
+
 /// One grasp of one hand on the object.
 struct Hypothesis {
+  PoseVector pose;                         ///< the palm pose as sent; state.X_OP is built from it.
   HandState state;                         ///< palm pose X_OP and joint values after closing.
   std::vector<Contact> contacts;           ///< on the object surface, inward normals.
   std::vector<std::string> contact_links;  ///< the link of each contact.
@@ -27,11 +39,19 @@ struct Hypothesis {
   Eigen::Vector3d reach_center = Eigen::Vector3d::Zero();  ///< palm origin (object frame).
 };
 
-/// Builds a hypothesis from a closed hand: wrenches in the object's frame with
-/// the object's friction if it has one, else the hand's. Computes epsilon too.
+/// Builds a hypothesis from explicit contacts: wrenches in the object's frame
+/// with the object's friction if it has one, else the hand's; epsilon too.
+/// The palm pose is made canonical (FromPoseVector(ToPoseVector(X_OP))).
 Hypothesis MakeHypothesis(const Hand& hand, const Object& object, const HandState& state,
                           std::vector<Contact> contacts, std::vector<std::string> links,
                           const GraspMetric& metric);
+
+/// Builds the hypothesis of a closed hand at a canonical pose: contacts from
+/// FindContacts at (FromPoseVector(pose), joints). The agent after closing and
+/// the referee from a Hypotheses message both call this, so both hold the very
+/// same contacts.
+Hypothesis RebuildHypothesis(const Hand& hand, const Object& object, const PoseVector& pose,
+                             const Eigen::VectorXd& joints, const GraspMetric& metric);
 
 /// The hypotheses of one agent, with its hand.
 struct HypothesisSet {
