@@ -75,9 +75,11 @@ int main(int argc, char** argv) {
   nlohmann::json json;
   try {
     json = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    std::string what = e.what();
-    return Fail(source + ": invalid JSON: " + what.substr(what.find(' ') + 1));
+  } catch (const nlohmann::json::exception& e) {
+    // e.g. "[json.exception.parse_error.101] parse error at line 1, column 3: ..." or a
+    // number overflow ("1e400" is no double): drop the exception tag.
+    const std::string what = e.what();
+    return Fail(source + ": invalid JSON: " + what.substr(what.find(']') + 2));
   }
   const std::string tasks_file =
       args.tasks_file.empty() ? cograsp::DefaultTaskLibraryPath() : args.tasks_file;
@@ -88,6 +90,8 @@ int main(int argc, char** argv) {
     return Fail(source + ": " + e.what());
   } catch (const std::runtime_error& e) {
     return Fail(e.what());  // the tasks file's own "FILE: field: problem"
+  } catch (const std::exception& e) {
+    return Fail(source + ": " + e.what());
   }
   try {
     const cograsp::WrenchMatrix wrenches = cograsp::PrimitiveWrenches(input.contacts, input.frame);
