@@ -1,10 +1,11 @@
 # cograsp_dds: DDS plumbing (participants, typed writers/readers, QoS, shutdown).
-# Depends on the generated messages and Fast DDS only; never on planning code.
+# Depends on the generated messages, Fast DDS and Eigen only; never on planning code.
 add_library(cograsp_dds
   src/participant.cc
   src/endpoint.cc
   src/qos.cc
-  src/shutdown.cc)
+  src/shutdown.cc
+  src/pose.cc)
 target_include_directories(cograsp_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(cograsp_dds PUBLIC cograsp_messages fastrtps fastcdr Threads::Threads)
+target_link_libraries(cograsp_dds PUBLIC cograsp_messages fastrtps fastcdr Eigen3::Eigen Threads::Threads)
 cograsp_warnings(cograsp_dds)

@@ -10,6 +10,7 @@ cograsp_warnings(dds_test_peer)
 
 cograsp_gtest(test_dds_messages SOURCES test_dds_messages.cc LIBS cograsp_dds)
 cograsp_gtest(test_dds_shutdown SOURCES test_dds_shutdown.cc LIBS cograsp_dds)
+cograsp_gtest(test_dds_pose SOURCES test_dds_pose.cc LIBS cograsp_dds)
 
 foreach(name test_dds_pubsub test_dds_liveliness test_dds_udp test_dds_profiles)
   cograsp_gtest(${name} SOURCES ${name}.cc peer_process.cc LIBS cograsp_dds LABELS integration)

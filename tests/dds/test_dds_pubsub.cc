@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <memory>
 #include <set>
 #include <string>
 #include <thread>
@@ -205,6 +206,26 @@ TEST(DdsPubSub, DeletedWriterIsReportedAsUnmatched) {
   ASSERT_TRUE(lost->last_sample.has_value());
   EXPECT_EQ(lost->last_sample->agent_id(), "a7");
   EXPECT_EQ(reader.liveliness_lost_count(), 0u);
+}
+
+TEST(DdsPubSub, EndpointsKeepTheirParticipantAlive) {
+  // The Participant objects go first; the endpoints must still work and then
+  // delete everything cleanly (no dangling entity).
+  auto publisher_side = std::make_unique<Participant>(OnDomain(159));
+  auto subscriber_side = std::make_unique<Participant>(OnDomain(159));
+  auto writer = std::make_unique<Writer<msg::TrialResult>>(*publisher_side, ResultQos());
+  auto reader = std::make_unique<Reader<msg::TrialResult>>(*subscriber_side, ResultQos());
+  publisher_side.reset();
+  subscriber_side.reset();
+  msg::TrialResult result;
+  result.trial_id("orphan");
+  result.percent_from_go(12.5);
+  ASSERT_TRUE(writer->Write(result));
+  auto received = reader->Take(kWait);
+  ASSERT_TRUE(received.has_value());
+  EXPECT_DOUBLE_EQ(received->percent_from_go(), 12.5);
+  writer.reset();
+  reader.reset();
 }
 
 TEST(DdsPubSub, ParticipantRejectsBadDomainAndTopicTypeClash) {
