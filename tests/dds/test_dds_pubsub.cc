@@ -1,5 +1,5 @@
 // Writers and readers on real DDS participants in one process (default
-// transport). Each test uses its own domain id (150..159).
+// transport). Each test uses its own domain id (150..159, 175).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -206,6 +206,23 @@ TEST(DdsPubSub, DeletedWriterIsReportedAsUnmatched) {
   ASSERT_TRUE(lost->last_sample.has_value());
   EXPECT_EQ(lost->last_sample->agent_id(), "a7");
   EXPECT_EQ(reader.liveliness_lost_count(), 0u);
+}
+
+TEST(DdsPubSub, LongerOfferedLeaseIsReportedIncompatible) {
+  // A writer may only offer a lease <= the lease the reader requests.
+  Participant referee(OnDomain(175));
+  Participant agent(OnDomain(175));
+  Reader<msg::AgentStatus> reader(referee, "rt/cograsp/lease_clash", StatusQos(1000ms));
+  Writer<msg::AgentStatus> writer(agent, "rt/cograsp/lease_clash", StatusQos(3000ms));
+  const auto deadline = std::chrono::steady_clock::now() + kWait;
+  while (reader.incompatible_writers() == 0 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(10ms);
+  }
+  EXPECT_GE(reader.incompatible_writers(), 1u);
+  EXPECT_EQ(reader.matched_writers(), 0u);
+  // The compatible way round matches.
+  Writer<msg::AgentStatus> shorter(agent, "rt/cograsp/lease_clash", StatusQos(500ms));
+  EXPECT_TRUE(reader.WaitForWriters(1, kWait));
 }
 
 TEST(DdsPubSub, EndpointsKeepTheirParticipantAlive) {

@@ -115,7 +115,8 @@ ReaderEndpoint::ReaderEndpoint(std::shared_ptr<ParticipantCore> core, const std:
       callbacks_(std::move(callbacks)) {
   fdds::Topic* topic = core_->AcquireTopic(topic_name_, type);
   fdds::StatusMask mask = fdds::StatusMask::data_available();
-  mask << fdds::StatusMask::subscription_matched() << fdds::StatusMask::liveliness_changed();
+  mask << fdds::StatusMask::subscription_matched() << fdds::StatusMask::liveliness_changed()
+       << fdds::StatusMask::requested_incompatible_qos();
   reader_ = core_->subscriber()->create_datareader(topic, MakeReaderQos(*core_, qos), this, mask);
   if (reader_ == nullptr) {
     core_->ReleaseTopic(topic_name_);
@@ -138,6 +139,20 @@ std::size_t ReaderEndpoint::matched_writers() const {
 bool ReaderEndpoint::WaitForWriters(std::size_t count, std::chrono::milliseconds timeout) const {
   std::unique_lock<std::mutex> lock(wait_state_->mutex);
   return WaitUntil(*wait_state_, lock, *core_, timeout, [&] { return matched_writers_ >= count; });
+}
+
+std::size_t ReaderEndpoint::incompatible_writers() const {
+  std::lock_guard<std::mutex> lock(wait_state_->mutex);
+  return incompatible_writers_;
+}
+
+void ReaderEndpoint::on_requested_incompatible_qos(
+    fdds::DataReader* /*reader*/, const fdds::RequestedIncompatibleQosStatus& status) {
+  {
+    std::lock_guard<std::mutex> lock(wait_state_->mutex);
+    incompatible_writers_ = static_cast<std::size_t>(status.total_count);
+  }
+  wait_state_->changed.notify_all();
 }
 
 void ReaderEndpoint::on_data_available(fdds::DataReader* reader) {

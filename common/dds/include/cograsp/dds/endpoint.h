@@ -135,6 +135,9 @@ class ReaderEndpoint : private eprosima::fastdds::dds::DataReaderListener {
   std::size_t matched_writers() const;
   /// Waits until at least `count` writers are matched; false on time-out or interrupt.
   bool WaitForWriters(std::size_t count, std::chrono::milliseconds timeout) const;
+  /// Number of times a writer on the topic offered QoS this reader cannot
+  /// accept (e.g. a longer liveliness lease than requested): no match, no data.
+  std::size_t incompatible_writers() const;
   /// Mutex and condition variable guarding the typed reader's state.
   WaitState& wait_state() const { return *wait_state_; }
   /// The participant core.
@@ -150,12 +153,16 @@ class ReaderEndpoint : private eprosima::fastdds::dds::DataReaderListener {
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
   void on_liveliness_changed(eprosima::fastdds::dds::DataReader* reader,
                              const eprosima::fastdds::dds::LivelinessChangedStatus& status) override;
+  void on_requested_incompatible_qos(
+      eprosima::fastdds::dds::DataReader* reader,
+      const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& status) override;
 
   std::shared_ptr<ParticipantCore> core_;
   std::string topic_name_;
   std::shared_ptr<WaitState> wait_state_;
   ReaderCallbacks callbacks_;
-  std::size_t matched_writers_ = 0;  // guarded by wait_state_->mutex
+  std::size_t matched_writers_ = 0;       // guarded by wait_state_->mutex
+  std::size_t incompatible_writers_ = 0;  // guarded by wait_state_->mutex
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
 };
 

@@ -131,6 +131,10 @@ class Reader {
   [[nodiscard]] bool WaitForWriters(std::size_t count, std::chrono::milliseconds timeout) const {
     return endpoint_.WaitForWriters(count, timeout);
   }
+  /// Number of times a writer offered QoS this reader cannot accept (e.g. a
+  /// status writer with a longer lease than this reader requests): such a
+  /// writer never matches, so check this when a wait for writers times out.
+  std::size_t incompatible_writers() const { return endpoint_.incompatible_writers(); }
   /// Topic name.
   const std::string& topic_name() const { return endpoint_.topic_name(); }
   /// The Fast DDS reader (for inspection).
