@@ -27,7 +27,7 @@ using namespace std::chrono_literals;
 using testing::PeerProcess;
 
 constexpr auto kStartWait = 30s;  // child start-up and discovery, no-hang bound
-constexpr std::chrono::milliseconds kLease{1000};
+constexpr std::chrono::milliseconds kLease = kDefaultStatusLease;  // 2 s
 // Lease plus a generous margin: the bound on detecting the loss (no-hang check,
 // not a speed test).
 constexpr auto kLossBound = kLease + 5s;
