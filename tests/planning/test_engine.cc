@@ -154,6 +154,26 @@ TEST_F(EngineTest, ContextJoinsEveryEvaluation) {
   }
 }
 
+TEST_F(EngineTest, PreplanCacheGivesTheSameHypotheses) {
+  PreplannerSpec spec;
+  spec.kind = "primitive";
+  const auto planner = MakePrePlanner(spec);
+  PreplanCache cache;
+  const HypothesisSet direct = GenerateHypotheses(*planner, *hand_, *object_, *task_, 10, 1, pool_.get());
+  const HypothesisSet first =
+      GenerateHypotheses(*planner, *hand_, *object_, *task_, 10, 1, pool_.get(), {}, &cache);
+  // A different seed: the primitive sampler does not use it, so the entry is shared.
+  const HypothesisSet second =
+      GenerateHypotheses(*planner, *hand_, *object_, *task_, 10, 9, pool_.get(), {}, &cache);
+  EXPECT_EQ(cache.size(), 1u);
+  ASSERT_EQ(direct.items.size(), first.items.size());
+  for (std::size_t k = 0; k < direct.items.size(); ++k) {
+    EXPECT_EQ(direct.items[k].pose, first.items[k].pose);
+    EXPECT_EQ(direct.items[k].wrenches, second.items[k].wrenches);
+    EXPECT_EQ(direct.items[k].single.rho, second.items[k].single.rho);
+  }
+}
+
 TEST(Observation, ZeroNoiseIsTheTruth) {
   ObservationSpec none;
   none.sigma_position = 0.0;

@@ -42,8 +42,8 @@ ProgressFn ThrottledProgress(const std::string& label, const LogFn& log) {
   };
 }
 
-InProcessTrial::InProcessTrial(TrialSpec spec, int threads)
-    : spec_(std::move(spec)), pool_(threads) {
+InProcessTrial::InProcessTrial(TrialSpec spec, int threads, PreplanCache* cache)
+    : spec_(std::move(spec)), pool_(threads), cache_(cache) {
   object_ = std::make_unique<Object>(LoadTrialObject(spec_));
   for (int k = 0; k < static_cast<int>(spec_.agents.size()); ++k) {
     hands_.push_back(LoadTrialHand(spec_, k));
@@ -79,7 +79,7 @@ TrialRecord InProcessTrial::Run(const LogFn& log) {
     agents_.push_back(std::make_unique<AgentPlanner>(spec_, k, hands_[static_cast<std::size_t>(k)],
                                                      *object_, metric_, &pool_));
     const Clock::time_point tp = Clock::now();
-    const HypothesisSet& set = agents_.back()->Preplan(ThrottledProgress(a.id + " pre-planning", log));
+    const HypothesisSet& set = agents_.back()->Preplan(ThrottledProgress(a.id + " pre-planning", log), cache_);
     a.preplan_seconds = SecondsSince(tp);
     a.hypotheses = static_cast<int>(set.items.size());
     a.candidates = set.candidates;

@@ -83,26 +83,36 @@ std::unique_ptr<PrePlanner> MakePrePlanner(const PreplannerSpec& spec) {
   throw std::invalid_argument("unknown pre-planner '" + spec.kind + "'");
 }
 
-HypothesisSet GenerateHypotheses(const PrePlanner& planner, const Hand& hand,
-                                 const Object& object, const GraspMetric& metric, int keep,
-                                 std::uint64_t seed, WorkerPool* pool,
-                                 const ProgressFn& progress) {
+std::shared_ptr<const ClosedGrasps> PreplanCache::Get(
+    const std::string& key, const std::function<ClosedGrasps()>& compute) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = entries_.find(key);
+    if (it != entries_.end()) return it->second;
+  }
+  auto value = std::make_shared<const ClosedGrasps>(compute());
+  std::lock_guard<std::mutex> lock(mutex_);
+  return entries_.emplace(key, std::move(value)).first->second;
+}
+
+std::size_t PreplanCache::size() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return entries_.size();
+}
+
+ClosedGrasps CloseCandidates(const PrePlanner& planner, const Hand& hand, const Object& object,
+                             std::uint64_t seed, WorkerPool* pool, const ProgressFn& progress) {
   std::mt19937_64 rng(seed);
   const std::vector<ApproachCandidate> candidates = planner.Propose(object, hand, &rng);
   const int n = static_cast<int>(candidates.size());
-  std::vector<Hypothesis> grasps(static_cast<std::size_t>(n));
-  std::vector<char> touched(static_cast<std::size_t>(n), 0);
+  std::vector<GraspResult> results(static_cast<std::size_t>(n));
   std::atomic<int> done{0};
   std::mutex progress_mutex;
   auto close = [&](int k) {
     const ApproachCandidate& c = candidates[static_cast<std::size_t>(k)];
     GraspOptions options;
     options.preshape = c.preshape;
-    const GraspResult g = ApproachAndGrasp(hand, object, c.X_OP_start, options);
-    if (g.status == GraspStatus::kOk && !g.contacts.empty()) {
-      grasps[static_cast<std::size_t>(k)] = ToHypothesis(hand, object, g, metric);
-      touched[static_cast<std::size_t>(k)] = !grasps[static_cast<std::size_t>(k)].contacts.empty();
-    }
+    results[static_cast<std::size_t>(k)] = ApproachAndGrasp(hand, object, c.X_OP_start, options);
     const int d = ++done;
     if (progress && (d % 64 == 0 || d == n)) {
       std::lock_guard<std::mutex> lock(progress_mutex);
@@ -114,9 +124,32 @@ HypothesisSet GenerateHypotheses(const PrePlanner& planner, const Hand& hand,
   } else {
     for (int k = 0; k < n; ++k) close(k);
   }
+  ClosedGrasps closed;
+  closed.candidates = n;
+  for (const GraspResult& g : results) {
+    if (g.status != GraspStatus::kOk || g.contacts.empty()) continue;
+    closed.poses.push_back(ToPoseVector(g.state.X_OP));
+    closed.joints.push_back(g.state.joints);
+  }
+  return closed;
+}
+
+HypothesisSet ScoreAndKeep(const ClosedGrasps& closed, const Hand& hand, const Object& object,
+                           const GraspMetric& metric, int keep, WorkerPool* pool) {
+  const int n = static_cast<int>(closed.poses.size());
+  std::vector<Hypothesis> grasps(static_cast<std::size_t>(n));
+  auto score = [&](int k) {
+    const std::size_t i = static_cast<std::size_t>(k);
+    grasps[i] = RebuildHypothesis(hand, object, closed.poses[i], closed.joints[i], metric);
+  };
+  if (pool) {
+    pool->ParallelFor(n, score);
+  } else {
+    for (int k = 0; k < n; ++k) score(k);
+  }
   std::vector<int> order;
   for (int k = 0; k < n; ++k) {
-    if (touched[static_cast<std::size_t>(k)]) order.push_back(k);
+    if (!grasps[static_cast<std::size_t>(k)].contacts.empty()) order.push_back(k);
   }
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
     return RanksAbove(grasps[static_cast<std::size_t>(a)].single,
@@ -124,7 +157,7 @@ HypothesisSet GenerateHypotheses(const PrePlanner& planner, const Hand& hand,
   });
   HypothesisSet set;
   set.hand = &hand;
-  set.candidates = n;
+  set.candidates = closed.candidates;
   set.closed = static_cast<int>(order.size());
   for (int k : order) {
     if (static_cast<int>(set.items.size()) >= keep) break;
@@ -132,6 +165,17 @@ HypothesisSet GenerateHypotheses(const PrePlanner& planner, const Hand& hand,
   }
   ComputeEnvelope(&set);
   return set;
+}
+
+HypothesisSet GenerateHypotheses(const PrePlanner& planner, const Hand& hand,
+                                 const Object& object, const GraspMetric& metric, int keep,
+                                 std::uint64_t seed, WorkerPool* pool,
+                                 const ProgressFn& progress, PreplanCache* cache) {
+  auto compute = [&] { return CloseCandidates(planner, hand, object, seed, pool, progress); };
+  if (!cache) return ScoreAndKeep(compute(), hand, object, metric, keep, pool);
+  std::string key = object.checksum() + "/" + hand.checksum() + "/" + planner.signature();
+  if (planner.uses_seed()) key += "/seed=" + std::to_string(seed);
+  return ScoreAndKeep(*cache->Get(key, compute), hand, object, metric, keep, pool);
 }
 
 Hypothesis GraspAtObservedPose(const Hand& hand, const Object& object,

@@ -20,6 +20,8 @@ std::vector<double> GridOffsets(double dim) {
 class PrimitivePlanner final : public PrePlanner {
  public:
   std::string name() const override { return "primitive"; }
+  std::string signature() const override { return "primitive/v1"; }
+  bool uses_seed() const override { return false; }
 
   std::vector<ApproachCandidate> Propose(const Object& object, const Hand& hand,
                                          std::mt19937_64*) const override {

@@ -19,6 +19,12 @@ class TrajectoryPlanner final : public PrePlanner {
  public:
   explicit TrajectoryPlanner(const PreplannerSpec& spec) : spec_(spec) {}
   std::string name() const override { return "trajectory"; }
+  std::string signature() const override {
+    return "trajectory/v1/rings=" + std::to_string(spec_.rings) +
+           "/samples=" + std::to_string(spec_.samples_per_ring) +
+           "/rolls=" + std::to_string(spec_.rolls);
+  }
+  bool uses_seed() const override { return true; }
 
   std::vector<ApproachCandidate> Propose(const Object& object, const Hand& hand,
                                          std::mt19937_64* rng) const override {

@@ -41,8 +41,9 @@ class AgentPlanner {
   AgentPlanner(const TrialSpec& trial, int agent_index, const Hand& hand, const Object& object,
                const GraspMetric& metric, WorkerPool* pool);
 
-  /// Generates and keeps the hypotheses (deterministic from the trial seed).
-  const HypothesisSet& Preplan(const ProgressFn& progress = {});
+  /// Generates and keeps the hypotheses (deterministic from the trial seed);
+  /// closed grasps come from @p cache when it holds them.
+  const HypothesisSet& Preplan(const ProgressFn& progress = {}, PreplanCache* cache = nullptr);
 
   /// The hypotheses (after Preplan).
   const HypothesisSet& hypotheses() const { return hypotheses_; }

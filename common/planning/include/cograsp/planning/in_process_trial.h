@@ -25,7 +25,8 @@ using LogFn = std::function<void(const std::string&)>;
 class InProcessTrial {
  public:
   /// @throws std::runtime_error naming the file and field on bad input.
-  explicit InProcessTrial(TrialSpec spec, int threads = 0);
+  /// @p cache (optional, not owned) shares pre-planning between trials.
+  explicit InProcessTrial(TrialSpec spec, int threads = 0, PreplanCache* cache = nullptr);
 
   /// Runs every agent's turn and the referee. Call once.
   TrialRecord Run(const LogFn& log = {});
@@ -48,6 +49,7 @@ class InProcessTrial {
   std::vector<Hand> hands_;
   GraspMetric metric_;
   WorkerPool pool_;
+  PreplanCache* cache_;
   std::vector<std::unique_ptr<AgentPlanner>> agents_;
   std::vector<int> choices_;
   RefereeVerdict verdict_;

@@ -4,6 +4,8 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
+#include <mutex>
 #include <memory>
 #include <random>
 #include <string>
@@ -36,6 +38,34 @@ class PrePlanner {
   /// Approach candidates for @p hand on @p object; random draws only from @p rng.
   virtual std::vector<ApproachCandidate> Propose(const Object& object, const Hand& hand,
                                                  std::mt19937_64* rng) const = 0;
+  /// A string that identifies the sampler and every parameter it uses (and
+  /// whether its proposals depend on the seed): pre-planning caches key on it.
+  virtual std::string signature() const = 0;
+  /// True when Propose draws from the generator.
+  virtual bool uses_seed() const = 0;
+};
+
+/// The hand closed at every candidate that touched the object, in candidate
+/// order, before any scoring: what pre-planning costs, shared by every metric.
+struct ClosedGrasps {
+  int candidates = 0;                  ///< approaches tried.
+  std::vector<PoseVector> poses;       ///< canonical palm poses after closing.
+  std::vector<Eigen::VectorXd> joints; ///< joint values after closing.
+};
+
+/// A thread-safe cache of ClosedGrasps by (object, hand, sampler, seed if used),
+/// so that many trials in one process pre-plan each hand on each object once.
+class PreplanCache {
+ public:
+  /// The closed grasps for the key, computing them with @p compute if absent.
+  std::shared_ptr<const ClosedGrasps> Get(const std::string& key,
+                                          const std::function<ClosedGrasps()>& compute);
+  /// Entries held.
+  std::size_t size() const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<const ClosedGrasps>> entries_;
 };
 
 /// The sampler a trial names. @throws std::invalid_argument for an unknown kind.
@@ -57,13 +87,22 @@ double OpenAperture(const Hand& hand);
 /// Progress of a long loop: (done, total).
 using ProgressFn = std::function<void(int, int)>;
 
-/// Approaches and closes @p hand at every candidate (in parallel), scores each
-/// grasp that touches the object with @p metric and keeps the best @p keep by
-/// single-hand quality (rho, then signed, then candidate order). Deterministic.
+/// Approaches and closes @p hand at every candidate (in parallel).
+ClosedGrasps CloseCandidates(const PrePlanner& planner, const Hand& hand, const Object& object,
+                             std::uint64_t seed, WorkerPool* pool,
+                             const ProgressFn& progress = {});
+
+/// Scores closed grasps with @p metric (contacts rebuilt at each canonical pose)
+/// and keeps the best @p keep by single-hand quality (rho, then signed, then
+/// candidate order).
+HypothesisSet ScoreAndKeep(const ClosedGrasps& closed, const Hand& hand, const Object& object,
+                           const GraspMetric& metric, int keep, WorkerPool* pool);
+
+/// CloseCandidates (through @p cache when given) then ScoreAndKeep. Deterministic.
 HypothesisSet GenerateHypotheses(const PrePlanner& planner, const Hand& hand,
                                  const Object& object, const GraspMetric& metric, int keep,
                                  std::uint64_t seed, WorkerPool* pool,
-                                 const ProgressFn& progress = {});
+                                 const ProgressFn& progress = {}, PreplanCache* cache = nullptr);
 
 /// Re-creates a grasp seen at @p X_OP_seen with @p hand: closes it there, and if
 /// that pose starts in collision, backs off along the approach axis and approaches.
