@@ -49,6 +49,26 @@ TEST(DdsPose, RoundTripKeepsThePose) {
   EXPECT_TRUE(back.isApprox(X_AB, 1e-12));
 }
 
+TEST(DdsPose, ScalarPartIsNonNegative) {
+  // Rotation by 3.1 rad about x: q = +-[cos 1.55, sin 1.55, 0, 0]; the message
+  // must hold the sign with qw >= 0 whatever the input quaternion's sign.
+  for (double sign : {1.0, -1.0}) {
+    const Eigen::Quaterniond q(sign * std::cos(1.55), sign * std::sin(1.55), 0.0, 0.0);
+    Eigen::Isometry3d X_AB = Eigen::Isometry3d::Identity();
+    X_AB.linear() = q.toRotationMatrix();
+    const msg::Pose pose = ToMsg(X_AB);
+    EXPECT_NEAR(pose.orientation()[0], std::cos(1.55), 1e-12);
+    EXPECT_NEAR(pose.orientation()[1], std::sin(1.55), 1e-12);
+  }
+}
+
+TEST(DdsPose, SevenNumbersAreCopiedBitExactly) {
+  Eigen::Matrix<double, 7, 1> v;
+  v << 0.1, 1.0 / 3.0, -2.5e-17, 0.6, 0.0, -0.8, 1e-300;  // deliberately not normalised
+  const Eigen::Matrix<double, 7, 1> back = ToPoseVector7(ToMsg(v));
+  for (int i = 0; i < 7; ++i) EXPECT_EQ(back[i], v[i]) << i;
+}
+
 TEST(DdsPose, RejectsNonUnitQuaternionAndNonFinitePosition) {
   msg::Pose pose;
   pose.orientation({0.0, 0.0, 0.0, 0.0});

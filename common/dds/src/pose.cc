@@ -9,11 +9,27 @@ namespace dds {
 
 msg::Pose ToMsg(const Eigen::Isometry3d& X_AB) {
   const Eigen::Vector3d p = X_AB.translation();
-  const Eigen::Quaterniond q(X_AB.rotation());
+  Eigen::Quaterniond q(X_AB.rotation());
+  q.normalize();
+  if (q.w() < 0) q.coeffs() = -q.coeffs();
   msg::Pose pose;
   pose.position({p.x(), p.y(), p.z()});
   pose.orientation({q.w(), q.x(), q.y(), q.z()});
   return pose;
+}
+
+msg::Pose ToMsg(const Eigen::Matrix<double, 7, 1>& v) {
+  msg::Pose pose;
+  pose.position({v[0], v[1], v[2]});
+  pose.orientation({v[3], v[4], v[5], v[6]});
+  return pose;
+}
+
+Eigen::Matrix<double, 7, 1> ToPoseVector7(const msg::Pose& pose) {
+  Eigen::Matrix<double, 7, 1> v;
+  v << pose.position()[0], pose.position()[1], pose.position()[2], pose.orientation()[0],
+      pose.orientation()[1], pose.orientation()[2], pose.orientation()[3];
+  return v;
 }
 
 Eigen::Isometry3d FromMsg(const msg::Pose& pose, const char* field) {
