@@ -89,7 +89,7 @@ namespace {
 // Exact first (qhull's default merging for 6-D: Qx C-0), then joggled with
 // increasing joggle: qhull's topology and precision errors on structured sets.
 HullRun RobustHull(const WrenchMatrix& wrenches, HullFacets* facets) {
-  static const char* const kAttempts[] = {"", "QJ", "QJ1e-9", "QJ1e-7"};
+  static const char* const kAttempts[] = {"", "QJ", "QJ1e-9", "QJ1e-7", "QJ1e-5"};
   HullRun run;
   for (const char* options : kAttempts) {
     run = RunQhull(wrenches, options, facets);

@@ -27,7 +27,9 @@ struct TaskQuality {
   double signed_quality = 0.0; ///< rho - d_Q^+ : positive iff force closure.
 };
 
-/// Epsilon by reentrant qhull (libqhull_r), joggled where exact merging fails.
+/// Epsilon by reentrant qhull (libqhull_r), joggled where exact merging fails. Exact
+/// without the full hull: hulls of a growing subset S of W until the nearest facet of
+/// co(S) has all of W on its inner side (then it is the nearest facet of co(W)).
 /// W not spanning R^6 (or fewer than 7 columns) is not force closure.
 /// @throws std::runtime_error only if qhull fails even joggled on a full-rank set.
 EpsilonResult ComputeEpsilon(const WrenchMatrix& wrenches);
@@ -52,7 +54,9 @@ struct HullFacets {
   bool full_dimensional = false;                     ///< false: W does not span R^6.
 };
 
-/// The full convex hull of W (qhull options "Qx QJ C-0.0001" as GraspIt!).
+/// The full convex hull of W by reentrant qhull: exact first (qhull's default merging,
+/// Qx C-0 in 6-D), joggled (QJ) on a precision or topology error. W not spanning R^6 gives
+/// full_dimensional = false and no facets. (GraspIt! always joggles: "Qx QJ C-0.0001".)
 HullFacets ComputeHullFacets(const WrenchMatrix& wrenches);
 
 /// rho_Q by the hull-facet route: min_j b_j / max_k n_j^T q_k (0 if not closure).
