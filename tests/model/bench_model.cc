@@ -1,7 +1,11 @@
-// Auto-grasp time per pose for the Barrett hand on each shipped object (DESIGN §5.2
-// target: <= 5 ms). Run: build/tests/model/bench_model --benchmark_repetitions=5
-//   --benchmark_report_aggregates_only=true   (the median row is the figure).
+// Grasp-simulation time per pose for the Barrett hand on each shipped object
+// (DESIGN §5.2 target: auto-grasp <= 5 ms per pose). Run from the build tree:
+//   tests/model/bench_model
+// The median_ms_per_pose counters are the figures recorded in common/model/README.md.
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -13,30 +17,26 @@
 namespace cograsp {
 namespace {
 
-// Palm poses facing the object centre from a ring of directions around each
-// principal axis, at a stand-off of R_max + 0.02 m, with four rolls; the hand is
-// then closed where it stands (AutoGrasp) or first moved to contact (Approach).
-std::vector<Eigen::Isometry3d> RingPoses(const Object& object) {
+// Start poses on rings around the object's three principal axes (16 directions per
+// ring, 4 rolls), palm +z toward the centre, outside the object's bounding sphere.
+std::vector<Eigen::Isometry3d> RingStarts(const Object& object) {
   std::vector<Eigen::Isometry3d> poses;
-  const double standoff = 0.6 * object.obb().half_extents.maxCoeff();
+  const double standoff = object.max_radius() + 0.15;
   for (int axis = 0; axis < 3; ++axis) {
-    for (int k = 0; k < 8; ++k) {
-      const double angle = 2 * M_PI * k / 8;
+    for (int k = 0; k < 16; ++k) {
+      const double angle = 2 * M_PI * k / 16;
       Eigen::Vector3d dir = Eigen::Vector3d::Zero();
       dir[(axis + 1) % 3] = std::cos(angle);
       dir[(axis + 2) % 3] = std::sin(angle);
+      const Eigen::Vector3d z = -dir;
+      const Eigen::Vector3d a = Eigen::Vector3d::Unit(axis);
+      const Eigen::Vector3d x = (a - a.dot(z) * z).normalized();
+      Eigen::Matrix3d R;
+      R << x, z.cross(x), z;
       for (int roll = 0; roll < 4; ++roll) {
-        // Palm +z points from the pose toward the centre.
-        const Eigen::Vector3d z = -dir;
-        const Eigen::Vector3d helper = std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX()
-                                                             : Eigen::Vector3d::UnitY();
-        const Eigen::Vector3d x = (helper - helper.dot(z) * z).normalized();
-        Eigen::Matrix3d R;
-        R << x, z.cross(x), z;
         Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
         X.linear() = R * Eigen::AngleAxisd(M_PI / 4 * roll, Eigen::Vector3d::UnitZ());
-        const double reach = std::abs(dir.dot(object.obb().half_extents.cwiseProduct(dir.cwiseSign()))) + 0.10;
-        X.translation() = object.center() + std::max(reach, standoff) * dir;
+        X.translation() = object.center() + standoff * dir;
         poses.push_back(X);
       }
     }
@@ -44,26 +44,64 @@ std::vector<Eigen::Isometry3d> RingPoses(const Object& object) {
   return poses;
 }
 
-void RunGrasps(benchmark::State& state, const std::string& object_file, bool approach) {
-  const Object object = LoadObject(test::ConfigPath(object_file));
-  const Hand hand = LoadHand(test::ConfigPath("hands/barrett_bh8_280.yaml"));
-  const std::vector<Eigen::Isometry3d> poses = RingPoses(object);
-  size_t i = 0, contacts = 0;
-  for (auto _ : state) {
-    const Eigen::Isometry3d& X = poses[i++ % poses.size()];
-    const GraspResult r = approach ? ApproachAndGrasp(hand, object, X) : AutoGrasp(hand, object, X);
-    contacts += r.contacts.size();
-    benchmark::DoNotOptimize(r);
+struct Fixture {
+  Object object;
+  Hand hand;
+  std::vector<Eigen::Isometry3d> starts;   // far poses for ApproachAndGrasp
+  std::vector<Eigen::Isometry3d> grasps;   // approached poses (status ok) for AutoGrasp
+};
+
+Fixture MakeFixture(const std::string& object_file) {
+  Fixture f{LoadObject(test::ConfigPath(object_file)),
+            LoadHand(test::ConfigPath("hands/barrett_bh8_280.yaml")), {}, {}};
+  f.starts = RingStarts(f.object);
+  for (const Eigen::Isometry3d& X : f.starts) {
+    const GraspResult r = ApproachAndGrasp(f.hand, f.object, X);
+    if (r.status == GraspStatus::kOk) f.grasps.push_back(r.state.X_OP);
   }
-  state.counters["contacts_per_pose"] =
-      benchmark::Counter(static_cast<double>(contacts) / static_cast<double>(state.iterations()));
-  state.counters["poses"] = static_cast<double>(poses.size());
+  return f;
 }
 
-void BM_AutoGraspBox(benchmark::State& s) { RunGrasps(s, "objects/box.yaml", false); }
-void BM_ApproachAndGraspBox(benchmark::State& s) { RunGrasps(s, "objects/box.yaml", true); }
-BENCHMARK(BM_AutoGraspBox)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ApproachAndGraspBox)->Unit(benchmark::kMillisecond);
+// Each benchmark iteration simulates every pose once, timing each; the counters give
+// the per-pose median, mean and maximum over all iterations (milliseconds).
+void Run(benchmark::State& state, const std::string& object_file, bool approach) {
+  static std::map<std::string, Fixture> fixtures;
+  if (!fixtures.count(object_file)) fixtures.emplace(object_file, MakeFixture(object_file));
+  const Fixture& f = fixtures.at(object_file);
+  const std::vector<Eigen::Isometry3d>& poses = approach ? f.starts : f.grasps;
+  std::vector<double> times_ms;
+  size_t contacts = 0;
+  for (auto _ : state) {
+    for (const Eigen::Isometry3d& X : poses) {
+      const auto start = std::chrono::steady_clock::now();
+      const GraspResult r = approach ? ApproachAndGrasp(f.hand, f.object, X)
+                                     : AutoGrasp(f.hand, f.object, X);
+      const auto stop = std::chrono::steady_clock::now();
+      times_ms.push_back(std::chrono::duration<double, std::milli>(stop - start).count());
+      contacts += r.contacts.size();
+      benchmark::DoNotOptimize(r);
+    }
+  }
+  std::vector<double> sorted = times_ms;
+  std::sort(sorted.begin(), sorted.end());
+  double sum = 0.0;
+  for (double t : sorted) sum += t;
+  state.counters["poses"] = static_cast<double>(poses.size());
+  state.counters["median_ms_per_pose"] = sorted[sorted.size() / 2];
+  state.counters["mean_ms_per_pose"] = sum / static_cast<double>(sorted.size());
+  state.counters["max_ms_per_pose"] = sorted.back();
+  state.counters["contacts_per_pose"] =
+      static_cast<double>(contacts) / static_cast<double>(sorted.size());
+}
+
+void BM_AutoGrasp_Box(benchmark::State& s) { Run(s, "objects/box.yaml", false); }
+void BM_AutoGrasp_Aeroplane(benchmark::State& s) { Run(s, "objects/aeroplane.yaml", false); }
+void BM_ApproachAndGrasp_Box(benchmark::State& s) { Run(s, "objects/box.yaml", true); }
+void BM_ApproachAndGrasp_Aeroplane(benchmark::State& s) { Run(s, "objects/aeroplane.yaml", true); }
+BENCHMARK(BM_AutoGrasp_Box)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_AutoGrasp_Aeroplane)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_ApproachAndGrasp_Box)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_ApproachAndGrasp_Aeroplane)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
 }  // namespace cograsp

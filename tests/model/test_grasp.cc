@@ -241,6 +241,81 @@ TEST_F(GraspTest, ApproachStopsAtFirstContactAndBacksOff) {
   EXPECT_EQ(away.status, GraspStatus::kNoContact);
 }
 
+// Deepest penetration of any link into a general object, by its signed distance
+// (MeshDistanceField, checked against analytic distances in test_mesh.cc).
+double MaxPenetration(const Hand& hand, const HandState& state, const Object& object) {
+  const std::vector<Isometry3d> X_OL = hand.LinkPoses(state);
+  double deepest = 0.0;
+  const int n = 11;
+  for (size_t l = 0; l < hand.links().size(); ++l) {
+    for (const LinkGeometry& g : hand.links()[l].geometries) {
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) {
+          for (int k = 0; k < n; ++k) {
+            const Vector3d u(i / (n - 1.0) - 0.5, j / (n - 1.0) - 0.5, k / (n - 1.0) - 0.5);
+            const Vector3d p = X_OL[l] * g.X_LG * Vector3d(u.cwiseProduct(g.size));
+            deepest = std::max(deepest, -object.ClosestPoint(p).signed_distance);
+          }
+        }
+      }
+    }
+  }
+  return deepest;
+}
+
+TEST_F(GraspTest, BarrettHoldsTheAeroplaneByWingAndFuselage) {
+  const Object plane = LoadObject(test::ConfigPath("objects/aeroplane.yaml"));
+  // Up is +y. Pinch each wing from its leading edge (palm facing -x, fingers above
+  // and thumb below), and wrap the fuselage from above (palm facing -y).
+  const Isometry3d wing(Eigen::AngleAxisd(-M_PI / 2, Vector3d::UnitY()));
+  const Isometry3d top(Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitX()));
+  const std::vector<Isometry3d> starts = {
+      Eigen::Translation3d(0.3, 0, 0.25) * wing, Eigen::Translation3d(0.3, 0, -0.25) * wing,
+      Eigen::Translation3d(0.18, 0.3, 0) * top, Eigen::Translation3d(-0.12, 0.3, 0) * top};
+  for (const Isometry3d& start : starts) {
+    const GraspResult r = ApproachAndGrasp(barrett, plane, start);
+    ASSERT_EQ(r.status, GraspStatus::kOk) << start.translation().transpose();
+    EXPECT_LE(MaxPenetration(barrett, r.state, plane), 1e-4);
+    for (const HandContact& c : r.contacts) {
+      EXPECT_LE(std::abs(plane.ClosestPoint(c.contact.position).signed_distance), 5e-4);
+      EXPECT_GT((r.state.X_OP.inverse() * c.contact.position).z(), 0.0);
+    }
+    const EpsilonResult eps = ComputeEpsilon(PrimitiveWrenches(r.Contacts(), plane.frame()));
+    EXPECT_TRUE(eps.force_closure) << start.translation().transpose();
+  }
+}
+
+// Approach from rings of 16 directions around the aeroplane's three axes, 4 rolls:
+// whatever the grasp, no link ends inside the surface by more than 0.1 mm and every
+// contact is on the surface. (FCL's GST_INDEP solver once let a finger sink 2 mm here.)
+TEST_F(GraspTest, NoPenetrationFromAnyDirectionOnTheAeroplane) {
+  const Object plane = LoadObject(test::ConfigPath("objects/aeroplane.yaml"));
+  int grasps = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int k = 0; k < 16; ++k) {
+      Vector3d dir = Vector3d::Zero();
+      dir[(axis + 1) % 3] = std::cos(2 * M_PI * k / 16);
+      dir[(axis + 2) % 3] = std::sin(2 * M_PI * k / 16);
+      const Vector3d z = -dir, a = Vector3d::Unit(axis);
+      const Vector3d x = (a - a.dot(z) * z).normalized();
+      for (const double roll : {0.0, M_PI / 4, M_PI / 2, 3 * M_PI / 4}) {
+        Isometry3d X = Isometry3d::Identity();
+        X.linear() << x, z.cross(x), z;
+        X.linear() = X.linear() * Eigen::AngleAxisd(roll, Vector3d::UnitZ()).toRotationMatrix();
+        X.translation() = plane.center() + (plane.max_radius() + 0.15) * dir;
+        const GraspResult r = ApproachAndGrasp(barrett, plane, X);
+        if (r.status != GraspStatus::kOk) continue;
+        ++grasps;
+        EXPECT_LE(MaxPenetration(barrett, r.state, plane), 1e-4) << axis << " " << k << " " << roll;
+        for (const HandContact& c : r.contacts) {
+          EXPECT_LE(std::abs(plane.ClosestPoint(c.contact.position).signed_distance), 5e-4);
+        }
+      }
+    }
+  }
+  EXPECT_GT(grasps, 100);
+}
+
 TEST_F(GraspTest, TwoThreadsGetTheSameAnswersAsOne) {
   const Object box = LoadObject(test::ConfigPath("objects/box.yaml"));
   std::vector<Isometry3d> poses;

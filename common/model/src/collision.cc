@@ -4,7 +4,6 @@
 #include <limits>
 
 #include <fcl/narrowphase/collision.h>
-#include <fcl/narrowphase/collision_object.h>
 #include <fcl/narrowphase/distance.h>
 
 namespace cograsp {
@@ -14,20 +13,35 @@ using Eigen::Isometry3d;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-fcl::CollisionObjectd Place(const LinkGeometry& g, const Isometry3d& X_OL) {
-  return fcl::CollisionObjectd(g.collision, fcl::Transform3d(X_OL * g.X_LG));
+fcl::Transform3d ShapePose(const LinkGeometry& g, const Isometry3d& X_OL) {
+  return fcl::Transform3d(X_OL * g.X_LG);
 }
 
-fcl::CollisionObjectd PlaceObject(const Object& object) {
-  return fcl::CollisionObjectd(object.collision_geometry(), fcl::Transform3d::Identity());
-}
-
-bool Collide(fcl::CollisionObjectd& a, fcl::CollisionObjectd& b) {
+// The geometry-and-transform overloads of fcl::collide / fcl::distance build no
+// CollisionObject, so the shared geometry is only read (never computeLocalAABB'd).
+bool Collide(const fcl::CollisionGeometryd* a, const fcl::Transform3d& X_a,
+             const fcl::CollisionGeometryd* b, const fcl::Transform3d& X_b) {
   fcl::CollisionRequestd request;
   request.num_max_contacts = 1;
   fcl::CollisionResultd result;
-  fcl::collide(&a, &b, request, result);
+  fcl::collide(a, X_a, b, X_b, request, result);
   return result.isCollision();
+}
+
+double Distance(const fcl::CollisionGeometryd* a, const fcl::Transform3d& X_a,
+                const fcl::CollisionGeometryd* b, const fcl::Transform3d& X_b,
+                bool nearest_points, Eigen::Vector3d* p_a, Eigen::Vector3d* p_b) {
+  fcl::DistanceRequestd request;
+  request.enable_nearest_points = nearest_points;
+  request.gjk_solver_type = fcl::GST_LIBCCD;  // GST_INDEP reports positive distances for some
+                                              // penetrating box-triangle pairs (FCL 0.7)
+  fcl::DistanceResultd result;
+  fcl::distance(a, X_a, b, X_b, request, result);
+  if (nearest_points) {
+    *p_a = result.nearest_points[0];
+    *p_b = result.nearest_points[1];
+  }
+  return result.min_distance;
 }
 
 // Cheap test: bounding spheres of two links apart by more than @p margin.
@@ -45,39 +59,36 @@ bool Inside(const LinkGeometry& g, const Isometry3d& X_OL, const Object& object)
 
 }  // namespace
 
-bool LinkCollidesWithObject(const HandLink& link, const Isometry3d& X_OL, const Object& object) {
-  if (link.geometries.empty()) return false;
-  fcl::CollisionObjectd target = PlaceObject(object);
+bool LinkCollidesWithObject(const HandLink& link, const Isometry3d& X_OL, const Object& object,
+                            bool check_inside) {
+  const fcl::CollisionGeometryd* target = object.collision_geometry().get();
+  const fcl::Transform3d identity = fcl::Transform3d::Identity();
   for (const LinkGeometry& g : link.geometries) {
-    fcl::CollisionObjectd placed = Place(g, X_OL);
-    if (Collide(placed, target) || Inside(g, X_OL, object)) return true;
+    if (Collide(g.collision.get(), ShapePose(g, X_OL), target, identity)) return true;
+    if (check_inside && Inside(g, X_OL, object)) return true;
   }
   return false;
 }
 
 LinkDistance LinkObjectDistance(const HandLink& link, const Isometry3d& X_OL,
-                                const Object& object, bool nearest_points) {
+                                const Object& object, bool nearest_points, bool check_inside) {
   LinkDistance best;
   best.distance = kInfinity;
-  if (link.geometries.empty()) return best;
-  fcl::CollisionObjectd target = PlaceObject(object);
+  const fcl::CollisionGeometryd* target = object.collision_geometry().get();
+  const fcl::Transform3d identity = fcl::Transform3d::Identity();
   for (const LinkGeometry& g : link.geometries) {
-    fcl::CollisionObjectd placed = Place(g, X_OL);
-    fcl::DistanceRequestd request;
-    request.enable_nearest_points = nearest_points;
-    request.gjk_solver_type = fcl::GST_INDEP;
-    fcl::DistanceResultd result;
-    fcl::distance(&placed, &target, request, result);
-    double d = result.min_distance;
+    Eigen::Vector3d p_link = Eigen::Vector3d::Zero(), p_object = Eigen::Vector3d::Zero();
+    double d = Distance(g.collision.get(), ShapePose(g, X_OL), target, identity, nearest_points,
+                        &p_link, &p_object);
     if (d <= 0.0) {
       d = 0.0;
-    } else if (Inside(g, X_OL, object)) {
+    } else if (check_inside && Inside(g, X_OL, object)) {
       d = object.ClosestPoint((X_OL * g.X_LG).translation()).signed_distance;
     }
     if (d < best.distance) {
       best.distance = d;
-      best.point_on_link = result.nearest_points[0];
-      best.point_on_object = result.nearest_points[1];
+      best.point_on_link = p_link;
+      best.point_on_object = p_object;
     }
   }
   return best;
@@ -113,10 +124,11 @@ bool HandsCollide(const Hand& a, const HandState& sa, const Hand& b, const HandS
       const HandLink& lb = b.links()[j];
       if (SpheresApart(la, Xa[i], lb, Xb[j], 0.0)) continue;
       for (const LinkGeometry& ga : la.geometries) {
-        fcl::CollisionObjectd oa = Place(ga, Xa[i]);
         for (const LinkGeometry& gb : lb.geometries) {
-          fcl::CollisionObjectd ob = Place(gb, Xb[j]);
-          if (Collide(oa, ob)) return true;
+          if (Collide(ga.collision.get(), ShapePose(ga, Xa[i]), gb.collision.get(),
+                      ShapePose(gb, Xb[j]))) {
+            return true;
+          }
         }
       }
     }
@@ -137,15 +149,12 @@ double HandsDistance(const Hand& a, const HandState& sa, const Hand& b, const Ha
                            la.bounding_radius - lb.bounding_radius;
       if (lower > best) continue;
       for (const LinkGeometry& ga : la.geometries) {
-        fcl::CollisionObjectd oa = Place(ga, Xa[i]);
         for (const LinkGeometry& gb : lb.geometries) {
-          fcl::CollisionObjectd ob = Place(gb, Xb[j]);
-          if (Collide(oa, ob)) return 0.0;
-          fcl::DistanceRequestd request;
-          request.gjk_solver_type = fcl::GST_INDEP;
-          fcl::DistanceResultd result;
-          fcl::distance(&oa, &ob, request, result);
-          best = std::min(best, std::max(result.min_distance, 0.0));
+          const fcl::Transform3d X_a = ShapePose(ga, Xa[i]), X_b = ShapePose(gb, Xb[j]);
+          if (Collide(ga.collision.get(), X_a, gb.collision.get(), X_b)) return 0.0;
+          const double d = Distance(ga.collision.get(), X_a, gb.collision.get(), X_b, false,
+                                    nullptr, nullptr);
+          best = std::min(best, std::max(d, 0.0));
         }
       }
     }

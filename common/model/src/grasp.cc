@@ -46,7 +46,7 @@ class DofCloser {
       double safe_step = kInfinity;
       bool froze = false;
       for (int l : active) {
-        const double d = LinkObjectDistance(hand_.links()[l], X_OL[l], object_).distance;
+        const double d = LinkObjectDistance(hand_.links()[l], X_OL[l], object_, false, false).distance;
         if (d <= options_.freeze_distance) {
           Freeze(l);
           froze = true;
@@ -60,7 +60,8 @@ class DofCloser {
       const double min_step = options_.min_travel / max_speed;
       const double step = std::min(std::max(safe_step, min_step), remaining);
       const double next = value + direction * step;
-      if (ActiveCollide(JointsAt(next))) {
+      // A step within the conservative bound cannot collide; only longer ones are checked.
+      if (step > safe_step && ActiveCollide(JointsAt(next))) {
         value = Bisect(value, next);
       } else {
         value = next;
@@ -123,7 +124,7 @@ class DofCloser {
     HandState trial{state_.X_OP, q};
     const std::vector<Isometry3d> X_OL = hand_.LinkPoses(trial);
     for (int l : ActiveLinks()) {
-      if (LinkCollidesWithObject(hand_.links()[l], X_OL[l], object_)) return true;
+      if (LinkCollidesWithObject(hand_.links()[l], X_OL[l], object_, false)) return true;
     }
     return false;
   }
@@ -133,7 +134,8 @@ class DofCloser {
     const std::vector<Isometry3d> X_OL = hand_.LinkPoses(trial);
     double best = kInfinity;
     for (int l : ActiveLinks()) {
-      best = std::min(best, LinkObjectDistance(hand_.links()[l], X_OL[l], object_).distance);
+      best = std::min(best,
+                      LinkObjectDistance(hand_.links()[l], X_OL[l], object_, false, false).distance);
     }
     return best;
   }

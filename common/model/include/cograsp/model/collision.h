@@ -19,14 +19,19 @@ struct LinkDistance {
   Eigen::Vector3d point_on_object = Eigen::Vector3d::Zero();  ///< Nearest point (object frame).
 };
 
-/// Whether a link placed at @p X_OL intersects the object. Links without geometry never do.
+/// Whether a link placed at @p X_OL intersects the object. Links without geometry never
+/// do. With @p check_inside, a shape wholly inside the solid (no surface crossing)
+/// also counts; without it only surface intersections are found (enough for
+/// continuous motion from a free configuration).
 bool LinkCollidesWithObject(const HandLink& link, const Eigen::Isometry3d& X_OL,
-                            const Object& object);
+                            const Object& object, bool check_inside = true);
 
-/// Distance from a link at @p X_OL to the object (+infinity without geometry).
+/// Distance from a link at @p X_OL to the object (+infinity without geometry; 0 if it
+/// crosses the surface; with @p check_inside, negative if wholly inside).
 /// With @p nearest_points false only LinkDistance::distance is filled.
 LinkDistance LinkObjectDistance(const HandLink& link, const Eigen::Isometry3d& X_OL,
-                                const Object& object, bool nearest_points = false);
+                                const Object& object, bool nearest_points = false,
+                                bool check_inside = true);
 
 /// Whether any link of the hand intersects the object.
 bool HandCollidesWithObject(const Hand& hand, const HandState& state, const Object& object);
