@@ -1,6 +1,7 @@
 #include "cograsp/model/grasp.h"
 
 #include <cmath>
+#include <map>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -314,6 +315,61 @@ TEST_F(GraspTest, NoPenetrationFromAnyDirectionOnTheAeroplane) {
     }
   }
   EXPECT_GT(grasps, 100);
+}
+
+// A toy hand with one prismatic finger per URDF shape: a sphere tip (+y side), a
+// cylinder pad lying along x (-y side) and a 0.02 m mesh cube (+x side), closing on
+// a 0.1 m cube centred 0.1 m in front of the palm. Point, line and area contacts.
+TEST_F(GraspTest, SphereCylinderAndMeshFingersGivePointLineAndAreaContacts) {
+  const std::string finger =
+      "<link name='%N'><collision><origin xyz='0 0 0' rpy='%R'/><geometry>%G</geometry>"
+      "</collision></link><joint name='%N_joint' type='prismatic'><parent link='palm'/>"
+      "<child link='%N'/><origin xyz='%O'/><axis xyz='%A'/>"
+      "<limit lower='0' upper='0.1' effort='1' velocity='1'/></joint>";
+  auto make = [&](const std::string& name, const std::string& rpy, const std::string& geometry,
+                  const std::string& origin, const std::string& axis) {
+    std::string f = finger;
+    for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
+             {"%N", name}, {"%R", rpy}, {"%G", geometry}, {"%O", origin}, {"%A", axis}}) {
+      for (size_t at; (at = f.find(key)) != std::string::npos;) f.replace(at, key.size(), value);
+    }
+    return f;
+  };
+  const std::string urdf =
+      "<robot name='toy'><link name='palm'><collision><origin xyz='0 0 -0.02'/><geometry>"
+      "<box size='0.04 0.3 0.04'/></geometry></collision></link>" +
+      make("ball", "0 0 0", "<sphere radius='0.01'/>", "0 0.12 0.1", "0 -1 0") +
+      make("roller", "0 1.5707963267948966 0", "<cylinder radius='0.01' length='0.04'/>",
+           "0 -0.12 0.1", "0 1 0") +
+      make("pad", "0 0 0", "<mesh filename='" + test::ConfigPath("objects/box.obj") +
+           "' scale='0.02 0.02 0.02'/>", "0.12 0 0.1", "-1 0 0") + "</robot>";
+  dir_.Write("toy.urdf", urdf);
+  const Hand toy = LoadHand(dir_.Write("toy.yaml",
+      "urdf: toy.urdf\nfriction: 0.3\ndofs:\n"
+      "  - {name: ball, joint: ball_joint, closes: true}\n"
+      "  - {name: roller, joint: roller_joint, closes: true}\n"
+      "  - {name: pad, joint: pad_joint, closes: true}\n"));
+  const Object cube = LoadObject(dir_.Write("cube.yaml",
+      "mesh: " + test::ConfigPath("objects/box.obj") + "\nscale: 0.1\npose: {position: [0, 0, 0.1]}\n"));
+  const GraspResult r = AutoGrasp(toy, cube, Isometry3d::Identity());
+  ASSERT_EQ(r.status, GraspStatus::kOk);
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(r.state.joints[j], 0.06 - 0.5e-4, 0.5e-4) << j;
+  std::map<std::string, std::vector<Vector3d>> points;
+  for (const HandContact& c : r.contacts) {
+    points[c.link].push_back(c.contact.position);
+    EXPECT_DOUBLE_EQ(c.contact.friction, 0.3);
+  }
+  ASSERT_EQ(points["ball"].size(), 1u);
+  EXPECT_LT((points["ball"][0] - Vector3d(0, 0.05, 0.1)).norm(), 1e-6);
+  ASSERT_EQ(points["roller"].size(), 2u);
+  EXPECT_LT(std::abs(std::abs(points["roller"][0].x()) - 0.02), 1e-6);
+  EXPECT_NEAR(points["roller"][0].x() + points["roller"][1].x(), 0.0, 1e-6);
+  ASSERT_EQ(points["pad"].size(), 4u);
+  for (const Vector3d& p : points["pad"]) {
+    EXPECT_NEAR(p.x(), 0.05, 1e-9);
+    EXPECT_NEAR(std::abs(p.y()), 0.01, 1e-6);
+    EXPECT_NEAR(std::abs(p.z() - 0.1), 0.01, 1e-6);
+  }
 }
 
 TEST_F(GraspTest, TwoThreadsGetTheSameAnswersAsOne) {

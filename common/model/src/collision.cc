@@ -1,5 +1,7 @@
 #include "cograsp/model/collision.h"
 
+#include "fcl_util.h"
+
 #include <algorithm>
 #include <limits>
 
@@ -29,18 +31,12 @@ bool Collide(const fcl::CollisionGeometryd* a, const fcl::Transform3d& X_a,
 }
 
 double Distance(const fcl::CollisionGeometryd* a, const fcl::Transform3d& X_a,
-                const fcl::CollisionGeometryd* b, const fcl::Transform3d& X_b,
-                bool nearest_points, Eigen::Vector3d* p_a, Eigen::Vector3d* p_b) {
+                const fcl::CollisionGeometryd* b, const fcl::Transform3d& X_b) {
   fcl::DistanceRequestd request;
-  request.enable_nearest_points = nearest_points;
   request.gjk_solver_type = fcl::GST_LIBCCD;  // GST_INDEP reports positive distances for some
                                               // penetrating box-triangle pairs (FCL 0.7)
   fcl::DistanceResultd result;
   fcl::distance(a, X_a, b, X_b, request, result);
-  if (nearest_points) {
-    *p_a = result.nearest_points[0];
-    *p_b = result.nearest_points[1];
-  }
   return result.min_distance;
 }
 
@@ -51,10 +47,17 @@ bool SpheresApart(const HandLink& a, const Isometry3d& X_a, const HandLink& b,
          a.bounding_radius + b.bounding_radius + margin;
 }
 
-// A shape that does not cross the surface is inside the solid iff its centre is.
+// A point of the shape: its centre for primitives, a vertex for meshes.
+Eigen::Vector3d ShapePoint(const LinkGeometry& g, const Isometry3d& X_OL) {
+  if (g.shape == LinkGeometry::Shape::kMesh && g.mesh && g.mesh->vertices.cols() > 0) {
+    return X_OL * g.X_LG * Eigen::Vector3d(g.mesh->vertices.col(0));
+  }
+  return (X_OL * g.X_LG).translation();
+}
+
+// A shape that does not cross the surface is inside the solid iff any of its points is.
 bool Inside(const LinkGeometry& g, const Isometry3d& X_OL, const Object& object) {
-  SurfacePoint p = object.ClosestPoint((X_OL * g.X_LG).translation());
-  return p.signed_distance < 0.0;
+  return object.ClosestPoint(ShapePoint(g, X_OL)).signed_distance < 0.0;
 }
 
 }  // namespace
@@ -71,25 +74,19 @@ bool LinkCollidesWithObject(const HandLink& link, const Isometry3d& X_OL, const 
 }
 
 LinkDistance LinkObjectDistance(const HandLink& link, const Isometry3d& X_OL,
-                                const Object& object, bool nearest_points, bool check_inside) {
+                                const Object& object, bool check_inside) {
   LinkDistance best;
   best.distance = kInfinity;
   const fcl::CollisionGeometryd* target = object.collision_geometry().get();
   const fcl::Transform3d identity = fcl::Transform3d::Identity();
   for (const LinkGeometry& g : link.geometries) {
-    Eigen::Vector3d p_link = Eigen::Vector3d::Zero(), p_object = Eigen::Vector3d::Zero();
-    double d = Distance(g.collision.get(), ShapePose(g, X_OL), target, identity, nearest_points,
-                        &p_link, &p_object);
+    double d = Distance(g.collision.get(), ShapePose(g, X_OL), target, identity);
     if (d <= 0.0) {
       d = 0.0;
     } else if (check_inside && Inside(g, X_OL, object)) {
-      d = object.ClosestPoint((X_OL * g.X_LG).translation()).signed_distance;
+      d = object.ClosestPoint(ShapePoint(g, X_OL)).signed_distance;
     }
-    if (d < best.distance) {
-      best.distance = d;
-      best.point_on_link = p_link;
-      best.point_on_object = p_object;
-    }
+    best.distance = std::min(best.distance, d);
   }
   return best;
 }
@@ -152,8 +149,7 @@ double HandsDistance(const Hand& a, const HandState& sa, const Hand& b, const Ha
         for (const LinkGeometry& gb : lb.geometries) {
           const fcl::Transform3d X_a = ShapePose(ga, Xa[i]), X_b = ShapePose(gb, Xb[j]);
           if (Collide(ga.collision.get(), X_a, gb.collision.get(), X_b)) return 0.0;
-          const double d = Distance(ga.collision.get(), X_a, gb.collision.get(), X_b, false,
-                                    nullptr, nullptr);
+          const double d = Distance(ga.collision.get(), X_a, gb.collision.get(), X_b);
           best = std::min(best, std::max(d, 0.0));
         }
       }
@@ -162,4 +158,24 @@ double HandsDistance(const Hand& a, const HandState& sa, const Hand& b, const Ha
   return best;
 }
 
+namespace internal {
+
+bool FclNearestObjectPoint(const LinkGeometry& g, const Isometry3d& X_OL, const Object& object,
+                           Eigen::Vector3d* point_O) {
+  fcl::DistanceRequestd request;
+  request.enable_nearest_points = true;
+  request.gjk_solver_type = fcl::GST_LIBCCD;
+  fcl::DistanceResultd result;
+  fcl::distance(g.collision.get(), ShapePose(g, X_OL), object.collision_geometry().get(),
+                fcl::Transform3d::Identity(), request, result);
+  for (const Eigen::Vector3d& p : {result.nearest_points[1], result.nearest_points[0]}) {
+    if (std::abs(object.ClosestPoint(p).signed_distance) < 1e-7) {
+      *point_O = p;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace internal
 }  // namespace cograsp

@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "cograsp/model/collision.h"
+#include "fcl_util.h"
 
 namespace cograsp {
 namespace {
@@ -46,7 +47,7 @@ class DofCloser {
       double safe_step = kInfinity;
       bool froze = false;
       for (int l : active) {
-        const double d = LinkObjectDistance(hand_.links()[l], X_OL[l], object_, false, false).distance;
+        const double d = LinkObjectDistance(hand_.links()[l], X_OL[l], object_, false).distance;
         if (d <= options_.freeze_distance) {
           Freeze(l);
           froze = true;
@@ -135,7 +136,7 @@ class DofCloser {
     double best = kInfinity;
     for (int l : ActiveLinks()) {
       best = std::min(best,
-                      LinkObjectDistance(hand_.links()[l], X_OL[l], object_, false, false).distance);
+                      LinkObjectDistance(hand_.links()[l], X_OL[l], object_, false).distance);
     }
     return best;
   }
@@ -236,17 +237,41 @@ std::vector<HandContact> FindContacts(const Hand& hand, const Object& object,
   for (size_t l = 0; l < hand.links().size(); ++l) {
     const HandLink& link = hand.links()[l];
     if (link.geometries.empty()) continue;
-    const LinkDistance d = LinkObjectDistance(link, X_OL[l], object, true);
+    const LinkDistance d = LinkObjectDistance(link, X_OL[l], object);
     if (d.distance >= options.contact_distance) continue;
-    const SurfacePoint nearest = object.ClosestPoint(d.point_on_object);
     std::vector<SurfacePoint> region;
+    SurfacePoint nearest;
+    nearest.signed_distance = std::numeric_limits<double>::infinity();
     for (const Vector3d& s_L : link.samples_L) {
       SurfacePoint p;
       if (object.ClosestPointWithin(X_OL[l] * s_L, options.contact_distance, &p)) {
         region.push_back(p);
+        if (std::abs(p.signed_distance) < std::abs(nearest.signed_distance)) nearest = p;
       }
     }
-    region.push_back(nearest);
+    // Spheres touch at the point of the surface nearest their centre, which the
+    // samples only approximate.
+    for (const LinkGeometry& g : link.geometries) {
+      if (g.shape != LinkGeometry::Shape::kSphere) continue;
+      const SurfacePoint p = object.ClosestPoint((X_OL[l] * g.X_LG).translation());
+      if (std::abs(p.signed_distance - g.radius) < options.contact_distance) {
+        nearest = p;
+        nearest.signed_distance -= g.radius;
+        region.push_back(nearest);
+      }
+    }
+    if (region.empty()) {
+      // Touching between samples (e.g. crossed edges): FCL's nearest point, if valid.
+      for (const LinkGeometry& g : link.geometries) {
+        Vector3d p;
+        if (internal::FclNearestObjectPoint(g, X_OL[l], object, &p)) {
+          nearest = object.ClosestPoint(p);
+          region.push_back(nearest);
+          break;
+        }
+      }
+    }
+    if (region.empty()) continue;
     for (const SurfacePoint& p : ExtremePoints(region, nearest, options.region_min_extent)) {
       HandContact c;
       c.contact.position = p.position;

@@ -13,10 +13,10 @@
 namespace cograsp {
 
 /// Distance between one link (at pose @p X_OL in the object frame) and the object.
+/// (FCL 0.7's nearest points are not reported: with libccd they come back in the
+/// wrong frame; FindContacts locates contacts with the object's distance field.)
 struct LinkDistance {
   double distance = 0.0;  ///< > 0 if apart; <= 0 if the link touches or penetrates.
-  Eigen::Vector3d point_on_link = Eigen::Vector3d::Zero();    ///< Nearest point (object frame).
-  Eigen::Vector3d point_on_object = Eigen::Vector3d::Zero();  ///< Nearest point (object frame).
 };
 
 /// Whether a link placed at @p X_OL intersects the object. Links without geometry never
@@ -28,10 +28,8 @@ bool LinkCollidesWithObject(const HandLink& link, const Eigen::Isometry3d& X_OL,
 
 /// Distance from a link at @p X_OL to the object (+infinity without geometry; 0 if it
 /// crosses the surface; with @p check_inside, negative if wholly inside).
-/// With @p nearest_points false only LinkDistance::distance is filled.
 LinkDistance LinkObjectDistance(const HandLink& link, const Eigen::Isometry3d& X_OL,
-                                const Object& object, bool nearest_points = false,
-                                bool check_inside = true);
+                                const Object& object, bool check_inside = true);
 
 /// Whether any link of the hand intersects the object.
 bool HandCollidesWithObject(const Hand& hand, const HandState& state, const Object& object);

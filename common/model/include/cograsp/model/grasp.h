@@ -21,7 +21,10 @@ struct GraspOptions {
   double contact_distance = 2e-4;  ///< Link–object pairs closer than this are contacts (m).
   double min_travel = 5e-4;        ///< Smallest step, as travel of the fastest link point (m).
   int cone_edges = 8;              ///< Friction-cone edges of the produced contacts.
-  double region_min_extent = 1e-3; ///< Contact regions smaller than this give one point (m).
+  /// Contact regions (or their width) smaller than this count as a point (or a line), m.
+  /// A curved link of radius r is within contact_distance of a plane over a patch of
+  /// half-width ~sqrt(2 r contact_distance): 2 mm for r = 10 mm.
+  double region_min_extent = 5e-3;
   double approach_max_travel = 0.5;  ///< Approach: give up after this travel (m).
   double approach_backoff = 1e-3;    ///< Approach: retreat after first contact (m).
 };
