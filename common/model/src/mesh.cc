@@ -329,7 +329,8 @@ MeshDistanceField::MeshDistanceField(const TriangleMesh& mesh) : impl_(std::make
       const double angle = std::acos(std::clamp(e1.dot(e2), -1.0, 1.0));
       vertex_sum[i[k]] += angle * n;
       const auto key = std::minmax(i[k], i[(k + 1) % 3]);
-      edge_sum[{key.first, key.second}] += n;
+      // (Eigen vectors are not zeroed by value-initialisation: insert Zero explicitly.)
+      edge_sum.try_emplace({key.first, key.second}, Vector3d::Zero()).first->second += n;
     }
   }
   m.edge_normal.resize(n_tri);
