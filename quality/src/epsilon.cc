@@ -88,12 +88,16 @@ namespace {
 
 // Exact first (qhull's default merging for 6-D: Qx C-0), then joggled with
 // increasing joggle: qhull's topology and precision errors on structured sets.
-HullRun RobustHull(const WrenchMatrix& wrenches, HullFacets* facets) {
+HullRun RobustHull(const WrenchMatrix& wrenches, HullFacets* facets, int* attempt = nullptr) {
   static const char* const kAttempts[] = {"", "QJ", "QJ1e-9", "QJ1e-7", "QJ1e-5"};
+  constexpr int kNumAttempts = sizeof(kAttempts) / sizeof(kAttempts[0]);
   HullRun run;
-  for (const char* options : kAttempts) {
-    run = RunQhull(wrenches, options, facets);
-    if (run.ok) break;
+  for (int a = attempt != nullptr ? *attempt : 0; a < kNumAttempts; ++a) {
+    run = RunQhull(wrenches, kAttempts[a], facets);
+    if (run.ok) {
+      if (attempt != nullptr) *attempt = a;
+      break;
+    }
   }
   return run;
 }
@@ -179,10 +183,11 @@ EpsilonResult EpsilonByActiveSet(const WrenchMatrix& wrenches) {
     add(best);
   }
   HullFacets facets;
+  int attempt = 0;  // once exact qhull failed on a subset, later rounds start joggled
   while (static_cast<int>(subset.size()) < n) {
     const WrenchMatrix S = Columns(wrenches, subset);
     if (S.cols() < 7 || WrenchRank(S) < 6) return EpsilonByFullHull(wrenches);
-    const HullRun run = RobustHull(S, &facets);
+    const HullRun run = RobustHull(S, &facets, &attempt);
     if (!run.ok) return EpsilonByFullHull(wrenches);
     std::vector<int> order(facets.offsets.size());
     for (std::size_t j = 0; j < order.size(); ++j) order[j] = static_cast<int>(j);

@@ -85,18 +85,19 @@ TEST(PrimitiveWrenches, EdgesLieOnTheConeAndSumToMTimesNormal) {
 }
 
 TEST(PrimitiveWrenches, ManyContactsAndUnion) {
-  Contact a;
-  a.cone_edges = 3;
-  Contact b;
-  b.position = Eigen::Vector3d(0, 0.1, 0);
-  b.cone_edges = 5;
-  const WrenchMatrix all = PrimitiveWrenches({a, b}, WrenchFrame{});
+  // Built in place (no Contact copies: GCC's -Wmaybe-uninitialized misfires on copies of a
+  // disengaged std::optional<Eigen::Vector3d> in sanitizer builds).
+  std::vector<Contact> contacts(2);
+  contacts[0].cone_edges = 3;
+  contacts[1].position = Eigen::Vector3d(0, 0.1, 0);
+  contacts[1].cone_edges = 5;
+  const WrenchMatrix first = PrimitiveWrenches(contacts[0], WrenchFrame{});
+  const WrenchMatrix second = PrimitiveWrenches(contacts[1], WrenchFrame{});
+  const WrenchMatrix all = PrimitiveWrenches(contacts, WrenchFrame{});
   ASSERT_EQ(all.cols(), 8);
-  EXPECT_EQ(all.leftCols(3), PrimitiveWrenches(a, WrenchFrame{}));
-  EXPECT_EQ(all.rightCols(5), PrimitiveWrenches(b, WrenchFrame{}));
-  const WrenchMatrix united =
-      UniteWrenches(PrimitiveWrenches(a, WrenchFrame{}), PrimitiveWrenches(b, WrenchFrame{}));
-  EXPECT_EQ(united, all);
+  EXPECT_EQ(all.leftCols(3), first);
+  EXPECT_EQ(all.rightCols(5), second);
+  EXPECT_EQ(UniteWrenches(first, second), all);
 }
 
 }  // namespace
