@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 #include <thread>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -369,6 +370,32 @@ TEST_F(GraspTest, SphereCylinderAndMeshFingersGivePointLineAndAreaContacts) {
     EXPECT_NEAR(p.x(), 0.05, 1e-9);
     EXPECT_NEAR(std::abs(p.y()), 0.01, 1e-6);
     EXPECT_NEAR(std::abs(p.z() - 0.1), 0.01, 1e-6);
+  }
+}
+
+// The shipped objects are sized for two Barrett hands at once: side by side on the box
+// (closing from 0.15 m as in DESIGN §5.2), one per wing on the aeroplane (approach to
+// the leading edge), without the hands touching; their contacts together are force
+// closure.
+TEST_F(GraspTest, TwoBarrettHandsGraspEachShippedObjectTogether) {
+  const Object box = LoadObject(test::ConfigPath("objects/box.yaml"));
+  const Object plane = LoadObject(test::ConfigPath("objects/aeroplane.yaml"));
+  const Isometry3d wing(Eigen::AngleAxisd(-M_PI / 2, Vector3d::UnitY()));
+  const std::vector<std::tuple<const Object*, Isometry3d, Isometry3d, bool>> cases = {
+      {&box, PalmDown(Vector3d(-0.1, 0, 0.15)), PalmDown(Vector3d(0.1, 0, 0.15)), false},
+      {&plane, Eigen::Translation3d(0.3, 0, 0.25) * wing, Eigen::Translation3d(0.3, 0, -0.25) * wing,
+       true}};
+  for (const auto& [object, X_a, X_b, approach] : cases) {
+    const GraspResult a = approach ? ApproachAndGrasp(barrett, *object, X_a) : AutoGrasp(barrett, *object, X_a);
+    const GraspResult b = approach ? ApproachAndGrasp(barrett, *object, X_b) : AutoGrasp(barrett, *object, X_b);
+    ASSERT_EQ(a.status, GraspStatus::kOk) << object->name();
+    ASSERT_EQ(b.status, GraspStatus::kOk) << object->name();
+    EXPECT_FALSE(HandsCollide(barrett, a.state, barrett, b.state)) << object->name();
+    EXPECT_GT(HandsDistance(barrett, a.state, barrett, b.state), 0.0);
+    std::vector<Contact> both = a.Contacts();
+    for (const Contact& c : b.Contacts()) both.push_back(c);
+    EXPECT_TRUE(ComputeEpsilon(PrimitiveWrenches(both, object->frame())).force_closure)
+        << object->name();
   }
 }
 
