@@ -83,6 +83,28 @@ TEST(Object, ReadsStlAndInwardFacingMeshes) {
   EXPECT_TRUE(p.normal.isApprox(Vector3d::UnitZ(), 1e-9));
 }
 
+TEST(Object, ReadsOffAndPlyToo) {
+  test::ScratchDir dir;
+  const std::string verts = "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n";
+  const int faces[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                            {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+  std::string face_lines;
+  for (const auto& f : faces) {
+    face_lines += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " +
+                  std::to_string(f[2]) + "\n";
+  }
+  const std::string off = "OFF\n8 12 0\n" + verts + face_lines;
+  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\n"
+                          "property float y\nproperty float z\nelement face 12\n"
+                          "property list uchar int vertex_indices\nend_header\n" +
+                          verts + face_lines;
+  for (const std::string& path : {dir.Write("cube.off", off), dir.Write("cube.ply", ply)}) {
+    const Object cube = LoadObject(path);
+    EXPECT_NEAR(cube.volume(), 1.0, 1e-9) << path;
+    EXPECT_TRUE(cube.center().isApprox(Vector3d::Constant(0.5), 1e-9)) << path;
+  }
+}
+
 TEST(Object, YamlScalePoseFrictionAndPrimitives) {
   test::ScratchDir dir;
   dir.Write("cube.obj", kCubeObj);
