@@ -1,8 +1,9 @@
 # common/ is split into libraries by concern; see common/README.md.
-# Dependency order (no cycles): model, plot -> planning -> dds.
-foreach(lib model plot planning experiment dds)
+# Dependency order (no cycles): quality -> model -> planning -> experiment;
+# dds (messages only) and planning -> protocol -> agent, observer; plot is a leaf.
+foreach(lib model plot planning experiment dds protocol)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
-    if(lib STREQUAL "dds" AND NOT COGRASP_BUILD_DDS)
+    if((lib STREQUAL "dds" OR lib STREQUAL "protocol") AND NOT COGRASP_BUILD_DDS)
       continue()
     endif()
     add_subdirectory(${lib})

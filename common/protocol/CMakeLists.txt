@@ -1,0 +1,10 @@
+# cograsp_protocol: conversions between planning types and DDS messages, and the
+# agent / referee protocol nodes. Depends on cograsp_planning and cograsp_dds.
+add_library(cograsp_protocol
+  src/agent_node.cc
+  src/convert.cc
+  src/referee_node.cc
+)
+target_include_directories(cograsp_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(cograsp_protocol PUBLIC cograsp_planning cograsp_dds)
+cograsp_warnings(cograsp_protocol)

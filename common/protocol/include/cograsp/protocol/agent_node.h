@@ -1,0 +1,87 @@
+#pragma once
+/// @file The agent process's protocol (DESIGN §8): one robot with only its own
+/// hand, serving trials announced by a referee and talking to the other agents
+/// directly through observations.
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "cograsp/dds/participant.h"
+#include "cograsp/dds/qos.h"
+#include "cograsp/dds/reader.h"
+#include "cograsp/dds/shutdown.h"
+#include "cograsp/dds/writer.h"
+#include "cograsp/model/hand.h"
+#include "cograsp/model/object.h"
+#include "cograsp/protocol/convert.h"
+
+namespace cograsp {
+
+/// How an agent process is configured (its command line).
+struct AgentOptions {
+  std::string id;                              ///< agent id (unique on the domain).
+  std::string hand_path;                       ///< its hand YAML.
+  int domain = 0;                              ///< DDS domain id.
+  dds::Transport transport = dds::Transport::kDefault;  ///< default | udp.
+  int max_trials = 0;                          ///< serve this many trials, then exit (0: no limit).
+  std::chrono::milliseconds lease = dds::kDefaultStatusLease;  ///< liveliness lease.
+  double idle_timeout_s = 0.0;                 ///< exit 4 after this long without a spec (0: never).
+};
+
+/// Exit codes of cograsp-agent.
+enum AgentExit : int {
+  kAgentOk = 0,          ///< served its trials, or shut down on a signal.
+  kAgentBadInput = 2,    ///< bad arguments, missing hand file, duplicate id.
+  kAgentIdleTimeout = 4, ///< no trial announced within idle_timeout_s.
+};
+
+/// One agent process. Owns its DDS entities (RAII); loads only its own hand.
+class AgentNode {
+ public:
+  /// Loads the hand and joins the domain. @throws std::runtime_error naming
+  /// the hand file and field when it cannot be loaded.
+  AgentNode(AgentOptions options, dds::ShutdownSignal* shutdown);
+  ~AgentNode();
+
+  /// Serves trials until max_trials, a signal, or the idle time-out; returns the exit code.
+  int Run();
+
+ private:
+  struct Trial;  // one trial being served.
+
+  void Log(const std::string& line) const;
+  void PublishStatus(msg::AgentState state, const std::string& trial_id, std::uint32_t attempt,
+                     const std::string& message = "");
+  bool CheckDuplicateId();
+  void Pump();
+  bool Abandoned(const Trial& trial) const;
+  void Serve(const msg::TrialSpec& message);
+  bool WaitForReadyTeam(const Trial& trial, std::chrono::steady_clock::time_point deadline);
+  bool WaitForObservations(Trial* trial, std::chrono::steady_clock::time_point deadline);
+  const Object& ObjectFor(const TrialSpec& spec, const std::string& checksum);
+
+  AgentOptions options_;
+  dds::ShutdownSignal* shutdown_;
+  Hand hand_;
+  std::map<std::string, std::unique_ptr<Object>> objects_;  // by path + checksum.
+  std::unique_ptr<dds::Participant> participant_;
+  dds::ShutdownSignal::Registration interrupt_on_signal_;
+  std::unique_ptr<dds::Writer<msg::AgentStatus>> status_writer_;
+  std::unique_ptr<dds::Writer<msg::Hypotheses>> hypotheses_writer_;
+  std::unique_ptr<dds::Writer<msg::ExecutedGrasp>> executed_writer_;
+  std::unique_ptr<dds::Writer<msg::Observation>> observation_writer_;
+  std::unique_ptr<dds::Reader<msg::TrialSpec>> spec_reader_;
+  std::unique_ptr<dds::Reader<msg::AgentStatus>> status_reader_;
+  std::unique_ptr<dds::Reader<msg::Observation>> observation_reader_;
+  std::unique_ptr<dds::Reader<msg::TrialResult>> result_reader_;
+  std::map<std::string, msg::AgentStatus> team_;          // latest status per agent id.
+  std::map<std::string, std::uint32_t> finished_;         // trial id -> attempt with a result.
+  std::optional<msg::TrialSpec> pending_spec_;            // a spec that arrived mid-trial.
+  std::map<std::string, std::uint32_t> served_;           // trial id -> attempt served.
+  int trials_served_ = 0;
+};
+
+}  // namespace cograsp

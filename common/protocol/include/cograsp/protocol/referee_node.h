@@ -1,0 +1,88 @@
+#pragma once
+/// @file The referee process's protocol (DESIGN §8): announces trials, listens
+/// to every agent with complete information, computes GO and scores each trial.
+/// It never relays between agents: if it vanishes, the agents finish alone.
+
+#include <chrono>
+#include <map>
+#include <ostream>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "cograsp/dds/participant.h"
+#include "cograsp/dds/qos.h"
+#include "cograsp/dds/reader.h"
+#include "cograsp/dds/shutdown.h"
+#include "cograsp/dds/writer.h"
+#include "cograsp/planning/result.h"
+#include "cograsp/planning/trial.h"
+#include "cograsp/protocol/convert.h"
+
+namespace cograsp {
+
+/// How a referee process is configured (its command line).
+struct RefereeOptions {
+  std::vector<std::string> trial_paths;        ///< trial files, run in order.
+  std::string results_dir;                     ///< DIR/<trial id>/result.json, DIR/results.jsonl.
+  int domain = 0;                              ///< DDS domain id.
+  dds::Transport transport = dds::Transport::kDefault;  ///< default | udp.
+  std::chrono::milliseconds lease = dds::kDefaultStatusLease;  ///< agents' liveliness lease.
+  int threads = 0;                             ///< worker threads for GO (0: all cores).
+};
+
+/// Exit codes of cograsp-referee.
+enum RefereeExit : int {
+  kRefereeOk = 0,        ///< every trial ok.
+  kRefereeBadInput = 2,  ///< a trial, object or hand file is bad.
+  kRefereeAborted = 3,   ///< at least one trial ended aborted.
+  kRefereeSignal = 130,  ///< stopped by SIGINT/SIGTERM (results so far are written).
+};
+
+/// A trial file as the referee holds it: its spec and the text it came from.
+struct LoadedTrial {
+  TrialSpec spec;    ///< parsed and validated.
+  std::string text;  ///< the file's text, sent to the agents.
+};
+
+/// Reads and validates every trial file (object and hands load too).
+/// @throws TrialError naming the file and key.
+std::vector<LoadedTrial> LoadTrials(const std::vector<std::string>& paths);
+
+/// Trial ids already recorded in a results.jsonl (a torn last line is ignored).
+std::set<std::string> RecordedTrials(const std::string& results_jsonl);
+
+/// A short table of trials (one line each) for the user.
+void PrintSummary(const std::vector<TrialRecord>& records, std::ostream& out);
+
+/// One referee process. Owns its DDS entities (RAII).
+class RefereeNode {
+ public:
+  /// Joins the domain.
+  RefereeNode(RefereeOptions options, dds::ShutdownSignal* shutdown);
+  ~RefereeNode();
+
+  /// Runs every trial not yet in results.jsonl; returns the exit code.
+  int Run(const std::vector<LoadedTrial>& trials);
+
+ private:
+  struct Live;  // the state of the trial being run.
+
+  void Log(const std::string& line) const;
+  TrialRecord RunTrial(const LoadedTrial& trial);
+  bool Watch(Live* live);
+  void Record(const TrialRecord& record, std::uint32_t attempt);
+
+  RefereeOptions options_;
+  dds::ShutdownSignal* shutdown_;
+  std::unique_ptr<dds::Participant> participant_;
+  dds::ShutdownSignal::Registration interrupt_on_signal_;
+  std::unique_ptr<dds::Writer<msg::TrialSpec>> spec_writer_;
+  std::unique_ptr<dds::Writer<msg::TrialResult>> result_writer_;
+  std::unique_ptr<dds::Reader<msg::AgentStatus>> status_reader_;
+  std::unique_ptr<dds::Reader<msg::Hypotheses>> hypotheses_reader_;
+  std::unique_ptr<dds::Reader<msg::ExecutedGrasp>> executed_reader_;
+};
+
+}  // namespace cograsp

@@ -1,0 +1,340 @@
+#include "cograsp/protocol/agent_node.h"
+
+#include <algorithm>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "cograsp/planning/agent_planner.h"
+#include "cograsp/planning/in_process_trial.h"
+
+namespace cograsp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using std::chrono::milliseconds;
+
+// How long one wait slice lasts before the node re-checks for a newer spec,
+// a result of the trial it serves, or a shutdown request.
+constexpr milliseconds kSlice{100};
+
+// How long a new agent listens for another process with its id before serving.
+constexpr milliseconds kDuplicateWindow{1200};
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+double LatencySeconds(const dds::SampleMeta& meta) {
+  return std::chrono::duration<double>(meta.reception_time - meta.source_time).count();
+}
+
+Clock::time_point Deadline(double seconds) {
+  return Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                            std::chrono::duration<double>(seconds));
+}
+
+}  // namespace
+
+/// One trial being served: the spec, this agent's planner and what it measured.
+struct AgentNode::Trial {
+  TrialSpec spec;
+  std::uint32_t attempt = 0;
+  int index = -1;
+  std::unique_ptr<GraspMetric> metric;
+  std::unique_ptr<WorkerPool> pool;
+  std::unique_ptr<AgentPlanner> planner;
+  const Object* object = nullptr;
+  Clock::time_point start;
+  std::vector<double> latencies;  // of the observations received.
+};
+
+AgentNode::AgentNode(AgentOptions options, dds::ShutdownSignal* shutdown)
+    : options_(std::move(options)), shutdown_(shutdown), hand_(LoadHand(options_.hand_path)) {
+  dds::ParticipantOptions p;
+  p.domain_id = options_.domain;
+  p.transport = options_.transport;
+  p.name = "cograsp-agent-" + options_.id;
+  participant_ = std::make_unique<dds::Participant>(p);
+  interrupt_on_signal_ = shutdown_->OnRequest([this] { participant_->Interrupt(); });
+  status_writer_ = std::make_unique<dds::Writer<msg::AgentStatus>>(*participant_,
+                                                                   dds::StatusQos(options_.lease));
+  hypotheses_writer_ =
+      std::make_unique<dds::Writer<msg::Hypotheses>>(*participant_, dds::ReliableQos());
+  executed_writer_ =
+      std::make_unique<dds::Writer<msg::ExecutedGrasp>>(*participant_, dds::ReliableQos());
+  observation_writer_ =
+      std::make_unique<dds::Writer<msg::Observation>>(*participant_, dds::ReliableQos());
+  spec_reader_ = std::make_unique<dds::Reader<msg::TrialSpec>>(*participant_, dds::TrialSpecQos());
+  status_reader_ = std::make_unique<dds::Reader<msg::AgentStatus>>(*participant_,
+                                                                   dds::StatusQos(options_.lease));
+  observation_reader_ =
+      std::make_unique<dds::Reader<msg::Observation>>(*participant_, dds::ReliableQos());
+  result_reader_ = std::make_unique<dds::Reader<msg::TrialResult>>(*participant_, dds::ResultQos());
+}
+
+AgentNode::~AgentNode() {
+  // Readers and writers first, then the participant (RAII order made explicit).
+  result_reader_.reset();
+  observation_reader_.reset();
+  status_reader_.reset();
+  spec_reader_.reset();
+  observation_writer_.reset();
+  executed_writer_.reset();
+  hypotheses_writer_.reset();
+  status_writer_.reset();
+  interrupt_on_signal_ = {};
+  participant_.reset();
+}
+
+void AgentNode::Log(const std::string& line) const {
+  std::cerr << "cograsp-agent[" << options_.id << "]: " << line << std::endl;
+}
+
+void AgentNode::PublishStatus(msg::AgentState state, const std::string& trial_id,
+                              std::uint32_t attempt, const std::string& message) {
+  msg::AgentStatus s;
+  s.agent_id(options_.id);
+  s.hand_id(hand_.name());
+  s.hand_checksum(hand_.checksum());
+  s.state(state);
+  s.trial_id(trial_id);
+  s.attempt(attempt);
+  s.message(message);
+  if (!status_writer_->Write(s)) Log("warning: status not published");
+}
+
+void AgentNode::Pump() {
+  for (auto& sample : status_reader_->TakeAll()) {
+    const msg::AgentStatus& s = sample.data;
+    if (s.agent_id() == options_.id && sample.meta.writer != status_writer_->handle() &&
+        s.state() != msg::AGENT_SHUTDOWN) {
+      team_["#duplicate"] = s;
+    }
+    team_[s.agent_id()] = s;
+  }
+  for (auto& sample : result_reader_->TakeAll()) {
+    finished_[sample.data.trial_id()] = sample.data.attempt();
+  }
+  for (auto& sample : spec_reader_->TakeAll()) pending_spec_ = sample.data;
+}
+
+bool AgentNode::CheckDuplicateId() {
+  PublishStatus(msg::AGENT_STARTING, "", 0);
+  const Clock::time_point until = Clock::now() + kDuplicateWindow;
+  while (Clock::now() < until && !shutdown_->requested()) {
+    shutdown_->WaitFor(kSlice);
+    Pump();
+    if (team_.count("#duplicate")) return false;
+  }
+  return true;
+}
+
+bool AgentNode::Abandoned(const Trial& trial) const {
+  if (shutdown_->requested()) return true;
+  const auto done = finished_.find(trial.spec.id);
+  if (done != finished_.end() && done->second == trial.attempt) return true;
+  return pending_spec_ &&
+         (pending_spec_->trial_id() != trial.spec.id || pending_spec_->attempt() != trial.attempt);
+}
+
+const Object& AgentNode::ObjectFor(const TrialSpec& spec, const std::string& checksum) {
+  const std::string key = spec.object_path + "#" + checksum;
+  auto it = objects_.find(key);
+  if (it == objects_.end()) {
+    auto object = std::make_unique<Object>(LoadTrialObject(spec));
+    if (object->checksum() != checksum) {
+      throw std::runtime_error(spec.object_path + ": mesh checksum " + object->checksum() +
+                               " differs from the trial's " + checksum);
+    }
+    it = objects_.emplace(key, std::move(object)).first;
+  }
+  return *it->second;
+}
+
+bool AgentNode::WaitForReadyTeam(const Trial& trial, Clock::time_point deadline) {
+  for (;;) {
+    Pump();
+    bool all = true;
+    for (const AgentSpec& a : trial.spec.agents) {
+      if (a.id == options_.id) continue;
+      const auto it = team_.find(a.id);
+      const bool ready = it != team_.end() && it->second.trial_id() == trial.spec.id &&
+                         it->second.attempt() == trial.attempt &&
+                         it->second.state() >= msg::AGENT_READY &&
+                         it->second.state() <= msg::AGENT_EXECUTED;
+      all = all && ready;
+    }
+    if (all) return true;
+    if (Abandoned(trial) || Clock::now() >= deadline) return false;
+    shutdown_->WaitFor(kSlice);  // a bounded sleep that a signal cuts short.
+  }
+}
+
+bool AgentNode::WaitForObservations(Trial* trial, Clock::time_point deadline) {
+  while (!trial->planner->MissingObservations().empty()) {
+    const auto sample = observation_reader_->TakeSampleIf(
+        [&](const msg::Observation& o) {
+          return o.trial_id() == trial->spec.id && o.attempt() == trial->attempt &&
+                 o.recipient() == options_.id;
+        },
+        kSlice);
+    if (sample) {
+      trial->planner->AddObservation(FromObservationMessage(sample->data, trial->spec));
+      trial->latencies.push_back(LatencySeconds(sample->meta));
+      continue;
+    }
+    Pump();
+    if (Abandoned(*trial) || Clock::now() >= deadline) return false;
+  }
+  return true;
+}
+
+void AgentNode::Serve(const msg::TrialSpec& message) {
+  Trial t;
+  t.attempt = message.attempt();
+  t.start = Clock::now();
+  const std::string& trial_id = message.trial_id();
+  try {
+    t.spec = FromTrialSpecMessage(message);
+  } catch (const std::exception& e) {
+    Log(std::string("cannot serve trial: ") + e.what());
+    PublishStatus(msg::AGENT_FAILED, trial_id, t.attempt, e.what());
+    return;
+  }
+  t.index = AgentIndex(t.spec, options_.id);
+  if (t.index < 0) return;  // a trial of other agents.
+  served_[trial_id] = t.attempt;
+  const msg::AgentSlot& slot = message.agents().at(static_cast<std::size_t>(t.index));
+  if (slot.hand_checksum() != hand_.checksum()) {
+    const std::string why = "hand mismatch: trial " + trial_id + " expects " + slot.hand_id() +
+                            " (" + slot.hand_checksum() + "), this agent runs " + hand_.name() +
+                            " (" + hand_.checksum() + ") from " + options_.hand_path;
+    Log(why);
+    PublishStatus(msg::AGENT_FAILED, trial_id, t.attempt, why);
+    return;
+  }
+  try {
+    t.object = &ObjectFor(t.spec, message.object_checksum());
+    t.metric = std::make_unique<GraspMetric>(MakeMetric(t.spec.metric, t.spec.tasks_path));
+  } catch (const std::exception& e) {
+    Log(e.what());
+    PublishStatus(msg::AGENT_FAILED, trial_id, t.attempt, e.what());
+    return;
+  }
+  t.pool = std::make_unique<WorkerPool>(0);
+  t.planner =
+      std::make_unique<AgentPlanner>(t.spec, t.index, hand_, *t.object, *t.metric, t.pool.get());
+  PublishStatus(msg::AGENT_PREPLANNING, trial_id, t.attempt);
+  Log("trial " + trial_id + ": pre-planning as agent " + std::to_string(t.index + 1) + " of " +
+      std::to_string(t.spec.agents.size()));
+  const Clock::time_point tp = Clock::now();
+  try {
+    t.planner->Preplan();
+  } catch (const std::exception& e) {
+    Log(e.what());
+    PublishStatus(msg::AGENT_FAILED, trial_id, t.attempt, e.what());
+    return;
+  }
+  const double preplan_s = Seconds(Clock::now() - tp);
+  Pump();
+  if (Abandoned(t)) return Log("trial " + trial_id + " abandoned (ended or superseded)");
+  if (!hypotheses_writer_->Write(ToHypothesesMessage(trial_id, t.attempt, options_.id,
+                                                     t.planner->hypotheses(), preplan_s))) {
+    Log("warning: hypotheses not published");
+  }
+  PublishStatus(msg::AGENT_READY, trial_id, t.attempt);
+  const double wait_s = t.spec.timeouts.discovery + t.spec.timeouts.preplan +
+                        t.spec.timeouts.turn * static_cast<double>(t.index);
+  const bool go_on = t.index == 0 ? WaitForReadyTeam(t, Deadline(wait_s))
+                                  : WaitForObservations(&t, Deadline(wait_s));
+  if (!go_on) {
+    if (Abandoned(t)) return Log("trial " + trial_id + " abandoned (ended or superseded)");
+    const std::string why = t.index == 0 ? "timed out waiting for the team to be ready"
+                                         : "timed out waiting for observations of earlier agents";
+    Log("trial " + trial_id + ": " + why);
+    PublishStatus(msg::AGENT_FAILED, trial_id, t.attempt, why);
+    return;
+  }
+  PublishStatus(msg::AGENT_POSTPLANNING, trial_id, t.attempt);
+  const Clock::time_point td = Clock::now();
+  const PostPlanningDecision d = t.planner->Decide();
+  const double decide_s = Seconds(Clock::now() - td);
+  const Hypothesis& executed = t.planner->hypotheses().items.at(static_cast<std::size_t>(d.index));
+  if (!executed_writer_->Write(
+          ToExecutedGraspMessage(trial_id, t.attempt, options_.id, d.index, executed, decide_s))) {
+    Log("warning: executed grasp not published");
+  }
+  for (int later = t.index + 1; later < static_cast<int>(t.spec.agents.size()); ++later) {
+    const ObservedGrasp seen = ObserveExecutedGrasp(t.spec, *t.object, executed, t.index, later);
+    if (!observation_writer_->Write(ToObservationMessage(trial_id, t.attempt, t.spec, seen))) {
+      Log("warning: observation not published");
+    }
+  }
+  std::vector<double> lat = t.latencies;
+  std::sort(lat.begin(), lat.end());
+  const nlohmann::json report = {
+      {"choice", d.index},
+      {"score", d.score},
+      {"evaluations", d.evaluations},
+      {"exact", d.exact},
+      {"monte_carlo_samples", d.samples},
+      {"hypotheses", t.planner->hypotheses().items.size()},
+      {"candidates", t.planner->hypotheses().candidates},
+      {"preplan_seconds", preplan_s},
+      {"decide_seconds", decide_s},
+      {"observation_latency_s", lat.empty() ? nlohmann::json(nullptr)
+                                            : nlohmann::json(lat[lat.size() / 2])}};
+  PublishStatus(msg::AGENT_EXECUTED, trial_id, t.attempt, report.dump());
+  ++trials_served_;
+  Log("trial " + trial_id + ": executed hypothesis " + std::to_string(d.index) + " (" +
+      ToString(t.spec.method) + ", score " + std::to_string(d.score) + ")");
+}
+
+int AgentNode::Run() {
+  if (!CheckDuplicateId()) {
+    std::cerr << "cograsp-agent: --id: another agent process with id '" << options_.id
+              << "' is running on domain " << options_.domain << std::endl;
+    PublishStatus(msg::AGENT_SHUTDOWN, "", 0, "duplicate id");
+    return kAgentBadInput;
+  }
+  PublishStatus(msg::AGENT_IDLE, "", 0);
+  Log("ready on domain " + std::to_string(options_.domain) + " (" + hand_.name() + ", " +
+      dds::ToString(options_.transport) + ")");
+  Clock::time_point idle_since = Clock::now();
+  int code = kAgentOk;
+  while (!shutdown_->requested()) {
+    if (options_.max_trials > 0 && trials_served_ >= options_.max_trials) break;
+    Pump();
+    if (pending_spec_) {
+      const msg::TrialSpec spec = *pending_spec_;
+      pending_spec_.reset();
+      const auto served = served_.find(spec.trial_id());
+      const auto done = finished_.find(spec.trial_id());
+      const bool seen = (served != served_.end() && served->second == spec.attempt()) ||
+                        (done != finished_.end() && done->second == spec.attempt());
+      if (!seen) {
+        Serve(spec);
+        if (!pending_spec_) PublishStatus(msg::AGENT_IDLE, "", 0);
+      }
+      idle_since = Clock::now();
+      continue;
+    }
+    if (options_.idle_timeout_s > 0 && Seconds(Clock::now() - idle_since) > options_.idle_timeout_s) {
+      Log("no trial announced for " + std::to_string(options_.idle_timeout_s) + " s: leaving");
+      code = kAgentIdleTimeout;
+      break;
+    }
+    shutdown_->WaitFor(kSlice);  // a bounded sleep that a signal cuts short.
+  }
+  PublishStatus(msg::AGENT_SHUTDOWN, "", 0);
+  // Let readers acknowledge what this agent published before its entities go.
+  const milliseconds ack{2000};
+  const bool acknowledged = executed_writer_->WaitForAcknowledgments(ack) &&
+                            observation_writer_->WaitForAcknowledgments(ack) &&
+                            hypotheses_writer_->WaitForAcknowledgments(ack) &&
+                            status_writer_->WaitForAcknowledgments(ack);
+  if (!acknowledged) Log("some samples were not acknowledged before exit");
+  Log("shut down after " + std::to_string(trials_served_) + " trial(s)");
+  return code;
+}
+
+}  // namespace cograsp
