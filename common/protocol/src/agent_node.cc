@@ -48,7 +48,12 @@ struct AgentNode::Trial {
 };
 
 AgentNode::AgentNode(AgentOptions options, dds::ShutdownSignal* shutdown)
-    : options_(std::move(options)), shutdown_(shutdown), hand_(LoadHand(options_.hand_path)) {
+    : options_(std::move(options)),
+      shutdown_(shutdown),
+      hand_(LoadHand(options_.hand_path)),
+      started_ms_(std::chrono::duration_cast<std::chrono::milliseconds>(
+                      std::chrono::system_clock::now().time_since_epoch())
+                      .count()) {
   dds::ParticipantOptions p;
   p.domain_id = options_.domain;
   p.transport = options_.transport;
@@ -105,9 +110,16 @@ void AgentNode::PublishStatus(msg::AgentState state, const std::string& trial_id
 void AgentNode::Pump() {
   for (auto& sample : status_reader_->TakeAll()) {
     const msg::AgentStatus& s = sample.data;
-    if (s.agent_id() == options_.id && sample.meta.writer != status_writer_->handle() &&
-        s.state() != msg::AGENT_SHUTDOWN) {
-      team_["#duplicate"] = s;
+    if (s.agent_id() == options_.id && sample.meta.writer != status_writer_->handle()) {
+      // Another live process with this id: the one that started later leaves.
+      const nlohmann::json info = nlohmann::json::parse(s.message(), nullptr, false);
+      if (info.is_object() && info.contains("started_ms")) {
+        const long other = info["started_ms"].get<long>();
+        if (other < started_ms_ || (other == started_ms_ && sample.meta.writer < status_writer_->handle())) {
+          duplicate_ = true;
+        }
+      }
+      continue;
     }
     team_[s.agent_id()] = s;
   }
@@ -117,13 +129,17 @@ void AgentNode::Pump() {
   for (auto& sample : spec_reader_->TakeAll()) pending_spec_ = sample.data;
 }
 
+std::string AgentNode::StartInfo() const {
+  return nlohmann::json{{"started_ms", started_ms_}}.dump();
+}
+
 bool AgentNode::CheckDuplicateId() {
-  PublishStatus(msg::AGENT_STARTING, "", 0);
+  PublishStatus(msg::AGENT_STARTING, "", 0, StartInfo());
   const Clock::time_point until = Clock::now() + kDuplicateWindow;
   while (Clock::now() < until && !shutdown_->requested()) {
     shutdown_->WaitFor(kSlice);
     Pump();
-    if (team_.count("#duplicate")) return false;
+    if (duplicate_) return false;
   }
   return true;
 }
@@ -290,13 +306,14 @@ void AgentNode::Serve(const msg::TrialSpec& message) {
 }
 
 int AgentNode::Run() {
-  if (!CheckDuplicateId()) {
+  auto refuse = [&] {
     std::cerr << "cograsp-agent: --id: another agent process with id '" << options_.id
               << "' is running on domain " << options_.domain << std::endl;
     PublishStatus(msg::AGENT_SHUTDOWN, "", 0, "duplicate id");
     return kAgentBadInput;
-  }
-  PublishStatus(msg::AGENT_IDLE, "", 0);
+  };
+  if (!CheckDuplicateId()) return refuse();
+  PublishStatus(msg::AGENT_IDLE, "", 0, StartInfo());
   Log("ready on domain " + std::to_string(options_.domain) + " (" + hand_.name() + ", " +
       dds::ToString(options_.transport) + ")");
   Clock::time_point idle_since = Clock::now();
@@ -304,6 +321,7 @@ int AgentNode::Run() {
   while (!shutdown_->requested()) {
     if (options_.max_trials > 0 && trials_served_ >= options_.max_trials) break;
     Pump();
+    if (duplicate_) return refuse();
     if (pending_spec_) {
       const msg::TrialSpec spec = *pending_spec_;
       pending_spec_.reset();
@@ -313,7 +331,7 @@ int AgentNode::Run() {
                         (done != finished_.end() && done->second == spec.attempt());
       if (!seen) {
         Serve(spec);
-        if (!pending_spec_) PublishStatus(msg::AGENT_IDLE, "", 0);
+        if (!pending_spec_) PublishStatus(msg::AGENT_IDLE, "", 0, StartInfo());
       }
       idle_since = Clock::now();
       continue;

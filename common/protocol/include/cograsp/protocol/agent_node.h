@@ -56,6 +56,7 @@ class AgentNode {
   void PublishStatus(msg::AgentState state, const std::string& trial_id, std::uint32_t attempt,
                      const std::string& message = "");
   bool CheckDuplicateId();
+  std::string StartInfo() const;
   void Pump();
   bool Abandoned(const Trial& trial) const;
   void Serve(const msg::TrialSpec& message);
@@ -66,6 +67,8 @@ class AgentNode {
   AgentOptions options_;
   dds::ShutdownSignal* shutdown_;
   Hand hand_;
+  long started_ms_;        // wall-clock start, to decide which of two same-id agents stays.
+  bool duplicate_ = false; // an earlier-started process has this agent's id.
   std::map<std::string, std::unique_ptr<Object>> objects_;  // by path + checksum.
   std::unique_ptr<dds::Participant> participant_;
   dds::ShutdownSignal::Registration interrupt_on_signal_;
