@@ -16,6 +16,9 @@ option(COGRASP_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 if(COGRASP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12 reports a false -Wmaybe-uninitialized when copying structs that hold
+  # std::optional<Eigen::Vector3d> (cograsp::Contact) at the sanitizer's -O1.
+  add_compile_options(-Wno-maybe-uninitialized)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

@@ -23,7 +23,8 @@ Eigen::Isometry3d FromPoseVector(const PoseVector& v) {
 }
 
 Hypothesis RebuildHypothesis(const Hand& hand, const Object& object, const PoseVector& pose,
-                             const Eigen::VectorXd& joints, const GraspMetric& metric) {
+                             const Eigen::VectorXd& joints, const GraspMetric& metric,
+                             bool with_epsilon) {
   HandState state;
   state.X_OP = FromPoseVector(pose);
   state.joints = joints;
@@ -33,7 +34,8 @@ Hypothesis RebuildHypothesis(const Hand& hand, const Object& object, const PoseV
     contacts.push_back(c.contact);
     links.push_back(c.link);
   }
-  Hypothesis h = MakeHypothesis(hand, object, state, std::move(contacts), std::move(links), metric);
+  Hypothesis h = MakeHypothesis(hand, object, state, std::move(contacts), std::move(links), metric,
+                                with_epsilon);
   h.pose = pose;  // exactly what was given, even if it was not canonical.
   h.state.X_OP = state.X_OP;
   return h;
@@ -41,7 +43,7 @@ Hypothesis RebuildHypothesis(const Hand& hand, const Object& object, const PoseV
 
 Hypothesis MakeHypothesis(const Hand& hand, const Object& object, const HandState& state,
                           std::vector<Contact> contacts, std::vector<std::string> links,
-                          const GraspMetric& metric) {
+                          const GraspMetric& metric, bool with_epsilon) {
   Hypothesis h;
   h.pose = ToPoseVector(state.X_OP);
   h.state = state;
@@ -60,8 +62,16 @@ Hypothesis MakeHypothesis(const Hand& hand, const Object& object, const HandStat
   }
   h.support = metric.Support(h.wrenches);
   h.single = metric.Evaluate(h.wrenches);
-  h.epsilon = metric.is_epsilon() ? h.single.rho : ComputeEpsilon(h.wrenches).epsilon;
+  if (with_epsilon) FillEpsilon(&h, metric);
   return h;
+}
+
+void FillEpsilon(Hypothesis* h, const GraspMetric& metric) {
+  if (h->contacts.empty()) {
+    h->epsilon = 0.0;
+  } else {
+    h->epsilon = metric.is_epsilon() ? h->single.rho : ComputeEpsilon(h->wrenches).epsilon;
+  }
 }
 
 void ComputeEnvelope(HypothesisSet* set) {

@@ -140,7 +140,7 @@ HypothesisSet ScoreAndKeep(const ClosedGrasps& closed, const Hand& hand, const O
   std::vector<Hypothesis> grasps(static_cast<std::size_t>(n));
   auto score = [&](int k) {
     const std::size_t i = static_cast<std::size_t>(k);
-    grasps[i] = RebuildHypothesis(hand, object, closed.poses[i], closed.joints[i], metric);
+    grasps[i] = RebuildHypothesis(hand, object, closed.poses[i], closed.joints[i], metric, false);
   };
   if (pool) {
     pool->ParallelFor(n, score);
@@ -162,6 +162,12 @@ HypothesisSet ScoreAndKeep(const ClosedGrasps& closed, const Hand& hand, const O
   for (int k : order) {
     if (static_cast<int>(set.items.size()) >= keep) break;
     set.items.push_back(std::move(grasps[static_cast<std::size_t>(k)]));
+  }
+  auto fill = [&](int k) { FillEpsilon(&set.items[static_cast<std::size_t>(k)], metric); };
+  if (pool) {
+    pool->ParallelFor(static_cast<int>(set.items.size()), fill);
+  } else {
+    for (int k = 0; k < static_cast<int>(set.items.size()); ++k) fill(k);
   }
   ComputeEnvelope(&set);
   return set;

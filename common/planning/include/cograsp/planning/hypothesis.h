@@ -42,16 +42,22 @@ struct Hypothesis {
 /// Builds a hypothesis from explicit contacts: wrenches in the object's frame
 /// with the object's friction if it has one, else the hand's; epsilon too.
 /// The palm pose is made canonical (FromPoseVector(ToPoseVector(X_OP))).
+/// With @p with_epsilon false, epsilon is left for FillEpsilon (it costs a
+/// hull: pre-planners compute it only for the hypotheses they keep).
 Hypothesis MakeHypothesis(const Hand& hand, const Object& object, const HandState& state,
                           std::vector<Contact> contacts, std::vector<std::string> links,
-                          const GraspMetric& metric);
+                          const GraspMetric& metric, bool with_epsilon = true);
+
+/// Sets h->epsilon from its wrenches (0 without contacts).
+void FillEpsilon(Hypothesis* h, const GraspMetric& metric);
 
 /// Builds the hypothesis of a closed hand at a canonical pose: contacts from
 /// FindContacts at (FromPoseVector(pose), joints). The agent after closing and
 /// the referee from a Hypotheses message both call this, so both hold the very
 /// same contacts.
 Hypothesis RebuildHypothesis(const Hand& hand, const Object& object, const PoseVector& pose,
-                             const Eigen::VectorXd& joints, const GraspMetric& metric);
+                             const Eigen::VectorXd& joints, const GraspMetric& metric,
+                             bool with_epsilon = true);
 
 /// The hypotheses of one agent, with its hand.
 struct HypothesisSet {
