@@ -52,7 +52,10 @@ WriterEndpoint::WriterEndpoint(std::shared_ptr<ParticipantCore> core, const std:
   }
   core_->AddWaitState(wait_state_);
   if (qos.liveliness_lease) {
-    const auto period = std::max(std::chrono::milliseconds(1), *qos.liveliness_lease / 4);
+    // 20 assertions per lease: over a lossy link a lease is only missed when 20
+    // assertions in a row are lost (2^-20 at 50 % loss; with lease/4 it was
+    // 1/16, and trials aborted at 50 % loss: tests/faults).
+    const auto period = std::max(std::chrono::milliseconds(1), *qos.liveliness_lease / 20);
     liveliness_thread_ = std::thread([this, period] { AssertLiveliness(period); });
   }
 }

@@ -31,8 +31,8 @@ struct TopicQos {
   std::int32_t history_depth = 0;
   /// Liveliness lease (writers offer it, readers request it); empty = none.
   /// Kind MANUAL_BY_TOPIC: each Writer asserts its own liveliness from a
-  /// thread every lease/4 (see qos.cc for why not AUTOMATIC), so a writer is
-  /// alive exactly while its process runs.
+  /// thread every lease/20 (see qos.cc for why not AUTOMATIC), so a writer is
+  /// alive exactly while its process runs, even over a lossy link.
   std::optional<std::chrono::milliseconds> liveliness_lease;
 };
 
@@ -48,7 +48,7 @@ inline constexpr std::int32_t kStatusHistoryDepth = 16;
 TopicQos TrialSpecQos();
 
 /// Agent status: reliable, transient-local, keep-last kStatusHistoryDepth per
-/// agent, liveliness lease `lease` (asserted every lease/4 by the writer).
+/// agent, liveliness lease `lease` (asserted every lease/20 by the writer).
 TopicQos StatusQos(std::chrono::milliseconds lease = kDefaultStatusLease);
 
 /// Hypotheses, executed grasp and observation: reliable, keep-all. Also
