@@ -1,0 +1,85 @@
+// cograsp-experiment: expand an experiment YAML into trial files, run them in
+// one process (resumable), list the pending ones, and write the report.
+#include <filesystem>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "cograsp/experiment/experiment.h"
+#include "cograsp/experiment/report.h"
+#include "cograsp/experiment/runner.h"
+
+namespace {
+
+using namespace cograsp;
+
+void Log(const std::string& line) { std::cerr << "cograsp-experiment: " << line << std::endl; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"cograsp-experiment: experiments of many trials (see docs/experiments.md)"};
+  app.require_subcommand(1);
+  std::string config, out;
+  int threads = 0;
+  bool no_heatmaps = false;
+  auto* expand = app.add_subcommand("expand", "write OUT/trials/<id>.yaml and OUT/trials/index.jsonl");
+  auto* run = app.add_subcommand("run", "run the pending trials in one process, appending OUT/results.jsonl");
+  auto* pending = app.add_subcommand("pending", "print the trial files not yet in OUT/results.jsonl");
+  auto* report = app.add_subcommand("report", "write OUT/report.md and its figures");
+  for (auto* sub : {expand, run, pending, report}) {
+    sub->add_option("config", config, "experiment YAML")->required();
+    sub->add_option("out", out, "output directory")->required();
+  }
+  run->add_option("--threads,--jobs", threads, "worker threads (0 = all cores)");
+  report->add_option("--threads,--jobs", threads, "worker threads (0 = all cores)");
+  report->add_flag("--no-heatmaps", no_heatmaps, "skip the in-process re-runs for heatmaps and scenes");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "cograsp-experiment: " << e.what() << std::endl;
+    return 2;
+  }
+  ExperimentSpec spec;
+  std::vector<PlannedTrial> trials;
+  try {
+    spec = LoadExperiment(config);
+    trials = ExpandExperiment(spec);
+  } catch (const std::exception& e) {
+    std::cerr << "cograsp-experiment: " << e.what() << std::endl;
+    return 2;
+  }
+  try {
+    const std::string results = out + "/results.jsonl";
+    if (expand->parsed()) {
+      WriteTrialFiles(trials, out + "/trials");
+      Log(std::to_string(trials.size()) + " trials written to " + out + "/trials/");
+    } else if (pending->parsed()) {
+      const ResultsFile done = ReadResults(results, Log);
+      for (const auto& t : trials) {
+        if (!done.done.count(t.id)) std::cout << out << "/trials/" << t.id << ".yaml\n";
+      }
+    } else if (run->parsed()) {
+      std::filesystem::create_directories(out);
+      const BatchSummary s = RunBatch(trials, results, threads, Log);
+      Log("done: " + std::to_string(s.run) + " trials run, " + std::to_string(s.skipped) +
+          " skipped, " + std::to_string(s.failed) + " failed, " + std::to_string(s.seconds) + " s");
+      std::cout << "{\"total\": " << s.total << ", \"run\": " << s.run << ", \"skipped\": " << s.skipped
+                << ", \"failed\": " << s.failed << ", \"seconds\": " << s.seconds << "}" << std::endl;
+      if (s.failed > 0) return 1;
+    } else {
+      ReportOptions options;
+      options.heatmaps = !no_heatmaps;
+      options.threads = threads;
+      options.log = Log;
+      const ReportSummary s = WriteReport(spec, out, options);
+      Log("report: " + out + "/report.md (" + std::to_string(s.records) + " records, " +
+          std::to_string(s.missing) + " of " + std::to_string(s.expected) + " planned trials missing)");
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "cograsp-experiment: " << e.what() << std::endl;
+    return 1;
+  }
+  return 0;
+}
