@@ -7,30 +7,18 @@
 
 #include "cograsp/planning/agent_planner.h"
 #include "cograsp/planning/in_process_trial.h"
+#include "node_timing.h"
 
 namespace cograsp {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using std::chrono::milliseconds;
-
-// How long one wait slice lasts before the node re-checks for a newer spec,
-// a result of the trial it serves, or a shutdown request.
-constexpr milliseconds kSlice{100};
+constexpr milliseconds kSlice = kWaitSlice;
 
 // How long a new agent listens for another process with its id before serving.
 constexpr milliseconds kDuplicateWindow{1200};
 
-double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
-
-double LatencySeconds(const dds::SampleMeta& meta) {
-  return std::chrono::duration<double>(meta.reception_time - meta.source_time).count();
-}
-
-Clock::time_point Deadline(double seconds) {
-  return Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                            std::chrono::duration<double>(seconds));
-}
+Clock::time_point Deadline(double seconds) { return After(Clock::now(), seconds); }
 
 }  // namespace
 

@@ -12,28 +12,17 @@
 #include "cograsp/planning/in_process_trial.h"
 #include "cograsp/planning/referee.h"
 #include "cograsp/planning/worker_pool.h"
+#include "node_timing.h"
 
 namespace cograsp {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using std::chrono::milliseconds;
-
-constexpr milliseconds kSlice{100};
+constexpr milliseconds kSlice = kWaitSlice;
 
 // After the last executed grasp, how long the referee waits for the agents'
 // EXECUTED statuses (which carry their decision details and latencies).
 constexpr milliseconds kReportGrace{2000};
-
-double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
-
-double LatencySeconds(const dds::SampleMeta& meta) {
-  return std::chrono::duration<double>(meta.reception_time - meta.source_time).count();
-}
-
-Clock::time_point After(Clock::time_point t, double seconds) {
-  return t + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
-}
 
 std::string ReadText(const std::string& path) {
   std::ifstream in(path);
