@@ -4,3 +4,7 @@ cograsp_gtest(test_engine SOURCES test_engine.cc LIBS cograsp_planning)
 cograsp_gtest(test_in_process_trial SOURCES test_in_process_trial.cc LIBS cograsp_planning
               LABELS integration)
 cograsp_benchmark(bench_planning SOURCES bench_planning.cc LIBS cograsp_planning)
+cograsp_gtest(test_plan_tool SOURCES test_plan_tool.cc LIBS nlohmann_json::nlohmann_json
+              LABELS integration)
+target_compile_definitions(test_plan_tool PRIVATE COGRASP_PLAN="$<TARGET_FILE:cograsp-plan>")
+add_dependencies(test_plan_tool cograsp-plan)

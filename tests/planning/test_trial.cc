@@ -64,6 +64,12 @@ TEST(Trial, ShippedTrialsLoad) {
   EXPECT_EQ(t.id, "box-T3-DE");
   EXPECT_EQ(t.method, Method::kDE);
   EXPECT_EQ(t.observation.model, ObservationModel::kPose);
+  for (const char* f : {"aeroplane-T1-DA", "box-NTS-DI", "box-T4-DE-three", "box-T3-DE-mixed"}) {
+    const TrialSpec s = LoadTrial(std::string("config/trials/") + f + ".yaml");
+    EXPECT_EQ(s.id, f);
+  }
+  EXPECT_TRUE(LoadTrial("config/trials/box-NTS-DI.yaml").metric_is_epsilon());
+  EXPECT_EQ(LoadTrial("config/trials/box-T4-DE-three.yaml").agents.size(), 3u);
 }
 
 TEST(Trial, EachBadInputNamesItsKey) {

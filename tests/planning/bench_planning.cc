@@ -1,0 +1,98 @@
+// Benchmarks of the planning engine: exact GO with branch and bound against
+// brute force, and a whole 2-agent DE trial (DESIGN §9, issue "planning").
+//   build/tests/planning/bench_planning --benchmark_repetitions=3
+#include <memory>
+
+#include <benchmark/benchmark.h>
+
+#include "cograsp/planning/engine.h"
+#include "cograsp/planning/in_process_trial.h"
+#include "cograsp/planning/preplanner.h"
+
+namespace cograsp {
+namespace {
+
+// Two Barrett hypothesis sets of up to 500 on the box, built once.
+struct Fixture {
+  Fixture()
+      : object(LoadObject(COGRASP_SOURCE_DIR "/config/objects/box.yaml")),
+        hand(LoadHand(COGRASP_SOURCE_DIR "/config/hands/barrett_bh8_280.yaml")),
+        metric(MakeMetric("T3", DefaultTaskLibraryPath())),
+        pool(0) {
+    PreplannerSpec spec;
+    spec.kind = "trajectory";
+    const auto planner = MakePrePlanner(spec);
+    a = GenerateHypotheses(*planner, hand, object, metric, 500, 1, &pool);
+    b = GenerateHypotheses(*planner, hand, object, metric, 500, 2, &pool);
+  }
+  HypothesisSet Top(const HypothesisSet& set, int n) const {
+    HypothesisSet t = set;
+    t.items.resize(static_cast<std::size_t>(std::min<int>(n, static_cast<int>(set.items.size()))));
+    ComputeEnvelope(&t);
+    return t;
+  }
+  Object object;
+  Hand hand;
+  GraspMetric metric;
+  WorkerPool pool;
+  HypothesisSet a, b;
+};
+
+Fixture& Shared() {
+  static Fixture f;
+  return f;
+}
+
+void RunGo(benchmark::State& state, bool prune) {
+  Fixture& f = Shared();
+  const int n = static_cast<int>(state.range(0));
+  const HypothesisSet a = f.Top(f.a, n), b = f.Top(f.b, n);
+  long evaluated = 0;
+  double rho = 0;
+  for (auto _ : state) {
+    TrueHandsOracle oracle({&a, &b}, f.metric, &f.pool);
+    SearchOptions options;
+    options.prune = prune;
+    const TupleChoice c = ArgMaxTuple(oracle, 2, options);
+    evaluated = oracle.evaluated();
+    rho = c.quality.rho;
+    benchmark::DoNotOptimize(c);
+  }
+  const double total = static_cast<double>(a.items.size() * b.items.size());
+  state.counters["pairs"] = total;
+  state.counters["evaluated"] = static_cast<double>(evaluated);
+  state.counters["fraction"] = static_cast<double>(evaluated) / total;
+  state.counters["go_rho"] = rho;
+}
+
+void BM_GoBranchAndBound(benchmark::State& state) { RunGo(state, true); }
+void BM_GoBruteForce(benchmark::State& state) { RunGo(state, false); }
+
+BENCHMARK(BM_GoBranchAndBound)->Arg(100)->Arg(200)->Arg(500)->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_GoBruteForce)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_GoBruteForce)->Arg(500)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A whole 2-agent DE trial on the box with N per agent, pre-planning included.
+void BM_DeTrial(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const std::string text = std::string("trial:\n  id: bench\n  object: ") + COGRASP_SOURCE_DIR +
+                           "/config/objects/box.yaml\n  metric: T3\n  method: DE\n  ps: 0.5\n"
+                           "  seed: 42\n  hypotheses: " + std::to_string(n) +
+                           "\n  preplanner: trajectory\n  agents:\n"
+                           "    - {id: a1, hand: " COGRASP_SOURCE_DIR "/config/hands/barrett_bh8_280.yaml}\n"
+                           "    - {id: a2, hand: " COGRASP_SOURCE_DIR "/config/hands/barrett_bh8_280.yaml}\n";
+  const TrialSpec spec = ParseTrial(text, "bench.yaml");
+  double go = 0;
+  for (auto _ : state) {
+    InProcessTrial trial(spec);
+    go = trial.Run().verdict.go.quality.rho;
+  }
+  state.counters["go_rho"] = go;
+}
+BENCHMARK(BM_DeTrial)->Arg(200)->Iterations(3)->Unit(benchmark::kSecond)->UseRealTime();
+
+}  // namespace
+}  // namespace cograsp
+
+BENCHMARK_MAIN();
