@@ -167,7 +167,10 @@ TEST(DdsTrial, KilledAgentAbortsTheTrialAndARestartedOneServesTheNext) {
   team.StartAgent("a1", kBarrett);
   Process& a2 = team.StartAgent("a2", kBarrett);
   Process& referee = team.StartReferee({t1, t2});
+  // Kill a2 while it pre-plans, once the referee knows it (discovery is per
+  // endpoint, so a2 may hear the spec before the referee hears a2).
   ASSERT_TRUE(a2.WaitForLog("trial doomed: pre-planning", seconds(60))) << a2.Log();
+  ASSERT_TRUE(referee.WaitForLog("trial doomed: agent a2 is here", seconds(30))) << referee.Log();
   a2.Signal(SIGKILL);
   const auto killed = std::chrono::steady_clock::now();
   // The verdict on the first trial: aborted, naming the agent.

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -33,7 +35,9 @@ std::string ReadAll(const std::string& path) {
 // Runs the tool with @p args (shell words); @p stdin_text is fed on stdin.
 RunResult RunTool(const std::string& args, const std::string& stdin_text = "") {
   static int counter = 0;
-  const std::string base = ::testing::TempDir() + "/quality_tool_" + std::to_string(counter++);
+  // The pid keeps parallel test processes (ctest -j) from sharing files.
+  const std::string base = ::testing::TempDir() + "/quality_tool_" + std::to_string(::getpid()) +
+                           "_" + std::to_string(counter++);
   std::ofstream(base + ".in") << stdin_text;
   const std::string command = std::string(COGRASP_QUALITY_TOOL) + " " + args + " < " + base +
                               ".in > " + base + ".out 2> " + base + ".err";
@@ -49,7 +53,8 @@ RunResult RunTool(const std::string& args, const std::string& stdin_text = "") {
 RunResult RunOnText(const std::string& input) {
   static int counter = 0;
   const std::string path =
-      ::testing::TempDir() + "/quality_input_" + std::to_string(counter++) + ".json";
+      ::testing::TempDir() + "/quality_input_" + std::to_string(::getpid()) + "_" +
+      std::to_string(counter++) + ".json";
   std::ofstream(path) << input;
   return RunTool(path);
 }
@@ -189,7 +194,8 @@ TEST(QualityTool, ShippedExampleIsTheBarrettBoxGrasp) {
 }
 
 TEST(QualityTool, TasksFileOption) {
-  const std::string path = ::testing::TempDir() + "/tool_tasks.yaml";
+  const std::string path =
+      ::testing::TempDir() + "/tool_tasks_" + std::to_string(::getpid()) + ".yaml";
   std::ofstream(path) << "tasks:\n  - {name: only, background: 0.3, vertices: [[0,1,0,0,0,0]]}\n";
   const RunResult result = RunTool("--tasks " + path + " -", GoodInput().dump());
   ASSERT_EQ(result.exit_code, 0) << result.err;

@@ -166,6 +166,9 @@ bool RefereeNode::Watch(Live* live) {
         live->abort_reason = "two agent processes claim id '" + s.agent_id() + "'";
       }
     }
+    if (!live->status.count(s.agent_id())) {
+      Log("trial " + spec.id + ": agent " + s.agent_id() + " is here (" + s.hand_id() + ")");
+    }
     live->status_writer[s.agent_id()] = sample.meta.writer;
     live->status[s.agent_id()] = s;
     const int k = AgentIndex(spec, s.agent_id());
