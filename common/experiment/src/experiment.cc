@@ -279,6 +279,8 @@ SweepSpec ParseSweep(const Context& c, const YAML::Node& node, int index,
       s.values.back() = list;
     } else if (s.parameter == "observation_model") {
       s.values.back() = values[i].as<std::string>();
+    } else if (s.parameter == "hypotheses" || s.parameter == "agents") {
+      s.values.back() = values[i].as<int>();
     } else {
       s.values.back() = values[i].as<double>();
     }

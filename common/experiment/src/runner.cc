@@ -119,36 +119,17 @@ std::vector<std::string> ExperimentRunner::TaskNames(const std::string& tasks_pa
   return names;
 }
 
-nlohmann::json ExperimentRunner::Run(const TrialSpec& spec, const nlohmann::json& tags) {
-  const Clock::time_point t0 = Clock::now();
+void ExperimentRunner::PrepareSets(const TrialSpec& spec, std::vector<const HypothesisSet*>* sets,
+                                   std::vector<const Hand*>* hands, std::vector<std::string>* keys,
+                                   TrialRecord* record) {
   const int m = static_cast<int>(spec.agents.size());
   const Object& object = ObjectFor(spec);
-  GraspMetric const* metric_ptr = nullptr;
-  try {
-    metric_ptr = &MetricFor(spec.metric, spec.tasks_path);
-  } catch (const std::exception& e) {
-    throw TrialError(spec.source + ": trial.metric: " + e.what());
-  }
-  const GraspMetric& metric = *metric_ptr;
+  const GraspMetric& metric = MetricFor(spec.metric, spec.tasks_path);
   const std::unique_ptr<PrePlanner> planner = MakePrePlanner(spec.preplanner);
-
-  TrialRecord record;
-  record.trial = spec.id;
-  record.method = ToString(spec.method);
-  record.metric = spec.metric;
-  record.object = object.name();
-  record.ps = spec.ps;
-  record.seed = spec.seed;
-  record.agents.resize(static_cast<std::size_t>(m));
-
-  // Pre-planning (shared by every trial with the same key).
-  std::vector<const HypothesisSet*> sets;
-  std::vector<const Hand*> hands;
-  std::string all_keys;
-  std::string first_key;
+  if (record) record->agents.resize(static_cast<std::size_t>(m));
   for (int k = 0; k < m; ++k) {
     const Hand& hand = HandFor(spec, k);
-    hands.push_back(&hand);
+    hands->push_back(&hand);
     const std::uint64_t seed = DeriveSeed(spec.seed, kSeedPreplan, static_cast<std::uint64_t>(k));
     std::ostringstream key;
     key << spec.object_path << "|" << spec.agents[static_cast<std::size_t>(k)].hand_path << "|"
@@ -164,16 +145,58 @@ nlohmann::json ExperimentRunner::Run(const TrialSpec& spec, const nlohmann::json
       throw std::runtime_error("agent " + spec.agents[static_cast<std::size_t>(k)].id +
                                ": no grasp hypothesis touches the object");
     }
-    sets.push_back(slot.get());
-    all_keys += key.str() + "#";
-    if (k == 0) first_key = key.str();
-    AgentRecord& a = record.agents[static_cast<std::size_t>(k)];
+    sets->push_back(slot.get());
+    keys->push_back(key.str());
+    if (!record) continue;
+    AgentRecord& a = record->agents[static_cast<std::size_t>(k)];
     a.id = spec.agents[static_cast<std::size_t>(k)].id;
     a.hand = hand.name();
     a.hypotheses = static_cast<int>(slot->items.size());
     a.candidates = slot->candidates;
     a.preplan_seconds = SecondsSince(tp);
   }
+}
+
+nlohmann::json ExperimentRunner::TaskQualities(const TrialSpec& spec, const Tuple& go,
+                                               const Tuple& choices) {
+  std::vector<const HypothesisSet*> sets;
+  std::vector<const Hand*> hands;
+  std::vector<std::string> keys;
+  PrepareSets(spec, &sets, &hands, &keys, nullptr);
+  nlohmann::json tq = nlohmann::json::object();
+  for (const auto& task : TaskNames(spec.tasks_path)) {
+    TrueHandsOracle task_oracle(sets, MetricFor(task, spec.tasks_path), &pool_);
+    tq[task] = {{"go", task_oracle.Evaluate(go).rho}, {"achieved", task_oracle.Evaluate(choices).rho}};
+  }
+  return tq;
+}
+
+nlohmann::json ExperimentRunner::Run(const TrialSpec& spec, const nlohmann::json& tags) {
+  const Clock::time_point t0 = Clock::now();
+  const int m = static_cast<int>(spec.agents.size());
+  const Object& object = ObjectFor(spec);
+  GraspMetric const* metric_ptr = nullptr;
+  try {
+    metric_ptr = &MetricFor(spec.metric, spec.tasks_path);
+  } catch (const std::exception& e) {
+    throw TrialError(spec.source + ": trial.metric: " + e.what());
+  }
+  const GraspMetric& metric = *metric_ptr;
+  TrialRecord record;
+  record.trial = spec.id;
+  record.method = ToString(spec.method);
+  record.metric = spec.metric;
+  record.object = object.name();
+  record.ps = spec.ps;
+  record.seed = spec.seed;
+
+  std::vector<const HypothesisSet*> sets;
+  std::vector<const Hand*> hands;
+  std::vector<std::string> keys;
+  PrepareSets(spec, &sets, &hands, &keys, &record);
+  std::string all_keys;
+  for (const auto& k : keys) all_keys += k + "#";
+  const std::string& first_key = keys[0];
 
   // Turns.
   std::vector<int> choices;
@@ -242,15 +265,7 @@ nlohmann::json ExperimentRunner::Run(const TrialSpec& spec, const nlohmann::json
   j["experiment"] = tags;
   j["memoized"] = {{"go", go_memo}, {"first_decision", first_memo}};
 
-  if (metric.is_epsilon()) {
-    nlohmann::json tq = nlohmann::json::object();
-    for (const auto& task : TaskNames(spec.tasks_path)) {
-      TrueHandsOracle task_oracle(sets, MetricFor(task, spec.tasks_path), &pool_);
-      tq[task] = {{"go", task_oracle.Evaluate(v.go.tuple).rho},
-                  {"achieved", task_oracle.Evaluate(choices).rho}};
-    }
-    j["task_qualities"] = tq;
-  }
+  if (metric.is_epsilon()) j["task_qualities"] = TaskQualities(spec, v.go.tuple, choices);
   if (tags.value("estimate_correlation", false)) {
     const QualityMatrix qt = EvaluateAllPairs(TrueHandsOracle({sets[0], sets[1]}, metric, &pool_));
     const QualityMatrix q1 = EvaluateAllPairs(OwnHandOracle(sets[0], {}, metric, &pool_));
@@ -267,6 +282,38 @@ nlohmann::json ExperimentRunner::Run(const TrialSpec& spec, const nlohmann::json
   }
   j["seconds"] = SecondsSince(t0);
   return j;
+}
+
+int AugmentResults(const std::vector<PlannedTrial>& trials, const std::string& results_path,
+                   int threads, const ExperimentLog& log) {
+  const ResultsFile results = ReadResults(results_path, log);
+  std::map<std::string, const nlohmann::json*> last;
+  for (const auto& r : results.records) {
+    if (r.value("status", "") == "ok") last[r["trial"].get<std::string>()] = &r;
+  }
+  TerminateLastLine(results_path);
+  ExperimentRunner runner(threads);
+  int appended = 0;
+  for (const auto& t : trials) {
+    auto it = last.find(t.id);
+    if (it == last.end() || it->second->value("metric", "") != "NTS" ||
+        it->second->contains("task_qualities")) {
+      continue;
+    }
+    nlohmann::json r = *it->second;
+    const TrialSpec spec = ParseTrial(t.yaml, t.id + ".yaml");
+    Tuple go, choices;
+    for (const auto& a : spec.agents) {
+      go.push_back(r.at("go").at(a.id).get<int>());
+      choices.push_back(r.at("choices").at(a.id).get<int>());
+    }
+    r["task_qualities"] = runner.TaskQualities(spec, go, choices);
+    if (!r.contains("experiment")) r["experiment"] = t.tags;
+    AppendJsonLine(results_path, r);
+    ++appended;
+  }
+  if (log) log("augment: " + std::to_string(appended) + " NTS records given their task qualities");
+  return appended;
 }
 
 BatchSummary RunBatch(const std::vector<PlannedTrial>& trials, const std::string& results_path,

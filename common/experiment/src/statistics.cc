@@ -110,6 +110,15 @@ double BinomialTwoSidedP(int n, int k) {
   if (n < 0 || k < 0 || k > n) throw std::invalid_argument("BinomialTwoSidedP: need 0 <= k <= n");
   if (n == 0) return 1.0;
   const int tail = std::min(k, n - k);
+  if (n <= 62) {
+    // Exact: sum_i C(n, i) in integers (C(62, 31) < 2^63), one rounding at the end.
+    unsigned long long c = 1, sum = 0;
+    for (int i = 0; i <= tail; ++i) {
+      sum += c;
+      c = c * static_cast<unsigned long long>(n - i) / static_cast<unsigned long long>(i + 1);
+    }
+    return std::min(1.0, std::ldexp(static_cast<double>(sum), 1 - n));
+  }
   // P(X <= tail) = sum_i C(n, i) / 2^n, summed in log space for large n.
   double sum = 0.0;
   for (int i = 0; i <= tail; ++i) {

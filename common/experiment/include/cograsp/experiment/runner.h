@@ -18,6 +18,7 @@
 #include "cograsp/planning/engine.h"
 #include "cograsp/planning/metric.h"
 #include "cograsp/planning/preplanner.h"
+#include "cograsp/planning/result.h"
 #include "cograsp/planning/strategy.h"
 #include "cograsp/planning/trial.h"
 #include "cograsp/planning/worker_pool.h"
@@ -60,7 +61,15 @@ class ExperimentRunner {
   /// predicts the true one). @throws std::runtime_error on bad input.
   nlohmann::json Run(const TrialSpec& spec, const nlohmann::json& tags = nlohmann::json::object());
 
+  /// The rho under every task of the library of the tuples @p go and @p choices
+  /// of @p spec's hypothesis sets ({task: {go, achieved}}): what an epsilon (NTS)
+  /// trial's grasps are worth for each task. Rebuilds (and keeps) the sets.
+  nlohmann::json TaskQualities(const TrialSpec& spec, const Tuple& go, const Tuple& choices);
+
  private:
+  void PrepareSets(const TrialSpec& spec, std::vector<const HypothesisSet*>* sets,
+                   std::vector<const Hand*>* hands, std::vector<std::string>* keys,
+                   TrialRecord* record);
   const Object& ObjectFor(const TrialSpec& spec);
   const Hand& HandFor(const TrialSpec& spec, int k);
   const GraspMetric& MetricFor(const std::string& name, const std::string& tasks_path);
@@ -88,6 +97,12 @@ struct BatchSummary {
   int failed = 0;     ///< threw (logged, recorded as aborted).
   double seconds = 0.0;  ///< wall time.
 };
+
+/// For every ok NTS record of @p trials in @p results_path without
+/// "task_qualities" (e.g. from a DDS run), appends the record again with them
+/// (the last ok record of an id wins). Returns the number appended.
+int AugmentResults(const std::vector<PlannedTrial>& trials, const std::string& results_path,
+                   int threads, const ExperimentLog& log);
 
 /// Runs every trial of @p trials not yet in @p results_path (appending each
 /// record as it finishes), logging progress (done / total, elapsed, time left).

@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# Runs an experiment (config/experiments/*.yaml): expands it into trial files,
+# runs every trial not yet in OUT/results.jsonl (resumable), writes OUT/report.md
+# with its figures. See docs/experiments.md.
+#
+#   launch_scripts/run_experiments.sh CONFIG.yaml OUT [--in-process] [--jobs N] [--no-heatmaps]
+#
+# Default: every trial over DDS processes (launch_scripts/run_trial.sh, --jobs N
+# trials at a time; run_trial.sh picks a domain per run). --in-process: one process, shared
+# pre-planning, --jobs N worker threads. Environment: COGRASP_BUILD (build tree,
+# default build/; built with setup.sh when the tools are missing).
+# Exit codes: 0 ok, 1 some trials failed, 2 bad input, 3 DDS launcher missing.
+set -uo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${COGRASP_BUILD:-$root/build}"
+config="" out="" in_process=0 jobs=0 report_flags=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --in-process) in_process=1; shift ;;
+    --jobs) jobs="${2:-}"; shift 2 ;;
+    --no-heatmaps) report_flags+=(--no-heatmaps); shift ;;
+    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    -*) echo "run_experiments.sh: unknown option $1" >&2; exit 2 ;;
+    *) if [ -z "$config" ]; then config="$1"; elif [ -z "$out" ]; then out="$1";
+       else echo "run_experiments.sh: unexpected argument $1" >&2; exit 2; fi; shift ;;
+  esac
+done
+if [ -z "$config" ] || [ -z "$out" ]; then
+  echo "usage: run_experiments.sh CONFIG.yaml OUT [--in-process] [--jobs N]" >&2; exit 2
+fi
+if ! [[ "$jobs" =~ ^[0-9]+$ ]]; then echo "run_experiments.sh: --jobs: not a number: $jobs" >&2; exit 2; fi
+if [ ! -f "$config" ]; then echo "run_experiments.sh: $config: no such file" >&2; exit 2; fi
+
+tool="$build/common/experiment/cograsp-experiment"
+if [ ! -x "$tool" ]; then
+  echo "run_experiments.sh: $tool missing: building with launch_scripts/setup.sh" >&2
+  bash "$root/launch_scripts/setup.sh" || exit 1
+  build="$root/build"; tool="$build/common/experiment/cograsp-experiment"
+fi
+mkdir -p "$out"
+"$tool" expand "$config" "$out" || exit $?
+
+status=0
+if [ "$in_process" = 1 ]; then
+  "$tool" run "$config" "$out" --jobs "$jobs" >/dev/null
+  status=$?
+else
+  launcher="$root/launch_scripts/run_trial.sh"
+  if [ ! -f "$launcher" ]; then
+    echo "run_experiments.sh: $launcher is missing: the DDS runs are skipped (use --in-process)" >&2
+    exit 3
+  fi
+  mapfile -t pending < <("$tool" pending "$config" "$out")
+  total=$(wc -l < "$out/trials/index.jsonl")
+  done_before=$((total - ${#pending[@]}))
+  echo "run_experiments.sh: $total trials, $done_before already done, ${#pending[@]} to run over DDS" >&2
+  [ "$jobs" -ge 1 ] || jobs=1
+  start=$(date +%s) finished=0 running=0
+  progress() {
+    local now elapsed left
+    now=$(date +%s); elapsed=$((now - start))
+    left=$(( finished > 0 ? elapsed * (${#pending[@]} - finished) / finished : 0 ))
+    printf 'run_experiments.sh: [%d/%d] elapsed %ds, left ~%ds\n' \
+      $((done_before + finished)) "$total" "$elapsed" "$left" >&2
+  }
+  for trial in "${pending[@]}"; do
+    if [ "$running" -ge "$jobs" ]; then
+      wait -n || status=1
+      running=$((running - 1)); finished=$((finished + 1)); progress
+    fi
+    COGRASP_BUILD="$build" \
+      bash "$launcher" --out "$out" "$trial" >"$out/trials/$(basename "$trial" .yaml).log" 2>&1 &
+    running=$((running + 1))
+  done
+  while [ "$running" -gt 0 ]; do
+    wait -n || status=1
+    running=$((running - 1)); finished=$((finished + 1)); progress
+  done
+  # Records of DDS runs lack the epsilon-planned grasps' task qualities: add them.
+  "$tool" augment "$config" "$out" --jobs 0 || status=1
+fi
+"$tool" report "$config" "$out" "${report_flags[@]}" || status=1
+echo "run_experiments.sh: report: $out/report.md" >&2
+exit "$status"

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# End-to-end: launch_scripts/run_experiments.sh --in-process on small.yaml, then
+# checks the report, the counts, achieved <= GO in every trial, and that a
+# second run evaluates no new trial; then a torn last line is tolerated.
+#   end_to_end.sh BUILD_DIR OUT_DIR
+set -euo pipefail
+build="$1" out="$2"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+config="$root/tests/experiment/small.yaml"
+rm -rf "$out"
+fail() { echo "end_to_end: FAIL: $*" >&2; exit 1; }
+
+COGRASP_BUILD="$build" bash "$root/launch_scripts/run_experiments.sh" "$config" "$out" --in-process --jobs 2 \
+  2> "$out.log1" || { cat "$out.log1" >&2; fail "first run"; }
+report="$out/report.md"
+[ -f "$report" ] || fail "no report"
+for heading in "## Table I" "### Table II" "### Table III" "## Table IV" "## Paired sign tests" \
+               "## Fig. 5" "## Comparison with the paper" "## Sweeps"; do
+  grep -qF "$heading" "$report" || fail "report lacks '$heading'"
+done
+for f in figures/table4_box.png figures/heatmap_box_T3.png scenes/box_T3.glb figures/sweep_noise.png; do
+  [ -s "$out/$f" ] || fail "missing $f"
+done
+grep -q "^| box | T3 |" "$report" || fail "comparison table lacks box/T3"
+# Counts: 3 metrics x 3 methods x 2 reps + 2 values x 2 methods x 2 reps = 26.
+expected=26
+[ "$(wc -l < "$out/trials/index.jsonl")" -eq $expected ] || fail "index has $(wc -l < "$out/trials/index.jsonl") trials"
+[ "$(wc -l < "$out/results.jsonl")" -eq $expected ] || fail "results.jsonl has $(wc -l < "$out/results.jsonl") lines"
+grep -qF "$expected of $expected planned trials have an ok record" "$report" || fail "report counts"
+python3 - "$out/results.jsonl" <<'PY' || fail "record checks"
+import json, sys
+n = 0
+for line in open(sys.argv[1]):
+    r = json.loads(line)
+    assert r["status"] == "ok", r
+    assert r["achieved_quality"] <= r["go_quality"] + 1e-12, r["trial"]
+    if r["metric"] == "NTS":
+        assert set(r["task_qualities"]) == {"T1", "T2", "T3", "T4", "T5", "T6"}, r["trial"]
+    n += 1
+assert n == 26, n
+PY
+# Resume: nothing new.
+COGRASP_BUILD="$build" "$build/common/experiment/cograsp-experiment" run "$config" "$out" > "$out.run2" 2> "$out.log2"
+grep -q '"run": 0' "$out.run2" || fail "second run evaluated trials: $(cat "$out.run2")"
+grep -q '"skipped": 26' "$out.run2" || fail "second run did not skip 26"
+# A torn last line: dropped with a warning, that trial is run again, no other.
+head -c -40 "$out/results.jsonl" > "$out/torn.jsonl" && mv "$out/torn.jsonl" "$out/results.jsonl"
+"$build/common/experiment/cograsp-experiment" run "$config" "$out" > "$out.run3" 2> "$out.log3"
+grep -q "not a complete record" "$out.log3" || fail "no warning about the torn line"
+grep -q '"run": 1' "$out.run3" || fail "torn line: $(cat "$out.run3")"
+python3 -c "
+import json,sys
+ids=[json.loads(l)['trial'] for l in open('$out/results.jsonl') if l.strip().endswith('}')]
+assert len(set(ids))==26, len(set(ids))" || fail "after the torn line"
+# Bad input: exit 2 with a one-line message naming file and key.
+sed 's/^  name: small$/  name: small\n  colour: red/' "$config" > "$out/bad.yaml"
+set +e
+"$build/common/experiment/cograsp-experiment" expand "$out/bad.yaml" "$out/badout" 2> "$out.err"
+code=$?
+set -e
+[ $code -eq 2 ] || fail "bad YAML exit code $code"
+grep -q "bad.yaml: experiment.colour: unknown key" "$out.err" || fail "bad YAML message: $(cat "$out.err")"
+echo "end_to_end: ok" >&2

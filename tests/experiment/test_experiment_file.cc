@@ -1,0 +1,154 @@
+#include "cograsp/experiment/experiment.h"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "cograsp/planning/trial.h"
+
+namespace cograsp {
+namespace {
+
+const std::string kSource = std::string(COGRASP_SOURCE_DIR) + "/config/experiments/test.yaml";
+
+const char* kBase = R"(
+experiment:
+  name: t
+  base_seed: 7
+  repetitions: 3
+  hands: {barrett: config/hands/barrett_bh8_280.yaml, jaw: config/hands/parallel_jaw.yaml}
+  objects: [config/objects/box.yaml]
+  metrics: [NTS, T3]
+  methods: [DI, DA, DE]
+  hypotheses: 10
+  teams: [[barrett, barrett]]
+)";
+
+ExperimentSpec Parse(const std::string& extra = "") { return ParseExperiment(kBase + extra, kSource); }
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    ParseExperiment(text, kSource);
+  } catch (const ExperimentError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ExperimentFile, ExpansionCountsIdsAndSeeds) {
+  const ExperimentSpec spec = Parse();
+  const auto trials = ExpandExperiment(spec);
+  ASSERT_EQ(trials.size(), 1u * 2 * 3 * 3);  // objects x metrics x methods x reps
+  std::set<std::string> ids;
+  for (const auto& t : trials) ids.insert(t.id);
+  EXPECT_EQ(ids.size(), trials.size());
+  EXPECT_TRUE(ids.count("t-main-box-T3-DE-r2"));
+  // Seeds: one per repetition, shared by every case of it, independent of the rest.
+  for (const auto& t : trials) {
+    const int rep = t.tags["rep"].get<int>();
+    EXPECT_EQ(t.seed, RepetitionSeed(7, rep));
+    EXPECT_EQ(t.seed, DeriveSeed(7, 100, static_cast<std::uint64_t>(rep)));
+  }
+  EXPECT_NE(RepetitionSeed(7, 0), RepetitionSeed(7, 1));
+  EXPECT_NE(RepetitionSeed(7, 0), RepetitionSeed(8, 0));
+  // Deterministic: the same file gives the same plan.
+  const auto again = ExpandExperiment(Parse());
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    EXPECT_EQ(trials[i].id, again[i].id);
+    EXPECT_EQ(trials[i].yaml, again[i].yaml);
+  }
+}
+
+TEST(ExperimentFile, TrialTextIsAValidTrial) {
+  const auto trials = ExpandExperiment(Parse());
+  const TrialSpec t = ParseTrial(trials.back().yaml, "x.yaml");
+  EXPECT_EQ(t.id, trials.back().id);
+  EXPECT_EQ(t.seed, trials.back().seed);
+  EXPECT_EQ(t.metric, "T3");
+  EXPECT_EQ(t.hypotheses, 10);
+  EXPECT_EQ(t.agents.size(), 2u);
+  EXPECT_DOUBLE_EQ(t.observation.sigma_position, 0.005);
+}
+
+TEST(ExperimentFile, SweepsOverrideAndVaryOneParameter) {
+  const ExperimentSpec spec = Parse(R"(
+sweeps:
+  - {name: noise, parameter: sigma_position, values: [0, 0.01, 0.02], metrics: [T3], methods: [DE], repetitions: 2}
+  - {name: team, parameter: team, values: [[barrett, barrett], [barrett, jaw]], metrics: [T3], methods: [DI, DE], repetitions: 1}
+  - {name: agents, parameter: agents, values: [2, 3, 4], metrics: [T3], methods: [DE], repetitions: 1}
+)");
+  ASSERT_EQ(spec.sweeps.size(), 3u);
+  const auto trials = ExpandExperiment(spec);
+  EXPECT_EQ(trials.size(), 18u + 3 * 2 + 2 * 2 + 3);
+  int agents4 = 0;
+  for (const auto& t : trials) {
+    if (t.tags["block"] == "noise") {
+      EXPECT_EQ(t.tags["parameter"], "sigma_position");
+      const TrialSpec s = ParseTrial(t.yaml, "x.yaml");
+      EXPECT_DOUBLE_EQ(s.observation.sigma_position, t.tags["value"].get<double>());
+    }
+    if (t.tags["block"] == "agents" && t.tags["agents"] == 4) {
+      ++agents4;
+      EXPECT_EQ(ParseTrial(t.yaml, "x.yaml").agents.size(), 4u);
+    }
+    if (t.tags["block"] == "team" && t.tags["label"] == "barrett+jaw") {
+      const TrialSpec s = ParseTrial(t.yaml, "x.yaml");
+      EXPECT_NE(s.agents[1].hand_path.find("parallel_jaw"), std::string::npos);
+    }
+  }
+  EXPECT_EQ(agents4, 1);
+}
+
+TEST(ExperimentFile, ErrorsNameFileAndKey) {
+  const std::string base = kBase;
+  EXPECT_EQ(ErrorOf(base + "  colour: red\n"), kSource + ": experiment.colour: unknown key");
+  EXPECT_EQ(ErrorOf(base + "  ps: [0.5, 1.5]\n"), kSource + ": experiment.ps: value 1.5 outside (0, 1]");
+  EXPECT_NE(ErrorOf(base + "  ps: fast\n").find(kSource + ": experiment.ps: bad value"), std::string::npos);
+  EXPECT_EQ(ErrorOf(std::string(kBase).replace(std::string(kBase).find("[NTS, T3]"), 9, "[NTS, T9]")),
+            kSource + ": experiment.metrics: unknown metric 'T9'");
+  EXPECT_EQ(ErrorOf(base + "sweeps:\n  - {name: s, parameter: colour, values: [1]}\n"),
+            kSource + ": sweeps[0].parameter: unknown parameter 'colour'");
+  EXPECT_EQ(ErrorOf(base + "sweeps:\n  - {name: s, parameter: ps, values: [0.5, 0]}\n"),
+            kSource + ": sweeps[0].values[1]: value 0 outside (0, 1]");
+  EXPECT_EQ(ErrorOf(base + "sweeps:\n  - {name: s, parameter: ps, values: [0.5], speed: 3}\n"),
+            kSource + ": sweeps[0].speed: unknown key");
+  EXPECT_EQ(ErrorOf(base + "report: {heatmap_method: GO}\n"), kSource + ": report.heatmap_method: unknown method");
+  EXPECT_EQ(ErrorOf(base + "extra: 1\n"), kSource + ": extra: unknown key");
+  EXPECT_EQ(ErrorOf(std::string(kBase).replace(std::string(kBase).find("box.yaml"), 8, "nope.yaml")),
+            kSource + ": experiment.objects: no such file: config/objects/nope.yaml");
+  EXPECT_EQ(ErrorOf(std::string(kBase).replace(std::string(kBase).find("[[barrett, barrett]]"), 20, "[[barrett, gripper]]")),
+            kSource + ": experiment.teams: unknown hand 'gripper' (not in experiment.hands)");
+  // One line each.
+  EXPECT_EQ(ErrorOf(base + "  colour: red\n").find('\n'), std::string::npos);
+}
+
+TEST(ExperimentFile, ShippedExperimentsParse) {
+  for (const char* name : {"paper.yaml", "sweeps.yaml"}) {
+    const std::string path = std::string(COGRASP_SOURCE_DIR) + "/config/experiments/" + name;
+    const ExperimentSpec spec = LoadExperiment(path);
+    EXPECT_FALSE(ExpandExperiment(spec).empty()) << name;
+  }
+  const auto paper = ExpandExperiment(LoadExperiment(std::string(COGRASP_SOURCE_DIR) + "/config/experiments/paper.yaml"));
+  EXPECT_EQ(paper.size(), 2u * 7 * 3 * 10);  // objects x (NTS + T1..T6) x methods x reps
+}
+
+TEST(ExperimentFile, WritesTrialFilesAndIndex) {
+  const auto trials = ExpandExperiment(Parse());
+  const std::string dir = testing::TempDir() + "/cograsp_experiment_files";
+  std::filesystem::remove_all(dir);
+  WriteTrialFiles(trials, dir);
+  for (const auto& t : trials) {
+    const TrialSpec s = LoadTrial(dir + "/" + t.id + ".yaml");
+    EXPECT_EQ(s.id, t.id);
+  }
+  std::ifstream index(dir + "/index.jsonl");
+  int lines = 0;
+  for (std::string line; std::getline(index, line);) ++lines;
+  EXPECT_EQ(lines, static_cast<int>(trials.size()));
+}
+
+}  // namespace
+}  // namespace cograsp

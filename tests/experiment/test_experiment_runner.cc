@@ -1,0 +1,106 @@
+#include "cograsp/experiment/runner.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "cograsp/planning/engine.h"
+#include "cograsp/planning/in_process_trial.h"
+#include "cograsp/planning/result.h"
+
+namespace cograsp {
+namespace {
+
+const std::string kRoot = COGRASP_SOURCE_DIR;
+
+TrialSpec Trial(const std::string& id, const std::string& metric, const std::string& method,
+                std::uint64_t seed, int agents = 2, const std::string& model = "pose") {
+  std::string y = "trial:\n  id: " + id + "\n  object: " + kRoot + "/config/objects/box.yaml\n" +
+                  "  metric: " + metric + "\n  method: " + method + "\n  ps: 0.5\n  seed: " +
+                  std::to_string(seed) + "\n  hypotheses: 8\n  preplanner: primitive\n" +
+                  "  observation: {model: " + model + ", sigma_position: 0.01, sigma_rotation_deg: 3}\n" +
+                  "  monte_carlo_samples: 8\n  agents:\n";
+  for (int k = 0; k < agents; ++k) {
+    y += "    - {id: a" + std::to_string(k + 1) + ", hand: " + kRoot + "/config/hands/barrett_bh8_280.yaml}\n";
+  }
+  return ParseTrial(y, id + ".yaml");
+}
+
+// The memoizing runner gives exactly what InProcessTrial gives, trial after trial.
+TEST(ExperimentRunner, MatchesInProcessTrial) {
+  ExperimentRunner runner(2);
+  std::vector<TrialSpec> specs;
+  for (std::uint64_t seed : {11u, 12u}) {
+    for (const char* metric : {"T3", "NTS"}) {
+      for (const char* method : {"DI", "DA", "DE"}) {
+        specs.push_back(Trial(std::string(metric) + method + std::to_string(seed), metric, method, seed));
+      }
+    }
+  }
+  specs.push_back(Trial("three", "T5", "DE", 5, 3, "contacts"));
+  specs.push_back(Trial("three_again", "T5", "DE", 6, 3, "contacts"));
+  int memo_go = 0;
+  for (const TrialSpec& spec : specs) {
+    SCOPED_TRACE(spec.id);
+    const nlohmann::json mine = runner.Run(spec);
+    InProcessTrial reference(spec, 2);
+    const nlohmann::json ref = ToJson(reference.Run());
+    EXPECT_EQ(mine["choices"], ref["choices"]);
+    EXPECT_EQ(mine["go"], ref["go"]);
+    EXPECT_EQ(mine["go_quality"].get<double>(), ref["go_quality"].get<double>());
+    EXPECT_EQ(mine["achieved_quality"].get<double>(), ref["achieved_quality"].get<double>());
+    EXPECT_EQ(mine["go_epsilon"].get<double>(), ref["go_epsilon"].get<double>());
+    EXPECT_EQ(mine["achieved_epsilon"].get<double>(), ref["achieved_epsilon"].get<double>());
+    EXPECT_EQ(mine["percent_from_go"].get<double>(), ref["percent_from_go"].get<double>());
+    EXPECT_LE(mine["achieved_quality"].get<double>(), mine["go_quality"].get<double>());
+    memo_go += mine["memoized"]["go"].get<bool>() ? 1 : 0;
+    if (spec.metric == "NTS") {
+      // Task qualities of the epsilon-planned grasps, independently.
+      const auto sets = reference.hypothesis_sets();
+      const GraspMetric t3_metric = MakeMetric("T3", spec.tasks_path);  // outlives the oracle
+      TrueHandsOracle t3(sets, t3_metric, nullptr);
+      EXPECT_EQ(mine["task_qualities"]["T3"]["go"].get<double>(), t3.Evaluate(reference.verdict().go.tuple).rho);
+      EXPECT_EQ(mine["task_qualities"]["T3"]["achieved"].get<double>(), t3.Evaluate(reference.choices()).rho);
+      EXPECT_EQ(mine["task_qualities"].size(), 6u);
+    } else {
+      EXPECT_FALSE(mine.contains("task_qualities"));
+    }
+  }
+  EXPECT_GT(memo_go, 0);  // the primitive pre-planner does not use the seed: GO is shared.
+}
+
+TEST(ExperimentRunner, CorrelationOfOwnAndTrueMatrices) {
+  ExperimentRunner runner(2);
+  const nlohmann::json r = runner.Run(Trial("c", "T3", "DE", 3), {{"estimate_correlation", true}});
+  // Same hand on both agents: Q_1 and Q_T are the same matrix (up to the diagonal,
+  // which Q_1 treats as infeasible), so the row-best correlation is high.
+  ASSERT_TRUE(r.contains("q1_qt"));
+  EXPECT_GT(r["q1_qt"]["row_best_correlation"].get<double>(), 0.5);
+  EXPECT_LE(r["q1_qt"]["row_best_correlation"].get<double>(), 1.0 + 1e-12);
+}
+
+TEST(ExperimentRunner, ReadResultsDropsATornLastLine) {
+  const std::string path = testing::TempDir() + "/cograsp_results_torn.jsonl";
+  {
+    std::ofstream out(path);
+    out << R"({"trial": "a", "status": "ok"})" << "\n"
+        << R"({"trial": "b", "status": "aborted"})" << "\n"
+        << R"({"trial": "c", "sta)";
+  }
+  std::vector<std::string> warnings;
+  const ResultsFile r = ReadResults(path, [&](const std::string& w) { warnings.push_back(w); });
+  EXPECT_EQ(r.records.size(), 2u);
+  EXPECT_EQ(r.done, std::set<std::string>({"a"}));
+  EXPECT_EQ(r.bad_lines, 1);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("line 3"), std::string::npos);
+  TerminateLastLine(path);
+  AppendJsonLine(path, {{"trial", "d"}, {"status", "ok"}});
+  const ResultsFile again = ReadResults(path);
+  EXPECT_EQ(again.done, std::set<std::string>({"a", "d"}));
+  EXPECT_EQ(ReadResults(testing::TempDir() + "/does_not_exist.jsonl").records.size(), 0u);
+}
+
+}  // namespace
+}  // namespace cograsp
