@@ -1,0 +1,334 @@
+// Network-fault suite (issue 6, docs/faults.md): the referee and every agent on
+// its own network namespace, joined by a bridge, driven by
+// launch_scripts/fault_trial.sh. Loss, partitions and kills are injected while
+// trials run; results are compared with cograsp-plan's in-process answer of the
+// same trial file. Needs root and `ip netns`; skips with a message otherwise.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace cograsp::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSource = COGRASP_SOURCE_DIR;
+const std::string kBarrett = kSource + "/config/hands/barrett_bh8_280.yaml";
+const std::string kHarness = kSource + "/launch_scripts/fault_trial.sh";
+
+// The build tree holding cograsp-agent (…/agent/cograsp-agent).
+std::string BuildDir() { return fs::path(COGRASP_AGENT).parent_path().parent_path().string(); }
+
+std::string ShellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// Runs @p command with /bin/sh; its exit code (128+N for signal N).
+int Shell(const std::string& command) {
+  const int status = std::system(command.c_str());
+  if (status == -1) return -1;
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return 128 + WTERMSIG(status);
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Why the suite cannot run here, or "" when it can.
+std::string Unavailable() {
+  if (geteuid() != 0) return "not root (network namespaces need root)";
+  const std::string probe = "bash -c " + ShellQuote("source " + kSource +
+                                                    "/launch_scripts/lib/netns.sh && cg_available") +
+                            " > /tmp/cograsp-faults-probe.txt 2>&1";
+  if (Shell(probe) != 0) return "network namespaces unavailable: " + ReadText("/tmp/cograsp-faults-probe.txt");
+  return "";
+}
+
+#define SKIP_UNLESS_NETNS()                                         \
+  do {                                                              \
+    const std::string why = Unavailable();                          \
+    if (!why.empty()) GTEST_SKIP() << "faults suite skipped: " << why; \
+  } while (0)
+
+// A small trial: the box, T3, two agents, 10 hypotheses from a small
+// trajectory sampler (6 + seed % 3 samples per ring, so that consecutive
+// trials never share pre-planning through the agents' cache and each
+// pre-plans for ~0.5 s), short but safe time-outs (discovery under 50 % loss
+// can take ~20 s: docs/faults.md).
+struct TrialOptions {
+  std::string id;
+  int seed = 11;
+  std::string method = "DE";
+  std::vector<std::pair<std::string, std::string>> agents = {{"a1", kBarrett}, {"a2", kBarrett}};
+};
+
+std::string TrialText(const TrialOptions& o) {
+  std::string agents;
+  for (const auto& [id, hand] : o.agents) agents += "    - {id: " + id + ", hand: " + hand + "}\n";
+  return "trial:\n  id: " + o.id + "\n  object: " + kSource + "/config/objects/box.yaml\n" +
+         "  metric: T3\n  method: " + o.method + "\n  ps: 0.5\n  seed: " + std::to_string(o.seed) +
+         "\n  hypotheses: 10\n"
+         "  preplanner: {kind: trajectory, rings: 2, samples_per_ring: " +
+         std::to_string(6 + o.seed % 3) + ", rolls: 2}\n"
+         "  monte_carlo_samples: 8\n"
+         "  observation: {model: pose, sigma_position: 0.005, sigma_rotation_deg: 2.0}\n"
+         "  timeouts: {discovery: 40, preplan: 30, turn: 10}\n  agents:\n" + agents;
+}
+
+std::vector<nlohmann::json> ReadLines(const std::string& path) {
+  std::vector<nlohmann::json> lines;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    // A torn line would throw here and fail the test.
+    lines.push_back(nlohmann::json::parse(line));
+  }
+  return lines;
+}
+
+// One scenario: a fresh directory with trial files, harness runs, reference answers.
+class FaultScenario {
+ public:
+  explicit FaultScenario(const std::string& name) {
+    dir_ = (fs::temp_directory_path() / ("cograsp-faults-" + name + "-" + std::to_string(getpid())))
+               .string();
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+
+  /// Writes the trial file of @p o; its path.
+  std::string AddTrial(const TrialOptions& o) {
+    const std::string path = dir_ + "/" + o.id + ".yaml";
+    std::ofstream(path) << TrialText(o);
+    trials_.push_back(path);
+    ids_.push_back(o.id);
+    return path;
+  }
+
+  /// Runs the harness over every trial with @p faults; prints its report; the exit code.
+  int Run(const std::string& faults, const std::string& out = "run") {
+    std::string command = "COGRASP_BUILD=" + ShellQuote(BuildDir()) + " timeout 300 bash " +
+                          ShellQuote(kHarness) + " --out " + ShellQuote(dir_ + "/" + out) +
+                          " --timeout 240";
+    for (const std::string& t : trials_) command += " --trial " + ShellQuote(t);
+    command += " " + faults + " > " + ShellQuote(dir_ + "/" + out + ".log") + " 2>&1";
+    std::cout << "[scenario] fault_trial.sh ... " << faults << std::endl;
+    const int code = Shell(command);
+    log_ = ReadText(dir_ + "/" + out + ".log");
+    std::cout << log_ << "[scenario] exit code " << code << std::endl;
+    ExpectNothingLeft();
+    return code;
+  }
+
+  /// The harness output of the last Run.
+  const std::string& log() const { return log_; }
+  /// A log file of the last run (e.g. "agent-a1.log").
+  std::string ProcessLog(const std::string& name, const std::string& out = "run") const {
+    return ReadText(dir_ + "/" + out + "/logs/" + name);
+  }
+  /// results.jsonl of a run, line by line (throws on a torn line).
+  std::vector<nlohmann::json> Results(const std::string& out = "run") const {
+    return ReadLines(dir_ + "/" + out + "/results.jsonl");
+  }
+  /// The line of @p trial in @p lines; fails when it is not there exactly once.
+  static nlohmann::json Line(const std::vector<nlohmann::json>& lines, const std::string& trial) {
+    nlohmann::json found;
+    int count = 0;
+    for (const auto& j : lines) {
+      if (j.value("trial", "") == trial) {
+        found = j;
+        ++count;
+      }
+    }
+    EXPECT_EQ(count, 1) << "trial " << trial << " in results.jsonl";
+    return found;
+  }
+
+  /// cograsp-plan's in-process result of @p trial (cached per scenario).
+  const nlohmann::json& Reference(const std::string& trial) {
+    auto it = reference_.find(trial);
+    if (it != reference_.end()) return it->second;
+    const std::string out = dir_ + "/plan-" + trial;
+    const int code = Shell(ShellQuote(COGRASP_PLAN) + " --trial " +
+                           ShellQuote(dir_ + "/" + trial + ".yaml") + " --out " + ShellQuote(out) +
+                           " > " + ShellQuote(out + ".log") + " 2>&1");
+    EXPECT_EQ(code, 0) << ReadText(out + ".log");
+    return reference_[trial] = nlohmann::json::parse(ReadText(out + "/result.json"));
+  }
+
+  /// The trial ended ok with the in-process answer, digit for digit.
+  void ExpectSameAsInProcess(const nlohmann::json& result) {
+    const std::string trial = result.value("trial", "");
+    ASSERT_EQ(result.value("status", ""), "ok") << result.dump();
+    const nlohmann::json& local = Reference(trial);
+    for (const char* key : {"choices", "go", "go_quality", "achieved_quality", "achieved_epsilon",
+                            "go_epsilon", "percent_from_go"}) {
+      EXPECT_EQ(result[key], local[key]) << "trial " << trial << ", " << key;
+    }
+  }
+
+  const std::vector<std::string>& ids() const { return ids_; }
+
+ private:
+  // The run's namespaces (cg<pid>-*) are gone after the harness returns.
+  void ExpectNothingLeft() const {
+    std::smatch m;
+    if (!std::regex_search(log_, m, std::regex("run (cg[0-9]+):"))) {
+      ADD_FAILURE() << "no run prefix in the harness output";
+      return;
+    }
+    const std::string listing = dir_ + "/netns.txt";
+    Shell("ip netns list > " + ShellQuote(listing) + " 2>&1");
+    const std::string namespaces = ReadText(listing);
+    EXPECT_EQ(namespaces.find(m[1].str() + "-"), std::string::npos)
+        << "namespaces left behind:\n" << namespaces;
+  }
+
+  std::string dir_, log_;
+  std::vector<std::string> trials_, ids_;
+  std::map<std::string, nlohmann::json> reference_;
+};
+
+// Every trial ends ok with the loss-free in-process answer at this loss rate.
+void ExpectLossTolerated(const std::string& name, const std::string& rate) {
+  FaultScenario s(name);
+  s.AddTrial({"loss-a", 11});
+  s.AddTrial({"loss-b", 12, "DA"});
+  EXPECT_EQ(s.Run("--loss " + rate), 0);
+  const auto lines = s.Results();
+  ASSERT_EQ(lines.size(), 2u);
+  for (const auto& id : s.ids()) s.ExpectSameAsInProcess(FaultScenario::Line(lines, id));
+  EXPECT_NE(s.log().find("drop " + std::to_string(static_cast<int>(std::stod(rate) * 1000 + 0.5)) +
+                         "/1000 of UDP datagrams out"),
+            std::string::npos);
+}
+
+TEST(Faults, Loss10PercentSameAnswers) {
+  SKIP_UNLESS_NETNS();
+  ExpectLossTolerated("loss10", "0.1");
+}
+
+TEST(Faults, Loss30PercentSameAnswers) {
+  SKIP_UNLESS_NETNS();
+  ExpectLossTolerated("loss30", "0.3");
+}
+
+TEST(Faults, Loss50PercentSameAnswers) {
+  SKIP_UNLESS_NETNS();
+  ExpectLossTolerated("loss50", "0.5");
+}
+
+TEST(Faults, PartitionShorterThanLeaseCompletes) {
+  SKIP_UNLESS_NETNS();
+  FaultScenario s("partition-short");
+  s.AddTrial({"short-a", 13});
+  // Lease 2 s; a2 cut off for 1 s while it pre-plans.
+  EXPECT_EQ(s.Run("--lease 2 --partition a2:1@0.3"), 0);
+  EXPECT_NE(s.log().find("PARTITION over: a2 reconnected"), std::string::npos);
+  const auto lines = s.Results();
+  ASSERT_EQ(lines.size(), 1u);
+  s.ExpectSameAsInProcess(lines[0]);
+}
+
+TEST(Faults, PartitionLongerThanLeaseAbortsThenNextTrialRuns) {
+  SKIP_UNLESS_NETNS();
+  FaultScenario s("partition-long");
+  s.AddTrial({"long-a", 14});
+  s.AddTrial({"long-b", 15});
+  // Lease 2 s; a2 cut off for 4 s in the first trial.
+  EXPECT_EQ(s.Run("--lease 2 --partition a2:4@0.3"), 3);
+  const auto lines = s.Results();
+  ASSERT_EQ(lines.size(), 2u);
+  const nlohmann::json first = FaultScenario::Line(lines, "long-a");
+  EXPECT_EQ(first.value("status", ""), "aborted");
+  EXPECT_NE(first.value("reason", "").find("agent a2 lost (liveliness lease of 2000 ms expired)"),
+            std::string::npos)
+      << first.value("reason", "");
+  s.ExpectSameAsInProcess(FaultScenario::Line(lines, "long-b"));
+}
+
+// Three trials; @p kill in the second; the first ok before the fault, the third after.
+// Returns the scenario for further checks.
+std::unique_ptr<FaultScenario> ExpectKillSurvived(const std::string& name, const std::string& kill, bool second_ok,
+                                  const std::vector<std::pair<std::string, std::string>>& agents) {
+  auto scenario = std::make_unique<FaultScenario>(name);
+  FaultScenario& s = *scenario;
+  s.AddTrial({"k1", 21, "DE", agents});
+  s.AddTrial({"k2", 22, "DE", agents});
+  s.AddTrial({"k3", 23, "DE", agents});
+  const int code = s.Run("--kill " + kill + " --restart --at-trial k2");
+  EXPECT_EQ(code, second_ok ? 0 : 3);
+  EXPECT_NE(s.log().find("KILL: SIGKILL to"), std::string::npos);
+  EXPECT_NE(s.log().find("VERDICT"), std::string::npos);
+  const auto lines = s.Results();  // every line parses: none torn.
+  EXPECT_EQ(lines.size(), 3u);
+  if (lines.size() != 3u) return scenario;
+  // Appended in order: the result written before the fault is the first line.
+  EXPECT_EQ(lines[0].value("trial", ""), "k1");
+  s.ExpectSameAsInProcess(lines[0]);
+  const nlohmann::json second = FaultScenario::Line(lines, "k2");
+  if (second_ok) {
+    s.ExpectSameAsInProcess(second);
+  } else {
+    EXPECT_EQ(second.value("status", ""), "aborted");
+    EXPECT_NE(second.value("reason", "").find("agent a2"), std::string::npos)
+        << second.value("reason", "");
+  }
+  s.ExpectSameAsInProcess(FaultScenario::Line(lines, "k3"));
+  return scenario;
+}
+
+TEST(Faults, AgentKilledWhilePreplanningAbortsThenRestartedAgentServes) {
+  SKIP_UNLESS_NETNS();
+  const auto s =
+      ExpectKillSurvived("kill-plan", "a2@plan", false, {{"a1", kBarrett}, {"a2", kBarrett}});
+  EXPECT_NE(s->log().find("at the kill, agents that had executed in trial k2: none\n"),
+            std::string::npos);
+}
+
+TEST(Faults, AgentKilledInItsTurnAbortsThenRestartedAgentServes) {
+  SKIP_UNLESS_NETNS();
+  // The harness kills a2 once a1 has executed, while a2 waits for a1's
+  // observation (which it is made to drop until the kill).
+  const auto s = ExpectKillSurvived("kill-turn", "a2@turn", false,
+                                    {{"a1", kBarrett}, {"a2", kBarrett}});
+  EXPECT_NE(s->log().find("at the kill, agents that had executed in trial k2: a1\n"),
+            std::string::npos);
+  // a1 only decides once the whole team is READY: a2 had finished pre-planning.
+  EXPECT_NE(s->ProcessLog("agent-a1.log").find("trial k2: executed hypothesis"), std::string::npos);
+  EXPECT_EQ(s->ProcessLog("agent-a2.log").find("trial k2: executed hypothesis"), std::string::npos);
+}
+
+TEST(Faults, RefereeKilledAndRestartedResumes) {
+  SKIP_UNLESS_NETNS();
+  const auto s = ExpectKillSurvived("kill-referee", "referee@turn", true,
+                                        {{"a1", kBarrett}, {"a2", kBarrett}});
+  // Killed in the turns: the first agent had executed, the second not yet.
+  EXPECT_NE(s->log().find("at the kill, agents that had executed in trial k2: a1\n"),
+            std::string::npos);
+  // The restarted referee kept k1 and ran k2 again.
+  EXPECT_NE(s->ProcessLog("referee.log").find("trial k1: already in results.jsonl, skipped"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace cograsp::testing
