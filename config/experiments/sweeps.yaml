@@ -20,6 +20,7 @@ sweeps:
   - name: sigma_p
     parameter: sigma_position
     values: [0.0, 0.0025, 0.005, 0.01, 0.02]
+    repetitions: 5
   # DE's success probability (DI and DA do not use it).
   - name: ps
     parameter: ps

@@ -1,6 +1,7 @@
 #include "cograsp/experiment/experiment.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -21,9 +22,11 @@ namespace fs = std::filesystem;
   throw ExperimentError(source + ": " + key + ": " + what);
 }
 
+// The shortest of %.15g / %.17g that reads back as the same double.
 std::string Num(double v) {
   char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  std::snprintf(buf, sizeof(buf), "%.15g", v);
+  if (std::strtod(buf, nullptr) != v) std::snprintf(buf, sizeof(buf), "%.17g", v);
   return buf;
 }
 
