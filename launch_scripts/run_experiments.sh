@@ -5,8 +5,9 @@
 #
 #   launch_scripts/run_experiments.sh CONFIG.yaml OUT [--in-process] [--jobs N] [--no-heatmaps]
 #
-# Default: every trial over DDS processes (launch_scripts/run_trial.sh, --jobs N
-# trials at a time; run_trial.sh picks a domain per run). --in-process: one process, shared
+# Default: every trial over DDS processes (launch_scripts/run_trial.sh, batches of
+# COGRASP_DDS_BATCH=10 trials per call, --jobs N batches at a time, each on the
+# domain run_trial.sh picks). --in-process: one process, shared
 # pre-planning, --jobs N worker threads. Environment: COGRASP_BUILD (build tree,
 # default build/; built with setup.sh when the tools are missing).
 # Exit codes: 0 ok, 1 some trials failed, 2 bad input, 3 DDS launcher missing.
@@ -55,7 +56,8 @@ else
   done_before=$((total - ${#pending[@]}))
   echo "run_experiments.sh: $total trials, $done_before already done, ${#pending[@]} to run over DDS" >&2
   [ "$jobs" -ge 1 ] || jobs=1
-  start=$(date +%s) finished=0 running=0
+  batch="${COGRASP_DDS_BATCH:-10}"   # trials per run_trial.sh call (one set of agent processes)
+  start=$(date +%s) finished=0
   progress() {
     local now elapsed left
     now=$(date +%s); elapsed=$((now - start))
@@ -63,18 +65,35 @@ else
     printf 'run_experiments.sh: [%d/%d] elapsed %ds, left ~%ds\n' \
       $((done_before + finished)) "$total" "$elapsed" "$left" >&2
   }
-  for trial in "${pending[@]}"; do
+  # One batch; if run_trial.sh refuses it as a whole (exit 2: e.g. an agent id with
+  # different hands in a heterogeneous sweep), its trials run one by one.
+  run_batch() {
+    local log="$out/trials/dds-$1.log"; shift
+    COGRASP_BUILD="$build" bash "$launcher" --out "$out" "$@" >"$log" 2>&1
+    local code=$?
+    if [ $code -eq 2 ] && [ $# -gt 1 ]; then
+      code=0
+      for t in "$@"; do
+        COGRASP_BUILD="$build" bash "$launcher" --out "$out" "$t" >>"$log" 2>&1 || code=1
+      done
+    fi
+    return $code
+  }
+  running=0 index=0
+  for ((first = 0; first < ${#pending[@]}; first += batch)); do
+    chunk=("${pending[@]:first:batch}")
     if [ "$running" -ge "$jobs" ]; then
       wait -n || status=1
-      running=$((running - 1)); finished=$((finished + 1)); progress
+      running=$((running - 1)); finished=$((finished + batch)); progress
     fi
-    COGRASP_BUILD="$build" \
-      bash "$launcher" --out "$out" "$trial" >"$out/trials/$(basename "$trial" .yaml).log" 2>&1 &
-    running=$((running + 1))
+    run_batch "$index" "${chunk[@]}" &
+    running=$((running + 1)); index=$((index + 1))
   done
   while [ "$running" -gt 0 ]; do
     wait -n || status=1
-    running=$((running - 1)); finished=$((finished + 1)); progress
+    running=$((running - 1)); finished=$((finished + batch))
+    [ "$finished" -le "${#pending[@]}" ] || finished=${#pending[@]}
+    progress
   done
   # Records of DDS runs lack the epsilon-planned grasps' task qualities: add them.
   "$tool" augment "$config" "$out" --jobs 0 || status=1
