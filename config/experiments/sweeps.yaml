@@ -27,24 +27,27 @@ sweeps:
     values: [0.1, 0.25, 0.5, 0.75, 1.0]
     methods: [DE]
     repetitions: 5
-  # Hypotheses per agent. The trajectory pre-planner proposes 1152 approaches,
-  # enough for N = 500 on the box.
+  # Hypotheses per agent, on the aeroplane (its primitive pre-planner closes 812
+  # grasps; the box has only 288). DA is left out: its exact expectation needs
+  # the full N x N matrix (250 000 pairs at N = 500).
   - name: hypotheses
     parameter: hypotheses
-    values: [20, 50, 100, 200, 500]
-    objects: [config/objects/box.yaml]
+    values: [20, 50, 100, 250, 500]
+    objects: [config/objects/aeroplane.yaml]
     metrics: [T3]
-    preplanner: trajectory
+    methods: [DI, DE]
     repetitions: 3
   # Team size: DA/DE by Monte Carlo rollouts when two or more agents remain.
+  # On the box with N = 40 (with N = 16 no three Barrett hands among the top
+  # hypotheses are collision-free; on the aeroplane not even with N = 40).
   - name: agents
     parameter: agents
     values: [2, 3, 4]
     objects: [config/objects/box.yaml]
     metrics: [T3]
-    hypotheses: 12
-    monte_carlo_samples: 32
-    repetitions: 5
+    hypotheses: 40
+    monte_carlo_samples: 16
+    repetitions: 3
   # Heterogeneous teams: Q_1 (agent 1's own hand at both poses) no longer
   # describes Q_T; the report gives the correlation of their best rows.
   - name: team

@@ -485,7 +485,8 @@ void Sweeps(const ExperimentSpec& spec, const Data& data, const std::string& dir
   md << "## Sweeps (beyond the paper)\n\n"
      << "Each sweep varies one parameter of the main grid; the value shown is the % from GO of "
         "the achieved task quality, pooled over the sweep's objects, metrics and repetitions "
-        "(mean ± 95 % t-interval).\n\n";
+        "(mean ± 95 % t-interval). A trial whose GO is 0 (no feasible force-closure joint grasp "
+        "among the hypotheses) counts 0 %; the trials column says how many.\n\n";
   for (const auto& s : spec.sweeps) {
     md << "### " << s.name << " (" << s.parameter << ")\n\n| value |";
     for (const auto& m : s.grid.methods) md << " " << m << " |";
@@ -500,7 +501,7 @@ void Sweeps(const ExperimentSpec& spec, const Data& data, const std::string& dir
     corr_line.name = corr_bar.name = "corr Q_1 vs Q_T";
     for (std::size_t v = 0; v < s.values.size(); ++v) {
       md << "| " << s.labels[v] << " |";
-      int count = 0;
+      int count = 0, go_zero = 0;
       std::vector<double> corr;
       for (std::size_t mi = 0; mi < s.grid.methods.size(); ++mi) {
         const std::string& m = s.grid.methods[mi];
@@ -511,6 +512,7 @@ void Sweeps(const ExperimentSpec& spec, const Data& data, const std::string& dir
               const json* rec = data.Get(s.name, s.labels[v], o, t, m, r);
               if (!rec) continue;
               ++count;
+              if (!(Num(rec, "go_quality") > 0.0)) ++go_zero;
               Push(&x, Num(rec, "percent_from_go"));
               if (rec->contains("q1_qt")) Push(&corr, (*rec)["q1_qt"]["row_best_correlation"].get<double>());
             }
@@ -538,7 +540,7 @@ void Sweeps(const ExperimentSpec& spec, const Data& data, const std::string& dir
           corr_line.y_error.push_back(c.half_width);
         }
       }
-      md << " " << count << " |\n";
+      md << " " << count << (go_zero ? " (GO = 0 in " + std::to_string(go_zero) + ")" : "") << " |\n";
     }
     md << "\n";
     const std::string name = "figures/sweep_" + s.name + ".png";
