@@ -121,6 +121,7 @@ done
 
 mkdir -p "$out/logs" || die "--out: cannot create $out"
 logs="$out/logs"
+rm -f "$logs/kill.time" "$logs/hold.on"
 CG_PREFIX="cg$$"
 cg_cleanup_stale
 pids=()
@@ -135,11 +136,14 @@ teardown() {
   done
   if [ $keep -eq 1 ]; then say "--keep: namespaces $CG_PREFIX-* left for inspection"; return; fi
   cg_net_destroy
-  wait 2>/dev/null
+  for p in "${pids[@]}"; do wait "$p" 2>/dev/null; done
 }
 trap teardown EXIT
 trap 'say "interrupted"; exit 130' INT TERM
 
+# Bash reports every SIGKILLed child ("line N: PID Killed ip netns exec ...");
+# the run prints its own KILL line, so those reports are filtered out.
+exec 2> >(grep --line-buffered -v '^.*line [0-9]*: *[0-9]* Killed ' >&2)
 hosts=(referee "${agent_ids[@]}")
 say "run $CG_PREFIX: ${#trials[@]} trial(s), hosts: ${hosts[*]}, lease $lease s, profile $(basename "$profile")"
 cg_net_create "${hosts[@]}" || die "cannot create the namespaces"
@@ -183,7 +187,7 @@ has() { grep -qF -- "$2" "$(log_of "$1")" 2>/dev/null; }
 # starts pre-planning, it drops every datagram from the agent before it
 # ("hold"): the observation it needs cannot arrive, its turn lasts until the
 # kill, and the hold is lifted right after the kill.
-hold_host="" hold_from="" hold_state=none
+hold_host="" hold_from=""
 if [ "$kill_when" = turn ]; then
   if [ "$kill_host" = referee ]; then hold_host="${trial_order[1]}"; else hold_host="$kill_host"; fi
   for k in "${!trial_order[@]}"; do
@@ -191,31 +195,56 @@ if [ "$kill_when" = turn ]; then
   done
   [ -n "$hold_from" ] || die "--kill $kill_spec: ${hold_host} plays first in $at_trial; its turn starts as soon as the team is ready: give HOST@SECONDS"
 fi
-# The phase mark that triggers --kill HOST@plan|turn in trial $at_trial.
-kill_mark() {
-  local who="$kill_host"
+# The log line that triggers --kill HOST@plan|turn: FILE and TEXT.
+kill_trigger_file() {
   if [ "$kill_when" = plan ]; then
-    [ "$who" = referee ] && who="${trial_order[0]}"
-    has "$who" "trial $at_trial: pre-planning"
-  else
-    [ "$hold_state" = on ] && has "$hold_from" "trial $at_trial: executed hypothesis"
-  fi
+    if [ "$kill_host" = referee ]; then log_of "${trial_order[0]}"; else log_of "$kill_host"; fi
+  else log_of "$hold_from"; fi
+}
+kill_trigger_text() {
+  if [ "$kill_when" = plan ]; then echo "trial $at_trial: pre-planning"
+  else echo "trial $at_trial: executed hypothesis"; fi
+}
+# The agents that have executed in trial $at_trial (space-separated).
+executed_now() {
+  local id list=""
+  for id in "${trial_order[@]}"; do has "$id" "trial $at_trial: executed hypothesis" && list="$list $id"; done
+  echo "${list# }"
+}
+# SIGKILLs $1 the moment TEXT appears in FILE (tail -F: inotify, milliseconds;
+# the polling loop below is far too slow for phases of a few 100 ms), and
+# writes the time of the kill to $logs/kill.time.
+watch_and_kill() {
+  local file pid="$1" text
+  file="$(kill_trigger_file)" text="$(kill_trigger_text)"
+  ( set +o pipefail  # tail ends by SIGPIPE once grep has matched.
+    touch "$file"
+    tail -n +1 -F --pid="$pid" "$file" 2>/dev/null | grep -m1 -qF -- "$text" &&
+      kill -KILL "$pid" 2>/dev/null && { now; executed_now; } >"$logs/kill.time" ) &
 }
 verdict_line() { grep -E "trial $at_trial: (ok|aborted)" "$logs/referee.log" 2>/dev/null | tail -1; }
 
+if [ -n "$kill_host" ] && ! is_seconds "$kill_when"; then watch_and_kill "${pid_of[$kill_host]}"; fi
+if [ -n "$hold_host" ]; then
+  # Armed before the trial starts (when the one before has its verdict): its
+  # pre-planning may take only milliseconds (the agents' pre-planning cache).
+  ( set +o pipefail
+    if [ -n "$prev_trial" ]; then
+      tail -n +1 -F --pid=$$ "$logs/referee.log" 2>/dev/null | grep -m1 -qE "trial $prev_trial: (ok|aborted)"
+    fi
+    cg_hold "$hold_host" "$hold_from" && touch "$logs/hold.on"
+    say "HOLD: $hold_host drops every datagram from $hold_from (its turn in $at_trial waits for that observation)" ) &
+fi
 t_run="$(now)" t_announced="" part_state=none kill_state=none t_kill="" verdicts_before=0 code=""
 [ -n "$part_host" ] || part_state=done
 [ -n "$kill_host" ] || kill_state=done
 while :; do
   if ! kill -0 "${pid_of[referee]}" 2>/dev/null; then
-    wait "${pid_of[referee]}"; code=$?
-    if [ "$kill_state" = killed ] && [ "$kill_host" = referee ]; then :; else break; fi
-  fi
-  if [ "$hold_state" = none ] && [ -n "$hold_host" ] && { [ -z "$prev_trial" ] ||
-       grep -qE "trial $prev_trial: (ok|aborted)" "$logs/referee.log" 2>/dev/null; }; then
-    # Armed before the trial starts: its pre-planning may take only milliseconds.
-    say "HOLD: $hold_host drops every datagram from $hold_from (its turn in $at_trial will wait for that observation)"
-    cg_hold "$hold_host" "$hold_from"; hold_state=on
+    # A referee killed by the watcher is handled (and maybe restarted) below.
+    if [ "$kill_host" != referee ] || [ "$kill_state" != none ] || [ ! -s "$logs/kill.time" ]; then
+      wait "${pid_of[referee]}" 2>/dev/null; code=$?
+      break
+    fi
   fi
   if [ -z "$t_announced" ] && grep -qF "trial $at_trial: announced" "$logs/referee.log" 2>/dev/null; then
     t_announced="$(now)"
@@ -233,18 +262,18 @@ while :; do
     if [ "$kill_state" = none ]; then
       fire=0
       if is_seconds "$kill_when"; then
-        awk -v s="$since" -v a="$kill_when" 'BEGIN { exit !(s >= a) }' && fire=1
-      else kill_mark && fire=1; fi
+        if awk -v s="$since" -v a="$kill_when" 'BEGIN { exit !(s >= a) }'; then
+          kill -KILL "${pid_of[$kill_host]}" 2>/dev/null; { now; executed_now; } >"$logs/kill.time"; fire=1
+        fi
+      elif [ -s "$logs/kill.time" ]; then fire=1; fi
       if [ $fire -eq 1 ]; then
+        t_kill="$(sed -n 1p "$logs/kill.time")"; kill_state=killed
         verdicts_before="$(grep -cE "trial $at_trial: (ok|aborted)" "$logs/referee.log" 2>/dev/null)"
-        kill -KILL "${pid_of[$kill_host]}" 2>/dev/null
-        t_kill="$(now)"; kill_state=killed
         wait "${pid_of[$kill_host]}" 2>/dev/null
-        say "KILL: SIGKILL to $kill_host (pid ${pid_of[$kill_host]}) at +$since s into trial $at_trial ($kill_when)"
-        executed=()
-        for id in "${trial_order[@]}"; do has "$id" "trial $at_trial: executed hypothesis" && executed+=("$id"); done
-        say "at the kill, agents that had executed in trial $at_trial: ${executed[*]:-none}"
-        if [ "$hold_state" = on ]; then cg_unhold "$hold_host"; hold_state=done; say "HOLD lifted"; fi
+        say "KILL: SIGKILL to $kill_host (pid ${pid_of[$kill_host]}) at +$(awk -v a="$t_announced" -v b="$t_kill" 'BEGIN { printf "%.2f", b - a }') s into trial $at_trial ($kill_when: \"$(kill_trigger_text)\" in $(basename "$(kill_trigger_file)"))"
+        executed="$(sed -n 2p "$logs/kill.time")"
+        say "at the kill, agents that had executed in trial $at_trial: ${executed:-none}"
+        if [ -f "$logs/hold.on" ]; then cg_unhold "$hold_host"; rm -f "$logs/hold.on"; say "HOLD lifted"; fi
         if [ "$kill_host" = referee ]; then
           if [ $restart -eq 1 ]; then sleep 0.5; start_referee; kill_state=restarted; else kill_state=done; fi
         fi
