@@ -6,7 +6,7 @@
 #
 # RUNS runs (default 3) of 3 small trials per loss rate; medians over every
 # trial of every run. Kill figures: RUNS runs each of a2@plan, a2@turn (a2 a
-# parallel jaw, a1 a Barrett) and referee@turn, lease 2 s.
+# Barrett like a1) and referee@turn, lease 2 s.
 set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 runs="${1:-3}"
@@ -37,8 +37,8 @@ EOF
 median() { sort -g | awk '{ v[NR] = $1 } END { if (NR == 0) print "-"; else if (NR % 2) print v[(NR + 1) / 2]; else print (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 
 t1="$(trial f1 31 barrett_bh8_280)" t2="$(trial f2 32 barrett_bh8_280)" t3="$(trial f3 33 barrett_bh8_280)"
-echo "| loss | trials ok | median trial wall time (s) | median observation latency (ms) | max observation latency (ms) |"
-echo "| --- | --- | --- | --- | --- |"
+echo "| loss | trials ok | first trial of a run, with discovery (s) | later trials (s) | median observation latency (ms) | max observation latency (ms) |"
+echo "| --- | --- | --- | --- | --- | --- |"
 for loss in 0 0.1 0.3 0.5; do
   for r in $(seq 1 "$runs"); do
     bash "$harness" --trial "$t1" --trial "$t2" --trial "$t3" --out "$out/loss$loss-$r" --loss "$loss" \
@@ -47,14 +47,15 @@ for loss in 0 0.1 0.3 0.5; do
   cat "$out"/loss$loss-*/results.jsonl >"$out/loss$loss.jsonl"
   ok="$(jq -r 'select(.status == "ok") | .trial' "$out/loss$loss.jsonl" | wc -l)"
   total="$(wc -l <"$out/loss$loss.jsonl")"
-  wall="$(jq -r 'select(.status == "ok") | .seconds' "$out/loss$loss.jsonl" | median)"
+  first="$(jq -r 'select(.status == "ok" and .trial == "f1") | .seconds' "$out/loss$loss.jsonl" | median)"
+  wall="$(jq -r 'select(.status == "ok" and .trial != "f1") | .seconds' "$out/loss$loss.jsonl" | median)"
   lat="$(jq -r 'select(.status == "ok") | .latencies.a2.observation_s * 1000' "$out/loss$loss.jsonl" | median)"
   max="$(jq -r 'select(.status == "ok") | .latencies.a2.observation_s * 1000' "$out/loss$loss.jsonl" | sort -g | tail -1)"
-  printf '| %s %% | %s/%s | %.2f | %.1f | %.1f |\n' "$(awk -v l="$loss" 'BEGIN { print l * 100 }')" \
-    "$ok" "$total" "$wall" "$lat" "$max"
+  printf '| %s %% | %s/%s | %.2f | %.2f | %.1f | %.1f |\n' "$(awk -v l="$loss" 'BEGIN { print l * 100 }')" \
+    "$ok" "$total" "$first" "$wall" "$lat" "$max"
 done
 
-j1="$(trial j1 41 parallel_jaw)" j2="$(trial j2 42 parallel_jaw)"
+j1="$(trial j1 41 barrett_bh8_280)" j2="$(trial j2 42 barrett_bh8_280)"
 echo
 echo "| kill | verdict | median time from SIGKILL to the referee's verdict (s) | runs |"
 echo "| --- | --- | --- | --- |"
