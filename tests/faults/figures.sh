@@ -27,7 +27,7 @@ trial:
   preplanner: {kind: trajectory, rings: 2, samples_per_ring: 6, rolls: 2}
   monte_carlo_samples: 8
   observation: {model: pose, sigma_position: 0.005, sigma_rotation_deg: 2.0}
-  timeouts: {discovery: 10, preplan: 30, turn: 10}
+  timeouts: {discovery: 40, preplan: 30, turn: 40}
   agents:
     - {id: a1, hand: $root/config/hands/barrett_bh8_280.yaml}
     - {id: a2, hand: $root/config/hands/$3.yaml}

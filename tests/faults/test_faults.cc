@@ -72,8 +72,9 @@ std::string Unavailable() {
 // A small trial: the box, T3, two agents, 10 hypotheses from a small
 // trajectory sampler (6 + seed % 3 samples per ring, so that consecutive
 // trials never share pre-planning through the agents' cache and each
-// pre-plans for ~0.5 s), short but safe time-outs (discovery under 50 % loss
-// can take ~20 s: docs/faults.md).
+// pre-plans for ~0.5 s), safe time-outs: under 50 % loss Fast DDS's endpoint
+// discovery can take ~20 s, so the first trial's discovery and turns may wait
+// that long (docs/faults.md); they only cost time when something is wrong.
 struct TrialOptions {
   std::string id;
   int seed = 11;
@@ -91,7 +92,7 @@ std::string TrialText(const TrialOptions& o) {
          std::to_string(6 + o.seed % 3) + ", rolls: 2}\n"
          "  monte_carlo_samples: 8\n"
          "  observation: {model: pose, sigma_position: 0.005, sigma_rotation_deg: 2.0}\n"
-         "  timeouts: {discovery: 40, preplan: 30, turn: 10}\n  agents:\n" + agents;
+         "  timeouts: {discovery: 40, preplan: 30, turn: 40}\n  agents:\n" + agents;
 }
 
 std::vector<nlohmann::json> ReadLines(const std::string& path) {
