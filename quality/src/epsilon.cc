@@ -195,6 +195,7 @@ EpsilonResult EpsilonByActiveSet(const WrenchMatrix& wrenches) {
     std::partial_sort(order.begin(), order.begin() + checked, order.end(),
                       [&](int a, int b) { return facets.offsets(a) < facets.offsets(b); });
     bool nearest_supports_w = false;
+    const std::size_t size_before = subset.size();
     for (int c = 0; c < checked; ++c) {
       const int j = order[c];
       const Eigen::VectorXd reach = wrenches.transpose() * facets.normals.col(j);
@@ -214,6 +215,9 @@ EpsilonResult EpsilonByActiveSet(const WrenchMatrix& wrenches) {
       }
       return result;
     }
+    // A joggled subset hull can have facets that points of the subset itself
+    // exceed; then no new point is added and the loop would repeat forever.
+    if (subset.size() == size_before) return EpsilonByFullHull(wrenches);
   }
   return EpsilonByFullHull(wrenches);  // S grew to all of W
 }
