@@ -29,6 +29,7 @@ struct TrialOptions {
   std::vector<std::pair<std::string, std::string>> agents = {{"a1", kBarrett}, {"a2", kBarrett}};
   int hypotheses = 12;
   int rings = 2;
+  int samples_per_ring = 6;
   std::string preplanner;  // "" = a small trajectory sampler.
 };
 
@@ -39,7 +40,8 @@ std::string TrialText(const TrialOptions& o) {
          "  metric: T3\n  method: " + o.method + "\n  ps: 0.5\n  seed: 11\n  hypotheses: " +
          std::to_string(o.hypotheses) + "\n  preplanner: " +
          (o.preplanner.empty() ? "{kind: trajectory, rings: " + std::to_string(o.rings) +
-                                     ", samples_per_ring: 6, rolls: 2}"
+                                     ", samples_per_ring: " + std::to_string(o.samples_per_ring) +
+                                     ", rolls: 2}"
                                : o.preplanner) + "\n" +
          "  monte_carlo_samples: 8\n"
          "  observation: {model: pose, sigma_position: 0.005, sigma_rotation_deg: 2.0}\n"
@@ -159,7 +161,8 @@ TEST(DdsTrial, KilledAgentAbortsTheTrialAndARestartedOneServesTheNext) {
   const std::string dir = FreshDirectory("kill");
   TrialOptions first, second;
   first.id = "doomed";
-  first.rings = 6;  // a longer pre-planning to kill it in.
+  first.rings = 40;  // a pre-planning of seconds, to kill the agent in it.
+  first.samples_per_ring = 40;
   second.id = "after";
   const std::string t1 = WriteFile(dir + "/doomed.yaml", TrialText(first));
   const std::string t2 = WriteFile(dir + "/after.yaml", TrialText(second));

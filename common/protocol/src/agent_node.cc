@@ -15,8 +15,13 @@ namespace {
 using std::chrono::milliseconds;
 constexpr milliseconds kSlice = kWaitSlice;
 
-// How long a new agent listens for another process with its id before serving.
-constexpr milliseconds kDuplicateWindow{1200};
+// How long a new agent listens for another process with its id before serving
+// (it keeps listening while it serves; the referee also refuses two same-id agents).
+constexpr milliseconds kDuplicateWindow{300};
+
+// At shutdown, how long the agent waits in all for readers to acknowledge what
+// it published (a vanished referee never will).
+constexpr milliseconds kShutdownAckBudget{1000};
 
 Clock::time_point Deadline(double seconds) { return After(Clock::now(), seconds); }
 
@@ -332,12 +337,17 @@ int AgentNode::Run() {
     shutdown_->WaitFor(kSlice);  // a bounded sleep that a signal cuts short.
   }
   PublishStatus(msg::AGENT_SHUTDOWN, "", 0);
-  // Let readers acknowledge what this agent published before its entities go.
-  const milliseconds ack{2000};
-  const bool acknowledged = executed_writer_->WaitForAcknowledgments(ack) &&
-                            observation_writer_->WaitForAcknowledgments(ack) &&
-                            hypotheses_writer_->WaitForAcknowledgments(ack) &&
-                            status_writer_->WaitForAcknowledgments(ack);
+  // Let readers acknowledge what this agent published before its entities go,
+  // within one budget for all writers.
+  const Clock::time_point until = Clock::now() + kShutdownAckBudget;
+  auto left = [&] {
+    return std::max(milliseconds(0),
+                    std::chrono::duration_cast<milliseconds>(until - Clock::now()));
+  };
+  const bool acknowledged = executed_writer_->WaitForAcknowledgments(left()) &&
+                            observation_writer_->WaitForAcknowledgments(left()) &&
+                            hypotheses_writer_->WaitForAcknowledgments(left()) &&
+                            status_writer_->WaitForAcknowledgments(left());
   if (!acknowledged) Log("some samples were not acknowledged before exit");
   Log("shut down after " + std::to_string(trials_served_) + " trial(s)");
   return code;

@@ -395,8 +395,8 @@ int RefereeNode::Run(const std::vector<LoadedTrial>& trials) {
       code = kRefereeAborted;
     }
   }
-  if (!result_writer_->WaitForAcknowledgments(milliseconds(2000))) {
-    Log("the last result was not acknowledged by every agent");
+  if (!result_writer_->WaitForAcknowledgments(milliseconds(300))) {
+    Log("the last result was not acknowledged by every agent within 0.3 s (the agents do not need it)");
   }
   PrintSummary(records, std::cout);
   return code;
