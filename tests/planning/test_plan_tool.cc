@@ -1,6 +1,7 @@
 // cograsp-plan as a user runs it: bad input gives one line naming the file and
 // key and exit code 2; a good trial writes result.json and the CSVs.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -21,7 +22,10 @@ struct ToolRun {
 };
 
 ToolRun Plan(const std::string& args) {
-  const std::string err = (fs::temp_directory_path() / "cograsp-plan-test.err").string();
+  // One file per test process: ctest -j runs this file's tests side by side.
+  const std::string err =
+      (fs::temp_directory_path() / ("cograsp-plan-test-" + std::to_string(::getpid()) + ".err"))
+          .string();
   const std::string cmd = std::string(COGRASP_PLAN) + " " + args + " >/dev/null 2>" + err;
   const int status = std::system(cmd.c_str());
   ToolRun r;
@@ -34,7 +38,8 @@ ToolRun Plan(const std::string& args) {
 }
 
 std::string Write(const std::string& name, const std::string& text) {
-  const std::string path = (fs::temp_directory_path() / name).string();
+  const std::string path =
+      (fs::temp_directory_path() / (std::to_string(::getpid()) + "-" + name)).string();
   std::ofstream(path) << text;
   return path;
 }
@@ -68,7 +73,8 @@ TEST(PlanTool, WritesResultHypothesesAndMatrices) {
       "  preplanner: {kind: trajectory, rings: 2, samples_per_ring: 6, rolls: 2}\n"
       "  agents:\n    - {id: a1, hand: config/hands/barrett_bh8_280.yaml}\n"
       "    - {id: a2, hand: config/hands/barrett_bh8_280.yaml}\n");
-  const std::string out = (fs::temp_directory_path() / "plan-good-out").string();
+  const std::string out =
+      (fs::temp_directory_path() / ("plan-good-out-" + std::to_string(::getpid()))).string();
   fs::remove_all(out);
   ASSERT_EQ(Plan("--trial " + trial + " --out " + out + " --export-matrices").code, 0);
   std::ifstream in(out + "/result.json");
