@@ -11,7 +11,7 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libqhull-dev coinor-libclp-dev liburdfdom-dev liburdfdom-headers-dev
   libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libpng-dev libfreetype-dev fonts-dejavu-core
-  iproute2 nftables procps
+  iproute2 nftables procps python3
 )
 
 missing=()
