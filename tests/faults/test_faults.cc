@@ -80,7 +80,12 @@ struct TrialOptions {
   int seed = 11;
   std::string method = "DE";
   std::vector<std::pair<std::string, std::string>> agents = {{"a1", kBarrett}, {"a2", kBarrett}};
+  int rings = 2;  // more rings: a longer pre-planning, for faults timed into it.
 };
+
+// Rings that make pre-planning last seconds, so that a partition started 0.3 s
+// into the trial falls inside it.
+constexpr int kLongPreplanRings = 40;
 
 std::string TrialText(const TrialOptions& o) {
   std::string agents;
@@ -88,7 +93,8 @@ std::string TrialText(const TrialOptions& o) {
   return "trial:\n  id: " + o.id + "\n  object: " + kSource + "/config/objects/box.yaml\n" +
          "  metric: T3\n  method: " + o.method + "\n  ps: 0.5\n  seed: " + std::to_string(o.seed) +
          "\n  hypotheses: 10\n"
-         "  preplanner: {kind: trajectory, rings: 2, samples_per_ring: " +
+         "  preplanner: {kind: trajectory, rings: " + std::to_string(o.rings) +
+         ", samples_per_ring: " +
          std::to_string(6 + o.seed % 3) + ", rolls: 2}\n"
          "  monte_carlo_samples: 8\n"
          "  observation: {model: pose, sigma_position: 0.005, sigma_rotation_deg: 2.0}\n"
@@ -241,7 +247,7 @@ TEST(Faults, Loss50PercentSameAnswers) {
 TEST(Faults, PartitionShorterThanLeaseCompletes) {
   SKIP_UNLESS_NETNS();
   FaultScenario s("partition-short");
-  s.AddTrial({"short-a", 13});
+  s.AddTrial({"short-a", 13, "DE", {{"a1", kBarrett}, {"a2", kBarrett}}, kLongPreplanRings});
   // Lease 2 s; a2 cut off for 1 s while it pre-plans.
   EXPECT_EQ(s.Run("--lease 2 --partition a2:1@0.3"), 0);
   EXPECT_NE(s.log().find("PARTITION over: a2 reconnected"), std::string::npos);
@@ -253,7 +259,7 @@ TEST(Faults, PartitionShorterThanLeaseCompletes) {
 TEST(Faults, PartitionLongerThanLeaseAbortsThenNextTrialRuns) {
   SKIP_UNLESS_NETNS();
   FaultScenario s("partition-long");
-  s.AddTrial({"long-a", 14});
+  s.AddTrial({"long-a", 14, "DE", {{"a1", kBarrett}, {"a2", kBarrett}}, kLongPreplanRings});
   s.AddTrial({"long-b", 15});
   // Lease 2 s; a2 cut off for 4 s in the first trial.
   EXPECT_EQ(s.Run("--lease 2 --partition a2:4@0.3"), 3);
