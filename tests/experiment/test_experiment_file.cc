@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "cograsp/planning/trial.h"
+#include "cograsp/test_support/support.h"
 
 namespace cograsp {
 namespace {
@@ -137,8 +138,8 @@ TEST(ExperimentFile, ShippedExperimentsParse) {
 
 TEST(ExperimentFile, WritesTrialFilesAndIndex) {
   const auto trials = ExpandExperiment(Parse());
-  const std::string dir = testing::TempDir() + "/cograsp_experiment_files";
-  std::filesystem::remove_all(dir);
+  const test::ScratchDir scratch("cograsp_experiment_files");
+  const std::string dir = scratch.path() + "/trials";
   WriteTrialFiles(trials, dir);
   for (const auto& t : trials) {
     const TrialSpec s = LoadTrial(dir + "/" + t.id + ".yaml");

@@ -8,6 +8,7 @@
 #include "cograsp/planning/engine.h"
 #include "cograsp/planning/in_process_trial.h"
 #include "cograsp/planning/result.h"
+#include "cograsp/test_support/support.h"
 
 namespace cograsp {
 namespace {
@@ -81,7 +82,8 @@ TEST(ExperimentRunner, CorrelationOfOwnAndTrueMatrices) {
 }
 
 TEST(ExperimentRunner, ReadResultsDropsATornLastLine) {
-  const std::string path = testing::TempDir() + "/cograsp_results_torn.jsonl";
+  const test::ScratchDir scratch("cograsp_results_torn");
+  const std::string path = scratch.path() + "/results.jsonl";
   {
     std::ofstream out(path);
     out << R"({"trial": "a", "status": "ok"})" << "\n"
@@ -99,7 +101,7 @@ TEST(ExperimentRunner, ReadResultsDropsATornLastLine) {
   AppendJsonLine(path, {{"trial", "d"}, {"status", "ok"}});
   const ResultsFile again = ReadResults(path);
   EXPECT_EQ(again.done, std::set<std::string>({"a", "d"}));
-  EXPECT_EQ(ReadResults(testing::TempDir() + "/does_not_exist.jsonl").records.size(), 0u);
+  EXPECT_EQ(ReadResults(scratch.path() + "/does_not_exist.jsonl").records.size(), 0u);
 }
 
 }  // namespace

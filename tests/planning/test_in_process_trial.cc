@@ -8,14 +8,15 @@
 #include "cograsp/planning/engine.h"
 #include "cograsp/planning/in_process_trial.h"
 #include "cograsp/planning/matrices.h"
+#include "cograsp/test_support/support.h"
 
 namespace cograsp {
 namespace {
 
+// Writes a trial file into this process's own scratch directory (ctest runs tests in parallel).
 std::string WriteTrial(const std::string& name, const std::string& body) {
-  const std::string path = (std::filesystem::temp_directory_path() / (name + ".yaml")).string();
-  std::ofstream(path) << body;
-  return path;
+  static const test::ScratchDir scratch("cograsp_in_process_trial");
+  return scratch.Write(name + ".yaml", body);
 }
 
 std::string TrialText(const std::string& id, const std::string& method, const std::string& agents,

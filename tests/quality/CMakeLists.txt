@@ -4,7 +4,7 @@ set(_quality_internal ${COGRASP_SOURCE_DIR}/quality/src)
 # A test of the list below is built once its source file exists.
 function(quality_test name)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cc)
-    cograsp_gtest(${name} SOURCES ${name}.cc LIBS cograsp_quality PkgConfig::CLP)
+    cograsp_gtest(${name} SOURCES ${name}.cc LIBS cograsp_quality PkgConfig::CLP cograsp_test_support)
     target_include_directories(${name} PRIVATE ${_quality_internal})
   endif()
 endfunction()

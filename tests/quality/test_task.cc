@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cograsp/test_support/support.h"
+
 namespace cograsp {
 namespace {
 
@@ -96,10 +98,7 @@ TEST(MakeCustomTask, AddsBackground) {
 class TaskFileTest : public ::testing::Test {
  protected:
   std::string Write(const std::string& text) {
-    const std::string path = ::testing::TempDir() + "/tasks_test_" +
-                             std::to_string(counter_++) + ".yaml";
-    std::ofstream(path) << text;
-    return path;
+    return scratch_.Write("tasks_" + std::to_string(counter_++) + ".yaml", text);
   }
   // The error message of loading @p text.
   std::string ErrorOf(const std::string& text, std::string* path_out = nullptr) {
@@ -113,6 +112,7 @@ class TaskFileTest : public ::testing::Test {
     return "";
   }
   int counter_ = 0;
+  test::ScratchDir scratch_{"cograsp_tasks"};  // unique per process: ctest runs tests in parallel
 };
 
 TEST_F(TaskFileTest, CustomTaskWithExplicitVertices) {
