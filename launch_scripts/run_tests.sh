@@ -6,12 +6,16 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 jobs="$(nproc)"
 
 bash "$root/launch_scripts/setup.sh"
-echo "== Release build: all tests" >&2
+echo "== Release build: all tests (${SECONDS} s so far)" >&2
 ctest --test-dir "$root/build" --output-on-failure -j"$jobs" --timeout 900
 
-echo "== ASan+UBSan build: unit tests" >&2
-cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+echo "== ASan+UBSan build: unit tests (${SECONDS} s so far)" >&2
+# Debug keeps assertions (Eigen's index checks among them); -O1 -g1 is the usual
+# sanitizer setting: it compiles in about 60 % of the time of -O2 -g and the
+# tests run as fast.
+cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
   -DCOGRASP_SANITIZE=ON -DCOGRASP_BUILD_DDS=OFF -DCOGRASP_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$root/build-asan" -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$root/build-asan" -L unit --output-on-failure -j"$jobs" --timeout 900
+echo "== all tests passed in ${SECONDS} s" >&2

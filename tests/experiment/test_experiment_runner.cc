@@ -2,6 +2,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -28,19 +30,10 @@ TrialSpec Trial(const std::string& id, const std::string& metric, const std::str
   return ParseTrial(y, id + ".yaml");
 }
 
-// The memoizing runner gives exactly what InProcessTrial gives, trial after trial.
-TEST(ExperimentRunner, MatchesInProcessTrial) {
+// Runs every spec through one memoizing runner and checks that each result is
+// exactly what InProcessTrial gives; returns how many reused a memoized GO.
+int ExpectRunnerMatchesInProcessTrial(const std::vector<TrialSpec>& specs) {
   ExperimentRunner runner(2);
-  std::vector<TrialSpec> specs;
-  for (std::uint64_t seed : {11u, 12u}) {
-    for (const char* metric : {"T3", "NTS"}) {
-      for (const char* method : {"DI", "DA", "DE"}) {
-        specs.push_back(Trial(std::string(metric) + method + std::to_string(seed), metric, method, seed));
-      }
-    }
-  }
-  specs.push_back(Trial("three", "T5", "DE", 5, 3, "contacts"));
-  specs.push_back(Trial("three_again", "T5", "DE", 6, 3, "contacts"));
   int memo_go = 0;
   for (const TrialSpec& spec : specs) {
     SCOPED_TRACE(spec.id);
@@ -68,7 +61,34 @@ TEST(ExperimentRunner, MatchesInProcessTrial) {
       EXPECT_FALSE(mine.contains("task_qualities"));
     }
   }
-  EXPECT_GT(memo_go, 0);  // the primitive pre-planner does not use the seed: GO is shared.
+  return memo_go;
+}
+
+// Every method on two seeds for one metric, two agents.
+std::vector<TrialSpec> TwoAgentSpecs(const std::string& metric) {
+  std::vector<TrialSpec> specs;
+  for (std::uint64_t seed : {11u, 12u}) {
+    for (const char* method : {"DI", "DA", "DE"}) {
+      specs.push_back(Trial(metric + method + std::to_string(seed), metric, method, seed));
+    }
+  }
+  return specs;
+}
+
+// The memoizing runner gives exactly what InProcessTrial gives, trial after trial
+// (split in three tests so that ctest runs them side by side).
+TEST(ExperimentRunner, MatchesInProcessTrialWithATask) {
+  // The primitive pre-planner does not use the seed: GO is shared between trials.
+  EXPECT_GT(ExpectRunnerMatchesInProcessTrial(TwoAgentSpecs("T3")), 0);
+}
+
+TEST(ExperimentRunner, MatchesInProcessTrialWithEpsilon) {
+  EXPECT_GT(ExpectRunnerMatchesInProcessTrial(TwoAgentSpecs("NTS")), 0);
+}
+
+TEST(ExperimentRunner, MatchesInProcessTrialWithThreeAgents) {
+  ExpectRunnerMatchesInProcessTrial({Trial("three", "T5", "DE", 5, 3, "contacts"),
+                                     Trial("three_again", "T5", "DE", 6, 3, "contacts")});
 }
 
 TEST(ExperimentRunner, CorrelationOfOwnAndTrueMatrices) {
