@@ -17,6 +17,9 @@ function(cograsp_gtest name)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
+  if("unit" IN_LIST ARG_LABELS)
+    set_property(GLOBAL APPEND PROPERTY COGRASP_UNIT_TESTS ${name})
+  endif()
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${COGRASP_SOURCE_DIR}
     DISCOVERY_TIMEOUT 60

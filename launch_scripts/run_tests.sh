@@ -15,7 +15,7 @@ echo "== ASan+UBSan build: unit tests (${SECONDS} s so far)" >&2
 # tests run as fast.
 cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
   -DCOGRASP_SANITIZE=ON -DCOGRASP_BUILD_DDS=OFF -DCOGRASP_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build "$root/build-asan" -j"$jobs"
+cmake --build "$root/build-asan" -j"$jobs" --target cograsp_unit_tests
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$root/build-asan" -L unit --output-on-failure -j"$jobs" --timeout 900
 echo "== all tests passed in ${SECONDS} s" >&2

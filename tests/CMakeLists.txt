@@ -8,3 +8,10 @@ foreach(dir support quality model plot planning experiment dds integration fault
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# `cmake --build B --target cograsp_unit_tests` builds just what `ctest -L unit`
+# runs (and the programs those tests call): the sanitizer stage of
+# launch_scripts/run_tests.sh builds no more than it runs.
+get_property(_unit_tests GLOBAL PROPERTY COGRASP_UNIT_TESTS)
+add_custom_target(cograsp_unit_tests)
+add_dependencies(cograsp_unit_tests ${_unit_tests})
