@@ -16,9 +16,8 @@ experiment:
   sigma_position: 0.005        # metres
   sigma_rotation_deg: 2.0
   observation_models: pose
-  # N = 30 per agent: see docs/experiments.md (epsilon on some box pairs beyond
-  # the top 30 is pathologically slow in the current quality library).
-  hypotheses: 30
+  # N = 60 per agent (the paper does not give N): see docs/experiments.md.
+  hypotheses: 60
   teams:
     - [barrett, barrett]
   preplanner: primitive
