@@ -1,7 +1,8 @@
 # common/ is split into libraries by concern; see common/README.md.
 # Dependency order (no cycles): quality -> model -> planning -> experiment;
-# dds (messages only) and planning -> protocol -> agent, observer; plot is a leaf.
-foreach(lib model plot planning experiment dds protocol)
+# dds (messages only) and planning -> protocol -> agent, observer; plot is a leaf;
+# figures (pictures of a trial) joins planning and plot for cograsp-plan and experiment.
+foreach(lib model plot planning figures experiment dds protocol)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
     if((lib STREQUAL "dds" OR lib STREQUAL "protocol") AND NOT COGRASP_BUILD_DDS)
       continue()

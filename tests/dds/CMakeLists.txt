@@ -13,14 +13,15 @@ cograsp_gtest(test_dds_shutdown SOURCES test_dds_shutdown.cc LIBS cograsp_dds)
 cograsp_gtest(test_dds_pose SOURCES test_dds_pose.cc LIBS cograsp_dds)
 
 foreach(name test_dds_pubsub test_dds_liveliness test_dds_udp test_dds_profiles)
-  cograsp_gtest(${name} SOURCES ${name}.cc peer_process.cc LIBS cograsp_dds LABELS integration)
+  cograsp_gtest(${name} SOURCES ${name}.cc peer_process.cc LIBS cograsp_dds cograsp_test_support
+                LABELS integration)
   target_compile_definitions(${name} PRIVATE DDS_TEST_PEER="$<TARGET_FILE:dds_test_peer>")
   add_dependencies(${name} dds_test_peer)
 endforeach()
 
 # Round-trip latency, default vs udp transport (see common/dds/README.md).
 add_executable(bench_dds_latency bench_dds_latency.cc peer_process.cc)
-target_link_libraries(bench_dds_latency PRIVATE cograsp_dds)
+target_link_libraries(bench_dds_latency PRIVATE cograsp_dds cograsp_test_support)
 target_compile_definitions(bench_dds_latency PRIVATE DDS_TEST_PEER="$<TARGET_FILE:dds_test_peer>")
 add_dependencies(bench_dds_latency dds_test_peer)
 cograsp_warnings(bench_dds_latency)

@@ -3,7 +3,7 @@
 # Needs root and `ip netns`; each test skips with a message otherwise.
 if(COGRASP_BUILD_DDS)
   cograsp_gtest(test_faults SOURCES test_faults.cc
-                LIBS nlohmann_json::nlohmann_json LABELS faults)
+                LIBS cograsp_test_support nlohmann_json::nlohmann_json LABELS faults)
   target_compile_definitions(test_faults PRIVATE
     COGRASP_AGENT="$<TARGET_FILE:cograsp-agent>"
     COGRASP_REFEREE="$<TARGET_FILE:cograsp-referee>"

@@ -3,10 +3,10 @@
 // launch_scripts/fault_trial.sh. Loss, partitions and kills are injected while
 // trials run; results are compared with cograsp-plan's in-process answer of the
 // same trial file. Needs root and `ip netns`; skips with a message otherwise.
-#include <sys/wait.h>
+#include <signal.h>
 #include <unistd.h>
 
-#include <cstdlib>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -20,6 +20,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cograsp/test_support/process.h"
+
 namespace cograsp::testing {
 namespace {
 
@@ -32,18 +34,26 @@ const std::string kHarness = kSource + "/launch_scripts/fault_trial.sh";
 // The build tree holding cograsp-agent (…/agent/cograsp-agent).
 std::string BuildDir() { return fs::path(COGRASP_AGENT).parent_path().parent_path().string(); }
 
-std::string ShellQuote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
+// Runs @p argv to its end as the leader of its own process group, stdout and
+// stderr in @p log; after @p timeout SIGTERM to the whole group (as timeout(1)
+// does: the harness then removes its namespaces), SIGKILL 30 s later. Its exit
+// code (128+N for signal N), 124 on time-out.
+int RunLogged(const std::vector<std::string>& argv, const std::string& log, std::chrono::seconds timeout,
+              const std::vector<std::pair<std::string, std::string>>& env = {}) {
+  test::ChildOptions options;
+  options.log_path = log;
+  options.env = env;
+  options.own_group = true;
+  const auto code = test::RunToEnd(argv, options, timeout, SIGTERM, std::chrono::seconds(30));
+  return code ? *code : 124;
 }
 
-// Runs @p command with /bin/sh; its exit code (128+N for signal N).
-int Shell(const std::string& command) {
-  const int status = std::system(command.c_str());
-  if (status == -1) return -1;
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  return 128 + WTERMSIG(status);
+// The words of @p text, split at spaces (fault options hold no quotes).
+std::vector<std::string> Words(const std::string& text) {
+  std::vector<std::string> words;
+  std::istringstream in(text);
+  for (std::string word; in >> word;) words.push_back(word);
+  return words;
 }
 
 std::string ReadText(const std::string& path) {
@@ -56,10 +66,14 @@ std::string ReadText(const std::string& path) {
 // Why the suite cannot run here, or "" when it can.
 std::string Unavailable() {
   if (geteuid() != 0) return "not root (network namespaces need root)";
-  const std::string probe = "bash -c " + ShellQuote("source " + kSource +
-                                                    "/launch_scripts/lib/netns.sh && cg_available") +
-                            " > /tmp/cograsp-faults-probe.txt 2>&1";
-  if (Shell(probe) != 0) return "network namespaces unavailable: " + ReadText("/tmp/cograsp-faults-probe.txt");
+  const std::string probe =
+      (fs::temp_directory_path() / ("cograsp-faults-probe-" + std::to_string(getpid()) + ".txt")).string();
+  const int code = RunLogged({"bash", "-c", "source \"$1\" && cg_available", "probe",
+                              kSource + "/launch_scripts/lib/netns.sh"},
+                             probe, std::chrono::seconds(60));
+  const std::string output = ReadText(probe);
+  fs::remove(probe);
+  if (code != 0) return "network namespaces unavailable: " + output;
   return "";
 }
 
@@ -133,13 +147,12 @@ class FaultScenario {
 
   /// Runs the harness over every trial with @p faults; prints its report; the exit code.
   int Run(const std::string& faults, const std::string& out = "run") {
-    std::string command = "COGRASP_BUILD=" + ShellQuote(BuildDir()) + " timeout 300 bash " +
-                          ShellQuote(kHarness) + " --out " + ShellQuote(dir_ + "/" + out) +
-                          " --timeout 240";
-    for (const std::string& t : trials_) command += " --trial " + ShellQuote(t);
-    command += " " + faults + " > " + ShellQuote(dir_ + "/" + out + ".log") + " 2>&1";
+    std::vector<std::string> argv{"bash", kHarness, "--out", dir_ + "/" + out, "--timeout", "240"};
+    for (const std::string& t : trials_) argv.insert(argv.end(), {"--trial", t});
+    for (const std::string& word : Words(faults)) argv.push_back(word);
     std::cout << "[scenario] fault_trial.sh ... " << faults << std::endl;
-    const int code = Shell(command);
+    const int code = RunLogged(argv, dir_ + "/" + out + ".log", std::chrono::seconds(300),
+                               {{"COGRASP_BUILD", BuildDir()}});
     log_ = ReadText(dir_ + "/" + out + ".log");
     std::cout << log_ << "[scenario] exit code " << code << std::endl;
     ExpectNothingLeft();
@@ -175,9 +188,8 @@ class FaultScenario {
     auto it = reference_.find(trial);
     if (it != reference_.end()) return it->second;
     const std::string out = dir_ + "/plan-" + trial;
-    const int code = Shell(ShellQuote(COGRASP_PLAN) + " --trial " +
-                           ShellQuote(dir_ + "/" + trial + ".yaml") + " --out " + ShellQuote(out) +
-                           " > " + ShellQuote(out + ".log") + " 2>&1");
+    const int code = RunLogged({COGRASP_PLAN, "--trial", dir_ + "/" + trial + ".yaml", "--out", out},
+                               out + ".log", std::chrono::seconds(300));
     EXPECT_EQ(code, 0) << ReadText(out + ".log");
     return reference_[trial] = nlohmann::json::parse(ReadText(out + "/result.json"));
   }
@@ -204,7 +216,7 @@ class FaultScenario {
       return;
     }
     const std::string listing = dir_ + "/netns.txt";
-    Shell("ip netns list > " + ShellQuote(listing) + " 2>&1");
+    RunLogged({"ip", "netns", "list"}, listing, std::chrono::seconds(30));
     const std::string namespaces = ReadText(listing);
     EXPECT_EQ(namespaces.find(m[1].str() + "-"), std::string::npos)
         << "namespaces left behind:\n" << namespaces;

@@ -12,7 +12,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "cograsp/experiment/statistics.h"
-#include "cograsp/model/scene_export.h"
+#include "cograsp/figures/trial_figures.h"
 #include "cograsp/planning/engine.h"
 #include "cograsp/planning/in_process_trial.h"
 #include "cograsp/planning/matrices.h"
@@ -362,12 +362,6 @@ void BarCharts(const Study& s,
   }
 }
 
-CellStatus ToCell(JointStatus st) {
-  if (st == JointStatus::kOk) return CellStatus::kOk;
-  if (st == JointStatus::kCollision) return CellStatus::kCollision;
-  return CellStatus::kNotForceClosure;
-}
-
 void Heatmaps(const ExperimentSpec& spec, const std::vector<PlannedTrial>& plan, const Data& data,
               const std::string& dir, const ReportOptions& options,
               std::vector<std::string>* files, std::ostream& md) {
@@ -402,49 +396,13 @@ void Heatmaps(const ExperimentSpec& spec, const std::vector<PlannedTrial>& plan,
     const auto sets = trial.hypothesis_sets();
     TrueHandsOracle qt_oracle({sets[0], sets[1]}, trial.metric(), trial.pool());
     const QualityMatrix qt = EvaluateAllPairs(qt_oracle);
-    HeatmapSpec h;
-    h.Resize(qt.rows, qt.cols);
-    for (int i = 0; i < qt.rows; ++i) {
-      for (int j = 0; j < qt.cols; ++j) {
-        h.cell(i, j).status = ToCell(qt.at(i, j).status);
-        h.cell(i, j).value = qt.at(i, j).rho;
-      }
-    }
+    HeatmapSpec h = HeatmapSpecFromMatrix(qt, trial, "GO");
     h.title = c.object + ", " + c.metric + ": joint quality Q_T";
-    h.colorbar_label = c.metric == "NTS" ? "epsilon" : "rho " + c.metric;
-    HeatmapMarker go;
-    go.row = rec.verdict.go.tuple[0];
-    go.col = rec.verdict.go.tuple[1];
-    go.label = "GO";
-    HeatmapMarker chosen;
-    chosen.row = trial.choices()[0];
-    chosen.col = trial.choices()[1];
-    chosen.shape = MarkerShape::kCross;
-    chosen.color = Rgb{20, 120, 255};
-    chosen.label = spec.heatmap_method + " choice";
-    h.markers = {go, chosen};
     const std::string base = c.object + "_" + c.metric;
     WriteQualityHeatmap(dir + "/figures/heatmap_" + base + ".png", h);
     files->push_back(dir + "/figures/heatmap_" + base + ".png");
-    // Scene.
-    static const Eigen::Vector4d kChosen[] = {{0.15, 0.35, 0.9, 1.0}, {0.1, 0.7, 0.3, 1.0},
-                                              {0.6, 0.2, 0.8, 1.0}, {0.9, 0.8, 0.1, 1.0}};
-    std::vector<SceneHand> hands;
-    for (std::size_t k = 0; k < sets.size(); ++k) {
-      SceneHand a;
-      a.hand = sets[k]->hand;
-      a.state = sets[k]->items[static_cast<std::size_t>(trial.choices()[k])].state;
-      a.rgba = kChosen[k % 4];
-      a.name = trial.spec().agents[k].id + "_chosen";
-      hands.push_back(a);
-      SceneHand g = a;
-      g.state = sets[k]->items[static_cast<std::size_t>(rec.verdict.go.tuple[k])].state;
-      g.rgba = Eigen::Vector4d(1.0, 0.55, 0.1, 0.45);
-      g.name = trial.spec().agents[k].id + "_go";
-      hands.push_back(g);
-    }
     fs::create_directories(dir + "/scenes");
-    ExportSceneGlb(dir + "/scenes/" + base + ".glb", trial.object(), hands);
+    WriteTrialScene(trial, dir + "/scenes/" + base + ".glb");
     files->push_back(dir + "/scenes/" + base + ".glb");
     // Consistency with the record of the batch (DDS or in-process).
     const json* r = data.Get("main", "", c.object, c.metric, spec.heatmap_method, 0);

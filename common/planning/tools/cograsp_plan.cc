@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cograsp/figures/trial_figures.h"
 #include "cograsp/planning/engine.h"
 #include "cograsp/planning/in_process_trial.h"
 #include "cograsp/planning/matrices.h"
@@ -36,7 +37,7 @@ void WriteArtifacts(InProcessTrial& trial, const std::string& out, bool matrices
     }
     WriteHeatmap(trial, m, out + "/heatmap_QT.png");
   }
-  WriteScene(trial, out + "/scene.glb");
+  WriteTrialScene(trial, out + "/scene.glb");
 }
 
 }  // namespace

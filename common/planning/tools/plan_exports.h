@@ -1,5 +1,5 @@
 #pragma once
-// Pictures of an in-process trial: the Fig. 5 heatmap of QT and the .glb scene.
+// The Fig. 5 heatmap of an in-process trial as cograsp-plan titles it.
 
 #include <string>
 
@@ -8,11 +8,8 @@
 
 namespace cograsp {
 
-/// heatmap_QT.png: QT coloured by status and quality, GO and the choice marked.
+/// heatmap_QT.png: QT coloured by status and quality, GO and the choice marked,
+/// axes named after the first two agents.
 void WriteHeatmap(const InProcessTrial& trial, const QualityMatrix& qt, const std::string& path);
-
-/// scene.glb: the object, every agent's hand at its chosen grasp (blue/green/…)
-/// and at its GO grasp (translucent orange).
-void WriteScene(const InProcessTrial& trial, const std::string& path);
 
 }  // namespace cograsp
