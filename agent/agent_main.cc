@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
     return kAgentBadInput;
   }
   options.lease = std::chrono::milliseconds(static_cast<long>(lease_s * 1000.0));
+  int code = kAgentOk;
   try {
     cograsp::dds::ShutdownSignal shutdown;
     std::unique_ptr<AgentNode> node;
@@ -47,9 +48,11 @@ int main(int argc, char** argv) {
       std::cerr << "cograsp-agent: --hand: " << e.what() << std::endl;
       return kAgentBadInput;
     }
-    return node->Run();
+    code = node->Run();
   } catch (const std::exception& e) {
     std::cerr << "cograsp-agent: " << e.what() << std::endl;
     return 1;
   }
+  // The node and its DDS entities are gone: exit without Fast DDS's 100 ms at exit.
+  cograsp::dds::ExitProcess(code);
 }

@@ -39,39 +39,64 @@ fi
 agent_bin="$build/agent/cograsp-agent"
 referee_bin="$build/observer/cograsp-referee"
 
-# The agents the trials name (id and hand), each once.
-agents="$("$referee_bin" --print-agents --trial "${trials[@]}" | sort -u)" || exit 2
-if [ "$(echo "$agents" | awk '{print $1}' | uniq -d | head -1)" != "" ]; then
-  echo "run_trial.sh: an agent id runs different hands in these trials; run them separately" >&2
-  exit 2
-fi
-
 mkdir -p "$out/logs"
 pids=()
+# SIGTERM to every child, then wait for them: a child still alive after 5 s gets
+# SIGKILL (from a timer, so that the wait ends as soon as the last child exits).
 cleanup() {
   trap - EXIT INT TERM
+  [ ${#pids[@]} -gt 0 ] || return 0
   for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null; done
-  for _ in $(seq 1 50); do
-    alive=0; for p in "${pids[@]}"; do kill -0 "$p" 2>/dev/null && alive=1; done
-    [ $alive -eq 0 ] && break; sleep 0.1
-  done
-  for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; done
+  ( trap 'kill "$nap" 2>/dev/null; exit 0' TERM
+    sleep 5 & nap=$!; wait "$nap"
+    for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; done ) &
+  local timer=$!
+  for p in "${pids[@]}"; do wait "$p" 2>/dev/null; done
+  kill "$timer" 2>/dev/null
   wait 2>/dev/null
 }
 trap cleanup EXIT
 trap 'echo "run_trial.sh: interrupted" >&2; exit 130' INT TERM
 
 echo "run_trial.sh: domain $domain, transport $transport, ${#trials[@]} trial(s), results in $out" >&2
+# The referee first: it prints the agents the trials name (id and hand; an
+# empty line ends the list), then joins the domain and loads the trials while
+# the agents start; it announces a trial once all its agents are there. The
+# rest of its stdout (the summary table) is passed on.
+coproc referee_io { exec "$referee_bin" --agents-first --trial "${trials[@]}" --results "$out" \
+  --domain "$domain" --transport "$transport" --lease "$lease" </dev/null \
+  2> >(tee "$out/logs/referee.log" >&2); }
+referee=$referee_io_PID
+pids+=($referee)
+exec {from_referee}<&"${referee_io[0]}"  # a copy that children may inherit (cat)
+agents=""
+while IFS= read -r line <&"$from_referee" && [ -n "$line" ]; do agents+="$line"$'\n'; done
+cat <&"$from_referee" &
+table=$!
+exec {from_referee}<&-
+if [ -z "$agents" ]; then  # a bad trial file: the referee said why.
+  wait "$referee"; code=$?; wait "$table"
+  exit $(( code == 0 ? 2 : code ))
+fi
+# One agent process per id; an id must run the same hand in every trial.
+declare -A hand_of=()
+ids=()
 while read -r id hand; do
   [ -n "$id" ] || continue
-  "$agent_bin" --id "$id" --hand "$hand" --domain "$domain" --transport "$transport" \
+  if [ -n "${hand_of[$id]+set}" ]; then
+    [ "${hand_of[$id]}" = "$hand" ] && continue
+    echo "run_trial.sh: agent $id runs different hands in these trials; run them separately" >&2
+    exit 2
+  fi
+  hand_of[$id]="$hand"
+  ids+=("$id")
+done <<<"$agents"
+for id in "${ids[@]}"; do
+  "$agent_bin" --id "$id" --hand "${hand_of[$id]}" --domain "$domain" --transport "$transport" \
     --lease "$lease" >"$out/logs/agent-$id.log" 2>&1 &
   pids+=($!)
-done <<<"$agents"
-"$referee_bin" --trial "${trials[@]}" --results "$out" --domain "$domain" \
-  --transport "$transport" --lease "$lease" 2> >(tee "$out/logs/referee.log" >&2) &
-referee=$!
-pids+=($referee)
+done
 wait "$referee"
 code=$?
+wait "$table"
 exit $code

@@ -6,6 +6,51 @@
 
 #include "cograsp/protocol/referee_node.h"
 
+namespace {
+
+// Prints "id hand" for every agent of the trial files (only the files are
+// read: quick, for launch scripts). False, with the reason on stderr, for a
+// bad trial file.
+bool PrintAgents(const std::vector<std::string>& paths) {
+  try {
+    for (const std::string& path : paths) {
+      for (const cograsp::AgentSpec& a : cograsp::LoadTrial(path).agents) {
+        std::cout << a.id << ' ' << a.hand_path << '\n';
+      }
+    }
+    return true;
+  } catch (const std::exception& e) {
+    std::cerr << "cograsp-referee: " << e.what() << std::endl;
+    return false;
+  }
+}
+
+// Joins the domain, loads the trials (discovery runs meanwhile; a bad trial
+// still ends the run before anything is announced) and runs them.
+int RunTrials(const cograsp::RefereeOptions& options) {
+  using namespace cograsp;
+  int code = kRefereeOk;
+  try {
+    cograsp::dds::ShutdownSignal shutdown;
+    RefereeNode node(options, &shutdown);
+    std::vector<LoadedTrial> trials;
+    try {
+      trials = LoadTrials(options.trial_paths);
+    } catch (const std::exception& e) {
+      std::cerr << "cograsp-referee: " << e.what() << std::endl;
+      return kRefereeBadInput;
+    }
+    code = node.Run(trials);
+  } catch (const std::exception& e) {
+    std::cerr << "cograsp-referee: " << e.what() << std::endl;
+    return 1;
+  }
+  // The node and its DDS entities are gone: exit without Fast DDS's 100 ms at exit.
+  cograsp::dds::ExitProcess(code);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace cograsp;
   CLI::App app{"cograsp-referee: run and score multi-agent grasp trials over DDS"};
@@ -23,6 +68,10 @@ int main(int argc, char** argv) {
   bool print_agents = false;
   app.add_flag("--print-agents", print_agents,
                "print 'id hand' for every agent of the trials and exit (for launch scripts)");
+  bool agents_first = false;
+  app.add_flag("--agents-first", agents_first,
+               "print 'id hand' for every agent of the trials and an empty line on stdout, "
+               "then run (launch scripts start the agents meanwhile)");
   app.get_option("--results")->required(false);
   try {
     app.parse(argc, argv);
@@ -36,29 +85,14 @@ int main(int argc, char** argv) {
     return kRefereeBadInput;
   }
   options.lease = std::chrono::milliseconds(static_cast<long>(lease_s * 1000.0));
-  std::vector<LoadedTrial> trials;
-  try {
-    trials = LoadTrials(options.trial_paths);
-  } catch (const std::exception& e) {
-    std::cerr << "cograsp-referee: " << e.what() << std::endl;
-    return kRefereeBadInput;
-  }
-  if (print_agents) {
-    for (const LoadedTrial& t : trials) {
-      for (const AgentSpec& a : t.spec.agents) std::cout << a.id << ' ' << a.hand_path << '\n';
-    }
-    return kRefereeOk;
-  }
+  if (print_agents) return PrintAgents(options.trial_paths) ? kRefereeOk : kRefereeBadInput;
   if (options.results_dir.empty()) {
     std::cerr << "cograsp-referee: --results: required" << std::endl;
     return kRefereeBadInput;
   }
-  try {
-    cograsp::dds::ShutdownSignal shutdown;
-    RefereeNode node(options, &shutdown);
-    return node.Run(trials);
-  } catch (const std::exception& e) {
-    std::cerr << "cograsp-referee: " << e.what() << std::endl;
-    return 1;
+  if (agents_first) {
+    if (!PrintAgents(options.trial_paths)) return kRefereeBadInput;
+    std::cout << std::endl;  // the empty line ends the list; flushed for the reader.
   }
+  return RunTrials(options);
 }

@@ -1,5 +1,5 @@
 // Writers and readers on real DDS participants in one process (default
-// transport). Each test uses its own domain id (150..159, 175).
+// transport). Each test uses its own domain id (150..159, 175..177).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -168,6 +168,51 @@ TEST(DdsPubSub, NamedQosIsApplied) {
   EXPECT_EQ(spec_qos.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
   EXPECT_EQ(spec_qos.history().depth, 1);
   EXPECT_EQ(observation.native().get_qos().history().kind, fdds::KEEP_ALL_HISTORY_QOS);
+  // Without an XML profile, writers use kHeartbeatPeriod, not Fast DDS's 3 s.
+  EXPECT_EQ(observation.native().get_qos().reliable_writer_qos().times.heartbeatPeriod,
+            internal::ToDuration(kHeartbeatPeriod));
+  EXPECT_EQ(status_qos.reliable_writer_qos().times.heartbeatPeriod,
+            internal::ToDuration(kHeartbeatPeriod));
+}
+
+TEST(DdsPubSub, ActivityCountsSamplesOnEveryReaderOfTheParticipant) {
+  Participant agent(OnDomain(176));
+  Participant peer(OnDomain(176));
+  Reader<msg::TrialSpec> specs(agent, TrialSpecQos());
+  Reader<msg::Observation> observations(agent, ReliableQos());
+  Writer<msg::TrialSpec> spec_writer(peer, TrialSpecQos());
+  Writer<msg::Observation> observation_writer(peer, ReliableQos());
+  ASSERT_TRUE(specs.WaitForWriters(1, kWait));
+  ASSERT_TRUE(observations.WaitForWriters(1, kWait));
+  // One wait covers both readers: a sample on either one ends it.
+  std::uint64_t seen = agent.activity();
+  ASSERT_TRUE(observation_writer.Write(MakeObservation("a1", "a2", 0.5)));
+  EXPECT_TRUE(agent.WaitForActivity(seen, kWait));
+  EXPECT_GT(agent.activity(), seen);
+  EXPECT_TRUE(observations.Take(kWait).has_value());
+  seen = agent.activity();
+  msg::TrialSpec spec;
+  spec.trial_id("t1");
+  ASSERT_TRUE(spec_writer.Write(spec));
+  EXPECT_TRUE(agent.WaitForActivity(seen, kWait));
+  const auto received = specs.Take(kWait);
+  ASSERT_TRUE(received.has_value());
+  EXPECT_EQ(received->trial_id(), "t1");
+}
+
+TEST(DdsPubSub, InterruptEndsWaitForActivity) {
+  Participant participant(OnDomain(177));
+  Reader<msg::TrialSpec> reader(participant, TrialSpecQos());
+  std::thread interrupter([&] {
+    std::this_thread::sleep_for(100ms);
+    participant.Interrupt();
+  });
+  // Nothing is ever written: the wait would last an hour without the interrupt.
+  EXPECT_TRUE(participant.WaitForActivity(participant.activity(), std::chrono::hours(1)));
+  interrupter.join();
+  EXPECT_TRUE(participant.interrupted());
+  // Once interrupted, every later wait returns at once.
+  EXPECT_TRUE(participant.WaitForActivity(participant.activity(), std::chrono::hours(1)));
 }
 
 TEST(DdsPubSub, InterruptWakesEveryWaitAtOnce) {

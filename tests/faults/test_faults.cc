@@ -292,7 +292,9 @@ std::unique_ptr<FaultScenario> ExpectKillSurvived(const std::string& name, const
   auto scenario = std::make_unique<FaultScenario>(name);
   FaultScenario& s = *scenario;
   s.AddTrial({"k1", 21, "DE", agents});
-  s.AddTrial({"k2", 22, "DE", agents});
+  // k2 pre-plans for seconds: the harness arms its hold (for a kill in a turn)
+  // when k1 ends, and the agents' turns come right after their pre-planning.
+  s.AddTrial({"k2", 22, "DE", agents, kLongPreplanRings});
   s.AddTrial({"k3", 23, "DE", agents});
   const int code = s.Run("--kill " + kill + " --restart --at-trial k2");
   EXPECT_EQ(code, second_ok ? 0 : 3);

@@ -107,6 +107,7 @@ void WriterEndpoint::on_publication_matched(fdds::DataWriter* /*writer*/,
     matched_readers_ = static_cast<std::size_t>(info.current_count);
   }
   wait_state_->changed.notify_all();
+  core_->NotifyActivity();
 }
 
 ReaderEndpoint::ReaderEndpoint(std::shared_ptr<ParticipantCore> core, const std::string& topic_name,
@@ -156,10 +157,12 @@ void ReaderEndpoint::on_requested_incompatible_qos(
     incompatible_writers_ = static_cast<std::size_t>(status.total_count);
   }
   wait_state_->changed.notify_all();
+  core_->NotifyActivity();
 }
 
 void ReaderEndpoint::on_data_available(fdds::DataReader* reader) {
   if (callbacks_.on_data) callbacks_.on_data(*reader);
+  core_->NotifyActivity();
 }
 
 void ReaderEndpoint::on_subscription_matched(fdds::DataReader* /*reader*/,
@@ -173,6 +176,7 @@ void ReaderEndpoint::on_subscription_matched(fdds::DataReader* /*reader*/,
     callbacks_.on_writer_lost(WriterLossKind::kUnmatched,
                               ToWriterHandle(info.last_publication_handle));
   }
+  core_->NotifyActivity();
 }
 
 void ReaderEndpoint::on_liveliness_changed(fdds::DataReader* /*reader*/,
@@ -181,6 +185,7 @@ void ReaderEndpoint::on_liveliness_changed(fdds::DataReader* /*reader*/,
     callbacks_.on_writer_lost(WriterLossKind::kLivelinessLost,
                               ToWriterHandle(status.last_publication_handle));
   }
+  core_->NotifyActivity();
 }
 
 }  // namespace internal

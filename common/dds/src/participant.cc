@@ -1,9 +1,12 @@
 #include "cograsp/dds/participant.h"
 
+#include <cstdlib>
+#include <iostream>
 #include <stdexcept>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/log/Log.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
@@ -125,6 +128,8 @@ void ParticipantCore::AddWaitState(const std::shared_ptr<WaitState>& state) {
 
 void ParticipantCore::Interrupt() {
   interrupted_.store(true);
+  { std::lock_guard<std::mutex> activity_lock(activity_mutex_); }
+  activity_changed_.notify_all();
   std::lock_guard<std::mutex> lock(wait_states_mutex_);
   for (auto& weak : wait_states_) {
     if (auto state = weak.lock()) {
@@ -135,10 +140,36 @@ void ParticipantCore::Interrupt() {
   }
 }
 
+void ParticipantCore::NotifyActivity() {
+  {
+    std::lock_guard<std::mutex> lock(activity_mutex_);
+    ++activity_;
+  }
+  activity_changed_.notify_all();
+}
+
+std::uint64_t ParticipantCore::activity() const {
+  std::lock_guard<std::mutex> lock(activity_mutex_);
+  return activity_;
+}
+
+bool ParticipantCore::WaitForActivity(std::uint64_t seen, std::chrono::milliseconds timeout) const {
+  std::unique_lock<std::mutex> lock(activity_mutex_);
+  return activity_changed_.wait_for(lock, timeout,
+                                    [&] { return activity_ != seen || interrupted(); });
+}
+
 }  // namespace internal
 
 Participant::Participant(const ParticipantOptions& options)
     : core_(std::make_shared<internal::ParticipantCore>(options)) {}
+
+void ExitProcess(int code) {
+  std::cout.flush();
+  std::cerr.flush();
+  eprosima::fastdds::dds::Log::Flush();
+  std::_Exit(code);
+}
 
 }  // namespace dds
 }  // namespace cograsp

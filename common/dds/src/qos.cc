@@ -73,11 +73,23 @@ void ApplyCommon(const internal::ParticipantCore& core, const TopicQos& topic, E
   if (core.options().transport == Transport::kUdp) qos.data_sharing().off();
 }
 
+// Sets *value to `ours` if it still has Fast DDS's default: a value an XML
+// profile sets stays (config/dds/udp_faults.xml tunes it for lossy links).
+void ReplaceDefault(eprosima::fastrtps::Duration_t* value,
+                    const eprosima::fastrtps::Duration_t& fastdds_default,
+                    std::chrono::milliseconds ours) {
+  if (*value == fastdds_default) *value = internal::ToDuration(ours);
+}
+
 }  // namespace
 
 fdds::DataWriterQos MakeWriterQos(const internal::ParticipantCore& core, const TopicQos& topic) {
   fdds::DataWriterQos qos = core.publisher()->get_default_datawriter_qos();
   ApplyCommon(core, topic, qos);
+  auto& times = qos.reliable_writer_qos().times;
+  const fdds::DataWriterQos fastdds_default;
+  const auto& fastdds = fastdds_default.reliable_writer_qos().times;
+  ReplaceDefault(&times.heartbeatPeriod, fastdds.heartbeatPeriod, kHeartbeatPeriod);
   return qos;
 }
 

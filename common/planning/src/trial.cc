@@ -233,12 +233,14 @@ TrialSpec ParseTrial(const std::string& yaml_text, const std::string& source) {
   return t;
 }
 
-TrialSpec LoadTrial(const std::string& path) {
+std::string ReadTrialText(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw TrialError(path + ": cannot read the file");
   std::stringstream text;
   text << in.rdbuf();
-  return ParseTrial(text.str(), path);
+  return text.str();
 }
+
+TrialSpec LoadTrial(const std::string& path) { return ParseTrial(ReadTrialText(path), path); }
 
 }  // namespace cograsp

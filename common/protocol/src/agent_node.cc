@@ -13,10 +13,11 @@ namespace cograsp {
 namespace {
 
 using std::chrono::milliseconds;
-constexpr milliseconds kSlice = kWaitSlice;
 
-// How long a new agent listens for another process with its id before serving
-// (it keeps listening while it serves; the referee also refuses two same-id agents).
+// How long a new agent listens for another process with its id before it
+// publishes anything but STARTING (it keeps listening while it serves; the
+// referee also refuses two same-id agents). A trial announced meanwhile is
+// already pre-planned: that publishes nothing.
 constexpr milliseconds kDuplicateWindow{300};
 
 // At shutdown, how long the agent waits in all for readers to acknowledge what
@@ -126,19 +127,49 @@ std::string AgentNode::StartInfo() const {
   return nlohmann::json{{"started_ms", started_ms_}}.dump();
 }
 
-bool AgentNode::CheckDuplicateId() {
-  PublishStatus(msg::AGENT_STARTING, "", 0, StartInfo());
-  const Clock::time_point until = Clock::now() + kDuplicateWindow;
-  while (Clock::now() < until && !shutdown_->requested()) {
-    shutdown_->WaitFor(kSlice);
+bool AgentNode::Stopping() const { return participant_->interrupted() || shutdown_->requested(); }
+
+void AgentNode::CloseDuplicateWindow() {
+  window_open_ = false;
+  Log("ready on domain " + std::to_string(options_.domain) + " (" + hand_.name() + ", " +
+      dds::ToString(options_.transport) + ")");
+}
+
+// Waits (for statuses, a signal or the window's end) until the duplicate-id
+// window has closed; false if an earlier-started process has this id or the
+// agent is stopping.
+bool AgentNode::AwaitDuplicateWindow() {
+  for (;;) {
+    const std::uint64_t seen = participant_->activity();
     Pump();
-    if (duplicate_) return false;
+    if (duplicate_ || Stopping()) return false;
+    if (!window_open_) return true;
+    if (Clock::now() >= window_end_) {
+      CloseDuplicateWindow();
+      return true;
+    }
+    WaitForNews(*participant_, seen, window_end_);
   }
-  return true;
+}
+
+void AgentNode::PublishFailure(const std::string& trial_id, std::uint32_t attempt,
+                               const std::string& why) {
+  Log(why);
+  if (AwaitDuplicateWindow()) PublishStatus(msg::AGENT_FAILED, trial_id, attempt, why);
+}
+
+// When an idle agent must look again without news: the end of the
+// duplicate-id window or of the idle time-out, whichever comes first.
+Clock::time_point AgentNode::IdleWakeUp(Clock::time_point idle_since) const {
+  Clock::time_point until = window_open_ ? window_end_ : Clock::time_point::max();
+  if (options_.idle_timeout_s > 0) {
+    until = std::min(until, After(idle_since, options_.idle_timeout_s) + milliseconds(1));
+  }
+  return until;
 }
 
 bool AgentNode::Abandoned(const Trial& trial) const {
-  if (shutdown_->requested()) return true;
+  if (Stopping()) return true;
   const auto done = finished_.find(trial.spec.id);
   if (done != finished_.end() && done->second == trial.attempt) return true;
   return pending_spec_ &&
@@ -161,6 +192,7 @@ const Object& AgentNode::ObjectFor(const TrialSpec& spec, const std::string& che
 
 bool AgentNode::WaitForReadyTeam(const Trial& trial, Clock::time_point deadline) {
   for (;;) {
+    const std::uint64_t seen = participant_->activity();
     Pump();
     bool all = true;
     for (const AgentSpec& a : trial.spec.agents) {
@@ -174,25 +206,25 @@ bool AgentNode::WaitForReadyTeam(const Trial& trial, Clock::time_point deadline)
     }
     if (all) return true;
     if (Abandoned(trial) || Clock::now() >= deadline) return false;
-    shutdown_->WaitFor(kSlice);  // a bounded sleep that a signal cuts short.
+    WaitForNews(*participant_, seen, deadline);
   }
 }
 
 bool AgentNode::WaitForObservations(Trial* trial, Clock::time_point deadline) {
+  const auto mine = [&](const msg::Observation& o) {
+    return o.trial_id() == trial->spec.id && o.attempt() == trial->attempt &&
+           o.recipient() == options_.id;
+  };
   while (!trial->planner->MissingObservations().empty()) {
-    const auto sample = observation_reader_->TakeSampleIf(
-        [&](const msg::Observation& o) {
-          return o.trial_id() == trial->spec.id && o.attempt() == trial->attempt &&
-                 o.recipient() == options_.id;
-        },
-        kSlice);
-    if (sample) {
+    const std::uint64_t seen = participant_->activity();
+    if (auto sample = observation_reader_->TakeSampleIf(mine, milliseconds(0))) {
       trial->planner->AddObservation(FromObservationMessage(sample->data, trial->spec));
       trial->latencies.push_back(LatencySeconds(sample->meta));
       continue;
     }
     Pump();
     if (Abandoned(*trial) || Clock::now() >= deadline) return false;
+    WaitForNews(*participant_, seen, deadline);
   }
   return true;
 }
@@ -206,7 +238,7 @@ void AgentNode::Serve(const msg::TrialSpec& message) {
     t.spec = FromTrialSpecMessage(message);
   } catch (const std::exception& e) {
     Log(std::string("cannot serve trial: ") + e.what());
-    PublishStatus(msg::AGENT_FAILED, trial_id, t.attempt, e.what());
+    if (AwaitDuplicateWindow()) PublishStatus(msg::AGENT_FAILED, trial_id, t.attempt, e.what());
     return;
   }
   t.index = AgentIndex(t.spec, options_.id);
@@ -214,37 +246,32 @@ void AgentNode::Serve(const msg::TrialSpec& message) {
   served_[trial_id] = t.attempt;
   const msg::AgentSlot& slot = message.agents().at(static_cast<std::size_t>(t.index));
   if (slot.hand_checksum() != hand_.checksum()) {
-    const std::string why = "hand mismatch: trial " + trial_id + " expects " + slot.hand_id() +
-                            " (" + slot.hand_checksum() + "), this agent runs " + hand_.name() +
-                            " (" + hand_.checksum() + ") from " + options_.hand_path;
-    Log(why);
-    PublishStatus(msg::AGENT_FAILED, trial_id, t.attempt, why);
-    return;
+    return PublishFailure(trial_id, t.attempt,
+                          "hand mismatch: trial " + trial_id + " expects " + slot.hand_id() +
+                              " (" + slot.hand_checksum() + "), this agent runs " + hand_.name() +
+                              " (" + hand_.checksum() + ") from " + options_.hand_path);
   }
   try {
     t.object = &ObjectFor(t.spec, message.object_checksum());
     t.metric = std::make_unique<GraspMetric>(MakeMetric(t.spec.metric, t.spec.tasks_path));
   } catch (const std::exception& e) {
-    Log(e.what());
-    PublishStatus(msg::AGENT_FAILED, trial_id, t.attempt, e.what());
-    return;
+    return PublishFailure(trial_id, t.attempt, e.what());
   }
   t.pool = std::make_unique<WorkerPool>(0);
   t.planner =
       std::make_unique<AgentPlanner>(t.spec, t.index, hand_, *t.object, *t.metric, t.pool.get());
-  PublishStatus(msg::AGENT_PREPLANNING, trial_id, t.attempt);
+  // Within the duplicate-id window the agent pre-plans without telling.
+  if (!window_open_) PublishStatus(msg::AGENT_PREPLANNING, trial_id, t.attempt);
   Log("trial " + trial_id + ": pre-planning as agent " + std::to_string(t.index + 1) + " of " +
       std::to_string(t.spec.agents.size()));
   const Clock::time_point tp = Clock::now();
   try {
     t.planner->Preplan();
   } catch (const std::exception& e) {
-    Log(e.what());
-    PublishStatus(msg::AGENT_FAILED, trial_id, t.attempt, e.what());
-    return;
+    return PublishFailure(trial_id, t.attempt, e.what());
   }
   const double preplan_s = Seconds(Clock::now() - tp);
-  Pump();
+  if (!AwaitDuplicateWindow()) return;  // a duplicate or a signal: Run decides.
   if (Abandoned(t)) return Log("trial " + trial_id + " abandoned (ended or superseded)");
   if (!hypotheses_writer_->Write(ToHypothesesMessage(trial_id, t.attempt, options_.id,
                                                      t.planner->hypotheses(), preplan_s))) {
@@ -305,26 +332,31 @@ int AgentNode::Run() {
     PublishStatus(msg::AGENT_SHUTDOWN, "", 0, "duplicate id");
     return kAgentBadInput;
   };
-  if (!CheckDuplicateId()) return refuse();
-  PublishStatus(msg::AGENT_IDLE, "", 0, StartInfo());
-  Log("ready on domain " + std::to_string(options_.domain) + " (" + hand_.name() + ", " +
-      dds::ToString(options_.transport) + ")");
+  // STARTING opens the duplicate-id window (it tells the referee the agent is here).
+  PublishStatus(msg::AGENT_STARTING, "", 0, StartInfo());
+  window_end_ = Clock::now() + kDuplicateWindow;
   Clock::time_point idle_since = Clock::now();
   int code = kAgentOk;
-  while (!shutdown_->requested()) {
+  while (!Stopping()) {
     if (options_.max_trials > 0 && trials_served_ >= options_.max_trials) break;
+    const std::uint64_t seen = participant_->activity();
     Pump();
     if (duplicate_) return refuse();
+    if (window_open_ && Clock::now() >= window_end_) {
+      CloseDuplicateWindow();
+      PublishStatus(msg::AGENT_IDLE, "", 0, StartInfo());
+    }
     if (pending_spec_) {
       const msg::TrialSpec spec = *pending_spec_;
       pending_spec_.reset();
       const auto served = served_.find(spec.trial_id());
       const auto done = finished_.find(spec.trial_id());
-      const bool seen = (served != served_.end() && served->second == spec.attempt()) ||
-                        (done != finished_.end() && done->second == spec.attempt());
-      if (!seen) {
+      const bool served_before = (served != served_.end() && served->second == spec.attempt()) ||
+                                 (done != finished_.end() && done->second == spec.attempt());
+      if (!served_before) {
         Serve(spec);
-        if (!pending_spec_) PublishStatus(msg::AGENT_IDLE, "", 0, StartInfo());
+        if (duplicate_) return refuse();
+        if (!pending_spec_ && !window_open_) PublishStatus(msg::AGENT_IDLE, "", 0, StartInfo());
       }
       idle_since = Clock::now();
       continue;
@@ -334,7 +366,7 @@ int AgentNode::Run() {
       code = kAgentIdleTimeout;
       break;
     }
-    shutdown_->WaitFor(kSlice);  // a bounded sleep that a signal cuts short.
+    WaitForNews(*participant_, seen, IdleWakeUp(idle_since));
   }
   PublishStatus(msg::AGENT_SHUTDOWN, "", 0);
   // Let readers acknowledge what this agent published before its entities go,

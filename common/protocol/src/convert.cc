@@ -119,13 +119,18 @@ msg::Hypotheses ToHypothesesMessage(const std::string& trial_id, std::uint32_t a
 }
 
 HypothesisSet FromHypothesesMessage(const msg::Hypotheses& message, const Hand& hand,
-                                    const Object& object, const GraspMetric& metric) {
+                                    const Object& object, const GraspMetric& metric,
+                                    WorkerPool* pool) {
   HypothesisSet set;
   set.hand = &hand;
   const auto& items = message.hypotheses();
+  // Every field is checked first (in order, so the first bad one is named);
+  // then the hypotheses are rebuilt, independently of each other.
+  std::vector<PoseVector> poses;
+  std::vector<Eigen::VectorXd> joints;
   for (std::size_t k = 0; k < items.size(); ++k) {
     const std::string field = "hypotheses[" + std::to_string(k) + "]";
-    const PoseVector pose = PoseOf(items[k].pose_op(), field + ".pose_op");
+    poses.push_back(PoseOf(items[k].pose_op(), field + ".pose_op"));
     const std::vector<double>& q = items[k].joints();
     if (q.size() != hand.joints().size()) {
       throw std::invalid_argument(field + ".joints: " + std::to_string(q.size()) +
@@ -133,8 +138,26 @@ HypothesisSet FromHypothesesMessage(const msg::Hypotheses& message, const Hand& 
                                   std::to_string(hand.joints().size()) + " joints");
     }
     for (double v : q) CheckFinite(v, field + ".joints");
-    const Eigen::VectorXd joints = Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<int>(q.size()));
-    set.items.push_back(RebuildHypothesis(hand, object, pose, joints, metric));
+    CheckFinite(items[k].quality_nts(), field + ".quality_nts");
+    joints.push_back(Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<int>(q.size())));
+  }
+  set.items.resize(items.size());
+  const auto rebuild = [&](int k) {
+    const auto i = static_cast<std::size_t>(k);
+    Hypothesis& h = set.items[i];
+    // Without the single-hand epsilon of a task metric (a hull each, most of
+    // the rebuild's time, and only reported): the agent's value is kept.
+    h = RebuildHypothesis(hand, object, poses[i], joints[i], metric, /*with_epsilon=*/false);
+    if (metric.is_epsilon()) {
+      FillEpsilon(&h, metric);
+    } else {
+      h.epsilon = h.contacts.empty() ? 0.0 : items[i].quality_nts();
+    }
+  };
+  if (pool != nullptr) {
+    pool->ParallelFor(static_cast<int>(items.size()), rebuild);
+  } else {
+    for (int k = 0; k < static_cast<int>(items.size()); ++k) rebuild(k);
   }
   set.candidates = static_cast<int>(items.size());
   set.closed = static_cast<int>(items.size());

@@ -1,18 +1,22 @@
 #pragma once
 // Internal: the clock arithmetic both protocol nodes use for their waits.
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
 
 #include "cograsp/dds/endpoint.h"
+#include "cograsp/dds/participant.h"
 
 namespace cograsp {
 
 /// The monotonic clock of every deadline.
 using Clock = std::chrono::steady_clock;
 
-/// How long one wait slice lasts before a node re-checks for a signal, a newer
-/// spec, a result, a lost peer.
-inline constexpr std::chrono::milliseconds kWaitSlice{100};
+/// The longest single wait of a node without a nearer deadline (e.g. an agent
+/// idle without an idle time-out); every event, signal or deadline ends a wait
+/// sooner, this only bounds it.
+inline constexpr std::chrono::milliseconds kLongestWait{1000};
 
 /// A duration in seconds.
 inline double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
@@ -25,6 +29,18 @@ inline double LatencySeconds(const dds::SampleMeta& meta) {
 /// @p t plus @p seconds.
 inline Clock::time_point After(Clock::time_point t, double seconds) {
   return t + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
+
+/// Waits until an endpoint of @p participant has news since @p seen (a sample,
+/// a lost writer, a match), the participant is interrupted (a signal), or
+/// @p deadline (at most kLongestWait from now). Read @p seen with
+/// participant.activity() before looking at the readers.
+inline void WaitForNews(const dds::Participant& participant, std::uint64_t seen,
+                        Clock::time_point deadline) {
+  const Clock::time_point now = Clock::now();
+  if (deadline <= now) return;
+  const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - now);
+  participant.WaitForActivity(seen, std::min(left, kLongestWait));
 }
 
 }  // namespace cograsp

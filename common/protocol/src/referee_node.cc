@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -18,18 +17,23 @@ namespace cograsp {
 namespace {
 
 using std::chrono::milliseconds;
-constexpr milliseconds kSlice = kWaitSlice;
 
-// After the last executed grasp, how long the referee waits for the agents'
-// EXECUTED statuses (which carry their decision details and latencies).
+// After the last executed grasp, how long at most the referee waits for the
+// agents' EXECUTED statuses (which carry their decision details and latencies);
+// the wait ends as soon as they are all in.
 constexpr milliseconds kReportGrace{2000};
 
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw TrialError(path + ": cannot read the file");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+// At the end of a run, how long at most the referee waits for the agents to
+// acknowledge the last result (they do not need it; it ends once acknowledged).
+constexpr milliseconds kResultAckGrace{300};
+
+// The first agent of @p spec (turn order) that @p have has no entry for, or "".
+template <class Map>
+std::string FirstMissing(const TrialSpec& spec, const Map& have) {
+  for (const AgentSpec& a : spec.agents) {
+    if (!have.count(a.id)) return a.id;
+  }
+  return std::string();
 }
 
 // A unique attempt number per referee run, so that a restarted referee's
@@ -69,14 +73,16 @@ void PrintSummary(const std::vector<TrialRecord>& records, std::ostream& out) {
 struct RefereeNode::Live {
   const LoadedTrial* trial = nullptr;
   std::uint32_t attempt = 0;
-  std::unique_ptr<Object> object;
-  std::vector<Hand> hands;
+  const Object* object = nullptr;
+  const std::vector<Hand>* hands = nullptr;
   std::unique_ptr<GraspMetric> metric;
+  WorkerPool* pool = nullptr;                              // rebuilds and GO.
   Clock::time_point start;
   std::map<std::string, dds::WriterHandle> status_writer;  // agent id -> its status writer.
   std::map<std::string, msg::AgentStatus> status;          // latest, this trial or idle.
   std::map<std::string, msg::Hypotheses> hypotheses;
   std::map<std::string, double> hypotheses_latency;
+  std::map<std::string, HypothesisSet> sets;              // rebuilt with the true hands.
   std::map<std::string, msg::ExecutedGrasp> executed;
   std::map<std::string, double> executed_latency;
   std::map<std::string, nlohmann::json> reports;           // EXECUTED status payloads.
@@ -88,15 +94,24 @@ struct RefereeNode::Live {
 std::vector<LoadedTrial> LoadTrials(const std::vector<std::string>& paths) {
   std::vector<LoadedTrial> trials;
   std::set<std::string> ids;
+  std::map<std::string, std::shared_ptr<const Object>> objects;  // by path
+  std::map<std::string, Hand> hands;                              // by path
   for (const std::string& path : paths) {
     LoadedTrial t;
-    t.text = ReadText(path);
+    t.text = ReadTrialText(path);
     t.spec = ParseTrial(t.text, path);
     if (!ids.insert(t.spec.id).second) {
       throw TrialError(path + ": trial.id: '" + t.spec.id + "' is used by an earlier trial file");
     }
-    LoadTrialObject(t.spec);
-    for (int k = 0; k < static_cast<int>(t.spec.agents.size()); ++k) LoadTrialHand(t.spec, k);
+    auto& object = objects[t.spec.object_path];
+    if (!object) object = std::make_shared<const Object>(LoadTrialObject(t.spec));
+    t.object = object;
+    for (int k = 0; k < static_cast<int>(t.spec.agents.size()); ++k) {
+      const std::string& hand_path = t.spec.agents[static_cast<std::size_t>(k)].hand_path;
+      auto hand = hands.find(hand_path);
+      if (hand == hands.end()) hand = hands.emplace(hand_path, LoadTrialHand(t.spec, k)).first;
+      t.hands.push_back(hand->second);
+    }
     trials.push_back(std::move(t));
   }
   return trials;
@@ -150,61 +165,96 @@ void RefereeNode::Log(const std::string& line) const {
   std::cerr << "cograsp-referee: " << line << std::endl;
 }
 
+bool RefereeNode::Stopping() const {
+  return participant_->interrupted() || shutdown_->requested();
+}
+
+// One status of an agent of the trial (not SHUTDOWN): sets live->abort_reason
+// on a failed, duplicate or mismatched agent; keeps EXECUTED reports.
+void RefereeNode::NoteStatus(Live* live, const dds::WriterHandle& writer,
+                             const msg::AgentStatus& s) {
+  const TrialSpec& spec = live->trial->spec;
+  const auto known = live->status_writer.find(s.agent_id());
+  if (known != live->status_writer.end() && known->second != writer &&
+      live->status.count(s.agent_id()) &&
+      live->status[s.agent_id()].state() != msg::AGENT_SHUTDOWN) {
+    // A restarted agent replaces a lost one; two live ones are an error.
+    if (!live->executed.count(s.agent_id()) && s.state() != msg::AGENT_STARTING) {
+      live->abort_reason = "two agent processes claim id '" + s.agent_id() + "'";
+    }
+  }
+  if (!live->status.count(s.agent_id())) {
+    Log("trial " + spec.id + ": agent " + s.agent_id() + " is here (" + s.hand_id() + ")");
+  }
+  live->status_writer[s.agent_id()] = writer;
+  live->status[s.agent_id()] = s;
+  const int k = AgentIndex(spec, s.agent_id());
+  const Hand& expected = (*live->hands)[static_cast<std::size_t>(k)];
+  if (s.hand_checksum() != expected.checksum()) {
+    live->abort_reason = "agent " + s.agent_id() + " runs hand " + s.hand_id() + " (" +
+                         s.hand_checksum() + ") but the trial names " + expected.name() + " (" +
+                         expected.checksum() + ")";
+  }
+  if (s.trial_id() == spec.id && s.attempt() == live->attempt) {
+    if (s.state() == msg::AGENT_FAILED) {
+      live->abort_reason = "agent " + s.agent_id() + " failed: " + s.message();
+    } else if (s.state() == msg::AGENT_EXECUTED) {
+      try {
+        live->reports[s.agent_id()] = nlohmann::json::parse(s.message());
+      } catch (const std::exception&) {
+        live->reports[s.agent_id()] = nlohmann::json::object();
+      }
+    }
+  }
+}
+
+// Agent @p id's status writer @p writer is gone (lost or shut down); true if
+// it was present until now.
+bool RefereeNode::Forget(const std::string& id, const dds::WriterHandle& writer) {
+  const auto present = present_.find(id);
+  if (present == present_.end()) return false;
+  const bool was_present = present->second.erase(writer) > 0;
+  if (present->second.empty()) present_.erase(present);
+  return was_present;
+}
+
+// A lost status writer: the agent is no longer present; if it is an agent of
+// the trial that has not executed yet, the trial must abort.
+void RefereeNode::NoteLoss(Live* live, const dds::WriterLost<msg::AgentStatus>& lost) {
+  if (!lost.last_sample) return;
+  const std::string id = lost.last_sample->agent_id();
+  const bool was_present = Forget(id, lost.writer);
+  // The agent's current writer: the one this trial heard last, else (e.g. in
+  // the discovery phase) one still present until now. A writer of an earlier
+  // trial, already reported lost, unmatched later, is not current.
+  const auto known = live->status_writer.find(id);
+  const bool current =
+      known == live->status_writer.end() ? was_present : known->second == lost.writer;
+  if (live->InTrial(id) && current && !live->executed.count(id) &&
+      lost.last_sample->state() != msg::AGENT_SHUTDOWN) {
+    live->abort_reason =
+        "agent " + id + " lost (" +
+        (lost.kind == dds::WriterLossKind::kLivelinessLost
+             ? "liveliness lease of " + std::to_string(options_.lease.count()) + " ms expired"
+             : std::string("its writer left the domain")) +
+        ")";
+  }
+}
+
 // Drains every reader; sets live->abort_reason on a lost, failed, duplicate or
 // mismatched agent. Returns false once the trial must end aborted.
 bool RefereeNode::Watch(Live* live) {
   const TrialSpec& spec = live->trial->spec;
   for (auto& sample : status_reader_->TakeAll()) {
     const msg::AgentStatus& s = sample.data;
-    if (!live->InTrial(s.agent_id()) || s.state() == msg::AGENT_SHUTDOWN) continue;
-    const auto known = live->status_writer.find(s.agent_id());
-    if (known != live->status_writer.end() && known->second != sample.meta.writer &&
-        live->status.count(s.agent_id()) &&
-        live->status[s.agent_id()].state() != msg::AGENT_SHUTDOWN) {
-      // A restarted agent replaces a lost one; two live ones are an error.
-      if (!live->executed.count(s.agent_id()) && s.state() != msg::AGENT_STARTING) {
-        live->abort_reason = "two agent processes claim id '" + s.agent_id() + "'";
-      }
+    if (s.state() == msg::AGENT_SHUTDOWN) {
+      Forget(s.agent_id(), sample.meta.writer);
+      continue;
     }
-    if (!live->status.count(s.agent_id())) {
-      Log("trial " + spec.id + ": agent " + s.agent_id() + " is here (" + s.hand_id() + ")");
-    }
-    live->status_writer[s.agent_id()] = sample.meta.writer;
-    live->status[s.agent_id()] = s;
-    const int k = AgentIndex(spec, s.agent_id());
-    const Hand& expected = live->hands[static_cast<std::size_t>(k)];
-    if (s.hand_checksum() != expected.checksum()) {
-      live->abort_reason = "agent " + s.agent_id() + " runs hand " + s.hand_id() + " (" +
-                           s.hand_checksum() + ") but the trial names " + expected.name() + " (" +
-                           expected.checksum() + ")";
-    }
-    if (s.trial_id() == spec.id && s.attempt() == live->attempt) {
-      if (s.state() == msg::AGENT_FAILED) {
-        live->abort_reason = "agent " + s.agent_id() + " failed: " + s.message();
-      } else if (s.state() == msg::AGENT_EXECUTED) {
-        try {
-          live->reports[s.agent_id()] = nlohmann::json::parse(s.message());
-        } catch (const std::exception&) {
-          live->reports[s.agent_id()] = nlohmann::json::object();
-        }
-      }
-    }
+    present_[s.agent_id()][sample.meta.writer] = s;
+    if (live->InTrial(s.agent_id())) NoteStatus(live, sample.meta.writer, s);
   }
-  while (auto lost = status_reader_->TakeWriterLost(milliseconds(0))) {
-    if (!lost->last_sample) continue;
-    const std::string id = lost->last_sample->agent_id();
-    const auto known = live->status_writer.find(id);
-    const bool current = known == live->status_writer.end() || known->second == lost->writer;
-    if (live->InTrial(id) && current && !live->executed.count(id) &&
-        lost->last_sample->state() != msg::AGENT_SHUTDOWN) {
-      live->abort_reason =
-          "agent " + id + " lost (" +
-          (lost->kind == dds::WriterLossKind::kLivelinessLost
-               ? "liveliness lease of " + std::to_string(options_.lease.count()) + " ms expired"
-               : std::string("its writer left the domain")) +
-          ")";
-    }
-  }
+  while (auto lost = status_reader_->TakeWriterLost(milliseconds(0))) NoteLoss(live, *lost);
   for (auto& sample : hypotheses_reader_->TakeAll()) {
     const msg::Hypotheses& h = sample.data;
     if (h.trial_id() != spec.id || h.attempt() != live->attempt || !live->InTrial(h.agent_id())) {
@@ -221,10 +271,90 @@ bool RefereeNode::Watch(Live* live) {
     live->executed_latency[e.agent_id()] = LatencySeconds(sample.meta);
     live->executed[e.agent_id()] = e;
   }
-  if (shutdown_->requested() && live->abort_reason.empty()) {
+  if (Stopping() && live->abort_reason.empty()) {
     live->abort_reason = "referee stopped by a signal";
   }
   return live->abort_reason.empty();
+}
+
+// Complete information: each agent's hypotheses are rebuilt with its true hand
+// as they arrive, while the other agents still plan.
+void RefereeNode::RebuildArrived(Live* live) {
+  for (const auto& [id, message] : live->hypotheses) {
+    if (live->sets.count(id)) continue;
+    const Hand& hand = (*live->hands)[static_cast<std::size_t>(AgentIndex(live->trial->spec, id))];
+    live->sets.emplace(
+        id, FromHypothesesMessage(message, hand, *live->object, *live->metric, live->pool));
+  }
+}
+
+// Waits until @p done holds, @p deadline passes (abort with @p timeout_reason)
+// or the trial must abort. Wakes for every sample, lost writer or signal.
+bool RefereeNode::Await(Live* live, const std::function<bool()>& done, Clock::time_point deadline,
+                        const std::function<std::string()>& timeout_reason) {
+  for (;;) {
+    const std::uint64_t seen = participant_->activity();
+    if (!Watch(live)) return false;
+    RebuildArrived(live);
+    if (done()) return true;
+    if (Clock::now() >= deadline) {
+      live->abort_reason = timeout_reason();
+      return false;
+    }
+    WaitForNews(*participant_, seen, deadline);
+  }
+}
+
+// Discovery, then the announcement: the spec is published once every agent of
+// the trial is here (agents heard in an earlier trial count at once), within
+// the discovery time-out from the trial's start.
+bool RefereeNode::Announce(Live* live, TrialRecord* record) {
+  const TrialSpec& spec = live->trial->spec;
+  for (const AgentSpec& a : spec.agents) {
+    const auto present = present_.find(a.id);
+    if (present == present_.end()) continue;
+    for (const auto& [writer, status] : present->second) NoteStatus(live, writer, status);
+  }
+  const double discovery = spec.timeouts.discovery;
+  if (!Await(live, [&] { return FirstMissing(spec, present_).empty(); },
+             After(live->start, discovery), [&] {
+               return "agent " + FirstMissing(spec, present_) + " did not appear within " +
+                      std::to_string(discovery) + " s";
+             })) {
+    return false;
+  }
+  if (!spec_writer_->Write(ToTrialSpecMessage(spec, live->trial->text, live->attempt,
+                                              *live->object, *live->hands))) {
+    Log("warning: trial spec not published");
+  }
+  record->extra["discovery_seconds"] = Seconds(Clock::now() - live->start);
+  Log("trial " + spec.id + ": announced to " + std::to_string(spec.agents.size()) + " agents");
+  return true;
+}
+
+// After the announcement: every agent's hypotheses (within discovery +
+// preplan of the start), each agent's executed grasp in turn (turn each), then
+// briefly the EXECUTED statuses, which carry the decisions' details.
+bool RefereeNode::FollowTrial(Live* live) {
+  const TrialSpec& spec = live->trial->spec;
+  const auto& to = spec.timeouts;
+  bool ok = Await(live, [&] { return FirstMissing(spec, live->hypotheses).empty(); },
+                  After(live->start, to.discovery + to.preplan), [&] {
+                    return "agent " + FirstMissing(spec, live->hypotheses) +
+                           " sent no hypotheses within " +
+                           std::to_string(to.discovery + to.preplan) + " s";
+                  });
+  for (std::size_t k = 0; ok && k < spec.agents.size(); ++k) {
+    const std::string& id = spec.agents[k].id;
+    ok = Await(live, [&] { return live->executed.count(id) > 0; }, After(Clock::now(), to.turn),
+               [&] { return "agent " + id + " missed its turn (" + std::to_string(to.turn) + " s)"; });
+  }
+  if (ok) {
+    Await(live, [&] { return live->reports.size() == spec.agents.size(); },
+          Clock::now() + kReportGrace, [] { return std::string(); });
+    live->abort_reason.clear();
+  }
+  return ok;
 }
 
 TrialRecord RefereeNode::RunTrial(const LoadedTrial& trial) {
@@ -233,11 +363,11 @@ TrialRecord RefereeNode::RunTrial(const LoadedTrial& trial) {
   live.trial = &trial;
   live.attempt = NewAttempt();
   live.start = Clock::now();
-  live.object = std::make_unique<Object>(LoadTrialObject(spec));
-  for (int k = 0; k < static_cast<int>(spec.agents.size()); ++k) {
-    live.hands.push_back(LoadTrialHand(spec, k));
-  }
+  live.object = trial.object.get();
+  live.hands = &trial.hands;
   live.metric = std::make_unique<GraspMetric>(MakeMetric(spec.metric, spec.tasks_path));
+  WorkerPool pool(options_.threads);
+  live.pool = &pool;
 
   TrialRecord record;
   record.extra["attempt"] = live.attempt;
@@ -250,58 +380,11 @@ TrialRecord RefereeNode::RunTrial(const LoadedTrial& trial) {
   for (std::size_t k = 0; k < spec.agents.size(); ++k) {
     AgentRecord a;
     a.id = spec.agents[k].id;
-    a.hand = live.hands[k].name();
+    a.hand = (*live.hands)[k].name();
     record.agents.push_back(a);
   }
-  if (!spec_writer_->Write(
-          ToTrialSpecMessage(spec, trial.text, live.attempt, *live.object, live.hands))) {
-    Log("warning: trial spec not published");
-  }
-  Log("trial " + spec.id + ": announced to " + std::to_string(spec.agents.size()) + " agents");
 
-  // Waits until @p done holds, the deadline passes, or the trial must abort.
-  auto wait = [&](const std::function<bool()>& done, Clock::time_point deadline,
-                  const std::function<std::string()>& timeout_reason) {
-    for (;;) {
-      if (!Watch(&live)) return false;
-      if (done()) return true;
-      if (Clock::now() >= deadline) {
-        live.abort_reason = timeout_reason();
-        return false;
-      }
-      shutdown_->WaitFor(kSlice);
-    }
-  };
-  auto first_missing = [&](const auto& have) {
-    for (const AgentSpec& a : spec.agents) {
-      if (!have.count(a.id)) return a.id;
-    }
-    return std::string();
-  };
-  const auto& to = spec.timeouts;
-  bool ok =
-      wait([&] { return first_missing(live.status).empty(); }, After(live.start, to.discovery),
-           [&] {
-             return "agent " + first_missing(live.status) + " did not appear within " +
-                    std::to_string(to.discovery) + " s";
-           }) &&
-      wait([&] { return first_missing(live.hypotheses).empty(); },
-           After(live.start, to.discovery + to.preplan), [&] {
-             return "agent " + first_missing(live.hypotheses) + " sent no hypotheses within " +
-                    std::to_string(to.discovery + to.preplan) + " s";
-           });
-  for (std::size_t k = 0; ok && k < spec.agents.size(); ++k) {
-    const std::string& id = spec.agents[k].id;
-    ok = wait([&] { return live.executed.count(id) > 0; }, After(Clock::now(), to.turn), [&] {
-      return "agent " + id + " missed its turn (" + std::to_string(to.turn) + " s)";
-    });
-  }
-  if (ok) {
-    // The agents' EXECUTED statuses carry their decisions' details: brief grace.
-    wait([&] { return live.reports.size() == spec.agents.size(); },
-         Clock::now() + kReportGrace, [] { return std::string(); });
-    live.abort_reason.clear();
-  }
+  bool ok = Announce(&live, &record) && FollowTrial(&live);
   if (!ok) {
     record.status = "aborted";
     record.reason = live.abort_reason;
@@ -309,13 +392,12 @@ TrialRecord RefereeNode::RunTrial(const LoadedTrial& trial) {
     return record;
   }
 
-  // Complete information: every hypothesis set rebuilt with its true hand.
+  // Every agent's set, rebuilt with its true hand (by the wait for hypotheses).
   std::vector<HypothesisSet> sets;
   std::vector<int> choices;
   for (std::size_t k = 0; k < spec.agents.size(); ++k) {
     const std::string& id = spec.agents[k].id;
-    sets.push_back(FromHypothesesMessage(live.hypotheses[id], live.hands[k], *live.object,
-                                         *live.metric));
+    sets.push_back(std::move(live.sets.at(id)));
     choices.push_back(static_cast<int>(live.executed[id].hypothesis_index()));
     if (choices.back() >= static_cast<int>(sets.back().items.size())) {
       record.status = "aborted";
@@ -326,8 +408,7 @@ TrialRecord RefereeNode::RunTrial(const LoadedTrial& trial) {
   }
   std::vector<const HypothesisSet*> set_ptrs;
   for (const HypothesisSet& s : sets) set_ptrs.push_back(&s);
-  WorkerPool pool(options_.threads);
-  record.verdict = ScoreTrial(set_ptrs, choices, *live.metric, &pool, spec.prune);
+  record.verdict = ScoreTrial(set_ptrs, choices, *live.metric, live.pool, spec.prune);
   nlohmann::json latencies = nlohmann::json::object();
   for (std::size_t k = 0; k < spec.agents.size(); ++k) {
     const std::string& id = spec.agents[k].id;
@@ -395,7 +476,7 @@ int RefereeNode::Run(const std::vector<LoadedTrial>& trials) {
       code = kRefereeAborted;
     }
   }
-  if (!result_writer_->WaitForAcknowledgments(milliseconds(300))) {
+  if (!result_writer_->WaitForAcknowledgments(kResultAckGrace)) {
     Log("the last result was not acknowledged by every agent within 0.3 s (the agents do not need it)");
   }
   PrintSummary(records, std::cout);

@@ -3,7 +3,9 @@
 /// A DDS domain participant that owns every entity it creates.
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -78,10 +80,21 @@ class ParticipantCore {
 
   /// Adds an endpoint's wait state to those Interrupt() wakes.
   void AddWaitState(const std::shared_ptr<WaitState>& state);
-  /// Sets the interrupted flag and wakes every waiting endpoint.
+  /// Sets the interrupted flag and wakes every waiting endpoint and every
+  /// WaitForActivity.
   void Interrupt();
   /// True once Interrupt() was called.
   bool interrupted() const { return interrupted_.load(); }
+
+  /// Counts one event on an endpoint (a sample, a writer lost, a match
+  /// change) and wakes every WaitForActivity. Endpoints call it from Fast DDS
+  /// threads after their own state is updated.
+  void NotifyActivity();
+  /// Number of endpoint events so far.
+  std::uint64_t activity() const;
+  /// Waits until activity() differs from `seen`, Interrupt(), or `timeout`
+  /// passes; true unless it timed out.
+  bool WaitForActivity(std::uint64_t seen, std::chrono::milliseconds timeout) const;
 
   /// The options this participant was made with.
   const ParticipantOptions& options() const { return options_; }
@@ -107,6 +120,9 @@ class ParticipantCore {
   std::mutex wait_states_mutex_;
   std::vector<std::weak_ptr<WaitState>> wait_states_;
   std::atomic<bool> interrupted_{false};
+  mutable std::mutex activity_mutex_;
+  mutable std::condition_variable activity_changed_;
+  std::uint64_t activity_ = 0;  // guarded by activity_mutex_
 };
 
 }  // namespace internal
@@ -132,6 +148,17 @@ class Participant {
   void Interrupt() { core_->Interrupt(); }
   /// True once Interrupt() was called.
   bool interrupted() const { return core_->interrupted(); }
+  /// Number of events so far on all of this participant's readers and writers
+  /// (samples received, writers lost, matches changed): one counter for the
+  /// whole node, so that a node can wait for "anything new" on several readers.
+  /// Read it before draining the readers, then WaitForActivity(seen, …): an
+  /// event between the two is never missed.
+  std::uint64_t activity() const { return core_->activity(); }
+  /// Waits until activity() differs from `seen`, Interrupt() was called, or
+  /// `timeout` passes; true unless it timed out.
+  bool WaitForActivity(std::uint64_t seen, std::chrono::milliseconds timeout) const {
+    return core_->WaitForActivity(seen, timeout);
+  }
   /// The Fast DDS participant (for inspection; do not delete it).
   eprosima::fastdds::dds::DomainParticipant& native() const { return *core_->participant(); }
   /// Shared core, used by Writer and Reader.
@@ -140,6 +167,13 @@ class Participant {
  private:
   std::shared_ptr<internal::ParticipantCore> core_;
 };
+
+/// Ends the process with exit status `code` at once, after flushing std::cout,
+/// std::cerr and Fast DDS's log: static destructors do not run, among them
+/// Fast DDS 2.9's DomainParticipantFactory destructor, which sleeps 100 ms.
+/// For the end of main, once every Participant, Writer and Reader is gone
+/// (their destructors delete the DDS entities; nothing is left to clean up).
+[[noreturn]] void ExitProcess(int code);
 
 }  // namespace dds
 }  // namespace cograsp

@@ -39,6 +39,15 @@ struct TopicQos {
 /// Default liveliness lease of the agent status topic.
 inline constexpr std::chrono::milliseconds kDefaultStatusLease{2000};
 
+/// Heartbeat period of every writer instead of Fast DDS 2.9's default of 3 s
+/// (a period an XML profile sets is kept). A reader acknowledges samples only
+/// in answer to a heartbeat, and a reliable writer sends periodic heartbeats
+/// only while a matched reader has not acknowledged everything (an idle writer
+/// sends none): so this is about how long WaitForAcknowledgments waits after
+/// the last write (the referee's last result, an agent's shutdown), and how
+/// soon a lost datagram is repaired.
+inline constexpr std::chrono::milliseconds kHeartbeatPeriod{10};
+
 /// Keep-last depth per agent of the agent status topic: a live reader sees
 /// every transition unless an agent publishes more than this many unread.
 inline constexpr std::int32_t kStatusHistoryDepth = 16;
@@ -60,13 +69,14 @@ TopicQos ReliableQos();
 TopicQos ResultQos();
 
 /// Writer QoS for `qos`, starting from the publisher's default QoS (so XML
-/// profiles apply), with unlimited resource limits, dynamic payload memory and,
-/// for Transport::kUdp, data-sharing off.
+/// profiles apply), with unlimited resource limits, dynamic payload memory,
+/// kHeartbeatPeriod unless a profile sets the period and, for
+/// Transport::kUdp, data-sharing off.
 eprosima::fastdds::dds::DataWriterQos MakeWriterQos(const internal::ParticipantCore& core,
                                                     const TopicQos& qos);
 
 /// Reader QoS for `qos`, starting from the subscriber's default QoS, with the
-/// same adjustments as MakeWriterQos.
+/// same adjustments as MakeWriterQos except the heartbeat period (a writer's).
 eprosima::fastdds::dds::DataReaderQos MakeReaderQos(const internal::ParticipantCore& core,
                                                     const TopicQos& qos);
 

@@ -76,7 +76,12 @@ struct TrialSpec {
   bool metric_is_epsilon() const { return metric == "NTS"; }
 };
 
-/// Loads and validates a trial. @throws TrialError naming file and key.
+/// The whole text of the trial file at @p path.
+/// @throws TrialError "PATH: cannot read the file".
+std::string ReadTrialText(const std::string& path);
+
+/// Loads and validates a trial (ReadTrialText, then ParseTrial).
+/// @throws TrialError naming file and key.
 TrialSpec LoadTrial(const std::string& path);
 
 /// Parses a trial from YAML text; @p source names it in errors and anchors

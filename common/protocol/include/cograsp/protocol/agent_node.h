@@ -55,7 +55,12 @@ class AgentNode {
   void Log(const std::string& line) const;
   void PublishStatus(msg::AgentState state, const std::string& trial_id, std::uint32_t attempt,
                      const std::string& message = "");
-  bool CheckDuplicateId();
+  void PublishFailure(const std::string& trial_id, std::uint32_t attempt, const std::string& why);
+  bool Stopping() const;
+  void CloseDuplicateWindow();
+  bool AwaitDuplicateWindow();
+  std::chrono::steady_clock::time_point IdleWakeUp(
+      std::chrono::steady_clock::time_point idle_since) const;
   std::string StartInfo() const;
   void Pump();
   bool Abandoned(const Trial& trial) const;
@@ -69,6 +74,10 @@ class AgentNode {
   Hand hand_;
   long started_ms_;        // wall-clock start, to decide which of two same-id agents stays.
   bool duplicate_ = false; // an earlier-started process has this agent's id.
+  // The duplicate-id window: until it closes the agent publishes nothing but
+  // STARTING (it may already pre-plan a trial announced meanwhile).
+  bool window_open_ = true;
+  std::chrono::steady_clock::time_point window_end_;
   std::map<std::string, std::unique_ptr<Object>> objects_;  // by path + checksum.
   std::unique_ptr<dds::Participant> participant_;
   dds::ShutdownSignal::Registration interrupt_on_signal_;

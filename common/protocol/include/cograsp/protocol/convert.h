@@ -17,6 +17,7 @@
 #include "cograsp/planning/agent_planner.h"
 #include "cograsp/planning/result.h"
 #include "cograsp/planning/trial.h"
+#include "cograsp/planning/worker_pool.h"
 
 namespace cograsp {
 
@@ -36,10 +37,15 @@ msg::Hypotheses ToHypothesesMessage(const std::string& trial_id, std::uint32_t a
                                     const std::string& agent_id, const HypothesisSet& set,
                                     double preplan_seconds);
 
-/// The referee's copy of an agent's hypotheses, rebuilt with the true hand.
+/// The referee's copy of an agent's hypotheses, rebuilt with the true hand:
+/// contacts, wrenches, support tables and single-hand quality (spread over
+/// @p pool's threads if given; the same result either way). The single-hand
+/// epsilon of a task metric, which scoring never uses, is the agent's
+/// (`quality_nts`) rather than a hull per hypothesis.
 /// @throws std::invalid_argument on malformed numbers (naming the field).
 HypothesisSet FromHypothesesMessage(const msg::Hypotheses& message, const Hand& hand,
-                                    const Object& object, const GraspMetric& metric);
+                                    const Object& object, const GraspMetric& metric,
+                                    WorkerPool* pool = nullptr);
 
 /// The executed grasp (ground truth for the referee).
 msg::ExecutedGrasp ToExecutedGraspMessage(const std::string& trial_id, std::uint32_t attempt,

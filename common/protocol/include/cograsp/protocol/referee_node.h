@@ -4,6 +4,7 @@
 /// It never relays between agents: if it vanishes, the agents finish alone.
 
 #include <chrono>
+#include <functional>
 #include <map>
 #include <ostream>
 #include <memory>
@@ -16,6 +17,8 @@
 #include "cograsp/dds/reader.h"
 #include "cograsp/dds/shutdown.h"
 #include "cograsp/dds/writer.h"
+#include "cograsp/model/hand.h"
+#include "cograsp/model/object.h"
 #include "cograsp/planning/result.h"
 #include "cograsp/planning/trial.h"
 #include "cograsp/protocol/convert.h"
@@ -40,14 +43,17 @@ enum RefereeExit : int {
   kRefereeSignal = 130,  ///< stopped by SIGINT/SIGTERM (results so far are written).
 };
 
-/// A trial file as the referee holds it: its spec and the text it came from.
+/// A trial file as the referee holds it: its spec, the text it came from, and
+/// its object and hands, loaded once.
 struct LoadedTrial {
-  TrialSpec spec;    ///< parsed and validated.
-  std::string text;  ///< the file's text, sent to the agents.
+  TrialSpec spec;                        ///< parsed and validated.
+  std::string text;                      ///< the file's text, sent to the agents.
+  std::shared_ptr<const Object> object;  ///< the trial's object (shared by trials naming it).
+  std::vector<Hand> hands;               ///< every agent's true hand, in turn order.
 };
 
-/// Reads and validates every trial file (object and hands load too).
-/// @throws TrialError naming the file and key.
+/// Reads and validates every trial file (object and hands load too, each file
+/// once). @throws TrialError naming the file and key.
 std::vector<LoadedTrial> LoadTrials(const std::vector<std::string>& paths);
 
 /// Trial ids already recorded in a results.jsonl (a torn last line is ignored).
@@ -70,8 +76,18 @@ class RefereeNode {
   struct Live;  // the state of the trial being run.
 
   void Log(const std::string& line) const;
+  bool Stopping() const;
   TrialRecord RunTrial(const LoadedTrial& trial);
+  bool Announce(Live* live, TrialRecord* record);
+  bool FollowTrial(Live* live);
+  bool Await(Live* live, const std::function<bool()>& done,
+             std::chrono::steady_clock::time_point deadline,
+             const std::function<std::string()>& timeout_reason);
+  void RebuildArrived(Live* live);
   bool Watch(Live* live);
+  void NoteStatus(Live* live, const dds::WriterHandle& writer, const msg::AgentStatus& s);
+  void NoteLoss(Live* live, const dds::WriterLost<msg::AgentStatus>& lost);
+  bool Forget(const std::string& id, const dds::WriterHandle& writer);
   void Record(const TrialRecord& record, std::uint32_t attempt);
 
   RefereeOptions options_;
@@ -83,6 +99,11 @@ class RefereeNode {
   std::unique_ptr<dds::Reader<msg::AgentStatus>> status_reader_;
   std::unique_ptr<dds::Reader<msg::Hypotheses>> hypotheses_reader_;
   std::unique_ptr<dds::Reader<msg::ExecutedGrasp>> executed_reader_;
+  // Agents heard and neither lost nor shut down since, across trials: agent id
+  // -> its status writers (one, unless two processes claim the id) -> latest
+  // status. A trial's discovery phase starts from them: an idle agent
+  // publishes nothing new until a trial is announced.
+  std::map<std::string, std::map<dds::WriterHandle, msg::AgentStatus>> present_;
 };
 
 }  // namespace cograsp
