@@ -64,3 +64,13 @@ endif()
 enable_testing()
 include(GoogleTest)
 add_subdirectory(tests)
+
+# `cmake --build B --target cograsp_programs` builds the command-line programs
+# only (what launch_scripts/demo.sh runs), not the tests and benchmarks.
+add_custom_target(cograsp_programs)
+foreach(program cograsp-quality cograsp-grasp cograsp-plan cograsp-experiment cograsp-agent
+                cograsp-referee cograsp-watch)
+  if(TARGET ${program})
+    add_dependencies(cograsp_programs ${program})
+  endif()
+endforeach()

@@ -5,7 +5,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 jobs="$(nproc)"
 
-bash "$root/launch_scripts/setup.sh"
+bash "$root/launch_scripts/setup.sh" --tests
 echo "== Release build: all tests (${SECONDS} s so far)" >&2
 ctest --test-dir "$root/build" --output-on-failure -j"$jobs" --timeout 900
 

@@ -1,9 +1,27 @@
 #!/usr/bin/env bash
-# Installs every Debian package cograsp needs (idempotent), then configures and
-# builds a Release tree into build/.  Usage: launch_scripts/setup.sh [--no-build]
+# Installs the Debian packages cograsp needs (idempotent), then configures and
+# builds a Release tree into build/.
+#   launch_scripts/setup.sh [--tests] [--no-build] [--target T]...
+#     (default)   packages and build targets for the programs only: what demo.sh runs
+#     --tests     also the packages the test suite needs (browser, second DDS vendor,
+#                 fuzzing compiler, packet capture, Python) and builds every target
+#     --no-build  install packages only
+#     --target T  build target T only (repeatable)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
+tests=0 build=1 targets=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --tests) tests=1 ;;
+    --no-build) build=0 ;;
+    --target) targets+=("$2"); shift ;;
+    *) echo "setup.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+  shift
+done
+
+# What the programs need to build and run.
 packages=(
   build-essential cmake pkg-config git
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
@@ -11,8 +29,18 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libqhull-dev coinor-libclp-dev liburdfdom-dev liburdfdom-headers-dev
   libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libpng-dev libfreetype-dev fonts-dejavu-core
+  libcairo2-dev libboost-math-dev libcpp-httplib-dev openssl
   iproute2 nftables procps python3
 )
+# What only the test suite needs.
+test_packages=(
+  pybind11-dev python3-dev python3-pytest python3-numpy python3-pandas python3-venv
+  cyclonedds-dev cyclonedds-tools
+  chromium nodejs npm
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev
+  tcpdump tshark
+)
+[ "$tests" = 1 ] && packages+=("${test_packages[@]}")
 
 missing=()
 for p in "${packages[@]}"; do
@@ -25,7 +53,13 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-[ "${1:-}" = "--no-build" ] && exit 0
+[ "$build" = 0 ] && exit 0
 
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$root/build" -j"$(nproc)"
+if [ ${#targets[@]} -gt 0 ]; then
+  cmake --build "$root/build" -j"$(nproc)" --target "${targets[@]}"
+elif [ "$tests" = 1 ]; then
+  cmake --build "$root/build" -j"$(nproc)"
+else
+  cmake --build "$root/build" -j"$(nproc)" --target cograsp_programs
+fi
