@@ -4,6 +4,7 @@ add_library(cograsp_quality
   src/task.cc
   src/dense_simplex.cc
   src/epsilon.cc
+  src/expanding_polytope.cc
   src/qdistance.cc
   src/support.cc
   src/report.cc)

@@ -225,6 +225,8 @@ EpsilonResult EpsilonByActiveSet(const WrenchMatrix& wrenches) {
 }  // namespace internal
 
 EpsilonResult ComputeEpsilon(const WrenchMatrix& wrenches) {
+  EpsilonResult result;
+  if (internal::EpsilonByExpandingPolytope(wrenches, &result)) return result;
   return internal::EpsilonByActiveSet(wrenches);
 }
 

@@ -2,6 +2,7 @@
 /// @file Reentrant qhull wrapper shared by epsilon and the hull-facet route. Internal.
 
 #include <string>
+#include <vector>
 
 #include "cograsp/quality/quality.h"
 
@@ -23,9 +24,31 @@ HullRun RunQhull(const WrenchMatrix& wrenches, const char* options, HullFacets* 
 /// Epsilon from the full hull of W (the reference route).
 EpsilonResult EpsilonByFullHull(const WrenchMatrix& wrenches);
 
-/// Epsilon by an active set of hulls of subsets of W, exact (see epsilon.cc); the route
-/// of ComputeEpsilon.
+/// Epsilon by an active set of qhull hulls of subsets of W, exact (see epsilon.cc); the
+/// fallback of ComputeEpsilon when the expanding polytope is not certified.
 EpsilonResult EpsilonByActiveSet(const WrenchMatrix& wrenches);
+
+/// What one expanding-polytope run did (for tests and benchmarks).
+struct ExpandingPolytopeStats {
+  bool flat = false;              ///< W lies within kClosureTolerance of a 5-flat.
+  const char* failure = nullptr;  ///< why the construction was not certified, else null.
+  int iterations = 0;             ///< points added after the initial simplex.
+  int facets_created = 0;         ///< facets ever made, the removed ones included.
+  int live_facets = 0;            ///< facets of the final polytope.
+  std::vector<int> support_set;   ///< columns of W that are its vertices.
+};
+
+/// Epsilon by an expanding polytope P = co(S), S a growing subset of W: start from a
+/// simplex of seven wrenches, and while a wrench lies beyond the nearest facet of P by
+/// more than 1e-10 s (s = largest wrench norm), add the farthest one (the support point
+/// along that facet's normal) by beneath-beyond. Certified when the nearest facet has
+/// all of W beneath it (epsilon(W) <= its offset) and P is convex at every ridge (offset
+/// = epsilon(P) <= epsilon(W)). Returns false, with *result reset, when the construction
+/// cannot be certified (degenerate facet, inconsistent topology, non-convex ridge); the
+/// caller then needs another route. W within 1e-10 s of a 5-flat, or fewer than 7
+/// columns: certified, not force closure.
+bool EpsilonByExpandingPolytope(const WrenchMatrix& wrenches, EpsilonResult* result,
+                                ExpandingPolytopeStats* stats = nullptr);
 
 /// Numerical rank of W with relative tolerance (singular values of W W^T).
 int WrenchRank(const WrenchMatrix& wrenches);

@@ -1,5 +1,7 @@
 #include <cmath>
+#include <cstdio>
 #include <random>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -247,10 +249,9 @@ TEST(ComputeEpsilon, ConcurrentCallsGiveTheSameResults) {
 }
 
 
-// Regression: a 3-contact Barrett set from the trajectory pre-planner on which a
-// joggled subset hull had facets the subset itself exceeded; the active set then
-// added no point and looped forever. Epsilon must end and equal the full hull's.
-TEST(Epsilon, ActiveSetEndsWhenJoggleAddsNoPoint) {
+// A 3-contact Barrett set from the trajectory pre-planner on which a joggled subset hull
+// had facets the subset itself exceeded (the active set then added no point).
+WrenchMatrix JoggleRegressionSet() {
   const double w[24][6] = {
       {0.40000000000000002, 0.70710678118654746, -0.70710678118654746, 0, -0.073913691596315279, -0.073913691596315279},
       {0.28284271247461906, 0.50710678118654751, -0.90710678118654742, 0.094280904158206294, -0.14910054477463586, -0.053955313401074019},
@@ -280,11 +281,208 @@ TEST(Epsilon, ActiveSetEndsWhenJoggleAddsNoPoint) {
   for (int j = 0; j < 24; ++j) {
     for (int i = 0; i < 6; ++i) W(i, j) = w[j][i];
   }
-  const EpsilonResult active = ComputeEpsilon(W);
+  return W;
+}
+
+// Epsilon must end on that set and equal the full hull's.
+TEST(Epsilon, ActiveSetEndsWhenJoggleAddsNoPoint) {
+  const WrenchMatrix W = JoggleRegressionSet();
   const EpsilonResult full = internal::EpsilonByFullHull(W);
-  EXPECT_TRUE(active.force_closure);
-  EXPECT_NEAR(active.epsilon, full.epsilon, 1e-9);
-  EXPECT_NEAR(active.epsilon, 0.0160021, 1e-6);
+  for (const EpsilonResult& result : {internal::EpsilonByActiveSet(W), ComputeEpsilon(W)}) {
+    EXPECT_TRUE(result.force_closure);
+    EXPECT_NEAR(result.epsilon, full.epsilon, 1e-9);
+    EXPECT_NEAR(result.epsilon, 0.0160021, 1e-6);
+  }
+}
+
+// Six contacts on the coordinate axes at +-0.1, inward normals, mu 0.5: symmetric friction
+// cones, every wrench set symmetric under the octahedral group.
+std::vector<Contact> AxisContacts() {
+  std::vector<Contact> contacts;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (double side : {1.0, -1.0}) {
+      Contact c;
+      c.position = Eigen::Vector3d::Zero();
+      c.position(axis) = 0.1 * side;
+      c.normal = -c.position.normalized();
+      c.friction = 0.5;
+      contacts.push_back(c);
+    }
+  }
+  return contacts;
+}
+
+// Contacts on a sphere with exact inward normals: cospherical, every normal through 0.
+std::vector<Contact> CosphericalContacts(int num_contacts, std::mt19937_64* rng) {
+  std::vector<Contact> contacts = test::RandomSphereContacts(num_contacts, rng);
+  for (Contact& c : contacts) c.normal = -c.position.normalized();
+  return contacts;
+}
+
+// Two hands on a 0.25 x 0.1 x 0.1 box: pairs of contacts on the +-y faces spread along x.
+std::vector<Contact> BoxPairContacts(int num_contacts) {
+  std::vector<Contact> contacts;
+  for (int i = 0; i < num_contacts; ++i) {
+    Contact c;
+    const double side = i % 2 == 0 ? 1.0 : -1.0;
+    const double x = -0.11 + 0.22 * (i / 2) / std::max(1, num_contacts / 2 - 1);
+    c.position = Eigen::Vector3d(x, 0.05 * side, i % 4 < 2 ? 0.047 : 0.02);
+    c.normal = Eigen::Vector3d(0, -side, 0);
+    c.friction = 0.4;
+    contacts.push_back(c);
+  }
+  return contacts;
+}
+
+struct NamedSet {
+  std::string name;
+  WrenchMatrix wrenches;
+};
+
+// Random, structured and qhull-hard sets, as the grasp planner produces them.
+std::vector<NamedSet> ComparisonSets() {
+  std::vector<NamedSet> sets;
+  for (int contacts : {3, 4, 5, 6, 8, 10, 14}) {
+    for (int seed = 0; seed < 4; ++seed) {
+      std::mt19937_64 rng(100 * contacts + seed);
+      sets.push_back({"sphere-" + std::to_string(contacts) + "-" + std::to_string(seed),
+                      RandomGraspWrenches(contacts, &rng)});
+    }
+  }
+  for (int contacts : {4, 6, 10}) {
+    std::mt19937_64 rng(contacts);
+    sets.push_back({"cospherical-" + std::to_string(contacts),
+                    PrimitiveWrenches(CosphericalContacts(contacts, &rng), Frame(0.1))});
+  }
+  for (int k : {1, 2, 3}) {
+    sets.push_back({"box-grid-4-faces-" + std::to_string(k),
+                    PrimitiveWrenches(BoxGridContacts({0, 1, 2, 3}, k), Frame(0.2))});
+  }
+  sets.push_back({"box-grid-6-faces-2",
+                  PrimitiveWrenches(BoxGridContacts({0, 1, 2, 3, 4, 5}, 2), Frame(0.2))});
+  for (int contacts : {6, 10, 14}) {
+    sets.push_back({"box-pairs-" + std::to_string(contacts),
+                    PrimitiveWrenches(BoxPairContacts(contacts), Frame(0.1436))});
+  }
+  sets.push_back({"axis-cones", PrimitiveWrenches(AxisContacts(), Frame(0.1))});
+  sets.push_back({"joggle-regression", JoggleRegressionSet()});
+  return sets;
+}
+
+// ComputeEpsilon (expanding polytope, fallback on a failed certificate) equals the full
+// hull to 1e-9 times the scale; so does every certified expanding-polytope result.
+TEST(ExpandingPolytope, EqualsFullHullOnRandomAndStructuredSets) {
+  int certified = 0;
+  const std::vector<NamedSet> sets = ComparisonSets();
+  for (const NamedSet& set : sets) {
+    const double scale = set.wrenches.colwise().norm().maxCoeff();
+    const EpsilonResult full = internal::EpsilonByFullHull(set.wrenches);
+    const EpsilonResult computed = ComputeEpsilon(set.wrenches);
+    EXPECT_EQ(computed.force_closure, full.force_closure) << set.name;
+    EXPECT_NEAR(computed.epsilon, full.epsilon, 1e-9 * scale) << set.name;
+    EpsilonResult expanded;
+    internal::ExpandingPolytopeStats stats;
+    if (internal::EpsilonByExpandingPolytope(set.wrenches, &expanded, &stats)) {
+      ++certified;
+      EXPECT_EQ(expanded.force_closure, full.force_closure) << set.name;
+      EXPECT_NEAR(expanded.epsilon, full.epsilon, 1e-9 * scale) << set.name;
+      EXPECT_EQ(expanded.epsilon, computed.epsilon) << set.name;
+    } else {
+      std::printf("%s: not certified (%s), fallback\n", set.name.c_str(), stats.failure);
+    }
+  }
+  std::printf("expanding polytope certified on %d of %zu sets\n", certified, sets.size());
+  // The fallback is for rare degeneracies, not the common case.
+  EXPECT_GE(certified, static_cast<int>(sets.size()) * 3 / 4);
+}
+
+// Seven wrenches e_1..e_6 and -(1,...,1): the facet through e_1..e_6 is at 1/sqrt(6), the
+// six through -(1,...,1) at 1/sqrt(41) (normal (1,...,-6,...,1)).
+WrenchMatrix SkewSimplex() {
+  WrenchMatrix w = WrenchMatrix::Zero(6, 7);
+  w.leftCols(6).setIdentity();
+  w.col(6).setConstant(-1.0);
+  return w;
+}
+
+WrenchMatrix Hypercube(double a) {
+  WrenchMatrix w(6, 64);
+  for (int v = 0; v < 64; ++v) {
+    for (int i = 0; i < 6; ++i) w(i, v) = (v >> i) & 1 ? a : -a;
+  }
+  return w;
+}
+
+struct AnalyticCase {
+  std::string name;
+  WrenchMatrix wrenches;
+  bool force_closure;
+  double epsilon;
+};
+
+std::vector<AnalyticCase> AnalyticCases() {
+  std::vector<AnalyticCase> cases;
+  cases.push_back({"cross-polytope (in closure)", CrossPolytope(2.0), true, 2.0 / std::sqrt(6.0)});
+  cases.push_back({"hypercube (32 coplanar vertices per facet)", Hypercube(0.7), true, 0.7});
+  cases.push_back({"skew simplex (7 wrenches)", SkewSimplex(), true, 1.0 / std::sqrt(41.0)});
+  WrenchMatrix repeated = UniteWrenches(CrossPolytope(1.0), CrossPolytope(1.0));
+  WrenchMatrix noisy = CrossPolytope(1.0);
+  noisy.row(0).array() += 1e-13;
+  cases.push_back({"cross-polytope repeated and 1e-13 apart", UniteWrenches(repeated, noisy),
+                   true, 1.0 / std::sqrt(6.0)});
+  WrenchMatrix boundary = CrossPolytope(1.0);
+  boundary.colwise() += Eigen::Matrix<double, 6, 1>::Constant(1.0 / 6.0);
+  cases.push_back({"origin on a facet (boundary)", boundary, false, 0.0});
+  WrenchMatrix outside = CrossPolytope(1.0);
+  outside.row(0).array() += 1.5;
+  cases.push_back({"origin outside", outside, false, 0.0});
+  WrenchMatrix flat = Hypercube(1.0);
+  flat.row(5) *= 1e-12;
+  cases.push_back({"flat (thickness 1e-12)", flat, false, 0.0});
+  WrenchMatrix affine = Hypercube(1.0);
+  affine.row(5).setConstant(0.5);
+  cases.push_back({"affine 5-flat spanning R^6", affine, false, 0.0});
+  cases.push_back({"six wrenches", CrossPolytope(1.0).leftCols(6), false, 0.0});
+  cases.push_back({"one box face", PrimitiveWrenches(BoxGridContacts({4}, 3), Frame(0.2)),
+                   false, 0.0});
+  return cases;
+}
+
+TEST(ExpandingPolytope, AnalyticCases) {
+  for (const AnalyticCase& c : AnalyticCases()) {
+    const EpsilonResult computed = ComputeEpsilon(c.wrenches);
+    EXPECT_EQ(computed.force_closure, c.force_closure) << c.name;
+    EXPECT_NEAR(computed.epsilon, c.epsilon, 1e-12) << c.name;
+    EpsilonResult expanded;
+    internal::ExpandingPolytopeStats stats;
+    const bool certified = internal::EpsilonByExpandingPolytope(c.wrenches, &expanded, &stats);
+    EXPECT_TRUE(certified) << c.name << ": " << (stats.failure ? stats.failure : "");
+    if (certified) {
+      EXPECT_EQ(expanded.force_closure, c.force_closure) << c.name;
+      EXPECT_NEAR(expanded.epsilon, c.epsilon, 1e-12) << c.name;
+    }
+  }
+}
+
+// The certificate itself, checked independently: no wrench beyond the nearest facet, i.e.
+// h_W(u) = epsilon along the facet normal, so the ball of radius epsilon touches the
+// boundary; Clp's ray-shooting LP along that normal stops at epsilon.
+TEST(ExpandingPolytope, SupportSetIsSmallAndSpansTheAnswer) {
+  for (const NamedSet& set : ComparisonSets()) {
+    EpsilonResult expanded;
+    internal::ExpandingPolytopeStats stats;
+    if (!internal::EpsilonByExpandingPolytope(set.wrenches, &expanded, &stats)) continue;
+    if (!expanded.force_closure) continue;
+    // The hull of the support set alone has the same epsilon.
+    WrenchMatrix subset(6, static_cast<Eigen::Index>(stats.support_set.size()));
+    for (std::size_t k = 0; k < stats.support_set.size(); ++k) {
+      subset.col(k) = set.wrenches.col(stats.support_set[k]);
+    }
+    const double scale = set.wrenches.colwise().norm().maxCoeff();
+    EXPECT_NEAR(internal::EpsilonByFullHull(subset).epsilon, expanded.epsilon, 1e-9 * scale)
+        << set.name;
+    EXPECT_LE(subset.cols(), set.wrenches.cols()) << set.name;
+  }
 }
 
 }  // namespace

@@ -27,9 +27,11 @@ struct TaskQuality {
   double signed_quality = 0.0; ///< rho - d_Q^+ : positive iff force closure.
 };
 
-/// Epsilon by reentrant qhull (libqhull_r), joggled where exact merging fails. Exact
-/// without the full hull: hulls of a growing subset S of W until the nearest facet of
-/// co(S) has all of W on its inner side (then it is the nearest facet of co(W)).
+/// Epsilon, exact without the hull of all of W: an expanding polytope co(S), S a subset
+/// of W grown by the support points of its nearest facet, until that facet has all of W
+/// beneath it (a certificate checked on every call). Where the certificate cannot be
+/// given (degenerate facets), reentrant qhull on growing subsets, joggled where exact
+/// merging fails. Agrees with the full hull to 1e-9 times the largest wrench norm.
 /// W not spanning R^6 (or fewer than 7 columns) is not force closure.
 /// @throws std::runtime_error only if qhull fails even joggled on a full-rank set.
 EpsilonResult ComputeEpsilon(const WrenchMatrix& wrenches);

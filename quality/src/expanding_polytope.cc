@@ -1,0 +1,310 @@
+// Exact epsilon by an expanding polytope in R^6 (beneath-beyond restricted to the support
+// points that the nearest facet asks for). See hull.h and quality/README.md, "How it
+// computes".
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <queue>
+#include <utility>
+#include <vector>
+
+#include <Eigen/QR>
+
+#include "cograsp/quality/quality.h"
+#include "hull.h"
+
+namespace cograsp {
+namespace internal {
+
+namespace {
+
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+
+// A simplicial facet: six vertices (columns of W), the hyperplane n^T x = b with unit n
+// pointing away from the interior point, and the neighbour across each ridge:
+// neighbour[s] shares every vertex but vertex[s].
+struct Facet {
+  std::array<int, 6> vertex;
+  std::array<int, 6> neighbour;
+  Vector6 normal;
+  double offset = 0.0;
+  bool alive = true;
+  int visit = -1;  // iteration that last tested this facet for visibility
+  bool visible = false;
+};
+
+// A ridge of a new facet that contains the added point, named by its other four vertices.
+struct OpenRidge {
+  std::array<int, 4> key;
+  int facet;
+  int slot;
+};
+
+class ExpandingPolytope {
+ public:
+  ExpandingPolytope(const WrenchMatrix& wrenches, double scale)
+      : w_(wrenches),
+        scale_(scale),
+        visible_tol_(kVisibleTolerance * scale),
+        in_polytope_(wrenches.cols(), false) {}
+
+  // Picks seven affinely independent wrenches greedily (each the farthest from the affine
+  // hull of those before). Returns false when all of W lies within
+  // kClosureTolerance * scale of a 5-flat, so that epsilon <= that distance.
+  bool BuildSimplex(ExpandingPolytopeStats* stats) {
+    const int n = static_cast<int>(w_.cols());
+    Eigen::Index first = 0;
+    w_.colwise().squaredNorm().maxCoeff(&first);
+    std::array<int, 7> simplex;
+    simplex[0] = static_cast<int>(first);
+    Eigen::Matrix<double, 6, Eigen::Dynamic> residual = w_.colwise() - w_.col(first);
+    for (int k = 1; k < 7; ++k) {
+      Eigen::Index best = 0;
+      const double distance = std::sqrt(residual.colwise().squaredNorm().maxCoeff(&best));
+      if (distance <= kClosureTolerance * scale_) {
+        stats->flat = true;
+        return false;
+      }
+      simplex[k] = static_cast<int>(best);
+      const Vector6 q = residual.col(best) / distance;
+      residual -= q * (q.transpose() * residual);
+    }
+    (void)n;
+    interior_.setZero();
+    for (int v : simplex) {
+      interior_ += w_.col(v);
+      Mark(v);
+    }
+    interior_ /= 7.0;
+    facets_.reserve(512);
+    for (int omit = 0; omit < 7; ++omit) {
+      Facet f;
+      int slot = 0;
+      for (int k = 0; k < 7; ++k) {
+        if (k == omit) continue;
+        f.vertex[slot] = simplex[k];
+        f.neighbour[slot] = k;  // the facet that omits vertex k shares all but simplex[k]
+        ++slot;
+      }
+      if (!Hyperplane(&f)) return false;
+      facets_.push_back(f);
+    }
+    for (int j = 0; j < 7; ++j) queue_.push({facets_[j].offset, j});
+    return true;
+  }
+
+  // Runs the expansion. Returns false when the construction cannot be trusted (a
+  // degenerate new facet, a ridge without partner, a support point already a vertex, or a
+  // failed convexity check); *result is then unset.
+  bool Expand(EpsilonResult* result, ExpandingPolytopeStats* stats) {
+    const double certificate_tol = kCertificateTolerance * scale_;
+    for (int iteration = 0;; ++iteration) {
+      if (queue_.empty()) return Fail(stats, "no facet left");
+      const int nearest = queue_.top().second;
+      queue_.pop();
+      if (!facets_[nearest].alive) continue;
+      const Facet& f = facets_[nearest];
+      Eigen::Index support = 0;
+      const double reach = (f.normal.transpose() * w_).maxCoeff(&support);
+      if (reach <= f.offset + certificate_tol) {
+        // Certificate: no wrench beyond the nearest facet, so epsilon(W) <= h_W(n) ~ b; and
+        // b <= epsilon(P) <= epsilon(W) once P is checked convex.
+        stats->iterations = iteration;
+        stats->live_facets = 0;
+        for (const Facet& g : facets_) stats->live_facets += g.alive;
+        if (f.offset <= kClosureTolerance * scale_) {
+          *result = EpsilonResult{};
+          return true;  // 0 is not strictly inside co(W): no lower bound needed
+        }
+        if (!Convex(certificate_tol)) return Fail(stats, "not convex");
+        result->force_closure = true;
+        result->epsilon = f.offset;
+        return true;
+      }
+      if (in_polytope_[support]) return Fail(stats, "support point is a vertex");
+      if (!AddPoint(nearest, static_cast<int>(support), iteration, stats)) return false;
+    }
+  }
+
+  void CollectVertices(ExpandingPolytopeStats* stats) const {
+    stats->support_set = vertices_;
+    stats->facets_created = static_cast<int>(facets_.size());
+  }
+
+ private:
+  // Relative tolerances (times the largest wrench norm).
+  static constexpr double kVisibleTolerance = 1e-11;
+  static constexpr double kCertificateTolerance = 1e-10;
+  // A facet whose interior point lies closer than this (relative) to its hyperplane is
+  // degenerate: its normal is not determined to the accuracy epsilon needs.
+  static constexpr double kMinFacetHeight = 1e-9;
+
+  void Mark(int v) {
+    in_polytope_[v] = true;
+    vertices_.push_back(v);
+  }
+
+  bool Fail(ExpandingPolytopeStats* stats, const char* reason) {
+    stats->failure = reason;
+    return false;
+  }
+
+  // Unit normal of the hyperplane through the six vertices (the orthogonal complement of
+  // the five edges from vertex 0, by Householder QR), oriented away from the interior
+  // point.
+  bool Hyperplane(Facet* f) const {
+    Eigen::Matrix<double, 6, 5> edges;
+    const Vector6 origin = w_.col(f->vertex[0]);
+    for (int k = 1; k < 6; ++k) edges.col(k - 1) = w_.col(f->vertex[k]) - origin;
+    const Eigen::HouseholderQR<Eigen::Matrix<double, 6, 5>> qr(edges);
+    Vector6 normal = qr.householderQ() * Vector6::Unit(5);
+    double offset = 0.0;
+    for (int k = 0; k < 6; ++k) offset += normal.dot(w_.col(f->vertex[k]));
+    offset /= 6.0;
+    double height = offset - normal.dot(interior_);
+    if (height < 0.0) {
+      normal = -normal;
+      offset = -offset;
+      height = -height;
+    }
+    if (!(height > kMinFacetHeight * scale_)) return false;
+    f->normal = normal;
+    f->offset = offset;
+    return true;
+  }
+
+  // Adds wrench p beyond facet `seed`: removes the facets that see p (connected, found by a
+  // walk from the seed) and cones their horizon to p.
+  bool AddPoint(int seed, int p, int iteration, ExpandingPolytopeStats* stats) {
+    const Vector6 point = w_.col(p);
+    visible_.clear();
+    horizon_.clear();
+    facets_[seed].visit = iteration;
+    facets_[seed].visible = true;
+    visible_.push_back(seed);
+    for (std::size_t k = 0; k < visible_.size(); ++k) {
+      const int g = visible_[k];
+      for (int s = 0; s < 6; ++s) {
+        const int h = facets_[g].neighbour[s];
+        Facet& other = facets_[h];
+        if (other.visit != iteration) {
+          other.visit = iteration;
+          other.visible = other.normal.dot(point) - other.offset > visible_tol_;
+          if (other.visible) visible_.push_back(h);
+        }
+        if (!other.visible) horizon_.push_back({g, s});
+      }
+    }
+    Mark(p);
+    open_.clear();
+    const int first_new = static_cast<int>(facets_.size());
+    for (const auto& [g, s] : horizon_) {
+      Facet f;
+      f.vertex = facets_[g].vertex;
+      f.vertex[s] = p;
+      const int outside = facets_[g].neighbour[s];
+      f.neighbour.fill(-1);
+      f.neighbour[s] = outside;
+      if (!Hyperplane(&f)) return Fail(stats, "degenerate facet");
+      const int id = static_cast<int>(facets_.size());
+      Facet& o = facets_[outside];
+      for (int t = 0; t < 6; ++t) {
+        if (o.neighbour[t] == g) o.neighbour[t] = id;
+      }
+      facets_.push_back(f);
+      for (int t = 0; t < 6; ++t) {
+        if (t == s) continue;
+        OpenRidge ridge;
+        int m = 0;
+        for (int u = 0; u < 6; ++u) {
+          if (u != s && u != t) ridge.key[m++] = f.vertex[u];
+        }
+        std::sort(ridge.key.begin(), ridge.key.end());
+        ridge.facet = id;
+        ridge.slot = t;
+        open_.push_back(ridge);
+      }
+    }
+    // The ridges through p pair up exactly (the horizon is a closed 4-manifold).
+    std::sort(open_.begin(), open_.end(),
+              [](const OpenRidge& a, const OpenRidge& b) { return a.key < b.key; });
+    if (open_.size() % 2 != 0) return Fail(stats, "unpaired ridge");
+    for (std::size_t k = 0; k < open_.size(); k += 2) {
+      const OpenRidge& a = open_[k];
+      const OpenRidge& b = open_[k + 1];
+      if (a.key != b.key || (k + 2 < open_.size() && open_[k + 2].key == a.key)) {
+        return Fail(stats, "unpaired ridge");
+      }
+      facets_[a.facet].neighbour[a.slot] = b.facet;
+      facets_[b.facet].neighbour[b.slot] = a.facet;
+    }
+    for (int g : visible_) facets_[g].alive = false;
+    for (int id = first_new; id < static_cast<int>(facets_.size()); ++id) {
+      queue_.push({facets_[id].offset, id});
+    }
+    return true;
+  }
+
+  // Local convexity at every ridge: each neighbour's opposite vertex lies beneath the
+  // facet's hyperplane. With the closed surface built above this makes the facets the
+  // boundary of the convex polytope they bound, so its epsilon is the least offset.
+  bool Convex(double tol) const {
+    for (int id = 0; id < static_cast<int>(facets_.size()); ++id) {
+      const Facet& f = facets_[id];
+      if (!f.alive) continue;
+      for (int s = 0; s < 6; ++s) {
+        const Facet& g = facets_[f.neighbour[s]];
+        if (!g.alive) return false;
+        int back = -1;
+        for (int t = 0; t < 6; ++t) {
+          if (g.neighbour[t] == id) back = t;
+        }
+        if (back < 0) return false;
+        if (f.normal.dot(w_.col(g.vertex[back])) > f.offset + tol) return false;
+      }
+    }
+    return true;
+  }
+
+  const WrenchMatrix& w_;
+  const double scale_;
+  const double visible_tol_;
+  Vector6 interior_;
+  std::vector<Facet> facets_;
+  std::vector<bool> in_polytope_;
+  std::vector<int> vertices_;
+  std::vector<int> visible_;
+  std::vector<std::pair<int, int>> horizon_;
+  std::vector<OpenRidge> open_;
+  std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>,
+                      std::greater<std::pair<double, int>>>
+      queue_;
+};
+
+}  // namespace
+
+bool EpsilonByExpandingPolytope(const WrenchMatrix& wrenches, EpsilonResult* result,
+                                ExpandingPolytopeStats* stats) {
+  ExpandingPolytopeStats local;
+  if (stats == nullptr) stats = &local;
+  *stats = ExpandingPolytopeStats{};
+  *result = EpsilonResult{};
+  if (wrenches.cols() < 7) return true;
+  const double scale = wrenches.colwise().norm().maxCoeff();
+  if (!(scale > 0.0)) return true;
+  ExpandingPolytope polytope(wrenches, scale);
+  if (!polytope.BuildSimplex(stats)) {
+    if (stats->flat) return true;  // W within a slab of half-width tol: not force closure
+    stats->failure = "degenerate simplex";
+    return false;
+  }
+  const bool certified = polytope.Expand(result, stats);
+  polytope.CollectVertices(stats);
+  if (!certified) *result = EpsilonResult{};
+  return certified;
+}
+
+}  // namespace internal
+}  // namespace cograsp
