@@ -5,12 +5,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <queue>
 #include <utility>
 #include <vector>
 
-#include <Eigen/QR>
+#include <Eigen/Core>
 
 #include "cograsp/quality/quality.h"
 #include "hull.h"
@@ -21,6 +22,9 @@ namespace internal {
 namespace {
 
 using Vector6 = Eigen::Matrix<double, 6, 1>;
+
+// Ridge keys pack four column indices into 16 bits each.
+constexpr Eigen::Index kMaxWrenches = 65535;
 
 // A simplicial facet: six vertices (columns of W), the hyperplane n^T x = b with unit n
 // pointing away from the interior point, and the neighbour across each ridge:
@@ -35,11 +39,13 @@ struct Facet {
   bool visible = false;
 };
 
-// A ridge of a new facet that contains the added point, named by its other four vertices.
+// A ridge of a new facet that contains the added point, named by its other four vertices
+// (sorted, 16 bits each: W has at most kMaxWrenches columns).
 struct OpenRidge {
-  std::array<int, 4> key;
+  std::uint64_t key;
   int facet;
   int slot;
+  bool operator<(const OpenRidge& other) const { return key < other.key; }
 };
 
 class ExpandingPolytope {
@@ -78,7 +84,7 @@ class ExpandingPolytope {
       Mark(v);
     }
     interior_ /= 7.0;
-    facets_.reserve(512);
+    facets_.reserve(4096);
     for (int omit = 0; omit < 7; ++omit) {
       Facet f;
       int slot = 0;
@@ -140,6 +146,8 @@ class ExpandingPolytope {
   // A facet whose interior point lies closer than this (relative) to its hyperplane is
   // degenerate: its normal is not determined to the accuracy epsilon needs.
   static constexpr double kMinFacetHeight = 1e-9;
+  // A facet's vertices lie on its hyperplane to this (relative) accuracy.
+  static constexpr double kOnHyperplaneTolerance = 1e-12;
 
   void Mark(int v) {
     in_polytope_[v] = true;
@@ -151,18 +159,68 @@ class ExpandingPolytope {
     return false;
   }
 
-  // Unit normal of the hyperplane through the six vertices (the orthogonal complement of
-  // the five edges from vertex 0, by Householder QR), oriented away from the interior
-  // point.
+  // Unit normal of the hyperplane through the six vertices, oriented away from the
+  // interior point: the five edges from vertex 0 are orthonormalised (modified
+  // Gram-Schmidt, twice for accuracy), and the coordinate axis least in their span,
+  // projected onto its orthogonal complement, gives the normal.
   bool Hyperplane(Facet* f) const {
-    Eigen::Matrix<double, 6, 5> edges;
+    std::array<Vector6, 5> q;
     const Vector6 origin = w_.col(f->vertex[0]);
-    for (int k = 1; k < 6; ++k) edges.col(k - 1) = w_.col(f->vertex[k]) - origin;
-    const Eigen::HouseholderQR<Eigen::Matrix<double, 6, 5>> qr(edges);
-    Vector6 normal = qr.householderQ() * Vector6::Unit(5);
+    for (int k = 0; k < 5; ++k) {
+      Vector6 e = w_.col(f->vertex[k + 1]) - origin;
+      for (int pass = 0; pass < 2; ++pass) {
+        for (int j = 0; j < k; ++j) e -= q[j].dot(e) * q[j];
+      }
+      const double length = e.norm();
+      if (!(length > 0.0)) return false;
+      q[k] = e / length;
+    }
+    Vector6 in_span = Vector6::Zero();
+    for (int k = 0; k < 5; ++k) in_span += q[k].cwiseAbs2();
+    Eigen::Index axis = 0;
+    in_span.minCoeff(&axis);
+    Vector6 normal = Vector6::Unit(axis);
+    for (int pass = 0; pass < 2; ++pass) {
+      for (int k = 0; k < 5; ++k) normal -= q[k].dot(normal) * q[k];
+    }
+    normal.normalize();
     double offset = 0.0;
     for (int k = 0; k < 6; ++k) offset += normal.dot(w_.col(f->vertex[k]));
     offset /= 6.0;
+    double height = offset - normal.dot(interior_);
+    if (height < 0.0) {
+      normal = -normal;
+      offset = -offset;
+      height = -height;
+    }
+    if (!(height > kMinFacetHeight * scale_)) return false;
+    f->normal = normal;
+    f->offset = offset;
+    return true;
+  }
+
+  // The hyperplane through the ridge of g (visible from p) and h (not visible) and p: its
+  // normal lies in the span of n_g and n_h, n ~ d_h n_g - d_g n_h with d = n.p - b. Six
+  // multiply-adds instead of an orthogonalisation; accepted only if every vertex lies on
+  // it to 1e-12 s, else false (then Hyperplane computes it from the vertices).
+  bool HyperplaneThroughRidge(const Facet& g, const Facet& h, const Vector6& p,
+                              Facet* f) const {
+    const double d_g = g.normal.dot(p) - g.offset;
+    const double d_h = h.normal.dot(p) - h.offset;
+    Vector6 normal = d_h * g.normal - d_g * h.normal;
+    const double length = normal.norm();
+    if (!(length > 0.0)) return false;
+    normal /= length;
+    std::array<double, 6> on;
+    double offset = 0.0;
+    for (int k = 0; k < 6; ++k) {
+      on[k] = normal.dot(w_.col(f->vertex[k]));
+      offset += on[k];
+    }
+    offset /= 6.0;
+    for (int k = 0; k < 6; ++k) {
+      if (std::abs(on[k] - offset) > kOnHyperplaneTolerance * scale_) return false;
+    }
     double height = offset - normal.dot(interior_);
     if (height < 0.0) {
       normal = -normal;
@@ -207,7 +265,10 @@ class ExpandingPolytope {
       const int outside = facets_[g].neighbour[s];
       f.neighbour.fill(-1);
       f.neighbour[s] = outside;
-      if (!Hyperplane(&f)) return Fail(stats, "degenerate facet");
+      if (!HyperplaneThroughRidge(facets_[g], facets_[outside], point, &f) &&
+          !Hyperplane(&f)) {
+        return Fail(stats, "degenerate facet");
+      }
       const int id = static_cast<int>(facets_.size());
       Facet& o = facets_[outside];
       for (int t = 0; t < 6; ++t) {
@@ -216,20 +277,22 @@ class ExpandingPolytope {
       facets_.push_back(f);
       for (int t = 0; t < 6; ++t) {
         if (t == s) continue;
-        OpenRidge ridge;
+        std::array<int, 4> others;
         int m = 0;
         for (int u = 0; u < 6; ++u) {
-          if (u != s && u != t) ridge.key[m++] = f.vertex[u];
+          if (u != s && u != t) others[m++] = f.vertex[u];
         }
-        std::sort(ridge.key.begin(), ridge.key.end());
+        std::sort(others.begin(), others.end());
+        OpenRidge ridge;
+        ridge.key = 0;
+        for (int v : others) ridge.key = (ridge.key << 16) | static_cast<std::uint64_t>(v);
         ridge.facet = id;
         ridge.slot = t;
         open_.push_back(ridge);
       }
     }
     // The ridges through p pair up exactly (the horizon is a closed 4-manifold).
-    std::sort(open_.begin(), open_.end(),
-              [](const OpenRidge& a, const OpenRidge& b) { return a.key < b.key; });
+    std::sort(open_.begin(), open_.end());
     if (open_.size() % 2 != 0) return Fail(stats, "unpaired ridge");
     for (std::size_t k = 0; k < open_.size(); k += 2) {
       const OpenRidge& a = open_[k];
@@ -292,6 +355,10 @@ bool EpsilonByExpandingPolytope(const WrenchMatrix& wrenches, EpsilonResult* res
   *stats = ExpandingPolytopeStats{};
   *result = EpsilonResult{};
   if (wrenches.cols() < 7) return true;
+  if (wrenches.cols() > kMaxWrenches) {
+    stats->failure = "more than 65535 wrenches";
+    return false;
+  }
   const double scale = wrenches.colwise().norm().maxCoeff();
   if (!(scale > 0.0)) return true;
   ExpandingPolytope polytope(wrenches, scale);

@@ -80,6 +80,85 @@ void BM_EpsilonFullHull(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(internal::EpsilonByFullHull(w));
 }
 
+// The qhull active set alone (the fallback of ComputeEpsilon).
+void BM_EpsilonActiveSet(benchmark::State& state) {
+  const WrenchMatrix w = SetFor(state);
+  for (auto _ : state) benchmark::DoNotOptimize(internal::EpsilonByActiveSet(w));
+}
+
+// The expanding polytope alone, with its size: support-set vertices, points added, facets
+// made and left, and whether it certified its answer (1) or would fall back (0).
+void BM_EpsilonExpanding(benchmark::State& state) {
+  const WrenchMatrix w = SetFor(state);
+  internal::ExpandingPolytopeStats stats;
+  bool certified = false;
+  for (auto _ : state) {
+    EpsilonResult result;
+    certified = internal::EpsilonByExpandingPolytope(w, &result, &stats);
+    benchmark::DoNotOptimize(result);
+  }
+  state.counters["certified"] = certified;
+  state.counters["vertices"] = static_cast<double>(stats.support_set.size());
+  state.counters["facets_made"] = stats.facets_created;
+  state.counters["facets_left"] = stats.live_facets;
+}
+
+// What an incremental qhull (qh_addpoint) would at least have to build: one qhull hull of
+// the expanding polytope's final support set.
+void BM_QhullOfSupportSet(benchmark::State& state) {
+  const WrenchMatrix w = SetFor(state);
+  internal::ExpandingPolytopeStats stats;
+  EpsilonResult result;
+  internal::EpsilonByExpandingPolytope(w, &result, &stats);
+  WrenchMatrix subset(6, static_cast<Eigen::Index>(stats.support_set.size()));
+  for (std::size_t k = 0; k < stats.support_set.size(); ++k) {
+    subset.col(k) = w.col(stats.support_set[k]);
+  }
+  internal::HullRun run;
+  for (auto _ : state) benchmark::DoNotOptimize(run = internal::RunQhull(subset, "", nullptr));
+  state.counters["ok"] = run.ok;
+  state.counters["vertices"] = static_cast<double>(subset.cols());
+}
+
+// ComputeEpsilon over 200 random force-closure-or-not grasps per size (sphere contacts,
+// mu 0.3-0.8, seeds fixed): the time per set, and how many of the 200 fell back to qhull.
+void BM_EpsilonRandomSets(benchmark::State& state) {
+  const int contacts = static_cast<int>(state.range(0));
+  std::vector<WrenchMatrix> sets;
+  std::mt19937_64 rng(5000 + contacts);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::uniform_real_distribution<double> mu(0.3, 0.8);
+  WrenchFrame frame;
+  frame.max_radius = 0.1;
+  for (int s = 0; s < 200; ++s) {
+    std::vector<Contact> cs;
+    for (int i = 0; i < contacts; ++i) {
+      Eigen::Vector3d p(gauss(rng), gauss(rng), gauss(rng));
+      p = 0.1 * p.normalized();
+      Eigen::Vector3d tilt(gauss(rng), gauss(rng), gauss(rng));
+      Contact c;
+      c.position = p;
+      c.normal = (-p.normalized() + 0.15 * tilt).normalized();
+      c.friction = mu(rng);
+      cs.push_back(c);
+    }
+    sets.push_back(PrimitiveWrenches(cs, frame));
+  }
+  int fallbacks = 0;
+  int closures = 0;
+  for (const WrenchMatrix& w : sets) {
+    EpsilonResult result;
+    if (!internal::EpsilonByExpandingPolytope(w, &result)) ++fallbacks;
+    closures += result.force_closure;
+  }
+  for (auto _ : state) {
+    for (const WrenchMatrix& w : sets) benchmark::DoNotOptimize(ComputeEpsilon(w));
+  }
+  state.counters["fallbacks_of_200"] = fallbacks;
+  state.counters["closures_of_200"] = closures;
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(sets.size()));
+}
+
 void BM_RhoOneTask(benchmark::State& state) {
   const WrenchMatrix w = SetFor(state);
   const Task& task = Tasks()[3];  // T4: 16 vertices, the largest standard task
@@ -140,6 +219,11 @@ void Sizes(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_Epsilon)->Apply(Sizes);
 BENCHMARK(BM_EpsilonFullHull)->Apply(Sizes);
+BENCHMARK(BM_EpsilonActiveSet)->Apply(Sizes);
+BENCHMARK(BM_EpsilonExpanding)->Apply(Sizes);
+BENCHMARK(BM_QhullOfSupportSet)->Apply(Sizes);
+BENCHMARK(BM_EpsilonRandomSets)->Arg(6)->Arg(10)->Arg(14)->ArgName("contacts")
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RhoOneTask)->Apply(Sizes);
 BENCHMARK(BM_RhoAllTasks)->Apply(Sizes);
 BENCHMARK(BM_RhoAllTasksSeparately)->Apply(Sizes);
