@@ -21,5 +21,5 @@ cograsp_warnings(cograsp_quality)
 # The command-line tool: contacts in (JSON), quality out (JSON).
 add_executable(cograsp-quality tools/cograsp_quality.cc tools/quality_input.cc)
 target_include_directories(cograsp-quality PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tools)
-target_link_libraries(cograsp-quality PRIVATE cograsp_quality nlohmann_json::nlohmann_json)
+target_link_libraries(cograsp-quality PRIVATE cograsp_quality nlohmann_json::nlohmann_json spdlog::spdlog)
 cograsp_warnings(cograsp-quality)

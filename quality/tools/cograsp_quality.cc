@@ -1,31 +1,72 @@
 /// @file cograsp-quality: reads contacts as JSON (a file or "-" for stdin) and prints
 /// force closure, epsilon and the per-task rho and signed quality as one JSON object.
-/// Usage: cograsp-quality [--tasks FILE] INPUT.json|-
+/// Usage: cograsp-quality [--tasks FILE] [--repeat K] [--log-level LEVEL] INPUT.json|-
 /// Tasks file: --tasks FILE, else $COGRASP_TASKS, else the repository's config/tasks.yaml.
+/// --repeat K evaluates the input K times in-process and adds
+/// "timing": {"epsilon_s": median, "tasks_s": median} (wall-clock seconds) to the output.
+/// Messages go through spdlog's default logger, on stderr as "cograsp-quality: message";
+/// --log-level (trace, debug, info, warning, error, critical, off; default info) filters
+/// them.
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
+#include <spdlog/sinks/stdout_sinks.h>
+#include <spdlog/spdlog.h>
 
 #include "cograsp/quality/report.h"
 #include "quality_input.h"
 
 namespace {
 
-constexpr const char* kUsage = "usage: cograsp-quality [--tasks FILE] INPUT.json|-";
+constexpr const char* kUsage =
+    "usage: cograsp-quality [--tasks FILE] [--repeat K] [--log-level LEVEL] INPUT.json|-";
 
+// Errors of the input or the arguments: one line, exit code 2.
 int Fail(const std::string& message) {
-  std::cerr << "cograsp-quality: " << message << "\n";
+  spdlog::error("{}", message);
   return 2;
+}
+
+// The default logger writes "cograsp-quality: message" lines to stderr.
+void InstallLogger() {
+  auto logger = spdlog::stderr_logger_st("cograsp-quality");
+  logger->set_pattern("%n: %v");
+  spdlog::set_default_logger(logger);
 }
 
 struct Arguments {
   std::string input;
   std::string tasks_file;
+  int repeat = 0;  // 0: no --repeat, no timing in the output
+  spdlog::level::level_enum log_level = spdlog::level::info;
 };
+
+// spdlog::level::from_str maps unknown names to off, so "off" is told apart by name.
+bool ParseLogLevel(const std::string& name, spdlog::level::level_enum* level) {
+  *level = spdlog::level::from_str(name);
+  return *level != spdlog::level::off || name == "off";
+}
+
+bool ParsePositiveInt(const std::string& text, int* value) {
+  if (text.empty() || text.size() > 9 ||
+      !std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    return false;
+  }
+  *value = std::stoi(text);
+  return *value > 0;
+}
+
+double Median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
 
 bool ParseArguments(int argc, char** argv, Arguments* args, std::string* error) {
   for (int i = 1; i < argc; ++i) {
@@ -36,6 +77,19 @@ bool ParseArguments(int argc, char** argv, Arguments* args, std::string* error) 
         return false;
       }
       args->tasks_file = argv[++i];
+    } else if (arg == "--repeat") {
+      if (i + 1 >= argc || !ParsePositiveInt(argv[i + 1], &args->repeat)) {
+        *error = "--repeat: K must be a positive integer";
+        return false;
+      }
+      ++i;
+    } else if (arg == "--log-level") {
+      if (i + 1 >= argc || !ParseLogLevel(argv[i + 1], &args->log_level)) {
+        *error = std::string("--log-level: unknown level '") + (i + 1 < argc ? argv[i + 1] : "") +
+                 "' (trace, debug, info, warning, error, critical, off)";
+        return false;
+      }
+      ++i;
     } else if (arg == "-h" || arg == "--help") {
       *error = kUsage;
       return false;
@@ -56,9 +110,11 @@ bool ParseArguments(int argc, char** argv, Arguments* args, std::string* error) 
 }  // namespace
 
 int main(int argc, char** argv) {
+  InstallLogger();
   Arguments args;
   std::string error;
   if (!ParseArguments(argc, argv, &args, &error)) return Fail(error);
+  spdlog::set_level(args.log_level);
   std::string text;
   if (args.input == "-") {
     std::ostringstream buffer;
@@ -95,10 +151,27 @@ int main(int argc, char** argv) {
   }
   try {
     const cograsp::WrenchMatrix wrenches = cograsp::PrimitiveWrenches(input.contacts, input.frame);
-    const cograsp::QualityReport report = cograsp::EvaluateGrasp(wrenches, input.tasks);
-    std::cout << cograsp::ToJson(report).dump() << "\n";
+    spdlog::debug("{}: {} contacts, {} wrenches, {} tasks", source, input.contacts.size(),
+                  wrenches.cols(), input.tasks.size());
+    const int runs = std::max(1, args.repeat);
+    std::vector<double> epsilon_s;
+    std::vector<double> tasks_s;
+    cograsp::QualityReport report;
+    for (int run = 0; run < runs; ++run) {
+      cograsp::EvaluationTiming timing;
+      report = cograsp::EvaluateGrasp(wrenches, input.tasks, &timing);
+      epsilon_s.push_back(timing.epsilon_s);
+      tasks_s.push_back(timing.tasks_s);
+    }
+    nlohmann::json output = cograsp::ToJson(report);
+    if (args.repeat > 0) {
+      output["timing"] = {{"epsilon_s", Median(epsilon_s)}, {"tasks_s", Median(tasks_s)}};
+      spdlog::debug("{} runs: epsilon {} s, tasks {} s (medians)", runs, Median(epsilon_s),
+                    Median(tasks_s));
+    }
+    std::cout << output.dump() << "\n";
   } catch (const std::exception& e) {
-    std::cerr << "cograsp-quality: " << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 1;
   }
   return 0;

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -263,6 +264,74 @@ TEST(QualityTool, BadInputsNameTheField) {
   EXPECT_NE(missing.err.find("/nonexistent/input.json"), std::string::npos);
   EXPECT_EQ(RunTool("").exit_code, 2);
   EXPECT_EQ(RunTool("a.json b.json").exit_code, 2);
+}
+
+// --repeat K: the same quality as one run, plus the median step times.
+TEST(QualityTool, RepeatAddsTimingAndKeepsTheOutput) {
+  const std::string input = GoodInput().dump();
+  const RunResult once = RunTool("-", input);
+  ASSERT_EQ(once.exit_code, 0) << once.err;
+  const json single = json::parse(once.out);
+  EXPECT_FALSE(single.contains("timing"));
+  for (const std::string k : {"1", "3", "4"}) {
+    const RunResult repeated = RunTool("--repeat " + k + " -", input);
+    ASSERT_EQ(repeated.exit_code, 0) << repeated.err;
+    json output = json::parse(repeated.out);
+    ASSERT_TRUE(output.contains("timing")) << k;
+    EXPECT_GT(output["timing"]["epsilon_s"].get<double>(), 0.0) << k;
+    EXPECT_GT(output["timing"]["tasks_s"].get<double>(), 0.0) << k;
+    EXPECT_EQ(output["timing"].size(), 2u) << k;
+    output.erase("timing");
+    EXPECT_EQ(output.dump(), single.dump()) << k;
+  }
+}
+
+struct BadArgumentCase {
+  std::string args;
+  std::string field;
+};
+
+TEST(QualityTool, BadRepeatAndLogLevelArguments) {
+  const std::vector<BadArgumentCase> cases = {
+      {"--repeat 0 -", "--repeat"},
+      {"--repeat -3 -", "--repeat"},
+      {"--repeat x -", "--repeat"},
+      {"--repeat 2.5 -", "--repeat"},
+      {"- --repeat", "--repeat"},
+      {"--log-level loud -", "--log-level: unknown level 'loud'"},
+      {"- --log-level", "--log-level"},
+  };
+  for (const BadArgumentCase& c : cases) {
+    const RunResult result = RunTool(c.args, GoodInput().dump());
+    EXPECT_EQ(result.exit_code, 2) << c.args;
+    EXPECT_TRUE(result.out.empty()) << c.args;
+    EXPECT_EQ(result.err.rfind("cograsp-quality: ", 0), 0u) << result.err;
+    EXPECT_NE(result.err.find(c.field), std::string::npos) << c.args << ": " << result.err;
+    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+  }
+}
+
+struct LogLevelCase {
+  std::string level;
+  bool debug_lines;  // the debug summary appears on stderr
+};
+
+TEST(QualityTool, LogLevelFiltersMessagesNotOutput) {
+  const std::string input = GoodInput().dump();
+  const std::string expected = RunTool("-", input).out;
+  for (const LogLevelCase& c : std::vector<LogLevelCase>{
+           {"trace", true}, {"debug", true}, {"info", false}, {"warning", false},
+           {"error", false}, {"off", false}}) {
+    const RunResult result = RunTool("--log-level " + c.level + " -", input);
+    ASSERT_EQ(result.exit_code, 0) << c.level << ": " << result.err;
+    EXPECT_EQ(result.out, expected) << c.level;
+    EXPECT_EQ(result.err.find("wrenches") != std::string::npos, c.debug_lines) << c.level;
+  }
+  // Input errors are logged at error level: one line at the default level and at "error".
+  const RunResult bad = RunTool("--log-level error -", "{\"friction\": 0.5}");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err.rfind("cograsp-quality: ", 0), 0u) << bad.err;
+  EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
 }
 
 }  // namespace

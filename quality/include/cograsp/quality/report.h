@@ -18,8 +18,16 @@ struct QualityReport {
   std::vector<std::pair<std::string, TaskQuality>> tasks; ///< (task name, TS quality).
 };
 
-/// Evaluates epsilon and every task of @p tasks on @p wrenches.
-QualityReport EvaluateGrasp(const WrenchMatrix& wrenches, const std::vector<Task>& tasks);
+/// Wall-clock seconds of the two steps of one EvaluateGrasp call.
+struct EvaluationTiming {
+  double epsilon_s = 0.0;  ///< ComputeEpsilon.
+  double tasks_s = 0.0;    ///< rho and the signed quality of every task.
+};
+
+/// Evaluates epsilon and every task of @p tasks on @p wrenches; when @p timing is not null,
+/// the wall-clock time of each step (steady clock) is written to it.
+QualityReport EvaluateGrasp(const WrenchMatrix& wrenches, const std::vector<Task>& tasks,
+                            EvaluationTiming* timing = nullptr);
 
 /// {"force_closure": b, "epsilon": e, "tasks": {"T1": {"rho": r, "signed": s}, ...}}.
 nlohmann::json ToJson(const QualityReport& report);
