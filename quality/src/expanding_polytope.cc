@@ -45,7 +45,6 @@ struct OpenRidge {
   std::uint64_t key;
   int facet;
   int slot;
-  bool operator<(const OpenRidge& other) const { return key < other.key; }
 };
 
 class ExpandingPolytope {
@@ -291,18 +290,35 @@ class ExpandingPolytope {
         open_.push_back(ridge);
       }
     }
-    // The ridges through p pair up exactly (the horizon is a closed 4-manifold).
-    std::sort(open_.begin(), open_.end());
-    if (open_.size() % 2 != 0) return Fail(stats, "unpaired ridge");
-    for (std::size_t k = 0; k < open_.size(); k += 2) {
-      const OpenRidge& a = open_[k];
-      const OpenRidge& b = open_[k + 1];
-      if (a.key != b.key || (k + 2 < open_.size() && open_[k + 2].key == a.key)) {
-        return Fail(stats, "unpaired ridge");
+    // The ridges through p pair up exactly (the horizon is a closed 4-manifold): matched
+    // by their keys in an open-addressing table (a paired entry gets facet -1, so a third
+    // ridge with the same key is caught).
+    int bits = 4;
+    while ((std::size_t{1} << bits) < 2 * open_.size()) ++bits;
+    const std::size_t mask = (std::size_t{1} << bits) - 1;
+    table_.assign(mask + 1, -1);
+    std::size_t pairs = 0;
+    for (int k = 0; k < static_cast<int>(open_.size()); ++k) {
+      const std::uint64_t key = open_[k].key;
+      std::size_t h = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> (64 - bits));
+      while (true) {
+        const int e = table_[h];
+        if (e < 0) {
+          table_[h] = k;
+          break;
+        }
+        if (open_[e].key == key) {
+          if (open_[e].facet < 0) return Fail(stats, "ridge in three facets");
+          facets_[open_[e].facet].neighbour[open_[e].slot] = open_[k].facet;
+          facets_[open_[k].facet].neighbour[open_[k].slot] = open_[e].facet;
+          open_[e].facet = -1;
+          ++pairs;
+          break;
+        }
+        h = (h + 1) & mask;
       }
-      facets_[a.facet].neighbour[a.slot] = b.facet;
-      facets_[b.facet].neighbour[b.slot] = a.facet;
     }
+    if (2 * pairs != open_.size()) return Fail(stats, "unpaired ridge");
     for (int g : visible_) facets_[g].alive = false;
     for (int id = first_new; id < static_cast<int>(facets_.size()); ++id) {
       queue_.push({facets_[id].offset, id});
@@ -341,6 +357,7 @@ class ExpandingPolytope {
   std::vector<int> visible_;
   std::vector<std::pair<int, int>> horizon_;
   std::vector<OpenRidge> open_;
+  std::vector<int> table_;
   std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>,
                       std::greater<std::pair<double, int>>>
       queue_;
