@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
-#include <queue>
 #include <utility>
 #include <vector>
 
@@ -47,13 +46,52 @@ struct OpenRidge {
   int slot;
 };
 
+using QueueEntry = std::pair<double, int>;  // (offset, facet), least offset on top
+
+// The buffers of one thread's runs, kept between calls so that a call allocates nothing
+// once they have grown.
+struct Workspace {
+  std::vector<Facet> facets;
+  std::vector<int> visible;
+  std::vector<std::pair<int, int>> horizon;
+  std::vector<OpenRidge> open;
+  std::vector<int> table;
+  std::vector<QueueEntry> queue;
+};
+
+Workspace& ThreadWorkspace() {
+  static thread_local Workspace workspace;
+  return workspace;
+}
+
+// Sorts four indices (a sorting network).
+void Sort4(std::array<int, 4>* a) {
+  auto order = [a](int i, int j) {
+    if ((*a)[j] < (*a)[i]) std::swap((*a)[i], (*a)[j]);
+  };
+  order(0, 1);
+  order(2, 3);
+  order(0, 2);
+  order(1, 3);
+  order(1, 2);
+}
+
 class ExpandingPolytope {
  public:
-  ExpandingPolytope(const WrenchMatrix& wrenches, double scale)
+  ExpandingPolytope(const WrenchMatrix& wrenches, double scale, Workspace* workspace)
       : w_(wrenches),
         scale_(scale),
         visible_tol_(kVisibleTolerance * scale),
-        in_polytope_(wrenches.cols(), false) {}
+        facets_(workspace->facets),
+        in_polytope_(wrenches.cols(), false),
+        visible_(workspace->visible),
+        horizon_(workspace->horizon),
+        open_(workspace->open),
+        table_(workspace->table),
+        queue_(workspace->queue) {
+    facets_.clear();
+    queue_.clear();
+  }
 
   // Picks seven affinely independent wrenches greedily (each the farthest from the affine
   // hull of those before). Returns false when all of W lies within
@@ -83,7 +121,6 @@ class ExpandingPolytope {
       Mark(v);
     }
     interior_ /= 7.0;
-    facets_.reserve(4096);
     for (int omit = 0; omit < 7; ++omit) {
       Facet f;
       int slot = 0;
@@ -96,7 +133,7 @@ class ExpandingPolytope {
       if (!Hyperplane(&f)) return false;
       facets_.push_back(f);
     }
-    for (int j = 0; j < 7; ++j) queue_.push({facets_[j].offset, j});
+    for (int j = 0; j < 7; ++j) Push(j);
     return true;
   }
 
@@ -107,8 +144,9 @@ class ExpandingPolytope {
     const double certificate_tol = kCertificateTolerance * scale_;
     for (int iteration = 0;; ++iteration) {
       if (queue_.empty()) return Fail(stats, "no facet left");
-      const int nearest = queue_.top().second;
-      queue_.pop();
+      std::pop_heap(queue_.begin(), queue_.end(), std::greater<QueueEntry>());
+      const int nearest = queue_.back().second;
+      queue_.pop_back();
       if (!facets_[nearest].alive) continue;
       const Facet& f = facets_[nearest];
       Eigen::Index support = 0;
@@ -147,6 +185,11 @@ class ExpandingPolytope {
   static constexpr double kMinFacetHeight = 1e-9;
   // A facet's vertices lie on its hyperplane to this (relative) accuracy.
   static constexpr double kOnHyperplaneTolerance = 1e-12;
+
+  void Push(int facet) {
+    queue_.push_back({facets_[facet].offset, facet});
+    std::push_heap(queue_.begin(), queue_.end(), std::greater<QueueEntry>());
+  }
 
   void Mark(int v) {
     in_polytope_[v] = true;
@@ -264,9 +307,9 @@ class ExpandingPolytope {
       const int outside = facets_[g].neighbour[s];
       f.neighbour.fill(-1);
       f.neighbour[s] = outside;
-      if (!HyperplaneThroughRidge(facets_[g], facets_[outside], point, &f) &&
-          !Hyperplane(&f)) {
-        return Fail(stats, "degenerate facet");
+      if (!HyperplaneThroughRidge(facets_[g], facets_[outside], point, &f)) {
+        ++stats->normals_orthogonalised;
+        if (!Hyperplane(&f)) return Fail(stats, "degenerate facet");
       }
       const int id = static_cast<int>(facets_.size());
       Facet& o = facets_[outside];
@@ -281,7 +324,7 @@ class ExpandingPolytope {
         for (int u = 0; u < 6; ++u) {
           if (u != s && u != t) others[m++] = f.vertex[u];
         }
-        std::sort(others.begin(), others.end());
+        Sort4(&others);
         OpenRidge ridge;
         ridge.key = 0;
         for (int v : others) ridge.key = (ridge.key << 16) | static_cast<std::uint64_t>(v);
@@ -321,7 +364,7 @@ class ExpandingPolytope {
     if (2 * pairs != open_.size()) return Fail(stats, "unpaired ridge");
     for (int g : visible_) facets_[g].alive = false;
     for (int id = first_new; id < static_cast<int>(facets_.size()); ++id) {
-      queue_.push({facets_[id].offset, id});
+      Push(id);
     }
     return true;
   }
@@ -351,16 +394,14 @@ class ExpandingPolytope {
   const double scale_;
   const double visible_tol_;
   Vector6 interior_;
-  std::vector<Facet> facets_;
+  std::vector<Facet>& facets_;
   std::vector<bool> in_polytope_;
   std::vector<int> vertices_;
-  std::vector<int> visible_;
-  std::vector<std::pair<int, int>> horizon_;
-  std::vector<OpenRidge> open_;
-  std::vector<int> table_;
-  std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>,
-                      std::greater<std::pair<double, int>>>
-      queue_;
+  std::vector<int>& visible_;
+  std::vector<std::pair<int, int>>& horizon_;
+  std::vector<OpenRidge>& open_;
+  std::vector<int>& table_;
+  std::vector<QueueEntry>& queue_;
 };
 
 }  // namespace
@@ -378,7 +419,7 @@ bool EpsilonByExpandingPolytope(const WrenchMatrix& wrenches, EpsilonResult* res
   }
   const double scale = wrenches.colwise().norm().maxCoeff();
   if (!(scale > 0.0)) return true;
-  ExpandingPolytope polytope(wrenches, scale);
+  ExpandingPolytope polytope(wrenches, scale, &ThreadWorkspace());
   if (!polytope.BuildSimplex(stats)) {
     if (stats->flat) return true;  // W within a slab of half-width tol: not force closure
     stats->failure = "degenerate simplex";

@@ -35,6 +35,7 @@ struct ExpandingPolytopeStats {
   int iterations = 0;             ///< points added after the initial simplex.
   int facets_created = 0;         ///< facets ever made, the removed ones included.
   int live_facets = 0;            ///< facets of the final polytope.
+  int normals_orthogonalised = 0; ///< new facets whose normal the ridge formula missed.
   std::vector<int> support_set;   ///< columns of W that are its vertices.
 };
 

@@ -101,6 +101,7 @@ void BM_EpsilonExpanding(benchmark::State& state) {
   state.counters["vertices"] = static_cast<double>(stats.support_set.size());
   state.counters["facets_made"] = stats.facets_created;
   state.counters["facets_left"] = stats.live_facets;
+  state.counters["orthogonalised"] = stats.normals_orthogonalised;
 }
 
 // What an incremental qhull (qh_addpoint) would at least have to build: one qhull hull of
