@@ -464,9 +464,8 @@ TEST(ExpandingPolytope, AnalyticCases) {
   }
 }
 
-// The certificate itself, checked independently: no wrench beyond the nearest facet, i.e.
-// h_W(u) = epsilon along the facet normal, so the ball of radius epsilon touches the
-// boundary; Clp's ray-shooting LP along that normal stops at epsilon.
+// The support set the expanding polytope ends with holds the answer: the full hull of
+// those wrenches alone has the same epsilon.
 TEST(ExpandingPolytope, SupportSetIsSmallAndSpansTheAnswer) {
   for (const NamedSet& set : ComparisonSets()) {
     EpsilonResult expanded;
