@@ -69,7 +69,7 @@ add_subdirectory(tests)
 # only (what launch_scripts/demo.sh runs), not the tests and benchmarks.
 add_custom_target(cograsp_programs)
 foreach(program cograsp-quality cograsp-grasp cograsp-plan cograsp-experiment cograsp-agent
-                cograsp-referee cograsp-watch)
+                cograsp-referee cograsp-watch cograsp-index)
   if(TARGET ${program})
     add_dependencies(cograsp_programs ${program})
   endif()

@@ -2,7 +2,7 @@
 # Dependency order (no cycles): quality -> model -> planning -> experiment;
 # dds (messages only) and planning -> protocol -> agent, observer; plot is a leaf;
 # figures (pictures of a trial) joins planning and plot for cograsp-plan and experiment.
-foreach(lib model plot planning figures experiment dds protocol)
+foreach(lib model plot planning figures replay experiment dds protocol)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
     if((lib STREQUAL "dds" OR lib STREQUAL "protocol") AND NOT COGRASP_BUILD_DDS)
       continue()

@@ -165,6 +165,14 @@ TriangleMesh HandSurface(const Hand& hand, const HandState& state) {
   return builder.Build();
 }
 
+TriangleMesh LinkSurface(const Hand& hand, int link) {
+  MeshBuilder builder;
+  for (const LinkGeometry& g : hand.links().at(static_cast<size_t>(link)).geometries) {
+    builder.AddGeometry(g, Isometry3d::Identity());
+  }
+  return builder.Build();
+}
+
 void ExportSceneGlb(const std::string& path, const Object& object,
                     const std::vector<SceneHand>& hands) {
   std::vector<aiMesh*> meshes;

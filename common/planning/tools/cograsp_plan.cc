@@ -9,6 +9,7 @@
 #include "cograsp/planning/in_process_trial.h"
 #include "cograsp/planning/matrices.h"
 #include "cograsp/planning/result.h"
+#include "cograsp/replay/replay.h"
 #include "plan_exports.h"
 
 namespace {
@@ -38,6 +39,17 @@ void WriteArtifacts(InProcessTrial& trial, const std::string& out, bool matrices
     WriteHeatmap(trial, m, out + "/heatmap_QT.png");
   }
   WriteTrialScene(trial, out + "/scene.glb");
+}
+
+// DIR/replay.html (common/replay), its absolute path printed for the user.
+void WriteReplay(InProcessTrial& trial, const TrialRecord& record, const std::string& out) {
+  if (!ReplayViewerAvailable()) {
+    Log("replay.html not written: this build has no viewer (npm was missing at build time)");
+    return;
+  }
+  const fs::path path = fs::absolute(fs::path(out) / "replay.html");
+  WriteTrialReplay(trial, record, path.string());
+  Log("replay page: " + path.string());
 }
 
 }  // namespace
@@ -78,6 +90,7 @@ int main(int argc, char** argv) {
         std::to_string(record.verdict.pairs_evaluated) + " of " +
         std::to_string(record.verdict.pairs_total) + " joint grasps evaluated for GO");
     WriteArtifacts(*trial, out, matrices);
+    WriteReplay(*trial, record, out);
     std::cout << json.dump() << std::endl;
   } catch (const std::exception& e) {
     std::cerr << "cograsp-plan: " << e.what() << std::endl;

@@ -31,4 +31,8 @@ void ExportSceneGlb(const std::string& path, const Object& object,
 /// (the same tessellation as the export).
 TriangleMesh HandSurface(const Hand& hand, const HandState& state);
 
+/// The geometry of link @p link of @p hand as one triangle mesh in the link's own
+/// frame L (the same tessellation as the export; empty for a link without geometry).
+TriangleMesh LinkSurface(const Hand& hand, int link);
+
 }  // namespace cograsp

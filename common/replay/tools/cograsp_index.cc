@@ -1,0 +1,131 @@
+// cograsp-index OUT: writes OUT/index.html, the page of an experiment's output
+// directory: the report and its figures, and one row per trial of
+// OUT/results.jsonl linking the trial's replay page (OUT/<trial>/replay.html)
+// when there is one.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string Number(const nlohmann::json& j, const char* key) {
+  if (!j.contains(key) || !j[key].is_number()) return "";
+  std::ostringstream s;
+  s.precision(4);
+  s << j[key].get<double>();
+  return s.str();
+}
+
+// Files directly under OUT/sub with extension ext, sorted, as paths relative to OUT.
+std::vector<std::string> Listed(const fs::path& out, const std::string& sub, const std::string& ext) {
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(out / sub, ec)) {
+    if (entry.is_regular_file() && entry.path().extension() == ext) {
+      files.push_back((fs::path(sub) / entry.path().filename()).generic_string());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2 || std::string(argv[1]) == "--help") {
+    std::cerr << "usage: cograsp-index OUT  (writes OUT/index.html)" << std::endl;
+    return argc == 2 ? 0 : 2;
+  }
+  const fs::path out = argv[1];
+  std::ifstream jsonl(out / "results.jsonl");
+  if (!jsonl) {
+    std::cerr << "cograsp-index: " << (out / "results.jsonl").string() << ": cannot read" << std::endl;
+    return 2;
+  }
+  std::ostringstream rows;
+  int trials = 0, pages = 0;
+  std::string line;
+  for (int number = 1; std::getline(jsonl, line); ++number) {
+    if (line.empty()) continue;
+    nlohmann::json r;
+    try {
+      r = nlohmann::json::parse(line);
+    } catch (const std::exception& e) {
+      std::cerr << "cograsp-index: results.jsonl:" << number << ": skipped: " << e.what() << std::endl;
+      continue;
+    }
+    const std::string trial = r.value("trial", std::string("?"));
+    const std::string page = trial + "/replay.html";
+    const bool has_page = fs::exists(out / page);
+    ++trials;
+    pages += has_page ? 1 : 0;
+    rows << "<tr><td>" << Escape(trial) << "</td><td>" << Escape(r.value("status", std::string()))
+         << (r.contains("reason") ? " (" + Escape(r.value("reason", std::string())) + ")" : "")
+         << "</td><td>" << Escape(r.value("method", std::string())) << "</td><td>"
+         << Escape(r.value("metric", std::string())) << "</td><td>"
+         << Escape(r.value("object", std::string())) << "</td><td>" << Number(r, "go_quality")
+         << "</td><td>" << Number(r, "achieved_quality") << "</td><td>"
+         << Number(r, "percent_from_go") << "</td><td>"
+         << (has_page ? "<a href=\"" + Escape(page) + "\">replay</a>" : "–") << "</td></tr>\n";
+  }
+  std::ostringstream html;
+  html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>cograsp results: "
+       << Escape(out.filename().string()) << "</title>\n<style>body{font:14px system-ui,sans-serif;"
+       << "margin:16px}table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 8px}"
+       << "th{background:#eee}img{max-width:480px;margin:4px;border:1px solid #ddd}</style></head>"
+       << "<body>\n<h1>cograsp results: " << Escape(out.filename().string()) << "</h1>\n";
+  if (fs::exists(out / "report.md")) html << "<p><a href=\"report.md\">report.md</a> (tables)</p>\n";
+  const std::vector<std::string> figures = Listed(out, "figures", ".png");
+  if (!figures.empty()) {
+    html << "<h2>Figures</h2>\n";
+    for (const std::string& f : figures) {
+      html << "<a href=\"" << Escape(f) << "\"><img src=\"" << Escape(f) << "\" alt=\"" << Escape(f)
+           << "\"></a>\n";
+    }
+  }
+  const std::vector<std::string> scenes = Listed(out, "scenes", ".glb");
+  if (!scenes.empty()) {
+    html << "<h2>Scenes (.glb)</h2>\n<ul>\n";
+    for (const std::string& s : scenes) html << "<li><a href=\"" << Escape(s) << "\">" << Escape(s) << "</a></li>\n";
+    html << "</ul>\n";
+  }
+  html << "<h2>Trials (" << trials << ", " << pages << " with a replay page)</h2>\n<table>\n"
+       << "<tr><th>trial</th><th>status</th><th>method</th><th>metric</th><th>object</th>"
+       << "<th>GO</th><th>achieved</th><th>% from GO</th><th>page</th></tr>\n"
+       << rows.str() << "</table>\n</body></html>\n";
+  const fs::path path = out / "index.html";
+  {
+    std::ofstream file(path.string() + ".tmp", std::ios::trunc);
+    file << html.str();
+    if (!file) {
+      std::cerr << "cograsp-index: " << path.string() << ": cannot write" << std::endl;
+      return 1;
+    }
+  }
+  fs::rename(path.string() + ".tmp", path);
+  std::cerr << "cograsp-index: " << fs::absolute(path).string() << " (" << trials << " trials, "
+            << pages << " replay pages)" << std::endl;
+  return 0;
+}

@@ -1,0 +1,31 @@
+# Browser tests of the replay page (label "browser"): cograsp-plan writes the
+# replay of a shipped trial (and of a test-only three-agent, mixed-hand trial),
+# then Debian's chromium, headless and offline, driven by puppeteer-core from the
+# build's npm tree (common/replay runs `npm ci` there), checks it.
+find_program(COGRASP_CHROMIUM NAMES chromium chromium-browser)
+if(NOT TARGET cograsp_viewer_modules OR NOT COGRASP_CHROMIUM)
+  message(STATUS "browser tests skipped: npm/node or chromium not found")
+  return()
+endif()
+find_program(COGRASP_NODE_EXE NAMES node nodejs REQUIRED)
+
+set(browser_env COGRASP_VIEWER_MODULES=${COGRASP_VIEWER_BUILD}/node_modules
+                COGRASP_CHROMIUM=${COGRASP_CHROMIUM})
+set(out ${CMAKE_CURRENT_BINARY_DIR})
+
+# The pages: fixtures, written once per ctest run.
+foreach(case box-T3-DE three-agents)
+  if(case STREQUAL "three-agents")
+    set(trial ${CMAKE_CURRENT_SOURCE_DIR}/three-agents.yaml)
+  else()
+    set(trial ${COGRASP_SOURCE_DIR}/config/trials/${case}.yaml)
+  endif()
+  add_test(NAME replay_page_${case}
+           COMMAND $<TARGET_FILE:cograsp-plan> --trial ${trial} --out ${out}/${case} --threads 2)
+  set_tests_properties(replay_page_${case} PROPERTIES FIXTURES_SETUP replay_${case}
+                       LABELS "browser" TIMEOUT 300)
+  add_test(NAME replay_browser_${case}
+           COMMAND ${COGRASP_NODE_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_page.cjs ${out}/${case})
+  set_tests_properties(replay_browser_${case} PROPERTIES FIXTURES_REQUIRED replay_${case}
+                       LABELS "browser" TIMEOUT 200 ENVIRONMENT "${browser_env}")
+endforeach()
