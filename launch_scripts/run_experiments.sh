@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs an experiment (config/experiments/*.yaml): expands it into trial files,
 # runs every trial not yet in OUT/results.jsonl (resumable), writes OUT/report.md
-# with its figures. See docs/experiments.md.
+# with its figures and OUT/index.html linking them and each trial's replay page.
+# See docs/experiments.md.
 #
 #   launch_scripts/run_experiments.sh CONFIG.yaml OUT [--in-process] [--jobs N] [--no-heatmaps]
 #
@@ -20,7 +21,7 @@ while [ $# -gt 0 ]; do
     --in-process) in_process=1; shift ;;
     --jobs) jobs="${2:-}"; shift 2 ;;
     --no-heatmaps) report_flags+=(--no-heatmaps); shift ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
     -*) echo "run_experiments.sh: unknown option $1" >&2; exit 2 ;;
     *) if [ -z "$config" ]; then config="$1"; elif [ -z "$out" ]; then out="$1";
        else echo "run_experiments.sh: unexpected argument $1" >&2; exit 2; fi; shift ;;
@@ -100,4 +101,8 @@ else
 fi
 "$tool" report "$config" "$out" "${report_flags[@]}" || status=1
 echo "run_experiments.sh: report: $out/report.md" >&2
+# OUT/index.html: the report, its figures and every trial's replay page.
+if [ -x "$build/common/replay/cograsp-index" ]; then
+  "$build/common/replay/cograsp-index" "$out" || status=1
+fi
 exit "$status"

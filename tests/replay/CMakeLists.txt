@@ -29,3 +29,13 @@ foreach(case box-T3-DE three-agents)
   set_tests_properties(replay_browser_${case} PROPERTIES FIXTURES_REQUIRED replay_${case}
                        LABELS "browser" TIMEOUT 200 ENVIRONMENT "${browser_env}")
 endforeach()
+
+# The live view: while run_trial.sh runs a trial over DDS, cograsp-watch's page
+# shows both agents and then the result.
+if(TARGET cograsp-watch AND TARGET cograsp-agent AND TARGET cograsp-referee)
+  add_test(NAME watch_browser
+           COMMAND ${COGRASP_NODE_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/test_watch.cjs
+                   ${COGRASP_SOURCE_DIR}/config/trials/box-NTS-DI.yaml ${out}/watch)
+  set_tests_properties(watch_browser PROPERTIES LABELS "browser;dds" TIMEOUT 300
+    ENVIRONMENT "${browser_env};COGRASP_WATCH=$<TARGET_FILE:cograsp-watch>;COGRASP_RUN_TRIAL=${COGRASP_SOURCE_DIR}/launch_scripts/run_trial.sh;COGRASP_BUILD=${CMAKE_BINARY_DIR}")
+endif()

@@ -69,10 +69,21 @@ function sideBar(view, scene, side) {
   }
 
   side.append(el('h2', { text: 'Legend' }));
-  const [lo, hi] = view.range;
-  side.append(el('div', {}, 'palm glyph: single-hand ' + (scene.quality_label || 'quality')));
-  side.append(el('div', { class: 'cg-ramp' }));
-  side.append(el('div', { class: 'cg-small', text: `${fmt(lo, 3)} … ${fmt(hi, 3)}; grey: not force closure; stick: approach (palm z) in the agent colour` }));
+  const select = el('select', { id: 'cg-color-key' });
+  for (const [key, label] of [['rho', `single-hand ${scene.quality_label || 'quality'}`],
+    ['signed', 'single-hand signed quality (rho − d_Q+)'], ['epsilon', 'single-hand epsilon']]) {
+    const option = el('option', { value: key, text: label });
+    if (key === view.colorKey) option.selected = true;
+    select.append(option);
+  }
+  const rangeText = el('div', { class: 'cg-small' });
+  const showRange = () => {
+    const [lo, hi] = view.range;
+    rangeText.textContent = `${fmt(lo, 3)} … ${fmt(hi, 3)}; grey: no value (rho: not force closure); stick: approach (palm z) in the agent colour`;
+  };
+  select.addEventListener('change', () => { view.colorGlyphs(select.value); showRange(); });
+  side.append(el('div', {}, 'palm glyph colour: ', select), el('div', { class: 'cg-ramp' }), rangeText);
+  showRange();
   side.append(el('div', {}, swatch(agentColor(0)), 'executed hand (agent colour), red dots: contacts, cones: friction'));
   side.append(el('div', {}, swatch(agentColor(1), 0.4), 'wireframe: an earlier hand as the later agent observed it (noisy pose)'));
   side.append(el('div', {}, swatch(GO_COLOR, 0.5), 'GO hands'));

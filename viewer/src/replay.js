@@ -197,11 +197,22 @@ class ReplayView {
     return g;
   }
 
-  qualityRange() {
+  // The glyphs' colour key: 'rho' (single-hand quality, grey unless force
+  // closure), 'signed' (rho - d_Q+, defined for every grasp) or 'epsilon'. The
+  // default is rho unless it is the same for every hypothesis (a single hand
+  // rarely resists a task alone), then signed.
+  defaultKey() {
+    const values = new Set();
+    for (const a of this.agents) for (const h of a.hypotheses) if (h.status === 'ok') values.add(h.rho);
+    return values.size > 1 ? 'rho' : 'signed';
+  }
+
+  qualityRange(key) {
     let lo = Infinity, hi = -Infinity;
     for (const a of this.agents) {
       for (const h of a.hypotheses) {
-        if (h.status === 'ok' && h.rho !== null) { lo = Math.min(lo, h.rho); hi = Math.max(hi, h.rho); }
+        const v = this.glyphValue(h, key);
+        if (v !== null) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
       }
     }
     if (!isFinite(lo)) { lo = 0; hi = 1; }
@@ -209,15 +220,31 @@ class ReplayView {
     return [lo, hi];
   }
 
+  glyphValue(h, key) {
+    if (key === 'rho') return h.status === 'ok' ? h.rho : null;
+    return h[key] === undefined ? null : h[key];
+  }
+
+  colorGlyphs(key) {
+    this.colorKey = key;
+    this.range = this.qualityRange(key);
+    const [lo, hi] = this.range;
+    for (const { plate, h } of this.plates) {
+      const v = this.glyphValue(h, key);
+      plate.material.color.setHex(v === null ? 0x9a9a9a : qualityColor((v - lo) / (hi - lo)));
+    }
+    this.render();
+  }
+
   addAgents() {
-    const [lo, hi] = this.qualityRange();
-    this.range = [lo, hi];
+    this.plates = [];
     this.agents.forEach((a, k) => {
       const color = agentColor(k);
       const glyphs = this.group(`hypotheses:${k}`);
       for (const h of a.hypotheses) {
-        const fill = h.status === 'ok' && h.rho !== null ? qualityColor((h.rho - lo) / (hi - lo)) : 0x9a9a9a;
-        glyphs.add(this.glyph(h.X_OP, fill, color));
+        const g = this.glyph(h.X_OP, 0x9a9a9a, color);
+        this.plates.push({ plate: g.children[0], h });
+        glyphs.add(g);
         this.glyphCount += 1;
       }
       if (a.choice >= 0 && a.hypotheses[a.choice]) {
@@ -230,6 +257,7 @@ class ReplayView {
         if (o.X_OL) ghosts.add(this.handAt(this.agents[o.of].hand, o.X_OL, agentColor(k), 'ghost'));
       }
     });
+    this.colorGlyphs(this.defaultKey());
   }
 
   addGo() {

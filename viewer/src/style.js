@@ -20,6 +20,8 @@ table.cg-table td:first-child, table.cg-table th:first-child { text-align: left;
 #cg-tooltip { position: fixed; pointer-events: none; background: #222d; color: #fff; padding: 3px 6px;
   border-radius: 3px; font-size: 12px; display: none; z-index: 10; white-space: pre; }
 button { font: inherit; padding: 3px 10px; }
+select { max-width: 100%; font: inherit; }
+#cg-bottom table { display: block; overflow-x: auto; max-width: 100%; }
 .cg-ramp { height: 10px; width: 180px; border: 1px solid #0003;
   background: linear-gradient(to right, #440154, #3b528b, #21918c, #5ec962, #fde725); }
 .cg-small { color: #666; font-size: 11px; }
