@@ -10,6 +10,7 @@ namespace cograsp {
 
 inline constexpr const char kWatchPage[] = R"cograsp_page(<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>cograsp-watch</title>
+<link rel="icon" href="data:,">
 <style>
 body { font: 13px/1.4 system-ui, sans-serif; margin: 14px; color: #222; }
 table { border-collapse: collapse; margin: 4px 0 10px; }

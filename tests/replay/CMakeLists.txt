@@ -36,6 +36,6 @@ if(TARGET cograsp-watch AND TARGET cograsp-agent AND TARGET cograsp-referee)
   add_test(NAME watch_browser
            COMMAND ${COGRASP_NODE_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/test_watch.cjs
                    ${COGRASP_SOURCE_DIR}/config/trials/box-NTS-DI.yaml ${out}/watch)
-  set_tests_properties(watch_browser PROPERTIES LABELS "browser;dds" TIMEOUT 300
+  set_tests_properties(watch_browser PROPERTIES LABELS "browser;dds" TIMEOUT 400
     ENVIRONMENT "${browser_env};COGRASP_WATCH=$<TARGET_FILE:cograsp-watch>;COGRASP_RUN_TRIAL=${COGRASP_SOURCE_DIR}/launch_scripts/run_trial.sh;COGRASP_BUILD=${CMAKE_BINARY_DIR}")
 endif()

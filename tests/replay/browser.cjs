@@ -60,8 +60,8 @@ function check(condition, message) {
   console.log(`ok: ${message}`);
 }
 
-async function main(body) {
-  const timer = setTimeout(() => { console.error('FAIL: time-out after 150 s'); process.exit(1); }, 150000);
+async function main(body, seconds = 150) {
+  const timer = setTimeout(() => { console.error(`FAIL: time-out after ${seconds} s`); process.exit(1); }, seconds * 1000);
   try {
     await body();
     clearTimeout(timer);

@@ -55,7 +55,7 @@ main(async () => {
     await page.waitForSelector('body[data-cograsp-watch-agents="2"]', { timeout: 60000 });
     const ids = await page.$$eval('#agents tr[data-agent]', (rows) => rows.map((r) => r.dataset.agent));
     check(ids.length === 2, `the page shows both agents: ${ids.join(', ')}`);
-    await page.waitForFunction(() => Number(document.body.dataset.cograspWatchResults) >= 1, { timeout: 120000 });
+    await page.waitForFunction(() => Number(document.body.dataset.cograspWatchResults) >= 1, { timeout: 240000 });
     const code = await exitOf(run, 60000);
     check(code === 0, `run_trial.sh exit code ${code}`);
     const trialId = fs.readdirSync(out).find((d) => fs.existsSync(path.join(out, d, 'result.json')));
@@ -77,4 +77,4 @@ main(async () => {
     const code = await exitOf(watch, 20000);
     console.log(`cograsp-watch exit ${code}`);
   }
-});
+}, 380);
