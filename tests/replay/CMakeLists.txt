@@ -2,6 +2,9 @@
 # replay of a shipped trial (and of a test-only three-agent, mixed-hand trial),
 # then Debian's chromium, headless and offline, driven by puppeteer-core from the
 # build's npm tree (common/replay runs `npm ci` there), checks it.
+cograsp_gtest(test_replay_json SOURCES test_replay_json.cc
+              LIBS cograsp_replay cograsp_test_support)
+
 find_program(COGRASP_CHROMIUM NAMES chromium chromium-browser)
 if(NOT TARGET cograsp_viewer_modules OR NOT COGRASP_CHROMIUM)
   message(STATUS "browser tests skipped: npm/node or chromium not found")

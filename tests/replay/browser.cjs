@@ -21,7 +21,7 @@ async function launch() {
     executablePath,
     headless: true,
     timeout: 60000,
-    protocolTimeout: 60000,
+    protocolTimeout: 400000,  // a waitForFunction is one protocol call: as long as the longest wait
     userDataDir: profile,
     args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
       '--disable-background-networking', '--disable-component-update', '--disable-sync',
@@ -67,7 +67,7 @@ async function main(body, seconds = 150) {
     clearTimeout(timer);
     console.log('PASS');
   } catch (e) {
-    console.error(`FAIL: ${e.stack || e}`);
+    console.error(`FAIL: ${e.stack || e}${e.cause ? `\ncaused by: ${e.cause.stack || e.cause}` : ''}`);
     process.exit(1);
   }
 }
