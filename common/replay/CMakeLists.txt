@@ -54,5 +54,5 @@ target_link_libraries(cograsp_replay PUBLIC cograsp_planning nlohmann_json::nloh
 cograsp_warnings(cograsp_replay)
 
 add_executable(cograsp-index tools/cograsp_index.cc)
-target_link_libraries(cograsp-index PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(cograsp-index PRIVATE cograsp_replay)
 cograsp_warnings(cograsp-index)

@@ -25,6 +25,8 @@ std::string EscapeForScript(const std::string& text) {
   return out;
 }
 
+}  // namespace
+
 std::string EscapeHtml(const std::string& text) {
   std::string out;
   for (char c : text) {
@@ -38,8 +40,6 @@ std::string EscapeHtml(const std::string& text) {
   }
   return out;
 }
-
-}  // namespace
 
 bool ReplayViewerAvailable() { return replay_bundle::kScriptAvailable; }
 

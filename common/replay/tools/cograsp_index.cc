@@ -12,23 +12,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cograsp/replay/replay.h"
+
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string Number(const nlohmann::json& j, const char* key) {
   if (!j.contains(key) || !j[key].is_number()) return "";
@@ -81,34 +69,34 @@ int main(int argc, char** argv) {
     const bool has_page = fs::exists(out / page);
     ++trials;
     pages += has_page ? 1 : 0;
-    rows << "<tr><td>" << Escape(trial) << "</td><td>" << Escape(r.value("status", std::string()))
-         << (r.contains("reason") ? " (" + Escape(r.value("reason", std::string())) + ")" : "")
-         << "</td><td>" << Escape(r.value("method", std::string())) << "</td><td>"
-         << Escape(r.value("metric", std::string())) << "</td><td>"
-         << Escape(r.value("object", std::string())) << "</td><td>" << Number(r, "go_quality")
+    rows << "<tr><td>" << cograsp::EscapeHtml(trial) << "</td><td>" << cograsp::EscapeHtml(r.value("status", std::string()))
+         << (r.contains("reason") ? " (" + cograsp::EscapeHtml(r.value("reason", std::string())) + ")" : "")
+         << "</td><td>" << cograsp::EscapeHtml(r.value("method", std::string())) << "</td><td>"
+         << cograsp::EscapeHtml(r.value("metric", std::string())) << "</td><td>"
+         << cograsp::EscapeHtml(r.value("object", std::string())) << "</td><td>" << Number(r, "go_quality")
          << "</td><td>" << Number(r, "achieved_quality") << "</td><td>"
          << Number(r, "percent_from_go") << "</td><td>"
-         << (has_page ? "<a href=\"" + Escape(page) + "\">replay</a>" : "–") << "</td></tr>\n";
+         << (has_page ? "<a href=\"" + cograsp::EscapeHtml(page) + "\">replay</a>" : "–") << "</td></tr>\n";
   }
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>cograsp results: "
-       << Escape(out.filename().string()) << "</title>\n<style>body{font:14px system-ui,sans-serif;"
+       << cograsp::EscapeHtml(out.filename().string()) << "</title>\n<style>body{font:14px system-ui,sans-serif;"
        << "margin:16px}table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 8px}"
        << "th{background:#eee}img{max-width:480px;margin:4px;border:1px solid #ddd}</style></head>"
-       << "<body>\n<h1>cograsp results: " << Escape(out.filename().string()) << "</h1>\n";
+       << "<body>\n<h1>cograsp results: " << cograsp::EscapeHtml(out.filename().string()) << "</h1>\n";
   if (fs::exists(out / "report.md")) html << "<p><a href=\"report.md\">report.md</a> (tables)</p>\n";
   const std::vector<std::string> figures = Listed(out, "figures", ".png");
   if (!figures.empty()) {
     html << "<h2>Figures</h2>\n";
     for (const std::string& f : figures) {
-      html << "<a href=\"" << Escape(f) << "\"><img src=\"" << Escape(f) << "\" alt=\"" << Escape(f)
+      html << "<a href=\"" << cograsp::EscapeHtml(f) << "\"><img src=\"" << cograsp::EscapeHtml(f) << "\" alt=\"" << cograsp::EscapeHtml(f)
            << "\"></a>\n";
     }
   }
   const std::vector<std::string> scenes = Listed(out, "scenes", ".glb");
   if (!scenes.empty()) {
     html << "<h2>Scenes (.glb)</h2>\n<ul>\n";
-    for (const std::string& s : scenes) html << "<li><a href=\"" << Escape(s) << "\">" << Escape(s) << "</a></li>\n";
+    for (const std::string& s : scenes) html << "<li><a href=\"" << cograsp::EscapeHtml(s) << "\">" << cograsp::EscapeHtml(s) << "</a></li>\n";
     html << "</ul>\n";
   }
   html << "<h2>Trials (" << trials << ", " << pages << " with a replay page)</h2>\n<table>\n"

@@ -68,6 +68,9 @@ ReplayInput ReplayInputFromTrial(const InProcessTrial& trial, const TrialRecord&
 void WriteTrialReplay(InProcessTrial& trial, const TrialRecord& record, const std::string& path,
                       const QualityMatrix* qt = nullptr);
 
+/// @p text with <, >, & and " as HTML entities (for element text and attribute values).
+std::string EscapeHtml(const std::string& text);
+
 /// Whether this build carries the viewer bundle (false when npm was missing).
 bool ReplayViewerAvailable();
 
