@@ -46,6 +46,16 @@ find_package(GTest REQUIRED)
 if(COGRASP_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
+# The Python module (python/) is for the system interpreter unless told otherwise:
+# a pyenv python3 on PATH has no Debian pybind11, numpy or pandas.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+option(COGRASP_BUILD_PYTHON "Build the Python module (python/)" ${pybind11_FOUND})
 
 # Source directory of the project, compiled into programs that look up
 # default config files (config/tasks.yaml) when run from the build tree.
@@ -59,6 +69,10 @@ if(COGRASP_BUILD_DDS)
       add_subdirectory(${dir})
     endif()
   endforeach()
+endif()
+
+if(COGRASP_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 enable_testing()

@@ -6,6 +6,7 @@ add_library(cograsp_quality
   src/epsilon.cc
   src/qdistance.cc
   src/support.cc
+  src/input.cc
   src/report.cc)
 target_include_directories(cograsp_quality
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -18,7 +19,6 @@ target_compile_definitions(cograsp_quality
 cograsp_warnings(cograsp_quality)
 
 # The command-line tool: contacts in (JSON), quality out (JSON).
-add_executable(cograsp-quality tools/cograsp_quality.cc tools/quality_input.cc)
-target_include_directories(cograsp-quality PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+add_executable(cograsp-quality tools/cograsp_quality.cc)
 target_link_libraries(cograsp-quality PRIVATE cograsp_quality nlohmann_json::nlohmann_json)
 cograsp_warnings(cograsp-quality)

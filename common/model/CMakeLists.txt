@@ -19,7 +19,13 @@ target_link_libraries(cograsp_model
   PRIVATE fcl assimp::assimp yaml-cpp ${urdfdom_LIBRARIES} Threads::Threads)
 cograsp_warnings(cograsp_model)
 
+# The tool's JSON output, shared with the Python module (python/).
+add_library(cograsp_grasp_report tools/grasp_report.cc)
+target_include_directories(cograsp_grasp_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+target_link_libraries(cograsp_grasp_report
+  PUBLIC cograsp_model cograsp_quality nlohmann_json::nlohmann_json)
+cograsp_warnings(cograsp_grasp_report)
+
 add_executable(cograsp-grasp tools/cograsp_grasp.cc)
-target_link_libraries(cograsp-grasp PRIVATE cograsp_model cograsp_quality CLI11::CLI11
-                      nlohmann_json::nlohmann_json)
+target_link_libraries(cograsp-grasp PRIVATE cograsp_grasp_report CLI11::CLI11)
 cograsp_warnings(cograsp-grasp)

@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cograsp/quality/input.h"
 #include "cograsp/quality/report.h"
-#include "quality_input.h"
 
 namespace {
 

@@ -15,52 +15,14 @@
 #include "cograsp/model/grasp.h"
 #include "cograsp/model/pose.h"
 #include "cograsp/model/scene_export.h"
-#include "cograsp/quality/report.h"
 #include "cograsp/quality/task.h"
+#include "grasp_report.h"
 
 namespace {
 
 int Fail(const std::string& message) {
   std::cerr << "cograsp-grasp: " << message << "\n";
   return 2;
-}
-
-// Adding 0.0 turns -0.0 into 0.0 for tidier output.
-nlohmann::json Vector(const Eigen::Vector3d& v) { return {v.x() + 0.0, v.y() + 0.0, v.z() + 0.0}; }
-
-// The quality block: EvaluateGrasp when there are contacts; with none, the grasp is
-// not force closure and the signed quality is undefined (null).
-nlohmann::json QualityJson(const cograsp::GraspResult& grasp, const cograsp::Object& object,
-                           const std::vector<cograsp::Task>& tasks) {
-  if (!grasp.contacts.empty()) {
-    const cograsp::WrenchMatrix W = cograsp::PrimitiveWrenches(grasp.Contacts(), object.frame());
-    return cograsp::ToJson(cograsp::EvaluateGrasp(W, tasks));
-  }
-  nlohmann::json json = {{"force_closure", false}, {"epsilon", 0.0}};
-  json["tasks"] = nlohmann::json::object();
-  for (const cograsp::Task& task : tasks) json["tasks"][task.name] = {{"rho", 0.0}, {"signed", nullptr}};
-  return json;
-}
-
-nlohmann::json GraspJson(const cograsp::GraspResult& grasp, const cograsp::Hand& hand,
-                         const cograsp::Object& object, const std::vector<cograsp::Task>& tasks) {
-  nlohmann::json json;
-  json["status"] = cograsp::ToString(grasp.status);
-  json["joints"] = nlohmann::json::object();
-  for (size_t j = 0; j < hand.joints().size(); ++j) {
-    json["joints"][hand.joints()[j].name] = grasp.state.joints[j];
-  }
-  const Eigen::Vector4d q = cograsp::QuaternionWxyz(grasp.state.X_OP);
-  json["palm_pose"] = {{"position", Vector(grasp.state.X_OP.translation())},
-                       {"orientation", {q[0], q[1], q[2], q[3]}}};
-  json["contacts"] = nlohmann::json::array();
-  for (const cograsp::HandContact& c : grasp.contacts) {
-    json["contacts"].push_back({{"link", c.link},
-                                {"position", Vector(c.contact.position)},
-                                {"normal", Vector(c.contact.normal)}});
-  }
-  json["quality"] = QualityJson(grasp, object, tasks);
-  return json;
 }
 
 }  // namespace
@@ -112,7 +74,7 @@ int main(int argc, char** argv) {
     if (!export_path.empty()) {
       cograsp::ExportSceneGlb(export_path, object, {cograsp::SceneHand{&hand, grasp.state, {0.2, 0.4, 0.9, 1.0}, ""}});
     }
-    std::cout << GraspJson(grasp, hand, object, tasks).dump(2) << "\n";
+    std::cout << cograsp::GraspJson(grasp, hand, object, tasks).dump(2) << "\n";
   } catch (const std::out_of_range& e) {
     return Fail(e.what());
   } catch (const std::exception& e) {

@@ -1,5 +1,6 @@
 #pragma once
-/// @file Parsing of the cograsp-quality JSON input (the schema of issue 2).
+/// @file Parsing of the cograsp-quality JSON input (the schema of issue 2), shared by the
+/// tool and the Python module's evaluate().
 
 #include <functional>
 #include <string>

@@ -1,4 +1,4 @@
-#include "quality_input.h"
+#include "cograsp/quality/input.h"
 
 #include <cmath>
 #include <stdexcept>

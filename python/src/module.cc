@@ -1,0 +1,403 @@
+/// @file cograsp._core: the bindings behind `import cograsp` (see python/README.md).
+/// Each call converts its Python arguments with the GIL held, then releases the GIL for
+/// the C++ work (parsing, wrenches, hulls, LPs, grasp simulation, trials).
+
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "convert.h"
+#include "cograsp/model/grasp.h"
+#include "cograsp/model/hand.h"
+#include "cograsp/model/object.h"
+#include "cograsp/model/pose.h"
+#include "cograsp/quality/contact.h"
+#include "cograsp/quality/input.h"
+#include "cograsp/quality/quality.h"
+#include "cograsp/quality/report.h"
+#include "cograsp/quality/task.h"
+#include "grasp_report.h"
+#include "trial_runner.h"
+
+namespace py = pybind11;
+
+namespace cograsp {
+
+namespace {
+
+// Task libraries by path, reloaded when the file's modification time changes, so that
+// evaluate() does not parse config/tasks.yaml on every call.
+class TaskLibraryCache {
+ public:
+  std::shared_ptr<const TaskLibrary> Get(const std::string& path) {
+    std::error_code error;
+    const auto stamp = std::filesystem::last_write_time(path, error);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const auto it = entries_.find(path);
+      if (!error && it != entries_.end() && it->second.first == stamp) return it->second.second;
+    }
+    auto library = std::make_shared<const TaskLibrary>(LoadTaskLibrary(path));  // may throw
+    if (!error) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      entries_[path] = {stamp, library};
+    }
+    return library;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, std::pair<std::filesystem::file_time_type,
+                                  std::shared_ptr<const TaskLibrary>>> entries_;
+};
+
+TaskLibraryCache& TaskLibraries() {
+  static TaskLibraryCache cache;
+  return cache;
+}
+
+std::string TasksPath(const std::optional<std::string>& tasks_file) {
+  return tasks_file ? *tasks_file : DefaultTaskLibraryPath();
+}
+
+// The library's tasks file errors ("FILE: field: problem") are bad input too.
+std::shared_ptr<const TaskLibrary> LoadTasks(const std::string& path) {
+  try {
+    return TaskLibraries().Get(path);
+  } catch (const std::exception& e) {
+    throw py::value_error(e.what());
+  }
+}
+
+// cograsp-quality's work on a parsed JSON input: the C++ call that evaluate() wraps.
+// Bad input raises ValueError with the tool's message (without "cograsp-quality: FILE: ").
+nlohmann::json EvaluateSpec(const nlohmann::json& spec, const std::string& tasks_path) {
+  QualityInput input;
+  try {
+    input = ParseQualityInput(spec, [&] { return *TaskLibraries().Get(tasks_path); });
+  } catch (const std::exception& e) {
+    throw py::value_error(e.what());
+  }
+  const WrenchMatrix wrenches = PrimitiveWrenches(input.contacts, input.frame);
+  return ToJson(EvaluateGrasp(wrenches, input.tasks));
+}
+
+py::object Evaluate(py::handle spec, const std::optional<std::string>& tasks_file) {
+  const nlohmann::json input = JsonFromPython(spec, "spec");
+  const std::string tasks_path = TasksPath(tasks_file);
+  nlohmann::json output;
+  {
+    py::gil_scoped_release release;
+    output = EvaluateSpec(input, tasks_path);
+  }
+  return PythonFromJson(output);
+}
+
+// Seconds taken by each of @p repeats EvaluateSpec calls on @p spec, converted once:
+// the C++ side of the overhead benchmark (python/bench_evaluate.py).
+std::vector<double> EvaluateSeconds(py::handle spec, int repeats,
+                                    const std::optional<std::string>& tasks_file) {
+  const nlohmann::json input = JsonFromPython(spec, "spec");
+  const std::string tasks_path = TasksPath(tasks_file);
+  std::vector<double> seconds;
+  py::gil_scoped_release release;
+  for (int r = 0; r < repeats; ++r) {
+    const auto start = std::chrono::steady_clock::now();
+    const nlohmann::json output = EvaluateSpec(input, tasks_path);
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+    seconds.push_back(elapsed.count());
+  }
+  return seconds;
+}
+
+bool IsNumber(py::handle value) {
+  return !py::isinstance<py::bool_>(value) &&
+         (py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value) ||
+          (py::hasattr(value, "dtype") && py::hasattr(value, "ndim") &&
+           value.attr("ndim").cast<int>() == 0));
+}
+
+int ConeEdgesArgument(py::handle value) {
+  const bool integer =
+      !py::isinstance<py::bool_>(value) &&
+      (py::isinstance<py::int_>(value) ||
+       (py::hasattr(value, "dtype") && py::hasattr(value, "ndim") &&
+        value.attr("ndim").cast<int>() == 0 &&
+        std::string("iu").find(value.attr("dtype").attr("kind").cast<std::string>()) !=
+            std::string::npos));
+  if (!integer) throw py::value_error("cone_edges: expected an integer");
+  const long long edges = value.attr("__int__")().cast<long long>();
+  if (edges < 1 || edges > 1000) throw py::value_error("cone_edges: must be between 1 and 1000");
+  return static_cast<int>(edges);
+}
+
+py::object PrimitiveWrenchesRows(py::handle positions, py::handle normals, py::handle friction,
+                                 py::handle cone_edges, py::handle center,
+                                 py::handle max_radius) {
+  const RowMatrix p = RowsArgument(positions, "positions", 3);
+  const RowMatrix n = RowsArgument(normals, "normals", 3);
+  const Eigen::Index count = p.rows();
+  if (count == 0) throw py::value_error("positions: no contacts");
+  if (n.rows() != count) {
+    throw py::value_error("normals: expected shape (" + std::to_string(count) +
+                          ", 3) like positions, got (" + std::to_string(n.rows()) + ", 3)");
+  }
+  Eigen::VectorXd mu(count);
+  if (IsNumber(friction)) {
+    mu.setConstant(NumberArgument(friction, "friction"));
+    if (mu(0) < 0.0) throw py::value_error("friction: must be >= 0");
+  } else {
+    mu = VectorArgument(friction, "friction", static_cast<int>(count));
+    for (Eigen::Index i = 0; i < count; ++i) {
+      if (mu(i) < 0.0) throw py::value_error("friction[" + std::to_string(i) + "]: must be >= 0");
+    }
+  }
+  const int edges = ConeEdgesArgument(cone_edges);
+  WrenchFrame frame;  // centre at the origin, R_max = 1 unless given
+  if (!center.is_none()) frame.center = VectorArgument(center, "center", 3);
+  if (!max_radius.is_none()) {
+    frame.max_radius = NumberArgument(max_radius, "max_radius");
+    if (frame.max_radius <= 0.0) throw py::value_error("max_radius: must be > 0");
+  }
+  std::vector<Contact> contacts(count);
+  for (Eigen::Index i = 0; i < count; ++i) {
+    const Eigen::Vector3d normal = n.row(i).transpose();
+    if (!(normal.norm() > 1e-12)) {
+      throw py::value_error("normals[" + std::to_string(i) + "]: zero vector");
+    }
+    contacts[i].position = p.row(i).transpose();
+    contacts[i].normal = normal.normalized();
+    contacts[i].friction = mu(i);
+    contacts[i].cone_edges = edges;
+  }
+  return WrenchRows(PrimitiveWrenches(contacts, frame));
+}
+
+WrenchMatrix WrenchArgument(py::handle W) {
+  return RowsArgument(W, "W", 6).transpose();
+}
+
+py::dict Epsilon(py::handle W) {
+  const WrenchMatrix wrenches = WrenchArgument(W);
+  QualityReport report;
+  {
+    py::gil_scoped_release release;
+    report = EvaluateGrasp(wrenches, {});
+  }
+  py::dict result;
+  result["force_closure"] = report.epsilon.force_closure;
+  result["epsilon"] = report.epsilon.epsilon;
+  return result;
+}
+
+// A task by name (from the tasks file) or {"wrenches": (k, 6), "background": delta}.
+Task TaskArgument(py::handle task, const std::optional<std::string>& tasks_file) {
+  if (py::isinstance<py::str>(task)) {
+    const std::string name = task.cast<std::string>();
+    const auto library = LoadTasks(TasksPath(tasks_file));
+    try {
+      return FindTask(*library, name);
+    } catch (const std::out_of_range&) {
+      throw py::value_error("task: unknown task '" + name + "'");
+    }
+  }
+  if (!py::isinstance<py::dict>(task)) {
+    throw py::value_error("task: expected a task name or {\"wrenches\": ..., \"background\": ...}");
+  }
+  const py::dict custom = task.cast<py::dict>();
+  for (const char* key : {"wrenches", "background"}) {
+    if (!custom.contains(key)) throw py::value_error(std::string("task.") + key + ": missing");
+  }
+  const double background = NumberArgument(custom["background"], "task.background");
+  if (background <= 0.0) throw py::value_error("task.background: must be > 0");
+  const WrenchMatrix wrenches = RowsArgument(custom["wrenches"], "task.wrenches", 6).transpose();
+  const std::string name =
+      custom.contains("name") ? py::str(custom["name"]).cast<std::string>() : "custom";
+  return MakeCustomTask(name, wrenches, background);
+}
+
+py::dict QDistance(py::handle W, py::handle task, const std::optional<std::string>& tasks_file) {
+  const WrenchMatrix wrenches = WrenchArgument(W);
+  const Task parsed = TaskArgument(task, tasks_file);
+  QualityReport report;
+  {
+    py::gil_scoped_release release;
+    report = EvaluateGrasp(wrenches, {parsed});
+  }
+  py::dict result;
+  result["rho"] = report.tasks[0].second.rho;
+  result["signed"] = report.tasks[0].second.signed_quality;
+  return result;
+}
+
+// Loaders: the file's "FILE: field: problem" errors become ValueError.
+template <typename T, typename Load>
+std::shared_ptr<T> LoadModel(const std::string& path, Load load) {
+  py::gil_scoped_release release;
+  try {
+    return std::make_shared<T>(load(path));
+  } catch (const std::exception& e) {
+    throw py::value_error(e.what());
+  }
+}
+
+// A palm pose: "x y z qw qx qy qz" or seven numbers, parsed as cograsp-grasp --pose does.
+Eigen::Isometry3d PoseArgument(py::handle pose) {
+  std::string text;
+  if (py::isinstance<py::str>(pose)) {
+    text = pose.cast<std::string>();
+  } else {
+    const Eigen::VectorXd numbers = VectorArgument(pose, "pose", 7);
+    std::ostringstream out;
+    out.precision(17);
+    for (int i = 0; i < 7; ++i) out << (i ? " " : "") << numbers(i);
+    text = out.str();
+  }
+  try {
+    return ParsePoseString(text);
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(std::string("pose: ") + e.what());
+  }
+}
+
+py::object Grasp(const std::shared_ptr<const Object>& object, const std::shared_ptr<const Hand>& hand,
+                 py::handle pose, bool approach, const std::string& preshape,
+                 const std::optional<std::string>& task,
+                 const std::optional<std::string>& tasks_file) {
+  if (!object) throw py::value_error("obj: expected an object from load_object()");
+  if (!hand) throw py::value_error("hand: expected a hand from load_hand()");
+  const Eigen::Isometry3d X_OP = PoseArgument(pose);
+  const std::string tasks_path = TasksPath(tasks_file);
+  nlohmann::json json;
+  {
+    py::gil_scoped_release release;
+    std::vector<Task> tasks;
+    try {
+      hand->PreshapeDofs(preshape);  // throws for an unknown preshape
+      const auto library = TaskLibraries().Get(tasks_path);
+      if (task) {
+        tasks.push_back(FindTask(*library, *task));
+      } else {
+        tasks = *library;
+      }
+    } catch (const std::exception& e) {
+      throw py::value_error(e.what());
+    }
+    GraspOptions options;
+    options.preshape = preshape;
+    const GraspResult grasp = approach ? ApproachAndGrasp(*hand, *object, X_OP, options)
+                                       : AutoGrasp(*hand, *object, X_OP, options);
+    json = GraspJson(grasp, *hand, *object, tasks);
+  }
+  return PythonFromJson(json);
+}
+
+py::object Plan(const std::string& trial_path, const std::optional<int>& threads) {
+  const int count = threads.value_or(0);
+  if (count < 0) throw py::value_error("threads: must be >= 0");
+  nlohmann::json json;
+  {
+    py::gil_scoped_release release;
+    TrialRecord record;
+    try {
+      record = RunTrialFile(trial_path, count);
+    } catch (const std::invalid_argument& e) {
+      throw py::value_error(e.what());
+    }
+    json = ToJson(record);
+  }
+  return PythonFromJson(json);
+}
+
+py::object Vector3(const Eigen::Vector3d& v) { return py::make_tuple(v.x(), v.y(), v.z()); }
+
+}  // namespace
+
+}  // namespace cograsp
+
+PYBIND11_MODULE(_core, m) {
+  using namespace cograsp;
+  m.doc() = "cograsp bindings; use the `cograsp` package (python/README.md).";
+
+  py::class_<Object, std::shared_ptr<Object>>(m, "Object",
+                                              "An object loaded by load_object (immutable).")
+      .def_property_readonly("name", &Object::name)
+      .def_property_readonly("center", [](const Object& o) { return Vector3(o.frame().center); },
+                             "volume centroid c, object frame (m)")
+      .def_property_readonly("max_radius", [](const Object& o) { return o.frame().max_radius; },
+                             "R_max (m)")
+      .def_property_readonly("friction", &Object::friction,
+                             "friction coefficient overriding the hand's, or None")
+      .def("__repr__", [](const Object& o) { return "<cograsp.Object '" + o.name() + "'>"; });
+
+  py::class_<Hand, std::shared_ptr<Hand>>(m, "Hand", "A hand loaded by load_hand (immutable).")
+      .def_property_readonly("name", &Hand::name)
+      .def_property_readonly("friction", &Hand::friction, "Coulomb friction of the fingers")
+      .def_property_readonly("joints",
+                             [](const Hand& h) {
+                               std::vector<std::string> names;
+                               for (const HandJoint& joint : h.joints()) names.push_back(joint.name);
+                               return names;
+                             })
+      .def_property_readonly("preshapes",
+                             [](const Hand& h) {
+                               std::vector<std::string> names;
+                               for (const auto& entry : h.preshapes()) names.push_back(entry.first);
+                               return names;
+                             })
+      .def("__repr__", [](const Hand& h) { return "<cograsp.Hand '" + h.name() + "'>"; });
+
+  m.def("evaluate", &Evaluate, py::arg("spec"), py::kw_only(), py::arg("tasks_file") = py::none(),
+        "cograsp-quality on a dict of its input schema; returns its output as a dict.");
+  m.def("_evaluate_seconds", &EvaluateSeconds, py::arg("spec"), py::arg("repeats"),
+        py::kw_only(), py::arg("tasks_file") = py::none(),
+        "Seconds of each of `repeats` C++ evaluations of `spec` (benchmark helper).");
+  m.def(
+      "primitive_wrenches",
+      [](py::handle positions, py::handle normals, py::handle friction, py::handle cone_edges,
+         py::handle center, py::handle max_radius) {
+        return PrimitiveWrenchesRows(positions, normals, friction, cone_edges, center,
+                                     max_radius);
+      },
+      py::arg("positions"), py::arg("normals"), py::arg("friction") = 0.5,
+      py::arg("cone_edges") = 8, py::arg("center") = py::none(),
+      py::arg("max_radius") = py::none(),
+      "(n*cone_edges, 6) primitive wrenches [f; tau/R_max] of n contacts (rows, contact order).");
+  m.def("epsilon", &Epsilon, py::arg("W"),
+        "{'force_closure', 'epsilon'} of the wrench set W, one wrench per row.");
+  m.def("q_distance", &QDistance, py::arg("W"), py::arg("task"), py::kw_only(),
+        py::arg("tasks_file") = py::none(),
+        "{'rho', 'signed'} of W for a task name or {'wrenches', 'background'}.");
+  m.def(
+      "load_object",
+      [](const std::string& path) { return LoadModel<Object>(path, LoadObject); },
+      py::arg("path"), "Loads an object YAML or a bare mesh file.");
+  m.def(
+      "load_hand",
+      [](const std::string& path) { return LoadModel<Hand>(path, LoadHand); },
+      py::arg("path"), "Loads a hand YAML.");
+  m.def(
+      "grasp",
+      [](const std::shared_ptr<Object>& obj, const std::shared_ptr<Hand>& hand, py::handle pose,
+         bool approach, const std::string& preshape, const std::optional<std::string>& task,
+         const std::optional<std::string>& tasks_file) {
+        return Grasp(obj, hand, pose, approach, preshape, task, tasks_file);
+      },
+      py::arg("obj"), py::arg("hand"), py::arg("pose"), py::arg("approach") = false,
+      py::arg("preshape") = "open", py::kw_only(), py::arg("task") = py::none(),
+      py::arg("tasks_file") = py::none(),
+      "cograsp-grasp: closes `hand` on `obj` at palm pose 'x y z qw qx qy qz' (or 7 numbers).");
+  m.def("plan", &Plan, py::arg("trial_yaml_path"), py::arg("threads") = py::none(),
+        "cograsp-plan's result.json record of the trial, run in this process.");
+}

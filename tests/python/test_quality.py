@@ -1,0 +1,236 @@
+"""evaluate, primitive_wrenches, epsilon and q_distance against cograsp-quality."""
+
+import copy
+import json
+import math
+import threading
+
+import numpy as np
+import pytest
+
+import cograsp
+from conftest import ROOT, tool_error, tool_json
+
+BOX_GRASP = ROOT / "config" / "examples" / "quality_box_grasp.json"
+
+
+def wrenches_of(spec):
+    positions = [c["position"] for c in spec["contacts"]]
+    normals = [c["normal"] for c in spec["contacts"]]
+    return cograsp.primitive_wrenches(positions, normals, friction=spec["friction"],
+                                      cone_edges=spec["cone_edges"], center=spec["center"],
+                                      max_radius=spec["max_radius"])
+
+
+def test_evaluate_matches_the_tool(box_grasp_spec):
+    expected = tool_json("cograsp-quality", BOX_GRASP)
+    assert cograsp.evaluate(box_grasp_spec) == expected
+    assert expected["force_closure"] is True
+    assert set(expected["tasks"]) == {"T1", "T2", "T3", "T4", "T5", "T6"}
+
+
+def test_evaluate_accepts_numpy_arrays(box_grasp_spec):
+    spec = copy.deepcopy(box_grasp_spec)
+    spec["center"] = np.array(spec["center"])
+    spec["cone_edges"] = np.int64(8)
+    for contact in spec["contacts"]:
+        contact["position"] = np.array(contact["position"])
+        contact["normal"] = np.array(contact["normal"], dtype=np.int32)
+    assert cograsp.evaluate(spec) == cograsp.evaluate(box_grasp_spec)
+
+
+@pytest.mark.parametrize("tasks", [
+    ["T3", "T1"],
+    {"lift": {"background": 0.2, "wrenches": [[0, 1, 0, 0, 0, 0.5], [0, 1, 0, 0, 0, -0.5]]}},
+])
+def test_evaluate_tasks_match_the_tool(box_grasp_spec, tasks):
+    spec = dict(box_grasp_spec, tasks=tasks)
+    assert cograsp.evaluate(spec) == tool_json("cograsp-quality", "-", stdin=json.dumps(spec))
+
+
+def bad(spec, **changes):
+    spec = copy.deepcopy(spec)
+    for key, value in changes.items():
+        if value is None:
+            del spec[key]
+        else:
+            spec[key] = value
+    return spec
+
+
+# One case per kind of bad input; the message must be the tool's.
+BAD_SPECS = {
+    "missing friction": lambda s: bad(s, friction=None),
+    "negative friction": lambda s: bad(s, friction=-0.1),
+    "cone edges zero": lambda s: bad(s, cone_edges=0),
+    "cone edges not an integer": lambda s: bad(s, cone_edges=8.5),
+    "max radius zero": lambda s: bad(s, max_radius=0),
+    "no contacts": lambda s: bad(s, contacts=[]),
+    "zero normal": lambda s: bad(s, contacts=[{"position": [0, 0, 0], "normal": [0, 0, 0]}]),
+    "short position": lambda s: bad(s, contacts=[{"position": [0, 0], "normal": [0, 0, 1]}]),
+    "unknown task": lambda s: bad(s, tasks=["T9"]),
+    "empty task list": lambda s: bad(s, tasks=[]),
+    "bad custom task": lambda s: bad(s, tasks={"x": {"background": -1, "wrenches": []}}),
+    "not an object": lambda s: [1, 2, 3],
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD_SPECS))
+def test_bad_spec_raises_the_tools_message(box_grasp_spec, case):
+    spec = BAD_SPECS[case](box_grasp_spec)
+    message = tool_error("cograsp-quality", "-", stdin=json.dumps(spec))
+    assert message.startswith("<stdin>: ")
+    with pytest.raises(ValueError) as raised:
+        cograsp.evaluate(spec)
+    assert str(raised.value) == message[len("<stdin>: "):]
+
+
+def test_bad_tasks_file_raises_the_tools_message(box_grasp_spec, tmp_path):
+    tasks = tmp_path / "tasks.yaml"
+    tasks.write_text("tasks:\n  - {name: T1, force: [0, 1, 0, 0, 0, 0], torque_axes: [q]}\n")
+    message = tool_error("cograsp-quality", "--tasks", tasks, BOX_GRASP)
+    with pytest.raises(ValueError) as raised:
+        cograsp.evaluate(box_grasp_spec, tasks_file=str(tasks))
+    assert str(raised.value) == message
+
+
+def test_evaluate_from_several_threads(box_grasp_spec):
+    expected = cograsp.evaluate(box_grasp_spec)
+    results = []
+    errors = []
+
+    def work():
+        try:
+            for _ in range(10):
+                results.append(cograsp.evaluate(box_grasp_spec))
+        except Exception as error:  # noqa: BLE001  (reported below)
+            errors.append(error)
+
+    threads = [threading.Thread(target=work) for _ in range(8)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    assert errors == []
+    assert len(results) == 80
+    assert all(result == expected for result in results)
+
+
+def test_epsilon_and_q_distance_match_the_tool(box_grasp_spec):
+    expected = tool_json("cograsp-quality", BOX_GRASP)
+    W = wrenches_of(box_grasp_spec)
+    assert W.shape == (6 * 8, 6) and W.dtype == np.float64
+    assert cograsp.epsilon(W) == {"force_closure": True, "epsilon": expected["epsilon"]}
+    for name in expected["tasks"]:
+        # The tool on this task alone: the LPs of several tasks share a warm-started
+        # sequence, so rho can differ in the last bits with the set of tasks asked for.
+        alone = tool_json("cograsp-quality", "-", stdin=json.dumps(dict(box_grasp_spec,
+                                                                        tasks=[name])))
+        quality = alone["tasks"][name]
+        assert cograsp.q_distance(W, name) == {"rho": quality["rho"], "signed": quality["signed"]}
+        assert quality["rho"] == pytest.approx(expected["tasks"][name]["rho"], rel=1e-12)
+    assert cograsp.epsilon(W.tolist()) == cograsp.epsilon(W)  # lists too
+
+
+def test_q_distance_custom_task_matches_the_tool(box_grasp_spec):
+    lift = {"background": 0.2, "wrenches": [[0, 1, 0, 0, 0, 0.5], [0, 1, 0, 0, 0, -0.5]]}
+    expected = tool_json("cograsp-quality", "-",
+                         stdin=json.dumps(dict(box_grasp_spec, tasks={"lift": lift})))
+    quality = cograsp.q_distance(wrenches_of(box_grasp_spec),
+                                 {"background": 0.2, "wrenches": np.array(lift["wrenches"])})
+    assert quality == {"rho": expected["tasks"]["lift"]["rho"],
+                       "signed": expected["tasks"]["lift"]["signed"]}
+
+
+def test_primitive_wrenches_follow_design_4_1():
+    # An independent model of DESIGN 4.1 in numpy, on a contact with an oblique normal.
+    p, n, c, mu, m, r = np.array([0.1, -0.2, 0.3]), np.array([1.0, 2.0, -2.0]), \
+        np.array([0.0, 0.05, 0.1]), 0.3, 5, 0.25
+    n = n / np.linalg.norm(n)
+    a = np.array([1.0, 0, 0]) if abs(n[0]) < 0.9 else np.array([0, 1.0, 0])
+    t1 = a - a.dot(n) * n
+    t1 /= np.linalg.norm(t1)
+    t2 = np.cross(n, t1)
+    expected = []
+    for k in range(m):
+        f = n + mu * (math.cos(2 * math.pi * k / m) * t1 + math.sin(2 * math.pi * k / m) * t2)
+        expected.append(np.concatenate([f, np.cross(p - c, f) / r]))
+    W = cograsp.primitive_wrenches([p], [n * 3.0], friction=mu, cone_edges=m, center=c,
+                                   max_radius=r)
+    np.testing.assert_allclose(W, np.array(expected), rtol=0, atol=1e-14)
+
+
+def test_primitive_wrenches_defaults_and_per_contact_friction():
+    W = cograsp.primitive_wrenches([[0, 0, 1]], [[0, 0, -1]])
+    assert W.shape == (8, 6)
+    np.testing.assert_allclose(np.linalg.norm(W[:, :2], axis=1), 0.5)  # mu = 0.5
+    np.testing.assert_allclose(W[:, 3:], np.cross([0, 0, 1], W[:, :3]))  # c = 0, R_max = 1
+    both = cograsp.primitive_wrenches(np.zeros((2, 3), dtype=np.int64), [[0, 0, 1]] * 2,
+                                      friction=np.array([0.0, 1.0]), cone_edges=4)
+    np.testing.assert_allclose(both[:4, :3], [[0, 0, 1]] * 4)
+    np.testing.assert_allclose(np.linalg.norm(both[4:, :2], axis=1), 1.0)
+
+
+def test_too_few_wrenches_are_not_force_closure():
+    assert cograsp.epsilon(np.zeros((0, 6))) == {"force_closure": False, "epsilon": 0.0}
+    assert cograsp.q_distance(np.eye(6), "T3")["rho"] == 0.0
+
+
+W_OK = np.eye(6)
+P_OK = [[0.0, 0.0, 0.0]]
+N_OK = [[0.0, 0.0, 1.0]]
+
+# (call, message) per dtype or shape error: ValueError naming the argument.
+ARRAY_ERRORS = [
+    (lambda: cograsp.epsilon(W_OK.astype(complex)),
+     "W: expected real numbers, got dtype complex128"),
+    (lambda: cograsp.epsilon(W_OK.astype(bool)), "W: expected real numbers, got dtype bool"),
+    (lambda: cograsp.epsilon([["a"] * 6]), "W: expected real numbers, got dtype <U1"),
+    (lambda: cograsp.epsilon(np.ones((4, 3))), "W: expected shape (n, 6), got (4, 3)"),
+    (lambda: cograsp.epsilon(np.ones(6)), "W: expected shape (n, 6), got (6,)"),
+    (lambda: cograsp.epsilon([[1, 2], [3]]), "W: expected an array of numbers"),
+    (lambda: cograsp.epsilon(np.full((2, 6), np.nan)), "W[0, 0]: not a finite number"),
+    (lambda: cograsp.q_distance(np.ones((7, 5)), "T3"), "W: expected shape (n, 6), got (7, 5)"),
+    (lambda: cograsp.q_distance(W_OK, "T9"), "task: unknown task 'T9'"),
+    (lambda: cograsp.q_distance(W_OK, {"background": 0.2, "wrenches": np.ones((2, 3))}),
+     "task.wrenches: expected shape (n, 6), got (2, 3)"),
+    (lambda: cograsp.q_distance(W_OK, {"background": 0, "wrenches": []}),
+     "task.background: must be > 0"),
+    (lambda: cograsp.q_distance(W_OK, 3), "task: expected a task name or "
+     "{\"wrenches\": ..., \"background\": ...}"),
+    (lambda: cograsp.primitive_wrenches(np.ones((1, 3), dtype=object), N_OK),
+     "positions: expected real numbers, got dtype object"),
+    (lambda: cograsp.primitive_wrenches([[0, 0, np.inf]], N_OK),
+     "positions[0, 2]: not a finite number"),
+    (lambda: cograsp.primitive_wrenches(np.zeros((0, 3)), np.zeros((0, 3))),
+     "positions: no contacts"),
+    (lambda: cograsp.primitive_wrenches(P_OK, [[0, 0, 1]] * 2),
+     "normals: expected shape (1, 3) like positions, got (2, 3)"),
+    (lambda: cograsp.primitive_wrenches(P_OK, [[0, 0, 0]]), "normals[0]: zero vector"),
+    (lambda: cograsp.primitive_wrenches(P_OK, N_OK, friction=-1), "friction: must be >= 0"),
+    (lambda: cograsp.primitive_wrenches(P_OK, N_OK, friction="x"),
+     "friction: expected real numbers, got dtype <U1"),
+    (lambda: cograsp.primitive_wrenches(P_OK, N_OK, friction=[0.1, 0.2]),
+     "friction: expected shape (1,), got (2,)"),
+    (lambda: cograsp.primitive_wrenches(P_OK, N_OK, cone_edges=2.0),
+     "cone_edges: expected an integer"),
+    (lambda: cograsp.primitive_wrenches(P_OK, N_OK, cone_edges=True),
+     "cone_edges: expected an integer"),
+    (lambda: cograsp.primitive_wrenches(P_OK, N_OK, cone_edges=0),
+     "cone_edges: must be between 1 and 1000"),
+    (lambda: cograsp.primitive_wrenches(P_OK, N_OK, center=[0, 0]),
+     "center: expected shape (3,), got (2,)"),
+    (lambda: cograsp.primitive_wrenches(P_OK, N_OK, max_radius=0.0), "max_radius: must be > 0"),
+    (lambda: cograsp.primitive_wrenches(P_OK, N_OK, max_radius="1"),
+     "max_radius: expected a number"),
+    (lambda: cograsp.evaluate({"friction": object()}),
+     "spec.friction: cannot be converted to JSON (object)"),
+]
+
+
+@pytest.mark.parametrize("index", range(len(ARRAY_ERRORS)))
+def test_array_errors_name_the_argument(index):
+    call, message = ARRAY_ERRORS[index]
+    with pytest.raises(ValueError) as raised:
+        call()
+    assert str(raised.value) == message
