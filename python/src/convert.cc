@@ -41,41 +41,78 @@ py::array_t<double, py::array::c_style> AsDoubles(py::handle value, const std::s
 
 }  // namespace
 
-nlohmann::json JsonFromPython(py::handle value, const std::string& name) {
-  if (value.is_none()) return nullptr;
-  if (py::isinstance<py::bool_>(value)) return value.cast<bool>();
-  if (py::isinstance<py::int_>(value)) {
-    try {
-      return value.cast<long long>();
-    } catch (const py::cast_error&) {
-      Fail(name, "integer out of range");
-    }
+namespace {
+
+// Where a value sits in the document ("spec.contacts[2].normal"), spelt out only for an
+// error message, so that converting a valid document builds no strings.
+struct JsonPath {
+  const JsonPath* parent;
+  const char* key;    // a dict key, or nullptr for a list index
+  std::size_t index;
+
+  std::string Text() const {
+    if (parent == nullptr) return key;
+    return parent->Text() + (key ? std::string(".") + key : "[" + std::to_string(index) + "]");
   }
-  if (py::isinstance<py::float_>(value)) return value.cast<double>();
-  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
-  if (py::isinstance<py::dict>(value)) {
-    nlohmann::json object = nlohmann::json::object();
-    for (const auto& [key, item] : value.cast<py::dict>()) {
-      if (!py::isinstance<py::str>(key)) Fail(name, "keys must be strings");
-      const std::string text = key.cast<std::string>();
-      object[text] = JsonFromPython(item, name + "." + text);
-    }
-    return object;
+};
+
+nlohmann::json ToJson(PyObject* value, const JsonPath& path) {
+  // The exact built-in types first, through the C API: they are all a spec holds.
+  if (PyFloat_CheckExact(value)) return PyFloat_AS_DOUBLE(value);
+  if (value == Py_None) return nullptr;
+  if (PyBool_Check(value)) return value == Py_True;
+  if (PyLong_Check(value)) {
+    int overflow = 0;
+    const long long number = PyLong_AsLongLongAndOverflow(value, &overflow);
+    if (overflow != 0) Fail(path.Text(), "integer out of range");
+    return number;
   }
-  if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
+  if (PyFloat_Check(value)) return PyFloat_AsDouble(value);
+  if (PyUnicode_Check(value)) {
+    Py_ssize_t size = 0;
+    const char* text = PyUnicode_AsUTF8AndSize(value, &size);
+    if (text == nullptr) throw py::error_already_set();
+    return std::string(text, static_cast<std::size_t>(size));
+  }
+  if (PyList_Check(value) || PyTuple_Check(value)) {
+    const bool list = PyList_Check(value);
+    const Py_ssize_t size = list ? PyList_GET_SIZE(value) : PyTuple_GET_SIZE(value);
     nlohmann::json array = nlohmann::json::array();
-    std::size_t i = 0;
-    for (const py::handle item : value) {
-      array.push_back(JsonFromPython(item, name + "[" + std::to_string(i++) + "]"));
+    array.get_ref<nlohmann::json::array_t&>().reserve(static_cast<std::size_t>(size));
+    for (Py_ssize_t i = 0; i < size; ++i) {
+      PyObject* item = list ? PyList_GET_ITEM(value, i) : PyTuple_GET_ITEM(value, i);
+      array.push_back(ToJson(item, JsonPath{&path, nullptr, static_cast<std::size_t>(i)}));
     }
     return array;
   }
-  // numpy arrays and scalars (np.int64, np.bool_, ...) become lists and Python scalars.
-  if (py::isinstance<py::array>(value) || py::hasattr(value, "dtype")) {
-    return JsonFromPython(value.attr("tolist")(), name);
+  if (PyDict_Check(value)) {
+    nlohmann::json object = nlohmann::json::object();
+    PyObject* key = nullptr;
+    PyObject* item = nullptr;
+    Py_ssize_t position = 0;
+    while (PyDict_Next(value, &position, &key, &item)) {
+      if (!PyUnicode_Check(key)) Fail(path.Text(), "keys must be strings");
+      const char* text = PyUnicode_AsUTF8(key);
+      if (text == nullptr) throw py::error_already_set();
+      object[text] = ToJson(item, JsonPath{&path, text, 0});
+    }
+    return object;
   }
-  Fail(name, "cannot be converted to JSON (" +
-                 py::str(py::type::handle_of(value).attr("__name__")).cast<std::string>() + ")");
+  // numpy arrays and scalars (np.int64, np.bool_, ...) become lists and Python scalars.
+  const py::handle handle(value);
+  if (py::hasattr(handle, "dtype") && py::hasattr(handle, "tolist")) {
+    const py::object plain = handle.attr("tolist")();
+    return ToJson(plain.ptr(), path);
+  }
+  Fail(path.Text(), "cannot be converted to JSON (" +
+                        py::str(py::type::handle_of(handle).attr("__name__")).cast<std::string>() +
+                        ")");
+}
+
+}  // namespace
+
+nlohmann::json JsonFromPython(py::handle value, const std::string& name) {
+  return ToJson(value.ptr(), JsonPath{nullptr, name.c_str(), 0});
 }
 
 py::object PythonFromJson(const nlohmann::json& json) {

@@ -105,7 +105,7 @@ py::object Evaluate(py::handle spec, const std::optional<std::string>& tasks_fil
 }
 
 // Seconds taken by each of @p repeats EvaluateSpec calls on @p spec, converted once:
-// the C++ side of the overhead benchmark (python/bench_evaluate.py).
+// the C++ side of the overhead benchmark (python/bench/bench_evaluate.py).
 std::vector<double> EvaluateSeconds(py::handle spec, int repeats,
                                     const std::optional<std::string>& tasks_file) {
   const nlohmann::json input = JsonFromPython(spec, "spec");
