@@ -26,9 +26,11 @@ hand = cograsp.load_hand(str(ROOT / "config/hands/barrett_bh8_280.yaml"))
 box = cograsp.load_object(str(ROOT / "config/objects/box.yaml"))
 print(hand, box, "R_max =", round(box.max_radius, 4))
 
-# 2. Grasp: the palm 15 cm above the box, approaching along -z, then closing.
+# 2. Grasp: the palm 15 cm above the box (turned over: it faces -z), closing there.
+#    (approach=True would first move down to touch: the proximal links then meet the
+#    box's top edges, which is not force closure.)
 above = "0 0 0.15 0 1 0 0"
-result = cograsp.grasp(box, hand, above, approach=True)
+result = cograsp.grasp(box, hand, above)
 print(result["status"], len(result["contacts"]), "contacts, epsilon =",
       round(result["quality"]["epsilon"], 4), ", T3 rho =",
       round(result["quality"]["tasks"]["T3"]["rho"], 4))
@@ -43,7 +45,7 @@ print("W", W.shape, cograsp.epsilon(W), cograsp.q_distance(W, "T3"))
 
 # ... and along the box: slide the palm in x and score each grasp.
 offsets = np.linspace(-0.18, 0.18, 19)
-scan = [cograsp.grasp(box, hand, [x, 0, 0.15, 0, 1, 0, 0], approach=True)["quality"]
+scan = [cograsp.grasp(box, hand, [x, 0, 0.15, 0, 1, 0, 0])["quality"]
         for x in offsets]
 epsilons = [q["epsilon"] for q in scan]
 rho_t3 = [q["tasks"]["T3"]["rho"] for q in scan]
@@ -88,7 +90,8 @@ right.bar(x + 0.2, frame["achieved_quality"], 0.4, label="achieved")
 right.set_xticks(x, frame["method"])
 right.set_ylabel("rho (T3) of the joint grasp")
 right.set_title("Two hands, box, N = 10")
-right.legend(fontsize="small")
+right.set_ylim(0, 1.35 * frame["go_quality"].max())
+right.legend(fontsize="small", loc="upper center", ncol=2)
 figure.tight_layout()
 png = out / "python_walkthrough.png"
 figure.savefig(png, dpi=100)

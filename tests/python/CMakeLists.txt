@@ -11,3 +11,8 @@ foreach(_file ${_python_tests})
     TIMEOUT 600
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;COGRASP_BUILD_DIR=${CMAKE_BINARY_DIR}")
 endforeach()
+
+# `cmake --build B --target cograsp_python_tests` builds what `ctest -L python` needs:
+# the module and the tools its tests compare with.
+add_custom_target(cograsp_python_tests)
+add_dependencies(cograsp_python_tests cograsp_python cograsp-quality cograsp-grasp cograsp-plan)

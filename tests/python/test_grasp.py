@@ -31,7 +31,8 @@ def test_loaded_models(box, barrett):
 @pytest.mark.parametrize("approach, preshape, task", [
     (True, "open", None),
     (True, "spherical", "T3"),
-    (False, "open", None),  # closes in the air: no contact, null signed qualities
+    (False, "open", None),
+    (False, "open", "T3"),
 ])
 def test_grasp_matches_the_tool(box, barrett, approach, preshape, task):
     args = ["--object", BOX, "--hand", BARRETT, "--pose", ABOVE, "--preshape", preshape]
@@ -43,8 +44,17 @@ def test_grasp_matches_the_tool(box, barrett, approach, preshape, task):
 
 
 def test_the_grasp_from_above_holds(box, barrett):
-    result = cograsp.grasp(box, barrett, ABOVE, approach=True)
-    assert result["status"] == "ok" and len(result["contacts"]) >= 3
+    result = cograsp.grasp(box, barrett, ABOVE)
+    assert result["status"] == "ok" and len(result["contacts"]) == 6
+    assert result["quality"]["force_closure"] and result["quality"]["epsilon"] > 0.03
+
+
+def test_no_contact_gives_null_signed_qualities(box, barrett):
+    args = ["--object", BOX, "--hand", BARRETT, "--pose", "0 0 0.5 0 1 0 0"]
+    expected = tool_json("cograsp-grasp", *args)
+    assert expected["status"] == "no_contact"
+    result = cograsp.grasp(box, barrett, "0 0 0.5 0 1 0 0")
+    assert result == expected and result["quality"]["tasks"]["T3"]["signed"] is None
 
 
 def test_pose_as_numbers(box, barrett):
