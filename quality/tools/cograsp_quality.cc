@@ -19,8 +19,8 @@
 #include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "cograsp/quality/input.h"
 #include "cograsp/quality/report.h"
-#include "quality_input.h"
 
 namespace {
 
