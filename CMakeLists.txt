@@ -47,10 +47,11 @@ if(COGRASP_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
 
-# Source directory of the project, compiled into programs that look up
-# default config files (config/tasks.yaml) when run from the build tree.
+# Source directory of the project, compiled into the tests and benchmarks only
+# (libraries find config files through common/config's search path).
 set(COGRASP_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+add_subdirectory(common/config)
 add_subdirectory(quality)
 add_subdirectory(common)
 if(COGRASP_BUILD_DDS)

@@ -11,10 +11,8 @@ target_include_directories(cograsp_quality
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(cograsp_quality
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE Qhull::qhull_r PkgConfig::CLP yaml-cpp)
-target_compile_definitions(cograsp_quality
-  PRIVATE COGRASP_SOURCE_DIR="${COGRASP_SOURCE_DIR}")
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json cograsp_config
+  PRIVATE Qhull::qhull_r)
 cograsp_warnings(cograsp_quality)
 
 # The command-line tool: contacts in (JSON), quality out (JSON).

@@ -25,9 +25,9 @@ add_library(cograsp_planning
 )
 target_include_directories(cograsp_planning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cograsp_planning
-  PUBLIC cograsp_model cograsp_quality Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+  PUBLIC cograsp_config cograsp_model cograsp_quality Eigen3::Eigen nlohmann_json::nlohmann_json
+         Threads::Threads
   PRIVATE yaml-cpp)
-target_compile_definitions(cograsp_planning PRIVATE COGRASP_SOURCE_DIR="${COGRASP_SOURCE_DIR}")
 cograsp_warnings(cograsp_planning)
 
 add_executable(cograsp-plan tools/cograsp_plan.cc tools/plan_exports.cc)

@@ -4,12 +4,12 @@
 #include <cstdlib>
 #include <set>
 #include <stdexcept>
+#include <utility>
 
 #include <yaml-cpp/yaml.h>
 
-#ifndef COGRASP_SOURCE_DIR
-#define COGRASP_SOURCE_DIR "."
-#endif
+#include "cograsp/config/config_path.h"
+#include "cograsp/config/config_reader.h"
 
 namespace cograsp {
 
@@ -51,104 +51,74 @@ Task MakeCustomTask(const std::string& name, const WrenchMatrix& wrenches, doubl
 
 namespace {
 
-// Error "FILE: field: problem".
-[[noreturn]] void Fail(const std::string& file, const std::string& field,
-                       const std::string& problem) {
-  throw std::runtime_error(file + ": " + field + ": " + problem);
+Eigen::Matrix<double, 6, 1> ReadWrench(const ConfigReader& r, const YAML::Node& node,
+                                       const std::string& key) {
+  const std::vector<double> values = r.Numbers(node, key, 6);
+  return Eigen::Map<const Eigen::Matrix<double, 6, 1>>(values.data());
 }
 
-double ReadFinite(const YAML::Node& node, const std::string& file, const std::string& field) {
-  if (!node || !node.IsScalar()) Fail(file, field, "expected a number");
-  double value = 0.0;
-  try {
-    value = node.as<double>();
-  } catch (const YAML::Exception&) {
-    Fail(file, field, "not a number: '" + node.Scalar() + "'");
-  }
-  if (!std::isfinite(value)) Fail(file, field, "not finite");
-  return value;
+// Rows of tau_x, tau_y and tau_z in a wrench.
+const std::vector<std::pair<std::string, int>> kTorqueAxes = {
+    {"tau_x", 3}, {"tau_y", 4}, {"tau_z", 5}};
+
+double ReadBackground(const ConfigReader& r, const YAML::Node& entry, const std::string& key) {
+  return r.Number(entry["background"], JoinKey(key, "background"), Range::Above(0.0));
 }
 
-Eigen::Matrix<double, 6, 1> ReadWrench(const YAML::Node& node, const std::string& file,
-                                       const std::string& field) {
-  if (!node.IsSequence() || node.size() != 6) Fail(file, field, "expected a list of 6 numbers");
-  Eigen::Matrix<double, 6, 1> wrench;
-  for (int i = 0; i < 6; ++i) {
-    wrench(i) = ReadFinite(node[i], file, field + "[" + std::to_string(i) + "]");
-  }
-  return wrench;
-}
-
-int ReadTorqueAxis(const YAML::Node& node, const std::string& file, const std::string& field) {
-  const std::string axis = node.IsScalar() ? node.Scalar() : "";
-  if (axis == "tau_x") return 3;
-  if (axis == "tau_y") return 4;
-  if (axis == "tau_z") return 5;
-  Fail(file, field, "unknown torque axis '" + axis + "' (expected tau_x, tau_y or tau_z)");
-}
-
-double ReadBackground(const YAML::Node& entry, const std::string& file, const std::string& field) {
-  const double background = ReadFinite(entry["background"], file, field + ".background");
-  if (background <= 0.0) Fail(file, field + ".background", "must be > 0");
-  return background;
-}
-
-Task ReadStandardTask(const YAML::Node& entry, const std::string& name, const std::string& file,
-                      const std::string& field) {
+Task ReadStandardTask(const ConfigReader& r, const YAML::Node& entry, const std::string& name,
+                      const std::string& key) {
   StandardTaskSpec spec;
-  spec.force = ReadWrench(entry["force"], file, field + ".force");
+  spec.force = ReadWrench(r, entry["force"], JoinKey(key, "force"));
   const YAML::Node axes = entry["torque_axes"];
-  if (!axes.IsSequence()) Fail(file, field + ".torque_axes", "expected a list");
+  if (!axes.IsSequence()) r.Fail(JoinKey(key, "torque_axes"), "expected a list");
   std::set<int> seen;
   for (std::size_t a = 0; a < axes.size(); ++a) {
-    const std::string axis_field = field + ".torque_axes[" + std::to_string(a) + "]";
-    const int axis = ReadTorqueAxis(axes[a], file, axis_field);
-    if (!seen.insert(axis).second) Fail(file, axis_field, "repeated axis");
+    const std::string axis_key = IndexKey(JoinKey(key, "torque_axes"), a);
+    const int axis = r.Enum(axes[a], axis_key, "torque axis", kTorqueAxes);
+    if (!seen.insert(axis).second) r.Fail(axis_key, "repeated axis");
     spec.torque_axes.push_back(axis);
   }
-  spec.torque = ReadFinite(entry["torque"], file, field + ".torque");
-  spec.background = ReadBackground(entry, file, field);
+  spec.torque = r.Number(entry["torque"], JoinKey(key, "torque"));
+  spec.background = ReadBackground(r, entry, key);
   return MakeStandardTask(name, spec);
 }
 
-Task ReadCustomTask(const YAML::Node& entry, const std::string& name, const std::string& file,
-                    const std::string& field) {
+Task ReadCustomTask(const ConfigReader& r, const YAML::Node& entry, const std::string& name,
+                    const std::string& key) {
   const YAML::Node list = entry["vertices"];
-  if (!list.IsSequence()) Fail(file, field + ".vertices", "expected a list of 6-vectors");
+  if (!list.IsSequence()) r.Fail(JoinKey(key, "vertices"), "expected a list of 6-vectors");
   WrenchMatrix vertices(6, static_cast<Eigen::Index>(list.size()));
   for (std::size_t k = 0; k < list.size(); ++k) {
-    vertices.col(k) = ReadWrench(list[k], file, field + ".vertices[" + std::to_string(k) + "]");
+    vertices.col(k) = ReadWrench(r, list[k], IndexKey(JoinKey(key, "vertices"), k));
   }
-  return MakeCustomTask(name, vertices, ReadBackground(entry, file, field));
+  return MakeCustomTask(name, vertices, ReadBackground(r, entry, key));
+}
+
+Task ReadTask(const ConfigReader& r, const YAML::Node& entry, const std::string& key) {
+  r.CheckKeys(entry, key,
+              {"name", "force", "torque_axes", "torque", "background", "vertices", "description"});
+  const std::string name = r.Scalar<std::string>(entry["name"], JoinKey(key, "name"));
+  if (name.empty()) r.Fail(JoinKey(key, "name"), "empty");
+  return entry["vertices"] ? ReadCustomTask(r, entry, name, key)
+                           : ReadStandardTask(r, entry, name, key);
 }
 
 }  // namespace
 
 TaskLibrary LoadTaskLibrary(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    Fail(path, "file", "cannot be read");
-  } catch (const YAML::Exception& e) {
-    Fail(path, "yaml", e.what());
-  }
+  const ConfigReader r(path);
+  const YAML::Node root = r.Load();
   const YAML::Node tasks = root["tasks"];
-  if (!tasks || !tasks.IsSequence()) Fail(path, "tasks", "expected a list of tasks");
+  if (!tasks || !tasks.IsSequence()) r.Fail("tasks", "expected a list of tasks");
   TaskLibrary library;
   std::set<std::string> names;
   for (std::size_t i = 0; i < tasks.size(); ++i) {
-    const std::string field = "tasks[" + std::to_string(i) + "]";
-    const YAML::Node entry = tasks[i];
-    if (!entry.IsMap()) Fail(path, field, "expected a map");
-    if (!entry["name"] || !entry["name"].IsScalar() || entry["name"].Scalar().empty()) {
-      Fail(path, field + ".name", "missing task name");
+    const std::string key = IndexKey("tasks", i);
+    library.push_back(ReadTask(r, tasks[i], key));
+    const std::string& name = library.back().name;
+    if (!names.insert(name).second) {
+      r.Fail(JoinKey(key, "name"), "duplicate task '" + name + "'");
     }
-    const std::string name = entry["name"].Scalar();
-    if (!names.insert(name).second) Fail(path, field + ".name", "duplicate task '" + name + "'");
-    const bool custom = static_cast<bool>(entry["vertices"]);
-    library.push_back(custom ? ReadCustomTask(entry, name, path, field)
-                             : ReadStandardTask(entry, name, path, field));
   }
   return library;
 }
@@ -156,7 +126,8 @@ TaskLibrary LoadTaskLibrary(const std::string& path) {
 std::string DefaultTaskLibraryPath() {
   const char* from_env = std::getenv("COGRASP_TASKS");
   if (from_env != nullptr && from_env[0] != '\0') return from_env;
-  return std::string(COGRASP_SOURCE_DIR) + "/config/tasks.yaml";
+  const std::string found = FindConfigFile(kTaskLibraryFile);
+  return found.empty() ? kTaskLibraryFile : found;
 }
 
 const Task& FindTask(const TaskLibrary& library, const std::string& name) {

@@ -36,10 +36,15 @@ Task MakeCustomTask(const std::string& name, const WrenchMatrix& wrenches, doubl
 using TaskLibrary = std::vector<Task>;
 
 /// Loads tasks from a YAML file such as config/tasks.yaml.
-/// @throws std::runtime_error with "FILE: field: problem" on any error.
+/// @throws ConfigError (a std::runtime_error) "FILE: key: problem" on any error.
 TaskLibrary LoadTaskLibrary(const std::string& path);
 
-/// The path of the shipped config/tasks.yaml (COGRASP_TASKS overrides).
+/// The shipped task library, relative to a config search folder.
+inline constexpr const char* kTaskLibraryFile = "config/tasks.yaml";
+
+/// The default task library: $COGRASP_TASKS when set, else kTaskLibraryFile found
+/// through the config search path (cograsp/config/config_path.h), else
+/// kTaskLibraryFile as a relative path.
 std::string DefaultTaskLibraryPath();
 
 /// Finds a task by name. @throws std::out_of_range naming the task.

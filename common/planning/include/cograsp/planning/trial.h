@@ -6,14 +6,16 @@
 #include <string>
 #include <vector>
 
+#include "cograsp/config/config_error.h"
+#include "cograsp/config/config_path.h"
 #include "cograsp/planning/strategy.h"
 
 namespace cograsp {
 
 /// A bad trial file: the message is one line, "FILE: trial.key: problem".
-class TrialError : public std::runtime_error {
+class TrialError : public ConfigError {
  public:
-  using std::runtime_error::runtime_error;
+  using ConfigError::ConfigError;
 };
 
 /// What an agent learns of another's executed grasp (DESIGN §7).
@@ -77,7 +79,7 @@ struct TrialSpec {
 };
 
 /// The whole text of the trial file at @p path.
-/// @throws TrialError "PATH: cannot read the file".
+/// @throws TrialError "PATH: file: cannot be read".
 std::string ReadTrialText(const std::string& path);
 
 /// Loads and validates a trial (ReadTrialText, then ParseTrial).
@@ -85,14 +87,9 @@ std::string ReadTrialText(const std::string& path);
 TrialSpec LoadTrial(const std::string& path);
 
 /// Parses a trial from YAML text; @p source names it in errors and anchors
-/// relative paths. @throws TrialError.
+/// relative paths (ResolveConfigPath). The trial id and agent ids must be safe ids
+/// (cograsp/config/safe_id.h). @throws TrialError.
 TrialSpec ParseTrial(const std::string& yaml_text, const std::string& source);
-
-/// Resolves a path named in a config file: as given if it exists (absolute, or
-/// relative to the working directory), else relative to @p anchor_file's folder,
-/// else relative to the project's source tree. Returns the first that exists, or
-/// the path as given.
-std::string ResolveConfigPath(const std::string& path, const std::string& anchor_file);
 
 /// The seed of an independent stream for a purpose and two indices
 /// (SplitMix64 of the trial seed mixed with them).
