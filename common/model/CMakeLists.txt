@@ -6,6 +6,7 @@ add_library(cograsp_model
   src/fcl_util.cc
   src/grasp.cc
   src/hand.cc
+  src/hand_parser.cc
   src/mesh.cc
   src/object.cc
   src/pose.cc
@@ -16,7 +17,7 @@ target_include_directories(cograsp_model
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(cograsp_model
   PUBLIC Eigen3::Eigen
-  PRIVATE fcl assimp::assimp yaml-cpp ${urdfdom_LIBRARIES} Threads::Threads)
+  PRIVATE cograsp_config fcl assimp::assimp yaml-cpp ${urdfdom_LIBRARIES} Threads::Threads)
 cograsp_warnings(cograsp_model)
 
 add_executable(cograsp-grasp tools/cograsp_grasp.cc)

@@ -183,7 +183,7 @@ TEST(Hand, BadSidecarsNameFileAndField) {
   ExpectHandError(dir, "approach_axis: [0, 0, 1]", "approach_axis: [0, 0, 0]",
                   {"hand.yaml", "approach_axis"});
   ExpectHandError(dir, "thumb_axis: [0, -1, 0]", "thumb_axis: [0, 0, 2]", {"hand.yaml", "thumb_axis"});
-  ExpectHandError(dir, "name: barrett_bh8_280", "nme: x", {"hand.yaml", "nme", "unknown field"});
+  ExpectHandError(dir, "name: barrett_bh8_280", "nme: x", {"hand.yaml", "nme", "unknown key"});
   ExpectHandError(dir, "dofs:", "dofz:", {"hand.yaml"});
 }
 

@@ -148,7 +148,7 @@ TEST(Object, BadInputsGiveOneLineErrorsNamingFileAndField) {
   ExpectLoadError(dir.Write("d.yaml", "mesh: cube.obj\nfriction: rubber\n"),
                   {"d.yaml", "friction", "not a number"});
   ExpectLoadError(dir.Write("e.yaml", "mesh: cube.obj\ncolour: red\n"),
-                  {"e.yaml", "colour", "unknown field"});
+                  {"e.yaml", "colour", "unknown key"});
   ExpectLoadError(dir.Write("f.yaml", "mesh: cube.obj\nprimitives: [{type: cone}]\n"),
                   {"f.yaml", "primitives[0].type"});
   ExpectLoadError(dir.Write("g.yaml", "mesh: cube.obj\nprimitives: [{type: box, size: [1, 0, 1]}]\n"),

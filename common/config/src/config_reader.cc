@@ -64,9 +64,10 @@ void ConfigReader::Fail(const std::string& key, const std::string& problem) cons
   throw ConfigError(message);
 }
 
-std::string ConfigReader::ReadText() const {
+std::string ConfigReader::ReadText(const std::string& key) const {
+  std::error_code error;
   std::ifstream in(source_, std::ios::binary);
-  if (!in || std::filesystem::is_directory(source_)) Fail("file", "cannot be read");
+  if (!in || std::filesystem::is_directory(source_, error)) Fail(key, "cannot be read");
   std::ostringstream bytes;
   bytes << in.rdbuf();
   return bytes.str();
@@ -101,7 +102,12 @@ void ConfigReader::CheckRange(double value, const std::string& key, const Range&
 
 int ConfigReader::Integer(const YAML::Node& node, const std::string& key,
                           const Range& range) const {
-  const int value = Scalar<int>(node, key);
+  if (!node) Fail(key, "missing");
+  if (!node.IsScalar()) Fail(key, "expected an integer");
+  int value = 0;
+  if (!YAML::convert<int>::decode(node, value)) {
+    Fail(key, "cannot read '" + node.Scalar() + "': not an integer");
+  }
   CheckRange(value, key, range);
   return value;
 }
@@ -115,7 +121,10 @@ double ConfigReader::Number(const YAML::Node& node, const std::string& key,
                             const Range& range) const {
   if (!node) Fail(key, "missing");
   if (!node.IsScalar()) Fail(key, "expected a number");
-  const double value = Scalar<double>(node, key);
+  double value = 0.0;
+  if (!YAML::convert<double>::decode(node, value)) {
+    Fail(key, "cannot read '" + node.Scalar() + "': not a number");
+  }
   if (!std::isfinite(value)) Fail(key, "not a finite number");
   CheckRange(value, key, range);
   return value;

@@ -6,9 +6,10 @@
 #include <set>
 #include <stdexcept>
 
-#include <Eigen/Eigenvalues>
 #include <yaml-cpp/yaml.h>
+#include <Eigen/Eigenvalues>
 
+#include "cograsp/config/config_reader.h"
 #include "cograsp/model/pose.h"
 #include "fcl_util.h"
 
@@ -45,114 +46,90 @@ BoundingBox TightBox(const Eigen::Matrix3Xd& points) {
   const BoundingBox axis_aligned = FitBox(points, Eigen::Matrix3d::Identity());
   // Prefer the object axes unless the principal box is clearly smaller (ties
   // arise for symmetric shapes whose principal axes are arbitrary).
-  return principal.half_extents.prod() < 0.99 * axis_aligned.half_extents.prod()
-             ? principal
-             : axis_aligned;
+  return principal.half_extents.prod() < 0.99 * axis_aligned.half_extents.prod() ? principal
+                                                                                 : axis_aligned;
 }
 
 std::string MeshChecksum(const TriangleMesh& mesh) {
-  uint64_t hash = internal::Fnv1a(std::string(
-      reinterpret_cast<const char*>(mesh.vertices.data()),
-      sizeof(double) * static_cast<size_t>(mesh.vertices.size())));
+  uint64_t hash =
+      internal::Fnv1a(std::string(reinterpret_cast<const char*>(mesh.vertices.data()),
+                                  sizeof(double) * static_cast<size_t>(mesh.vertices.size())));
   hash = internal::Fnv1a(std::string(reinterpret_cast<const char*>(mesh.triangles.data()),
                                      sizeof(int) * static_cast<size_t>(mesh.triangles.size())),
                          hash);
   return internal::Hex64(hash);
 }
 
-Primitive ReadPrimitive(const YAML::Node& node, const std::string& file,
-                        const std::string& field) {
-  if (!node.IsMap()) throw FieldError(file, field, "expected a map with a type");
+Primitive ReadPrimitive(const ConfigReader& r, const YAML::Node& node, const std::string& key) {
+  r.CheckKeys(node, key, {"type", "pose", "size", "radius", "length"});
   Primitive p;
-  const std::string type = node["type"] ? node["type"].as<std::string>() : "";
-  p.X_OS = ReadPose(node["pose"], file, field + ".pose");
-  auto positive = [&](const YAML::Node& n, const std::string& key) {
-    const double v = ReadNumber(n, file, field + "." + key);
-    if (v <= 0) throw FieldError(file, field + "." + key, "must be positive");
-    return v;
-  };
-  if (type == "box") {
-    p.shape = Primitive::Shape::kBox;
-    p.size = ReadVector3(node["size"], file, field + ".size");
-    if ((p.size.array() <= 0).any()) throw FieldError(file, field + ".size", "must be positive");
-  } else if (type == "cylinder") {
-    p.shape = Primitive::Shape::kCylinder;
-    p.radius = positive(node["radius"], "radius");
-    p.length = positive(node["length"], "length");
-  } else if (type == "sphere") {
-    p.shape = Primitive::Shape::kSphere;
-    p.radius = positive(node["radius"], "radius");
-  } else {
-    throw FieldError(file, field + ".type",
-                     "'" + type + "' is not one of box, cylinder, sphere");
+  p.shape = r.Enum<Primitive::Shape>(node["type"], JoinKey(key, "type"), "primitive",
+                   {{"box", Primitive::Shape::kBox},
+                    {"cylinder", Primitive::Shape::kCylinder},
+                    {"sphere", Primitive::Shape::kSphere}});
+  p.X_OS = ReadPose(r, node["pose"], JoinKey(key, "pose"));
+  const Range positive = Range::Above(0.0);
+  switch (p.shape) {
+    case Primitive::Shape::kBox:
+      p.size = ReadVector3(r, node["size"], JoinKey(key, "size"));
+      for (int i = 0; i < 3; ++i) r.CheckRange(p.size[i], JoinKey(key, "size"), positive);
+      break;
+    case Primitive::Shape::kCylinder:
+      p.radius = r.Number(node["radius"], JoinKey(key, "radius"), positive);
+      p.length = r.Number(node["length"], JoinKey(key, "length"), positive);
+      break;
+    case Primitive::Shape::kSphere:
+      p.radius = r.Number(node["radius"], JoinKey(key, "radius"), positive);
+      break;
   }
   return p;
 }
 
-Vector3d ReadScale(const YAML::Node& node, const std::string& file) {
+Vector3d ReadScale(const ConfigReader& r, const YAML::Node& node) {
   if (!node) return Vector3d::Ones();
-  Vector3d scale;
-  if (node.IsScalar()) {
-    scale.setConstant(ReadNumber(node, file, "scale"));
-  } else {
-    scale = ReadVector3(node, file, "scale");
-  }
-  if ((scale.array() <= 1e-9).any()) {
-    throw FieldError(file, "scale", "degenerate scale (every factor must be > 0)");
-  }
+  const Vector3d scale =
+      node.IsScalar() ? Vector3d::Constant(r.Number(node, "scale")) : ReadVector3(r, node, "scale");
+  if ((scale.array() <= 1e-9).any()) r.Fail("scale", "degenerate scale (every factor must be > 0)");
   return scale;
 }
 
-Object LoadObjectYaml(const std::string& path) {
-  YAML::Node root;
+TriangleMesh ReadMesh(const ConfigReader& r, const YAML::Node& root, std::string* mesh_path) {
+  *mesh_path = internal::ResolveRelative(r.source(), r.Scalar<std::string>(root["mesh"], "mesh"));
+  if (!std::filesystem::exists(*mesh_path)) {
+    r.Fail("mesh", "no such file '" + *mesh_path + "'");
+  }
+  const Vector3d scale = ReadScale(r, root["scale"]);
+  const Eigen::Isometry3d X_OM = ReadPose(r, root["pose"], "pose");
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw FieldError(path, "file", "cannot read file");
-  } catch (const YAML::Exception& e) {
-    throw FieldError(path, "yaml", e.msg);
-  }
-  if (!root.IsMap()) throw FieldError(path, "yaml", "expected a map");
-  static const std::set<std::string> known = {"name", "mesh", "scale", "pose", "friction",
-                                              "primitives", "description"};
-  for (const auto& entry : root) {
-    const std::string key = entry.first.as<std::string>();
-    if (!known.count(key)) throw FieldError(path, key, "unknown field");
-  }
-  if (!root["mesh"] || !root["mesh"].IsScalar()) {
-    throw FieldError(path, "mesh", "missing (the mesh file, relative to the YAML)");
-  }
-  const std::string mesh_path = internal::ResolveRelative(path, root["mesh"].as<std::string>());
-  if (!std::filesystem::exists(mesh_path)) {
-    throw FieldError(path, "mesh", "file '" + mesh_path + "' does not exist");
-  }
-  const Vector3d scale = ReadScale(root["scale"], path);
-  const Eigen::Isometry3d X_OM = ReadPose(root["pose"], path, "pose");
-  TriangleMesh mesh;
-  try {
-    mesh = TransformMesh(LoadTriangleMesh(mesh_path), X_OM, scale);
+    return TransformMesh(LoadTriangleMesh(*mesh_path), X_OM, scale);
   } catch (const std::runtime_error& e) {
-    throw FieldError(path, "mesh", e.what());
+    r.Fail("mesh", e.what());
   }
-  const std::string name = root["name"] ? root["name"].as<std::string>()
+}
+
+Object LoadObjectYaml(const std::string& path) {
+  const ConfigReader r(path);
+  const YAML::Node root = r.Load();
+  r.CheckKeys(root, "", {"name", "mesh", "scale", "pose", "friction", "primitives", "description"});
+  const std::string name = root["name"] ? r.Scalar<std::string>(root["name"], "name")
                                         : std::filesystem::path(path).stem().string();
+  r.CheckId(name, "name");
+  std::string mesh_path;
+  TriangleMesh mesh = ReadMesh(r, root, &mesh_path);
   Object object = [&] {
     try {
       return Object(name, std::move(mesh), mesh_path);
     } catch (const std::runtime_error& e) {
-      throw FieldError(path, "mesh", e.what());
+      r.Fail("mesh", e.what());
     }
   }();
-  if (root["friction"]) {
-    const double mu = ReadNumber(root["friction"], path, "friction");
-    if (mu < 0) throw FieldError(path, "friction", "must be >= 0");
-    object.set_friction(mu);
-  }
+  if (root["friction"])
+    object.set_friction(r.Number(root["friction"], "friction", Range::AtLeast(0.0)));
   if (const YAML::Node prims = root["primitives"]) {
-    if (!prims.IsSequence()) throw FieldError(path, "primitives", "expected a list");
+    if (!prims.IsSequence()) r.Fail("primitives", "expected a list");
     std::vector<Primitive> primitives;
     for (size_t i = 0; i < prims.size(); ++i) {
-      primitives.push_back(ReadPrimitive(prims[i], path, "primitives[" + std::to_string(i) + "]"));
+      primitives.push_back(ReadPrimitive(r, prims[i], IndexKey("primitives", i)));
     }
     if (!primitives.empty()) object.set_primitives(std::move(primitives));
   }
@@ -173,8 +150,8 @@ Object::Object(std::string name, TriangleMesh mesh, const std::string& source)
     FlipTriangles(&mesh);
     props.volume = -props.volume;
   }
-  const double extent = (mesh.vertices.rowwise().maxCoeff() -
-                         mesh.vertices.rowwise().minCoeff()).maxCoeff();
+  const double extent =
+      (mesh.vertices.rowwise().maxCoeff() - mesh.vertices.rowwise().minCoeff()).maxCoeff();
   if (!(props.volume > 1e-9 * extent * extent * extent) || extent <= 0) {
     throw FieldError(source, "mesh", "encloses no volume (flat or degenerate)");
   }
@@ -207,9 +184,12 @@ Object LoadObject(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
   if (ext == ".yaml" || ext == ".yml") return LoadObjectYaml(path);
-  if (!std::filesystem::exists(path)) throw FieldError(path, "file", "does not exist");
+  const ConfigReader r(path);
+  if (!std::filesystem::exists(path)) r.Fail("file", "does not exist");
+  const std::string name = std::filesystem::path(path).stem().string();
+  r.CheckId(name, "name");
   TriangleMesh mesh = LoadTriangleMesh(path);
-  return Object(std::filesystem::path(path).stem().string(), std::move(mesh), path);
+  return Object(name, std::move(mesh), path);
 }
 
 }  // namespace cograsp

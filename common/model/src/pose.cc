@@ -7,15 +7,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "cograsp/config/config_reader.h"
+
 namespace cograsp {
-namespace {
-
-std::runtime_error FieldError(const std::string& file, const std::string& field,
-                              const std::string& problem) {
-  return std::runtime_error(file + ": " + field + ": " + problem);
-}
-
-}  // namespace
 
 Eigen::Isometry3d ParsePoseString(const std::string& text) {
   std::istringstream in(text);
@@ -48,48 +42,42 @@ Eigen::Isometry3d ParsePoseString(const std::string& text) {
 }
 
 double ReadNumber(const YAML::Node& node, const std::string& file, const std::string& field) {
-  if (!node || !node.IsScalar()) throw FieldError(file, field, "expected a number");
-  double value = 0.0;
-  try {
-    value = node.as<double>();
-  } catch (const YAML::Exception&) {
-    throw FieldError(file, field, "'" + node.Scalar() + "' is not a number");
-  }
-  if (!std::isfinite(value)) throw FieldError(file, field, "must be finite");
-  return value;
+  return ConfigReader(file).Number(node, field);
 }
 
 Eigen::Vector3d ReadVector3(const YAML::Node& node, const std::string& file,
                             const std::string& field) {
-  if (!node || !node.IsSequence() || node.size() != 3) {
-    throw FieldError(file, field, "expected a list of 3 numbers");
-  }
-  Eigen::Vector3d v;
-  for (int i = 0; i < 3; ++i) v[i] = ReadNumber(node[i], file, field);
-  return v;
+  return ReadVector3(ConfigReader(file), node, field);
 }
 
 Eigen::Isometry3d ReadPose(const YAML::Node& node, const std::string& file,
                            const std::string& field) {
+  return ReadPose(ConfigReader(file), node, field);
+}
+
+Eigen::Vector3d ReadVector3(const ConfigReader& reader, const YAML::Node& node,
+                            const std::string& key) {
+  const std::vector<double> v = reader.Numbers(node, key, 3);
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+Eigen::Isometry3d ReadPose(const ConfigReader& reader, const YAML::Node& node,
+                           const std::string& key) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   if (!node) return X;
-  if (!node.IsMap()) throw FieldError(file, field, "expected {position, orientation|rpy}");
-  if (node["position"]) X.translation() = ReadVector3(node["position"], file, field + ".position");
-  if (node["orientation"] && node["rpy"]) {
-    throw FieldError(file, field, "give orientation or rpy, not both");
-  }
+  reader.CheckKeys(node, key, {"position", "orientation", "rpy"});
+  if (node["position"]) X.translation() = ReadVector3(reader, node["position"], key + ".position");
+  if (node["orientation"] && node["rpy"]) reader.Fail(key, "give orientation or rpy, not both");
   if (const YAML::Node o = node["orientation"]) {
-    if (!o.IsSequence() || o.size() != 4) {
-      throw FieldError(file, field + ".orientation", "expected [qw, qx, qy, qz]");
-    }
-    const std::string f = field + ".orientation";
-    Eigen::Quaterniond q(ReadNumber(o[0], file, f), ReadNumber(o[1], file, f),
-                         ReadNumber(o[2], file, f), ReadNumber(o[3], file, f));
-    if (q.norm() < 1e-9) throw FieldError(file, f, "quaternion is zero");
-    X.linear() = q.normalized().toRotationMatrix();
+    const std::string o_key = key + ".orientation";
+    if (!o.IsSequence() || o.size() != 4) reader.Fail(o_key, "expected [qw, qx, qy, qz]");
+    const std::vector<double> q = reader.Numbers(o, o_key, 4);
+    const Eigen::Quaterniond wxyz(q[0], q[1], q[2], q[3]);
+    if (wxyz.norm() < 1e-9) reader.Fail(o_key, "quaternion is zero");
+    X.linear() = wxyz.normalized().toRotationMatrix();
   }
   if (const YAML::Node r = node["rpy"]) {
-    const Eigen::Vector3d rpy = ReadVector3(r, file, field + ".rpy");
+    const Eigen::Vector3d rpy = ReadVector3(reader, r, key + ".rpy");
     X.linear() = (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
                   Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
                   Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))

@@ -20,7 +20,7 @@ ObservationSpec ParseObservation(const ConfigReader& r, const YAML::Node& node) 
   if (!node) return o;
   const std::string key = JoinKey(kTrial, "observation");
   r.CheckKeys(node, key, {"model", "sigma_position", "sigma_rotation_deg", "sigma_contact"});
-  o.model = r.Enum(node["model"], JoinKey(key, "model"), "model",
+  o.model = r.Enum<ObservationModel>(node["model"], JoinKey(key, "model"), "model",
                    {{"pose", ObservationModel::kPose}, {"contacts", ObservationModel::kContacts}},
                    o.model);
   const Range non_negative = Range::AtLeast(0.0);
@@ -89,7 +89,7 @@ TimeoutSpec ParseTimeouts(const ConfigReader& r, const YAML::Node& node) {
 }
 
 Method ReadMethod(const ConfigReader& r, const YAML::Node& node) {
-  return r.Enum(node, JoinKey(kTrial, "method"), "method",
+  return r.Enum<Method>(node, JoinKey(kTrial, "method"), "method",
                 {{"DI", Method::kDI}, {"DA", Method::kDA}, {"DE", Method::kDE}});
 }
 

@@ -68,8 +68,8 @@ class ConfigReader {
   /// Throws "SOURCE: key: problem" through the error policy.
   [[noreturn]] void Fail(const std::string& key, const std::string& problem) const;
 
-  /// The bytes of the file named by source(). Fails "file: cannot be read".
-  std::string ReadText() const;
+  /// The bytes of the file named by source(). Fails "KEY: cannot be read".
+  std::string ReadText(const std::string& key = "file") const;
   /// Parses @p text. Fails "yaml: malformed YAML at line N: ...".
   YAML::Node Parse(const std::string& text) const;
   /// ReadText then Parse.

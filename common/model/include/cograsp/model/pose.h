@@ -12,6 +12,8 @@ class Node;
 
 namespace cograsp {
 
+class ConfigReader;
+
 /// Parses "x y z qw qx qy qz" (the quaternion is normalised; it must not be zero).
 /// @throws std::invalid_argument describing the problem.
 Eigen::Isometry3d ParsePoseString(const std::string& text);
@@ -29,6 +31,14 @@ Eigen::Vector3d ReadVector3(const YAML::Node& node, const std::string& file,
 
 /// Reads a finite number. @throws std::runtime_error "FILE: FIELD: problem".
 double ReadNumber(const YAML::Node& node, const std::string& file, const std::string& field);
+
+/// ReadPose with the reader of the file @p node comes from (its error policy).
+Eigen::Isometry3d ReadPose(const ConfigReader& reader, const YAML::Node& node,
+                           const std::string& key);
+
+/// ReadVector3 with the reader of the file @p node comes from.
+Eigen::Vector3d ReadVector3(const ConfigReader& reader, const YAML::Node& node,
+                            const std::string& key);
 
 /// The quaternion [qw, qx, qy, qz] of a pose's rotation, with qw >= 0.
 Eigen::Vector4d QuaternionWxyz(const Eigen::Isometry3d& X);
