@@ -9,7 +9,7 @@ add_library(cograsp_experiment
 target_include_directories(cograsp_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cograsp_experiment
   PUBLIC cograsp_planning nlohmann_json::nlohmann_json
-  PRIVATE cograsp_figures cograsp_plot yaml-cpp)
+  PRIVATE cograsp_config cograsp_figures cograsp_plot yaml-cpp Boost::headers)
 cograsp_warnings(cograsp_experiment)
 
 add_executable(cograsp-experiment tools/cograsp_experiment.cc)

@@ -106,20 +106,21 @@ sweeps:
 TEST(ExperimentFile, ErrorsNameFileAndKey) {
   const std::string base = kBase;
   EXPECT_EQ(ErrorOf(base + "  colour: red\n"), kSource + ": experiment.colour: unknown key");
-  EXPECT_EQ(ErrorOf(base + "  ps: [0.5, 1.5]\n"), kSource + ": experiment.ps: value 1.5 outside (0, 1]");
-  EXPECT_NE(ErrorOf(base + "  ps: fast\n").find(kSource + ": experiment.ps: bad value"), std::string::npos);
+  EXPECT_EQ(ErrorOf(base + "  ps: [0.5, 1.5]\n"), kSource + ": experiment.ps: must be in (0, 1], got 1.5");
+  EXPECT_NE(ErrorOf(base + "  ps: fast\n").find(kSource + ": experiment.ps: cannot read 'fast'"), std::string::npos);
   EXPECT_EQ(ErrorOf(std::string(kBase).replace(std::string(kBase).find("[NTS, T3]"), 9, "[NTS, T9]")),
             kSource + ": experiment.metrics: unknown metric 'T9'");
   EXPECT_EQ(ErrorOf(base + "sweeps:\n  - {name: s, parameter: colour, values: [1]}\n"),
-            kSource + ": sweeps[0].parameter: unknown parameter 'colour'");
+            kSource + ": sweeps[0].parameter: unknown parameter 'colour' (expected ps, sigma_position, "
+                      "sigma_rotation_deg, observation_model, hypotheses, agents or team)");
   EXPECT_EQ(ErrorOf(base + "sweeps:\n  - {name: s, parameter: ps, values: [0.5, 0]}\n"),
-            kSource + ": sweeps[0].values[1]: value 0 outside (0, 1]");
+            kSource + ": sweeps[0].values[1]: must be in (0, 1], got 0");
   EXPECT_EQ(ErrorOf(base + "sweeps:\n  - {name: s, parameter: ps, values: [0.5], speed: 3}\n"),
             kSource + ": sweeps[0].speed: unknown key");
-  EXPECT_EQ(ErrorOf(base + "report: {heatmap_method: GO}\n"), kSource + ": report.heatmap_method: unknown method");
+  EXPECT_EQ(ErrorOf(base + "report: {heatmap_method: GO}\n"), kSource + ": report.heatmap_method: unknown method 'GO' (expected DI, DA or DE)");
   EXPECT_EQ(ErrorOf(base + "extra: 1\n"), kSource + ": extra: unknown key");
   EXPECT_EQ(ErrorOf(std::string(kBase).replace(std::string(kBase).find("box.yaml"), 8, "nope.yaml")),
-            kSource + ": experiment.objects: no such file: config/objects/nope.yaml");
+            kSource + ": experiment.objects: no such file 'config/objects/nope.yaml'");
   EXPECT_EQ(ErrorOf(std::string(kBase).replace(std::string(kBase).find("[[barrett, barrett]]"), 20, "[[barrett, gripper]]")),
             kSource + ": experiment.teams: unknown hand 'gripper' (not in experiment.hands)");
   // One line each.

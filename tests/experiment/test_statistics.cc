@@ -19,9 +19,9 @@ TEST(Statistics, MeanAndStdDevByHand) {
 
 TEST(Statistics, StudentQuantilesMatchTables) {
   EXPECT_NEAR(StudentTQuantile(0.975, 9), 2.2621571628, 1e-9);
-  EXPECT_NEAR(StudentTQuantile(0.975, 1), 12.7062047362, 1e-8);   // tan(pi (0.975 - 1/2))
+  EXPECT_NEAR(StudentTQuantile(0.975, 1), 12.7062047362, 1e-8);  // tan(pi (0.975 - 1/2))
   EXPECT_NEAR(StudentTQuantile(0.975, 1), std::tan(M_PI * 0.475), 1e-8);
-  EXPECT_NEAR(StudentTQuantile(0.95, 2), 2.9199855804, 1e-9);      // 2 / sqrt(... ) closed form below
+  EXPECT_NEAR(StudentTQuantile(0.95, 2), 2.9199855804, 1e-9);  // 2 / sqrt(... ) closed form below
   // dof 2 has the closed form t = (2p - 1) sqrt(2 / (1 - (2p - 1)^2)).
   const double a = 2 * 0.95 - 1;
   EXPECT_NEAR(StudentTQuantile(0.95, 2), a * std::sqrt(2.0 / (1 - a * a)), 1e-10);
@@ -64,14 +64,33 @@ TEST(Statistics, TIntervalByHand) {
 }
 
 TEST(Statistics, ExactBinomialSignTest) {
-  EXPECT_DOUBLE_EQ(BinomialTwoSidedP(10, 9), 0.021484375);   // 2 * 11 / 1024
+  EXPECT_DOUBLE_EQ(BinomialTwoSidedP(10, 9), 0.021484375);  // 2 * 11 / 1024
   EXPECT_DOUBLE_EQ(BinomialTwoSidedP(10, 1), 0.021484375);
-  EXPECT_DOUBLE_EQ(BinomialTwoSidedP(4, 0), 0.125);          // the paper's DE vs GO
+  EXPECT_DOUBLE_EQ(BinomialTwoSidedP(4, 0), 0.125);  // the paper's DE vs GO
   EXPECT_DOUBLE_EQ(BinomialTwoSidedP(12, 12), 2.0 / 4096.0);
   EXPECT_DOUBLE_EQ(BinomialTwoSidedP(10, 5), 1.0);
   EXPECT_DOUBLE_EQ(BinomialTwoSidedP(0, 0), 1.0);
   EXPECT_NEAR(BinomialTwoSidedP(20, 5), 2.0 * 21700.0 / 1048576.0, 1e-15);  // sum C(20, 0..5)
   EXPECT_THROW(BinomialTwoSidedP(3, 4), std::invalid_argument);
+}
+
+TEST(Statistics, KnownValuesTable) {
+  struct Case {
+    const char* what;
+    double value, expected, tolerance;
+  };
+  // Expected values: the closed forms of the t distribution for 1, 2, 4 and 9 degrees of
+  // freedom; exact sums of binomial coefficients (Python fractions).
+  const std::vector<Case> cases = {
+      {"t_{0.975,9}", StudentTQuantile(0.975, 9), 2.262157162798205, 1e-12},
+      {"t_{0.9,1} = tan(0.4 pi)", StudentTQuantile(0.9, 1), 3.077683537175253, 1e-12},
+      {"t_{0.99,2}", StudentTQuantile(0.99, 2), 6.964556734283267, 1e-11},
+      {"t_{0.995,4}", StudentTQuantile(0.995, 4), 4.604094871349992, 1e-10},
+      {"sign test n=100 k=40", BinomialTwoSidedP(100, 40), 0.056887933640980784, 1e-15},
+      {"sign test n=200 k=110", BinomialTwoSidedP(200, 110), 0.17896403953325127, 1e-14},
+      {"I_0.5(3, 3)", RegularizedIncompleteBeta(3, 3, 0.5), 0.5, 1e-15},
+  };
+  for (const Case& c : cases) EXPECT_NEAR(c.value, c.expected, c.tolerance) << c.what;
 }
 
 TEST(Statistics, PairedSignTestDropsTies) {

@@ -2,47 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
+#include <boost/math/distributions/binomial.hpp>
+#include <boost/math/distributions/students_t.hpp>
+#include <boost/math/special_functions/beta.hpp>
+
 namespace cograsp {
-namespace {
-
-// Continued fraction of the incomplete beta (modified Lentz), valid for
-// x < (a + 1) / (a + b + 2).
-double BetaContinuedFraction(double a, double b, double x) {
-  constexpr double kTiny = 1e-300;
-  constexpr double kEps = 1e-16;
-  double c = 1.0;
-  double d = 1.0 - (a + b) * x / (a + 1.0);
-  if (std::fabs(d) < kTiny) d = kTiny;
-  d = 1.0 / d;
-  double f = d;
-  for (int m = 1; m <= 10000; ++m) {
-    const double m2 = 2.0 * m;
-    // Even step.
-    double num = m * (b - m) * x / ((a + m2 - 1.0) * (a + m2));
-    d = 1.0 + num * d;
-    if (std::fabs(d) < kTiny) d = kTiny;
-    c = 1.0 + num / c;
-    if (std::fabs(c) < kTiny) c = kTiny;
-    d = 1.0 / d;
-    f *= d * c;
-    // Odd step.
-    num = -(a + m) * (a + b + m) * x / ((a + m2) * (a + m2 + 1.0));
-    d = 1.0 + num * d;
-    if (std::fabs(d) < kTiny) d = kTiny;
-    c = 1.0 + num / c;
-    if (std::fabs(c) < kTiny) c = kTiny;
-    d = 1.0 / d;
-    const double delta = d * c;
-    f *= delta;
-    if (std::fabs(delta - 1.0) < kEps) break;
-  }
-  return f;
-}
-
-}  // namespace
 
 double Mean(const std::vector<double>& x) {
   if (x.empty()) return 0.0;
@@ -63,37 +29,19 @@ double RegularizedIncompleteBeta(double a, double b, double x) {
   if (!(a > 0.0) || !(b > 0.0) || !(x >= 0.0) || !(x <= 1.0)) {
     throw std::invalid_argument("RegularizedIncompleteBeta: need a, b > 0 and x in [0, 1]");
   }
-  if (x == 0.0 || x == 1.0) return x;
-  const double log_front = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) +
-                           a * std::log(x) + b * std::log1p(-x);
-  const double front = std::exp(log_front);
-  if (x < (a + 1.0) / (a + b + 2.0)) return front * BetaContinuedFraction(a, b, x) / a;
-  return 1.0 - front * BetaContinuedFraction(b, a, 1.0 - x) / b;
+  return boost::math::ibeta(a, b, x);
 }
 
 double StudentTCdf(double t, double dof) {
   if (!(dof > 0.0)) throw std::invalid_argument("StudentTCdf: dof must be > 0");
-  const double tail = 0.5 * RegularizedIncompleteBeta(0.5 * dof, 0.5, dof / (dof + t * t));
-  return t >= 0.0 ? 1.0 - tail : tail;
+  return boost::math::cdf(boost::math::students_t(dof), t);
 }
 
 double StudentTQuantile(double p, double dof) {
   if (!(p > 0.0 && p < 1.0) || !(dof > 0.0)) {
     throw std::invalid_argument("StudentTQuantile: need 0 < p < 1 and dof > 0");
   }
-  if (p == 0.5) return 0.0;
-  if (p < 0.5) return -StudentTQuantile(1.0 - p, dof);
-  double lo = 0.0, hi = 1.0;
-  while (StudentTCdf(hi, dof) < p) {
-    lo = hi;
-    hi *= 2.0;
-    if (hi > 1e300) return std::numeric_limits<double>::infinity();
-  }
-  for (int it = 0; it < 200 && hi - lo > 1e-15 * std::max(1.0, hi); ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (StudentTCdf(mid, dof) < p ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
+  return boost::math::quantile(boost::math::students_t(dof), p);
 }
 
 MeanInterval TInterval(const std::vector<double>& x, double level) {
@@ -119,14 +67,9 @@ double BinomialTwoSidedP(int n, int k) {
     }
     return std::min(1.0, std::ldexp(static_cast<double>(sum), 1 - n));
   }
-  // P(X <= tail) = sum_i C(n, i) / 2^n, summed in log space for large n.
-  double sum = 0.0;
-  for (int i = 0; i <= tail; ++i) {
-    const double log_term = std::lgamma(n + 1.0) - std::lgamma(i + 1.0) -
-                            std::lgamma(n - i + 1.0) - n * std::log(2.0);
-    sum += std::exp(log_term);
-  }
-  return std::min(1.0, 2.0 * sum);
+  // P(X <= tail) for X ~ Binomial(n, 1/2).
+  const boost::math::binomial fair(n, 0.5);
+  return std::min(1.0, 2.0 * boost::math::cdf(fair, tail));
 }
 
 SignTest PairedSignTest(const std::vector<double>& a, const std::vector<double>& b,

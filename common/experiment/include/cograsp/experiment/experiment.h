@@ -11,12 +11,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cograsp/config/config_error.h"
+
 namespace cograsp {
 
 /// A bad experiment file: the message is one line, "FILE: key: problem".
-class ExperimentError : public std::runtime_error {
+class ExperimentError : public ConfigError {
  public:
-  using std::runtime_error::runtime_error;
+  using ConfigError::ConfigError;
 };
 
 /// The parameter lists of one block (the main study, or a sweep after its overrides).

@@ -1,7 +1,7 @@
 #pragma once
 /// @file Statistics of experiments: means, Student-t confidence intervals,
-/// exact binomial sign tests and correlations. Written from the definitions
-/// (regularised incomplete beta by continued fraction), no external library.
+/// exact binomial sign tests and correlations. The distributions (incomplete beta,
+/// Student's t, the binomial tail for n > 62) come from Boost.Math.
 
 #include <vector>
 
