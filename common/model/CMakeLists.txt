@@ -22,5 +22,5 @@ cograsp_warnings(cograsp_model)
 
 add_executable(cograsp-grasp tools/cograsp_grasp.cc)
 target_link_libraries(cograsp-grasp PRIVATE cograsp_model cograsp_quality CLI11::CLI11
-                      nlohmann_json::nlohmann_json)
+                      nlohmann_json::nlohmann_json spdlog::spdlog)
 cograsp_warnings(cograsp-grasp)

@@ -104,7 +104,8 @@ TEST(GraspTool, BadArgumentsExitWithCode2AndOneLine) {
         good + " --pose '0 0 0.15 0 1 0 0' --preshape fist",
         "--object /nonexistent.yaml --hand " + kBarrett + " --pose '0 0 0.15 0 1 0 0'",
         "--object " + kBox + " --hand /nonexistent.yaml --pose '0 0 0.15 0 1 0 0'",
-        good + " --pose '0 0 0.15 0 1 0 0' --bogus"}) {
+        good + " --pose '0 0 0.15 0 1 0 0' --bogus",
+        good + " --pose '0 0 0.15 0 1 0 0' --log-level loud"}) {
     std::string err;
     const ToolRun run = RunTool(args, &err);
     EXPECT_EQ(run.exit_code, 2) << args;
@@ -113,6 +114,28 @@ TEST(GraspTool, BadArgumentsExitWithCode2AndOneLine) {
     EXPECT_EQ(err.find('\n'), err.size() - 1) << args << ": " << err;
     EXPECT_EQ(err.rfind("cograsp-grasp: ", 0), 0u) << err;
   }
+}
+
+TEST(GraspTool, UnsafeObjectNameExitsWithCode2NamingFileAndField) {
+  test::ScratchDir dir;
+  const std::string object = dir.Write(
+      "evil.yaml", "name: ../../escape\nmesh: " + test::ConfigPath("objects/box.obj") + "\n");
+  std::string err;
+  const ToolRun run =
+      RunTool("--object " + object + " --hand " + kBarrett + " --pose '0 0 0.15 0 1 0 0'", &err);
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(err.find(object + ": name: '../../escape' is not a valid id"), std::string::npos) << err;
+}
+
+TEST(GraspTool, LogLevelDebugAddsLinesOnStderrOnly) {
+  std::string err;
+  const ToolRun run = RunTool("--object " + kBox + " --hand " + kBarrett +
+                                  " --pose '0 0 0.15 0 1 0 0' --log-level debug",
+                              &err);
+  ASSERT_EQ(run.exit_code, 0);
+  EXPECT_NO_THROW(nlohmann::json::parse(run.out));
+  EXPECT_EQ(err.rfind("cograsp-grasp: ", 0), 0u) << err;
+  EXPECT_NE(err.find("contacts"), std::string::npos) << err;
 }
 
 }  // namespace

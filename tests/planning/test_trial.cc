@@ -92,13 +92,41 @@ TEST(Trial, EachBadInputNamesItsKey) {
       {"hypotheses: 12", "hypotheses: 0", "t.yaml: trial.hypotheses: must be >= 1"},
       {"hypotheses: 12", "hypotheses: many", "t.yaml: trial.hypotheses: cannot read 'many'"},
       {"  id: t1\n", "", "t.yaml: trial.id: missing"},
-      {"sigma_position: 0.001", "sigma_position: -1", "t.yaml: trial.observation.sigma_position: negative"},
+      {"sigma_position: 0.001", "sigma_position: -1",
+       "t.yaml: trial.observation.sigma_position: must be >= 0, got -1"},
   };
   for (const Case& c : cases) {
     const std::string error = ErrorOf(Replace(kValid, c.from, c.to));
     EXPECT_EQ(error.rfind(c.expected, 0), 0u) << "got: " << error << "\nwanted: " << c.expected;
     EXPECT_EQ(error.find('\n'), std::string::npos) << error;
   }
+}
+
+// Ids become file names: each must match [A-Za-z0-9][A-Za-z0-9_.-]{0,63}.
+TEST(Trial, UnsafeIdsAreRefusedNamingTheField) {
+  struct Case {
+    std::string from, to, field;
+  };
+  const std::string too_long(65, 'x');
+  const std::vector<Case> cases = {
+      {"id: t1", "id: ../../x", "trial.id"},
+      {"id: t1", "id: '..'", "trial.id"},
+      {"id: t1", "id: '.'", "trial.id"},
+      {"id: t1", "id: ''", "trial.id"},
+      {"id: t1", "id: " + too_long, "trial.id"},
+      {"id: t1", "id: caf\xc3\xa9", "trial.id"},
+      {"id: a2", "id: ../../escape", "trial.agents[1].id"},
+      {"id: a1", "id: a/1", "trial.agents[0].id"},
+      {"id: a2", "id: ''", "trial.agents[1].id"},
+  };
+  for (const Case& c : cases) {
+    const std::string error = ErrorOf(Replace(kValid, c.from, c.to));
+    const std::string expected = "t.yaml: " + c.field + ": '";
+    EXPECT_EQ(error.rfind(expected, 0), 0u) << "got: " << error << "\nwanted: " << expected;
+    EXPECT_NE(error.find("is not a valid id"), std::string::npos) << error;
+  }
+  EXPECT_EQ(ParseTrial(Replace(kValid, "id: t1", "id: " + std::string(64, 'x')), "t.yaml").id,
+            std::string(64, 'x'));
 }
 
 TEST(Trial, MalformedYamlNamesTheLine) {

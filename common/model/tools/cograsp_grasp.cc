@@ -1,14 +1,18 @@
 /// @file cograsp-grasp: places a hand at a palm pose on an object, closes it
 /// (optionally after approaching along the palm axis), and prints the grasp and its
-/// quality as one JSON object. Bad arguments: a one-line error and exit code 2.
+/// quality as one JSON object on stdout. Messages go to stderr through spdlog's
+/// default logger; bad arguments or files: one error line and exit code 2.
 ///
 /// cograsp-grasp --object OBJECT --hand HAND --pose "x y z qw qx qy qz" [--approach]
 ///               [--preshape NAME] [--task T3] [--tasks FILE] [--export scene.glb]
+///               [--log-level trace|debug|info|warn|error|critical|off]
 
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -21,8 +25,23 @@
 namespace {
 
 int Fail(const std::string& message) {
-  std::cerr << "cograsp-grasp: " << message << "\n";
+  spdlog::error("{}", message);
   return 2;
+}
+
+// The default logger writes to stderr (stdout carries the JSON), one line per message.
+void SetUpLogging() {
+  auto logger = spdlog::stderr_color_mt("cograsp-grasp");
+  logger->set_pattern("%n: %v");
+  spdlog::set_default_logger(logger);
+}
+
+// Applies --log-level; false for a name spdlog does not know.
+bool SetLogLevel(const std::string& name) {
+  const spdlog::level::level_enum level = spdlog::level::from_str(name);
+  if (level == spdlog::level::off && name != "off") return false;
+  spdlog::set_level(level);
+  return true;
 }
 
 // Adding 0.0 turns -0.0 into 0.0 for tidier output.
@@ -38,7 +57,8 @@ nlohmann::json QualityJson(const cograsp::GraspResult& grasp, const cograsp::Obj
   }
   nlohmann::json json = {{"force_closure", false}, {"epsilon", 0.0}};
   json["tasks"] = nlohmann::json::object();
-  for (const cograsp::Task& task : tasks) json["tasks"][task.name] = {{"rho", 0.0}, {"signed", nullptr}};
+  for (const cograsp::Task& task : tasks)
+    json["tasks"][task.name] = {{"rho", 0.0}, {"signed", nullptr}};
   return json;
 }
 
@@ -69,7 +89,9 @@ int main(int argc, char** argv) {
   CLI::App app{"Close a hand on an object at a palm pose and print the grasp as JSON.",
                "cograsp-grasp"};
   std::string object_path, hand_path, pose_text, task_name, tasks_path, export_path, preshape;
+  std::string log_level = "info";
   bool approach = false;
+  SetUpLogging();
   app.add_option("--object", object_path, "object YAML or bare mesh file")->required();
   app.add_option("--hand", hand_path, "hand YAML")->required();
   app.add_option("--pose", pose_text, "palm pose in the object frame: \"x y z qw qx qy qz\"")
@@ -77,8 +99,10 @@ int main(int argc, char** argv) {
   app.add_flag("--approach", approach, "move along the approach axis to contact first");
   app.add_option("--preshape", preshape, "starting preshape of the hand (default: open)");
   app.add_option("--task", task_name, "report only this task (default: every task)");
-  app.add_option("--tasks", tasks_path, "task library (default: $COGRASP_TASKS or config/tasks.yaml)");
+  app.add_option("--tasks", tasks_path,
+                 "task library (default: $COGRASP_TASKS or config/tasks.yaml)");
   app.add_option("--export", export_path, "also write the scene as glTF binary (.glb)");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -86,6 +110,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return Fail(e.what());
   }
+  if (!SetLogLevel(log_level)) return Fail("--log-level: unknown level '" + log_level + "'");
   Eigen::Isometry3d X_OP;
   try {
     X_OP = cograsp::ParsePoseString(pose_text);
@@ -107,14 +132,14 @@ int main(int argc, char** argv) {
     cograsp::GraspOptions options;
     options.preshape = preshape;
     const cograsp::GraspResult grasp = approach
-        ? cograsp::ApproachAndGrasp(hand, object, X_OP, options)
-        : cograsp::AutoGrasp(hand, object, X_OP, options);
+                                           ? cograsp::ApproachAndGrasp(hand, object, X_OP, options)
+                                           : cograsp::AutoGrasp(hand, object, X_OP, options);
+    spdlog::debug("{}: {} contacts", cograsp::ToString(grasp.status), grasp.contacts.size());
     if (!export_path.empty()) {
-      cograsp::ExportSceneGlb(export_path, object, {cograsp::SceneHand{&hand, grasp.state, {0.2, 0.4, 0.9, 1.0}, ""}});
+      cograsp::ExportSceneGlb(export_path, object,
+                              {cograsp::SceneHand{&hand, grasp.state, {0.2, 0.4, 0.9, 1.0}, ""}});
     }
     std::cout << GraspJson(grasp, hand, object, tasks).dump(2) << "\n";
-  } catch (const std::out_of_range& e) {
-    return Fail(e.what());
   } catch (const std::exception& e) {
     return Fail(e.what());
   }
