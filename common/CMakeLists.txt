@@ -1,5 +1,6 @@
 # common/ is split into libraries by concern; see common/README.md.
-# Dependency order (no cycles): quality -> model -> planning -> experiment;
+# Dependency order (no cycles): config -> quality -> model -> planning -> experiment
+# (config is added by the top-level CMakeLists.txt, before quality);
 # dds (messages only) and planning -> protocol -> agent, observer; plot is a leaf;
 # figures (pictures of a trial) joins planning and plot for cograsp-plan and experiment.
 foreach(lib model plot planning figures experiment dds protocol)

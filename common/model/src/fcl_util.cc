@@ -39,14 +39,6 @@ std::string Hex64(uint64_t value) {
   return text;
 }
 
-std::string ReadFileBytes(const std::string& path, const std::string& field) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": " + field + ": cannot read file");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
-}
-
 std::string ResolveRelative(const std::string& base_file, const std::string& relative) {
   const std::filesystem::path rel(relative);
   if (rel.is_absolute()) return rel.string();

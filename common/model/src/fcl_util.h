@@ -1,6 +1,6 @@
 #pragma once
 // Internal helpers shared by the model's sources: FCL geometry and transforms,
-// checksums, file paths.
+// checksums, paths relative to a file.
 
 #include <cstdint>
 #include <memory>
@@ -30,9 +30,6 @@ uint64_t Fnv1a(const std::string& bytes, uint64_t hash = 14695981039346656037ull
 
 /// 16 lower-case hex digits.
 std::string Hex64(uint64_t value);
-
-/// The whole content of a file. @throws std::runtime_error "FILE: FIELD: cannot read".
-std::string ReadFileBytes(const std::string& path, const std::string& field);
 
 /// @p relative resolved against the directory of @p base_file (absolute stays).
 std::string ResolveRelative(const std::string& base_file, const std::string& relative);
