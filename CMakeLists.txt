@@ -31,6 +31,7 @@ find_package(Qhull REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 find_package(yaml-cpp REQUIRED)
+find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
@@ -57,10 +58,11 @@ if(Python3_FOUND)
 endif()
 option(COGRASP_BUILD_PYTHON "Build the Python module (python/)" ${pybind11_FOUND})
 
-# Source directory of the project, compiled into programs that look up
-# default config files (config/tasks.yaml) when run from the build tree.
+# Source directory of the project, compiled into the tests and benchmarks only
+# (libraries find config files through common/config's search path).
 set(COGRASP_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+add_subdirectory(common/config)
 add_subdirectory(quality)
 add_subdirectory(common)
 if(COGRASP_BUILD_DDS)
