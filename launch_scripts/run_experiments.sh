@@ -95,8 +95,6 @@ else
     [ "$finished" -le "${#pending[@]}" ] || finished=${#pending[@]}
     progress
   done
-  # Records of DDS runs lack the epsilon-planned grasps' task qualities: add them.
-  "$tool" augment "$config" "$out" --jobs 0 || status=1
 fi
 "$tool" report "$config" "$out" "${report_flags[@]}" || status=1
 echo "run_experiments.sh: report: $out/report.md" >&2

@@ -6,7 +6,6 @@ add_library(cograsp_planning
   src/engine.cc
   src/expectation.cc
   src/hypothesis.cc
-  src/in_process_trial.cc
   src/joint_quality.cc
   src/matrices.cc
   src/metric.cc
@@ -21,6 +20,8 @@ add_library(cograsp_planning
   src/referee.cc
   src/result.cc
   src/trial.cc
+  src/trial_cache.cc
+  src/trial_session.cc
   src/worker_pool.cc
 )
 target_include_directories(cograsp_planning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

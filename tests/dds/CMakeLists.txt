@@ -25,3 +25,6 @@ target_link_libraries(bench_dds_latency PRIVATE cograsp_dds cograsp_test_support
 target_compile_definitions(bench_dds_latency PRIVATE DDS_TEST_PEER="$<TARGET_FILE:dds_test_peer>")
 add_dependencies(bench_dds_latency dds_test_peer)
 cograsp_warnings(bench_dds_latency)
+
+cograsp_gtest(test_referee_resume SOURCES test_referee_resume.cc
+              LIBS cograsp_protocol cograsp_test_support)

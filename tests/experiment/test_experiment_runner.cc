@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "cograsp/planning/engine.h"
-#include "cograsp/planning/in_process_trial.h"
+#include "cograsp/planning/trial_session.h"
 #include "cograsp/planning/result.h"
 #include "cograsp/test_support/support.h"
 
@@ -31,14 +31,14 @@ TrialSpec Trial(const std::string& id, const std::string& metric, const std::str
 }
 
 // Runs every spec through one memoizing runner and checks that each result is
-// exactly what InProcessTrial gives; returns how many reused a memoized GO.
-int ExpectRunnerMatchesInProcessTrial(const std::vector<TrialSpec>& specs) {
+// exactly what TrialSession gives; returns how many reused a memoized GO.
+int ExpectRunnerMatchesTrialSession(const std::vector<TrialSpec>& specs) {
   ExperimentRunner runner(2);
   int memo_go = 0;
   for (const TrialSpec& spec : specs) {
     SCOPED_TRACE(spec.id);
-    const nlohmann::json mine = runner.Run(spec);
-    InProcessTrial reference(spec, 2);
+    const nlohmann::json mine = ToJson(runner.Run(spec));
+    TrialSession reference(spec, 2);
     const nlohmann::json ref = ToJson(reference.Run());
     EXPECT_EQ(mine["choices"], ref["choices"]);
     EXPECT_EQ(mine["go"], ref["go"]);
@@ -75,25 +75,48 @@ std::vector<TrialSpec> TwoAgentSpecs(const std::string& metric) {
   return specs;
 }
 
-// The memoizing runner gives exactly what InProcessTrial gives, trial after trial
+// The memoizing runner gives exactly what TrialSession gives, trial after trial
 // (split in three tests so that ctest runs them side by side).
-TEST(ExperimentRunner, MatchesInProcessTrialWithATask) {
+TEST(ExperimentRunner, MatchesTrialSessionWithATask) {
   // The primitive pre-planner does not use the seed: GO is shared between trials.
-  EXPECT_GT(ExpectRunnerMatchesInProcessTrial(TwoAgentSpecs("T3")), 0);
+  EXPECT_GT(ExpectRunnerMatchesTrialSession(TwoAgentSpecs("T3")), 0);
 }
 
-TEST(ExperimentRunner, MatchesInProcessTrialWithEpsilon) {
-  EXPECT_GT(ExpectRunnerMatchesInProcessTrial(TwoAgentSpecs("NTS")), 0);
+TEST(ExperimentRunner, MatchesTrialSessionWithEpsilon) {
+  EXPECT_GT(ExpectRunnerMatchesTrialSession(TwoAgentSpecs("NTS")), 0);
 }
 
-TEST(ExperimentRunner, MatchesInProcessTrialWithThreeAgents) {
-  ExpectRunnerMatchesInProcessTrial({Trial("three", "T5", "DE", 5, 3, "contacts"),
+TEST(ExperimentRunner, MatchesTrialSessionWithThreeAgents) {
+  ExpectRunnerMatchesTrialSession({Trial("three", "T5", "DE", 5, 3, "contacts"),
                                      Trial("three_again", "T5", "DE", 6, 3, "contacts")});
+}
+
+// Two task libraries that both define "T3" (with different wrench sets) must
+// not share hypotheses: each trial gives what TrialSession gives for it.
+TEST(ExperimentRunner, TaskLibrariesWithTheSameTaskNameDoNotShareHypotheses) {
+  const test::ScratchDir scratch("cograsp_two_libraries");
+  const std::string other = scratch.path() + "/tasks.yaml";
+  {
+    std::ofstream out(other);
+    out << "tasks:\n  - name: T3\n    force: [1, 0, 0, 0, 0, 0]\n    torque_axes: [tau_x]\n"
+        << "    torque: 0.5\n    background: 0.05\n";
+  }
+  TrialSpec standard = Trial("standard", "T3", "DI", 11);
+  TrialSpec custom = Trial("custom", "T3", "DI", 11);
+  custom.tasks_path = other;
+  ExperimentRunner runner(2);
+  runner.Run(standard);
+  const nlohmann::json mine = ToJson(runner.Run(custom));
+  TrialSession reference(custom, 2);
+  const nlohmann::json ref = ToJson(reference.Run());
+  EXPECT_EQ(mine["go"], ref["go"]);
+  EXPECT_EQ(mine["go_quality"].get<double>(), ref["go_quality"].get<double>());
+  EXPECT_EQ(mine["achieved_quality"].get<double>(), ref["achieved_quality"].get<double>());
 }
 
 TEST(ExperimentRunner, CorrelationOfOwnAndTrueMatrices) {
   ExperimentRunner runner(2);
-  const nlohmann::json r = runner.Run(Trial("c", "T3", "DE", 3), {{"estimate_correlation", true}});
+  const nlohmann::json r = ToJson(runner.Run(Trial("c", "T3", "DE", 3), {{"estimate_correlation", true}}));
   // Same hand on both agents: Q_1 and Q_T are the same matrix (up to the diagonal,
   // which Q_1 treats as infeasible), so the row-best correlation is high.
   ASSERT_TRUE(r.contains("q1_qt"));
@@ -101,7 +124,7 @@ TEST(ExperimentRunner, CorrelationOfOwnAndTrueMatrices) {
   EXPECT_LE(r["q1_qt"]["row_best_correlation"].get<double>(), 1.0 + 1e-12);
 }
 
-TEST(ExperimentRunner, ReadResultsDropsATornLastLine) {
+TEST(ResultsJournal, DropsATornLastLine) {
   const test::ScratchDir scratch("cograsp_results_torn");
   const std::string path = scratch.path() + "/results.jsonl";
   {
@@ -111,17 +134,70 @@ TEST(ExperimentRunner, ReadResultsDropsATornLastLine) {
         << R"({"trial": "c", "sta)";
   }
   std::vector<std::string> warnings;
-  const ResultsFile r = ReadResults(path, [&](const std::string& w) { warnings.push_back(w); });
-  EXPECT_EQ(r.records.size(), 2u);
-  EXPECT_EQ(r.done, std::set<std::string>({"a"}));
-  EXPECT_EQ(r.bad_lines, 1);
+  ResultsJournal journal(path, [&](const std::string& w) { warnings.push_back(w); });
+  EXPECT_EQ(journal.records().size(), 2u);
+  EXPECT_EQ(journal.done_ids(), std::set<std::string>({"a"}));
+  EXPECT_EQ(journal.bad_lines(), 1);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("line 3"), std::string::npos);
-  TerminateLastLine(path);
-  AppendJsonLine(path, {{"trial", "d"}, {"status", "ok"}});
-  const ResultsFile again = ReadResults(path);
-  EXPECT_EQ(again.done, std::set<std::string>({"a", "d"}));
-  EXPECT_EQ(ReadResults(scratch.path() + "/does_not_exist.jsonl").records.size(), 0u);
+  TrialRecord d;
+  d.trial = "d";
+  journal.Append(&d);
+  const ResultsJournal again(path);
+  EXPECT_EQ(again.done_ids(), std::set<std::string>({"a", "d"}));
+  EXPECT_EQ(again.bad_lines(), 1);  // the torn line stays, on a line of its own.
+  EXPECT_EQ(ResultsJournal(scratch.path() + "/does_not_exist.jsonl").records().size(), 0u);
+}
+
+// An aborted trial is not done: it runs again on resume, as attempt 2.
+TEST(ResultsJournal, AnAbortedTrialRunsAgainAsTheNextAttempt) {
+  const test::ScratchDir scratch("cograsp_results_attempt");
+  const std::string path = scratch.path() + "/results.jsonl";
+  {
+    std::ofstream out(path);
+    out << R"({"trial": "x", "status": "aborted", "reason": "agent a2 lost"})" << "\n";
+  }
+  ResultsJournal journal(path);
+  EXPECT_FALSE(journal.done("x"));
+  EXPECT_EQ(journal.NextAttempt("x"), 2);
+  TrialRecord x;
+  x.trial = "x";
+  journal.Append(&x);
+  EXPECT_EQ(x.attempt, 2);
+  const ResultsJournal again(path);
+  EXPECT_TRUE(again.done("x"));
+  ASSERT_EQ(again.records().size(), 2u);
+  EXPECT_EQ(again.records()[1].attempt, 2);
+}
+
+// One record per trial attempt: an NTS trial's task qualities are in its only
+// record, so results.jsonl has one line per trial (pandas read_json lines=True).
+TEST(ExperimentRunner, OneRecordPerTrialWithTaskQualities) {
+  const test::ScratchDir scratch("cograsp_one_record");
+  const std::string path = scratch.path() + "/results.jsonl";
+  std::vector<PlannedTrial> plan;
+  for (const char* metric : {"NTS", "T3"}) {
+    PlannedTrial t;
+    t.id = std::string("one_") + metric;
+    t.yaml = "trial:\n  id: " + t.id + "\n  object: " + kRoot + "/config/objects/box.yaml\n" +
+             "  metric: " + metric + "\n  method: DI\n  seed: 4\n  hypotheses: 6\n  agents:\n" +
+             "    - {id: a1, hand: " + kRoot + "/config/hands/barrett_bh8_280.yaml}\n" +
+             "    - {id: a2, hand: " + kRoot + "/config/hands/barrett_bh8_280.yaml}\n";
+    t.tags = {{"metric", metric}};
+    plan.push_back(t);
+  }
+  RunBatch(plan, path, 2, {});
+  std::ifstream in(path);
+  std::vector<nlohmann::json> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0]["trial"], "one_NTS");
+  EXPECT_EQ(lines[0]["task_qualities"].size(), 6u);
+  EXPECT_FALSE(lines[1].contains("task_qualities"));
+  for (const auto& j : lines) {
+    EXPECT_EQ(j["schema_version"].get<int>(), kTrialRecordSchemaVersion);
+    EXPECT_EQ(j["attempt"].get<int>(), 1);
+  }
 }
 
 }  // namespace

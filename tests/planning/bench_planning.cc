@@ -6,7 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include "cograsp/planning/engine.h"
-#include "cograsp/planning/in_process_trial.h"
+#include "cograsp/planning/trial_session.h"
 #include "cograsp/planning/preplanner.h"
 
 namespace cograsp {
@@ -85,7 +85,7 @@ void BM_DeTrial(benchmark::State& state) {
   const TrialSpec spec = ParseTrial(text, "bench.yaml");
   double go = 0;
   for (auto _ : state) {
-    InProcessTrial trial(spec);
+    TrialSession trial(spec);
     go = trial.Run().verdict.go.quality.rho;
   }
   state.counters["go_rho"] = go;

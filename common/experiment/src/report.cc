@@ -14,7 +14,7 @@
 #include "cograsp/experiment/statistics.h"
 #include "cograsp/figures/trial_figures.h"
 #include "cograsp/planning/engine.h"
-#include "cograsp/planning/in_process_trial.h"
+#include "cograsp/planning/trial_session.h"
 #include "cograsp/planning/matrices.h"
 #include "cograsp/plot/plot.h"
 
@@ -48,11 +48,8 @@ std::string MI(const MeanInterval& m, int digits) {
 // The records of one experiment, indexed by the plan.
 class Data {
  public:
-  Data(const std::vector<PlannedTrial>& plan, const ResultsFile& results) {
-    std::map<std::string, const json*> by_id;
-    for (const auto& r : results.records) {
-      if (r.value("status", "") == "ok") by_id[r["trial"].get<std::string>()] = &r;
-    }
+  Data(const std::vector<PlannedTrial>& plan, const ResultsJournal& results) {
+    const std::map<std::string, const TrialRecord*> by_id = results.LastOk();
     for (const auto& t : plan) {
       auto it = by_id.find(t.id);
       if (it == by_id.end()) {
@@ -71,34 +68,47 @@ class Data {
                          const std::string& method, int rep) {
     return block + "|" + label + "|" + object + "|" + metric + "|" + method + "|" + std::to_string(rep);
   }
-  const json* Get(const std::string& block, const std::string& label, const std::string& object,
+  const TrialRecord* Get(const std::string& block, const std::string& label, const std::string& object,
                   const std::string& metric, const std::string& method, int rep) const {
     auto it = items.find(Key(block, label, object, metric, method, rep));
     return it == items.end() ? nullptr : it->second;
   }
   // Any method's record of (object, metric, rep) in the main block (GO is shared).
-  const json* AnyMethod(const std::string& object, const std::string& metric, int rep,
+  const TrialRecord* AnyMethod(const std::string& object, const std::string& metric, int rep,
                         const std::vector<std::string>& methods) const {
     for (const auto& m : methods) {
-      if (const json* r = Get("main", "", object, metric, m, rep)) return r;
+      if (const TrialRecord* r = Get("main", "", object, metric, m, rep)) return r;
     }
     return nullptr;
   }
-  std::map<std::string, const json*> items;
+  std::map<std::string, const TrialRecord*> items;
   int found = 0;
   int missing = 0;
 };
 
-double Num(const json* r, const char* key) {
-  if (!r || !r->contains(key) || !(*r)[key].is_number()) return NAN;
-  return (*r)[key].get<double>();
+// The numbers of a record the tables use.
+enum class Field { kGoQuality, kGoEpsilon, kAchievedQuality, kAchievedEpsilon, kPercentFromGo };
+
+// A field of @p r; NaN without a record.
+double Num(const TrialRecord* r, Field field) {
+  if (!r) return NAN;
+  const RefereeVerdict& v = r->verdict;
+  switch (field) {
+    case Field::kGoQuality: return v.go.quality.rho;
+    case Field::kGoEpsilon: return v.go_epsilon;
+    case Field::kAchievedQuality: return v.achieved.rho;
+    case Field::kAchievedEpsilon: return v.achieved_epsilon;
+    case Field::kPercentFromGo: return v.percent_from_go;
+  }
+  return NAN;
 }
 
-double TaskQ(const json* r, const std::string& task, const char* which) {
-  if (!r || !r->contains("task_qualities")) return NAN;
-  const json& tq = (*r)["task_qualities"];
-  if (!tq.contains(task)) return NAN;
-  return tq[task][which].get<double>();
+// The GO ("go") or chosen ("achieved") tuple's rho under @p task of an NTS record.
+double TaskQ(const TrialRecord* r, const std::string& task, const char* which) {
+  if (!r) return NAN;
+  const auto it = r->task_qualities.find(task);
+  if (it == r->task_qualities.end()) return NAN;
+  return std::string(which) == "go" ? it->second.go : it->second.achieved;
 }
 
 // Keeps finite values.
@@ -135,9 +145,9 @@ struct Study {
 };
 
 double Increase(const Study& s, const std::string& object, const std::string& task, int rep) {
-  const json* ts = s.data->AnyMethod(object, task, rep, s.methods);
-  const json* nts = s.data->AnyMethod(object, "NTS", rep, s.methods);
-  const double go_t = Num(ts, "go_quality");
+  const TrialRecord* ts = s.data->AnyMethod(object, task, rep, s.methods);
+  const TrialRecord* nts = s.data->AnyMethod(object, "NTS", rep, s.methods);
+  const double go_t = Num(ts, Field::kGoQuality);
   const double go_e = TaskQ(nts, task, "go");
   if (!std::isfinite(go_t) || !std::isfinite(go_e) || go_e <= 0.0) return NAN;
   return 100.0 * (go_t - go_e) / go_e;
@@ -187,19 +197,19 @@ void TableDetail(const Study& s, const std::string& o, const std::string& t, std
     std::vector<double> ts, nts, eps_nts, eps_ts;
     for (int r = 0; r < s.reps; ++r) {
       if (row == "GO") {
-        const json* a = s.data->AnyMethod(o, t, r, s.methods);
-        const json* b = s.data->AnyMethod(o, "NTS", r, s.methods);
-        Push(&ts, Num(a, "go_quality"));
-        Push(&eps_ts, Num(a, "go_epsilon"));
+        const TrialRecord* a = s.data->AnyMethod(o, t, r, s.methods);
+        const TrialRecord* b = s.data->AnyMethod(o, "NTS", r, s.methods);
+        Push(&ts, Num(a, Field::kGoQuality));
+        Push(&eps_ts, Num(a, Field::kGoEpsilon));
         Push(&nts, TaskQ(b, t, "go"));
-        Push(&eps_nts, Num(b, "go_quality"));
+        Push(&eps_nts, Num(b, Field::kGoQuality));
       } else {
-        const json* a = s.data->Get("main", "", o, t, row, r);
-        const json* b = s.data->Get("main", "", o, "NTS", row, r);
-        Push(&ts, Num(a, "achieved_quality"));
-        Push(&eps_ts, Num(a, "achieved_epsilon"));
+        const TrialRecord* a = s.data->Get("main", "", o, t, row, r);
+        const TrialRecord* b = s.data->Get("main", "", o, "NTS", row, r);
+        Push(&ts, Num(a, Field::kAchievedQuality));
+        Push(&eps_ts, Num(a, Field::kAchievedEpsilon));
         Push(&nts, TaskQ(b, t, "achieved"));
-        Push(&eps_nts, Num(b, "achieved_quality"));
+        Push(&eps_nts, Num(b, Field::kAchievedQuality));
       }
     }
     md << "| " << row << " | " << MI(TInterval(ts), 5) << " | " << MI(TInterval(nts), 5) << " | "
@@ -264,10 +274,10 @@ std::map<std::string, std::map<std::string, std::vector<MeanInterval>>> TableIV(
         for (int r = 0; r < s.reps; ++r) {
           if (t == "Avg") {
             std::vector<double> row;
-            for (const auto& tt : s.tasks) Push(&row, Num(s.data->Get("main", "", o, tt, m, r), "percent_from_go"));
+            for (const auto& tt : s.tasks) Push(&row, Num(s.data->Get("main", "", o, tt, m, r), Field::kPercentFromGo));
             if (row.size() == s.tasks.size() && !row.empty()) v.push_back(Mean(row));
           } else {
-            Push(&v, Num(s.data->Get("main", "", o, t, m, r), "percent_from_go"));
+            Push(&v, Num(s.data->Get("main", "", o, t, m, r), Field::kPercentFromGo));
           }
         }
         const MeanInterval mi = TInterval(v);
@@ -303,11 +313,11 @@ void SignTests(const Study& s, std::ostream& md) {
   };
   auto achieved = [&](const std::string& m) {
     return [&, m](const std::string& o, const std::string& t, int r) {
-      return Num(s.data->Get("main", "", o, t, m, r), "achieved_quality");
+      return Num(s.data->Get("main", "", o, t, m, r), Field::kAchievedQuality);
     };
   };
   auto go = [&](const std::string& o, const std::string& t, int r) {
-    return Num(s.data->AnyMethod(o, t, r, s.methods), "go_quality");
+    return Num(s.data->AnyMethod(o, t, r, s.methods), Field::kGoQuality);
   };
   auto go_eps = [&](const std::string& o, const std::string& t, int r) {
     return TaskQ(s.data->AnyMethod(o, "NTS", r, s.methods), t, "go");
@@ -376,7 +386,8 @@ void Heatmaps(const ExperimentSpec& spec, const std::vector<PlannedTrial>& plan,
     md << "*Skipped (--no-heatmaps).*\n\n";
     return;
   }
-  PreplanCache cache;
+  TrialCache cache;
+  WorkerPool pool(options.threads);
   for (const auto& c : spec.heatmaps) {
     const PlannedTrial* t = nullptr;
     for (const auto& p : plan) {
@@ -391,7 +402,7 @@ void Heatmaps(const ExperimentSpec& spec, const std::vector<PlannedTrial>& plan,
       continue;
     }
     if (options.log) options.log("heatmap: re-running " + t->id);
-    InProcessTrial trial(ParseTrial(t->yaml, t->id + ".yaml"), options.threads, &cache);
+    TrialSession trial(ParseTrial(t->yaml, t->id + ".yaml"), &cache, &pool);
     const TrialRecord rec = trial.Run();
     const auto sets = trial.hypothesis_sets();
     TrueHandsOracle qt_oracle({sets[0], sets[1]}, trial.metric(), trial.pool());
@@ -405,11 +416,11 @@ void Heatmaps(const ExperimentSpec& spec, const std::vector<PlannedTrial>& plan,
     WriteTrialScene(trial, dir + "/scenes/" + base + ".glb");
     files->push_back(dir + "/scenes/" + base + ".glb");
     // Consistency with the record of the batch (DDS or in-process).
-    const json* r = data.Get("main", "", c.object, c.metric, spec.heatmap_method, 0);
+    const TrialRecord* r = data.Get("main", "", c.object, c.metric, spec.heatmap_method, 0);
     std::string agree = "no record to compare";
     if (r) {
-      const bool same = std::fabs(Num(r, "go_quality") - rec.verdict.go.quality.rho) <= 1e-12 &&
-                        std::fabs(Num(r, "achieved_quality") - rec.verdict.achieved.rho) <= 1e-12;
+      const bool same = std::fabs(Num(r, Field::kGoQuality) - rec.verdict.go.quality.rho) <= 1e-12 &&
+                        std::fabs(Num(r, Field::kAchievedQuality) - rec.verdict.achieved.rho) <= 1e-12;
       agree = same ? "re-run agrees with the record" : "re-run DIFFERS from the record";
     }
     md << "**" << c.object << " / " << c.metric << "** (" << t->id << ": GO " << G(rec.verdict.go.quality.rho)
@@ -467,12 +478,14 @@ void Sweeps(const ExperimentSpec& spec, const Data& data, const std::string& dir
         for (const auto& o : ObjectNames(s.grid)) {
           for (const auto& t : s.grid.metrics) {
             for (int r = 0; r < s.grid.repetitions; ++r) {
-              const json* rec = data.Get(s.name, s.labels[v], o, t, m, r);
+              const TrialRecord* rec = data.Get(s.name, s.labels[v], o, t, m, r);
               if (!rec) continue;
               ++count;
-              if (!(Num(rec, "go_quality") > 0.0)) ++go_zero;
-              Push(&x, Num(rec, "percent_from_go"));
-              if (rec->contains("q1_qt")) Push(&corr, (*rec)["q1_qt"]["row_best_correlation"].get<double>());
+              if (!(Num(rec, Field::kGoQuality) > 0.0)) ++go_zero;
+              Push(&x, Num(rec, Field::kPercentFromGo));
+              if (rec && rec->extra.contains("q1_qt")) {
+                Push(&corr, rec->extra["q1_qt"].value("row_best_correlation", NAN));
+              }
             }
           }
         }
@@ -630,7 +643,7 @@ ReportSummary WriteReport(const ExperimentSpec& spec, const std::string& out_dir
                           const ReportOptions& options) {
   ReportSummary summary;
   const std::vector<PlannedTrial> plan = ExpandExperiment(spec);
-  const ResultsFile results = ReadResults(out_dir + "/results.jsonl", options.log);
+  const ResultsJournal results(out_dir + "/results.jsonl", options.log);
   const Data data(plan, results);
   summary.expected = static_cast<int>(plan.size());
   summary.records = data.found;
@@ -640,7 +653,7 @@ ReportSummary WriteReport(const ExperimentSpec& spec, const std::string& out_dir
   md << "# Experiment report: " << spec.name << "\n\n"
      << "From `" << spec.source << "`; " << data.found << " of " << plan.size()
      << " planned trials have an ok record in results.jsonl (" << data.missing << " missing";
-  if (results.bad_lines) md << ", " << results.bad_lines << " unreadable lines ignored";
+  if (results.bad_lines() > 0) md << ", " << results.bad_lines() << " unreadable lines ignored";
   md << ").\n\n";
   std::vector<std::string> files;
   if (spec.run_main) {

@@ -27,13 +27,11 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "run the pending trials in one process, appending OUT/results.jsonl");
   auto* pending = app.add_subcommand("pending", "print the trial files not yet in OUT/results.jsonl");
   auto* report = app.add_subcommand("report", "write OUT/report.md and its figures");
-  auto* augment = app.add_subcommand("augment", "add task qualities to NTS records that lack them (DDS runs)");
-  for (auto* sub : {expand, run, pending, report, augment}) {
+  for (auto* sub : {expand, run, pending, report}) {
     sub->add_option("config", config, "experiment YAML")->required();
     sub->add_option("out", out, "output directory")->required();
   }
   run->add_option("--threads,--jobs", threads, "worker threads (0 = all cores)");
-  augment->add_option("--threads,--jobs", threads, "worker threads (0 = all cores)");
   report->add_option("--threads,--jobs", threads, "worker threads (0 = all cores)");
   report->add_flag("--no-heatmaps", no_heatmaps, "skip the in-process re-runs for heatmaps and scenes");
   try {
@@ -58,12 +56,10 @@ int main(int argc, char** argv) {
       WriteTrialFiles(trials, out + "/trials");
       Log(std::to_string(trials.size()) + " trials written to " + out + "/trials/");
     } else if (pending->parsed()) {
-      const ResultsFile done = ReadResults(results, Log);
+      const ResultsJournal journal(results, Log);
       for (const auto& t : trials) {
-        if (!done.done.count(t.id)) std::cout << out << "/trials/" << t.id << ".yaml\n";
+        if (!journal.done(t.id)) std::cout << out << "/trials/" << t.id << ".yaml\n";
       }
-    } else if (augment->parsed()) {
-      AugmentResults(trials, results, threads, Log);
     } else if (run->parsed()) {
       std::filesystem::create_directories(out);
       const BatchSummary s = RunBatch(trials, results, threads, Log);

@@ -33,7 +33,7 @@ HeatmapMarker Marker(int row, int col, MarkerShape shape, const std::string& lab
 
 }  // namespace
 
-HeatmapSpec HeatmapSpecFromMatrix(const QualityMatrix& qt, const InProcessTrial& trial,
+HeatmapSpec HeatmapSpecFromMatrix(const QualityMatrix& qt, const TrialSession& trial,
                                   const std::string& go_label) {
   HeatmapSpec spec;
   spec.Resize(qt.rows, qt.cols);
@@ -53,7 +53,7 @@ HeatmapSpec HeatmapSpecFromMatrix(const QualityMatrix& qt, const InProcessTrial&
   return spec;
 }
 
-void WriteTrialScene(const InProcessTrial& trial, const std::string& path) {
+void WriteTrialScene(const TrialSession& trial, const std::string& path) {
   static const Eigen::Vector4d kChosen[] = {{0.15, 0.35, 0.9, 1.0}, {0.1, 0.7, 0.3, 1.0},
                                             {0.6, 0.2, 0.8, 1.0}, {0.9, 0.8, 0.1, 1.0}};
   const auto sets = trial.hypothesis_sets();

@@ -34,18 +34,25 @@ AgentPlanner::AgentPlanner(const TrialSpec& trial, int agent_index, const Hand& 
   }
 }
 
-const HypothesisSet& AgentPlanner::Preplan(const ProgressFn& progress, PreplanCache* cache) {
+const HypothesisSet& AgentPlanner::Preplan(const ProgressFn& progress, TrialCache* cache) {
   const std::unique_ptr<PrePlanner> planner = MakePrePlanner(trial_.preplanner);
-  hypotheses_ = GenerateHypotheses(*planner, hand_, object_, metric_, trial_.hypotheses,
-                                   DeriveSeed(trial_.seed, kSeedPreplan,
-                                              static_cast<std::uint64_t>(index_)),
-                                   pool_, progress, cache);
-  if (hypotheses_.items.empty()) {
+  const std::uint64_t seed = DeriveSeed(trial_.seed, kSeedPreplan, static_cast<std::uint64_t>(index_));
+  auto compute = [&] {
+    return GenerateHypotheses(*planner, hand_, object_, metric_, trial_.hypotheses, seed, pool_,
+                              progress, cache ? cache->closed_grasps() : nullptr);
+  };
+  if (cache) {
+    key_ = MakeHypothesisKey(trial_, index_, object_, hand_, cache);
+    hypotheses_ = cache->Hypotheses(*key_, compute);
+  } else {
+    hypotheses_ = std::make_shared<const HypothesisSet>(compute());
+  }
+  if (hypotheses_->items.empty()) {
     throw std::runtime_error("agent " + trial_.agents[static_cast<std::size_t>(index_)].id +
                              ": no grasp hypothesis touches the object (" +
-                             std::to_string(hypotheses_.candidates) + " approaches tried)");
+                             std::to_string(hypotheses_->candidates) + " approaches tried)");
   }
-  return hypotheses_;
+  return *hypotheses_;
 }
 
 void AgentPlanner::AddObservation(const ObservedGrasp& seen) {
@@ -68,24 +75,37 @@ std::vector<int> AgentPlanner::MissingObservations() const {
   return missing;
 }
 
-PostPlanningDecision AgentPlanner::Decide() const {
-  if (hypotheses_.items.empty()) throw std::logic_error("AgentPlanner: Decide before Preplan");
+PostPlanningDecision AgentPlanner::Decide(TrialCache* cache, bool* reused) const {
+  if (hypotheses_->items.empty()) throw std::logic_error("AgentPlanner: Decide before Preplan");
   if (!MissingObservations().empty()) {
     throw std::logic_error("AgentPlanner: Decide before every earlier agent was observed");
   }
+  if (reused) *reused = false;
+  const int m = static_cast<int>(trial_.agents.size());
+  const std::uint64_t rollout_seed =
+      DeriveSeed(trial_.seed, kSeedRollouts, static_cast<std::uint64_t>(index_));
+  std::optional<FirstDecisionKey> memo;
+  if (cache && key_ && index_ == 0) {
+    memo = FirstDecisionKey{*key_, trial_.method, trial_.ps, trial_.monte_carlo_samples, m,
+                            trial_.prune, m > 2 ? rollout_seed : 0};
+    if (const auto d = cache->FirstDecision(*memo)) {
+      if (reused) *reused = true;
+      return *d;
+    }
+  }
   std::vector<const Hypothesis*> context;
   for (const auto& c : context_) context.push_back(&*c);
-  OwnHandOracle oracle(&hypotheses_, context, metric_, pool_);
+  OwnHandOracle oracle(hypotheses_.get(), context, metric_, pool_);
   PostPlanningProblem problem;
   problem.oracle = &oracle;
-  problem.later_agents = static_cast<int>(trial_.agents.size()) - 1 - index_;
+  problem.later_agents = m - 1 - index_;
   problem.expectation.success_probability = trial_.ps;
   problem.expectation.monte_carlo_samples = trial_.monte_carlo_samples;
-  problem.expectation.seed =
-      DeriveSeed(trial_.seed, kSeedRollouts, static_cast<std::uint64_t>(index_));
+  problem.expectation.seed = rollout_seed;
   problem.expectation.search.prune = trial_.prune;
   PostPlanningDecision d = MakePostPlanner(trial_.method)->Choose(problem);
   d.evaluations = oracle.evaluated();
+  if (memo) cache->KeepFirstDecision(*memo, d);
   return d;
 }
 

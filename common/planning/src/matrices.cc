@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "cograsp/planning/matrices.h"
 
 #include <filesystem>
@@ -38,6 +39,16 @@ QualityMatrix EvaluateAllPairs(const JointQualityOracle& oracle) {
   }
   m.values = oracle.EvaluateBatch(tuples);
   return m;
+}
+
+std::vector<double> RowMaxima(const QualityMatrix& m) {
+  std::vector<double> best(static_cast<std::size_t>(m.rows), 0.0);
+  for (int i = 0; i < m.rows; ++i) {
+    for (int j = 0; j < m.cols; ++j) {
+      best[static_cast<std::size_t>(i)] = std::max(best[static_cast<std::size_t>(i)], m.at(i, j).rho);
+    }
+  }
+  return best;
 }
 
 void WriteRhoCsv(const std::string& path, const QualityMatrix& m) {

@@ -44,7 +44,9 @@ void WriteAll(int fd, const std::string& text, const std::string& path) {
 
 nlohmann::json ToJson(const TrialRecord& r) {
   nlohmann::json j;
+  j["schema_version"] = r.schema_version;
   j["trial"] = r.trial;
+  j["attempt"] = r.attempt;
   j["status"] = r.status;
   if (!r.reason.empty()) j["reason"] = r.reason;
   j["method"] = r.method;
@@ -85,10 +87,170 @@ nlohmann::json ToJson(const TrialRecord& r) {
     j["pairs_total"] = v.pairs_total;
     j["go_detail"] = ToJson(v.go.quality);
     j["achieved_detail"] = ToJson(v.achieved);
+    if (!r.task_qualities.empty()) {
+      nlohmann::json tq = nlohmann::json::object();
+      for (const auto& [task, q] : r.task_qualities) tq[task] = {{"go", q.go}, {"achieved", q.achieved}};
+      j["task_qualities"] = tq;
+    }
+    j["memoized"] = {{"go", r.reused.go}, {"first_decision", r.reused.first_decision}};
   }
   j["seconds"] = r.seconds;
   for (const auto& [key, value] : r.extra.items()) j[key] = value;
   return j;
+}
+
+namespace {
+
+const std::set<std::string> kRecordKeys = {
+    "schema_version", "trial", "attempt", "status", "reason", "method", "metric", "object",
+    "ps", "seed", "choices", "agents", "go", "go_quality", "go_epsilon", "achieved_quality",
+    "achieved_status", "achieved_epsilon", "percent_from_go", "pairs_evaluated", "pairs_total",
+    "go_detail", "achieved_detail", "task_qualities", "memoized", "seconds"};
+
+JointStatus ParseJointStatus(const std::string& text) {
+  for (JointStatus s : {JointStatus::kOk, JointStatus::kNotClosure, JointStatus::kCollision}) {
+    if (text == ToString(s)) return s;
+  }
+  throw std::runtime_error("unknown joint status '" + text + "'");
+}
+
+JointQuality JointQualityFromJson(const nlohmann::json& j) {
+  JointQuality q;
+  q.rho = j.at("rho").get<double>();
+  q.signed_quality = j.at("signed").is_null() ? -INFINITY : j.at("signed").get<double>();
+  q.status = ParseJointStatus(j.at("status").get<std::string>());
+  return q;
+}
+
+AgentRecord AgentRecordFromJson(const nlohmann::json& j) {
+  AgentRecord a;
+  a.id = j.at("id").get<std::string>();
+  a.hand = j.value("hand", "");
+  a.choice = j.value("choice", -1);
+  a.decision.index = a.choice;
+  a.decision.score = j.value("score", 0.0);
+  a.decision.evaluations = j.value("evaluations", 0L);
+  a.decision.exact = j.value("exact", true);
+  a.decision.samples = j.value("monte_carlo_samples", 0);
+  a.hypotheses = j.value("hypotheses", 0);
+  a.candidates = j.value("candidates", 0);
+  a.preplan_seconds = j.value("preplan_seconds", 0.0);
+  a.decide_seconds = j.value("decide_seconds", 0.0);
+  return a;
+}
+
+void VerdictFromJson(const nlohmann::json& j, TrialRecord* r) {
+  RefereeVerdict& v = r->verdict;
+  if (j.contains("go")) {
+    for (const AgentRecord& a : r->agents) v.go.tuple.push_back(j["go"].at(a.id).get<int>());
+  }
+  if (j.contains("go_detail")) v.go.quality = JointQualityFromJson(j["go_detail"]);
+  v.go.evaluations = j.value("pairs_evaluated", 0L);
+  v.go.candidates = j.value("pairs_total", 0L);
+  v.go_epsilon = j.value("go_epsilon", 0.0);
+  if (j.contains("achieved_detail")) v.achieved = JointQualityFromJson(j["achieved_detail"]);
+  v.achieved_epsilon = j.value("achieved_epsilon", 0.0);
+  v.percent_from_go = j.value("percent_from_go", 0.0);
+  v.pairs_evaluated = j.value("pairs_evaluated", 0L);
+  v.pairs_total = j.value("pairs_total", 0L);
+  if (j.contains("task_qualities")) {
+    for (const auto& [task, q] : j["task_qualities"].items()) {
+      r->task_qualities[task] = {q.at("go").get<double>(), q.at("achieved").get<double>()};
+    }
+  }
+  if (j.contains("memoized")) {
+    r->reused.go = j["memoized"].value("go", false);
+    r->reused.first_decision = j["memoized"].value("first_decision", false);
+  }
+}
+
+}  // namespace
+
+TrialRecord TrialRecordFromJson(const nlohmann::json& j) {
+  TrialRecord r;
+  std::string key;
+  try {
+    key = "trial";
+    r.trial = j.at("trial").get<std::string>();
+    key = "schema_version";
+    r.schema_version = j.value("schema_version", 1);
+    r.attempt = j.value("attempt", 1);
+    key = "status";
+    r.status = j.value("status", "");
+    r.reason = j.value("reason", "");
+    r.method = j.value("method", "");
+    r.metric = j.value("metric", "");
+    r.object = j.value("object", "");
+    r.ps = j.value("ps", 0.5);
+    r.seed = j.value("seed", std::uint64_t{0});
+    key = "agents";
+    if (j.contains("agents")) {
+      for (const auto& a : j["agents"]) r.agents.push_back(AgentRecordFromJson(a));
+    }
+    key = "go";
+    if (r.ok()) VerdictFromJson(j, &r);
+    r.seconds = j.value("seconds", 0.0);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("record " + r.trial + ": " + key + ": " + e.what());
+  }
+  for (const auto& [k, value] : j.items()) {
+    if (!kRecordKeys.count(k)) r.extra[k] = value;
+  }
+  return r;
+}
+
+ResultsJournal::ResultsJournal(std::string path, const JournalLog& warn) : path_(std::move(path)) {
+  std::ifstream in(path_, std::ios::binary);
+  if (!in) return;
+  std::string line;
+  int number = 0;
+  bool terminated = true;
+  while (std::getline(in, line)) {
+    ++number;
+    terminated = !in.eof();
+    if (line.empty()) continue;
+    const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+    try {
+      if (j.is_discarded() || !j.is_object()) throw std::runtime_error("not a JSON object");
+      records_.push_back(TrialRecordFromJson(j));
+    } catch (const std::exception& e) {
+      ++bad_lines_;
+      if (warn) {
+        warn(path_ + ": line " + std::to_string(number) +
+             " is not a complete record (torn write?): ignored");
+      }
+      continue;
+    }
+    const TrialRecord& r = records_.back();
+    ++attempts_[r.trial];
+    if (r.ok()) done_.insert(r.trial);
+  }
+  in.close();
+  if (!terminated) {
+    std::ofstream out(path_, std::ios::app | std::ios::binary);
+    out << '\n';
+  }
+}
+
+int ResultsJournal::NextAttempt(const std::string& trial) const {
+  const auto it = attempts_.find(trial);
+  return 1 + (it == attempts_.end() ? 0 : it->second);
+}
+
+void ResultsJournal::Append(TrialRecord* record) {
+  record->attempt = NextAttempt(record->trial);
+  AppendJsonLine(path_, ToJson(*record));
+  ++attempts_[record->trial];
+  if (record->ok()) done_.insert(record->trial);
+  records_.push_back(*record);
+}
+
+std::map<std::string, const TrialRecord*> ResultsJournal::LastOk() const {
+  std::map<std::string, const TrialRecord*> last;
+  for (const TrialRecord& r : records_) {
+    if (r.ok()) last[r.trial] = &r;
+  }
+  return last;
 }
 
 void WriteJsonFile(const std::string& path, const nlohmann::json& value) {

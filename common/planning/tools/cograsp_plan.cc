@@ -6,7 +6,7 @@
 
 #include "cograsp/figures/trial_figures.h"
 #include "cograsp/planning/engine.h"
-#include "cograsp/planning/in_process_trial.h"
+#include "cograsp/planning/trial_session.h"
 #include "cograsp/planning/matrices.h"
 #include "cograsp/planning/result.h"
 #include "plan_exports.h"
@@ -19,7 +19,7 @@ using namespace cograsp;
 void Log(const std::string& line) { std::cerr << "cograsp-plan: " << line << std::endl; }
 
 // Hypothesis CSVs, matrices and pictures beside result.json.
-void WriteArtifacts(InProcessTrial& trial, const std::string& out, bool matrices) {
+void WriteArtifacts(TrialSession& trial, const std::string& out, bool matrices) {
   const auto sets = trial.hypothesis_sets();
   for (std::size_t k = 0; k < sets.size(); ++k) {
     WriteHypothesesCsv(out + "/hypotheses/" + trial.spec().agents[k].id + ".csv", *sets[k]);
@@ -60,9 +60,9 @@ int main(int argc, char** argv) {
     std::cerr << "cograsp-plan: " << e.what() << std::endl;
     return 2;
   }
-  std::unique_ptr<InProcessTrial> trial;
+  std::unique_ptr<TrialSession> trial;
   try {
-    trial = std::make_unique<InProcessTrial>(LoadTrial(trial_path), threads);
+    trial = std::make_unique<TrialSession>(LoadTrial(trial_path), threads);
   } catch (const std::exception& e) {
     std::cerr << "cograsp-plan: " << e.what() << std::endl;
     return 2;

@@ -5,7 +5,7 @@
 
 namespace cograsp {
 
-void WriteHeatmap(const InProcessTrial& trial, const QualityMatrix& qt, const std::string& path) {
+void WriteHeatmap(const TrialSession& trial, const QualityMatrix& qt, const std::string& path) {
   HeatmapSpec spec = HeatmapSpecFromMatrix(qt, trial, "GO optimum");
   const auto& agents = trial.spec().agents;
   spec.title = trial.spec().id + ": joint quality " + trial.metric().name() + " (true hands)";

@@ -3,13 +3,13 @@
 
 #include <string>
 
-#include "cograsp/planning/in_process_trial.h"
+#include "cograsp/planning/trial_session.h"
 #include "cograsp/planning/matrices.h"
 
 namespace cograsp {
 
 /// heatmap_QT.png: QT coloured by status and quality, GO and the choice marked,
 /// axes named after the first two agents.
-void WriteHeatmap(const InProcessTrial& trial, const QualityMatrix& qt, const std::string& path);
+void WriteHeatmap(const TrialSession& trial, const QualityMatrix& qt, const std::string& path);
 
 }  // namespace cograsp

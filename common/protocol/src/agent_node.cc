@@ -6,7 +6,6 @@
 #include <nlohmann/json.hpp>
 
 #include "cograsp/planning/agent_planner.h"
-#include "cograsp/planning/in_process_trial.h"
 #include "node_timing.h"
 
 namespace cograsp {
@@ -33,8 +32,7 @@ struct AgentNode::Trial {
   TrialSpec spec;
   std::uint32_t attempt = 0;
   int index = -1;
-  std::unique_ptr<GraspMetric> metric;
-  std::unique_ptr<WorkerPool> pool;
+  const GraspMetric* metric = nullptr;
   std::unique_ptr<AgentPlanner> planner;
   const Object* object = nullptr;
   Clock::time_point start;
@@ -177,17 +175,12 @@ bool AgentNode::Abandoned(const Trial& trial) const {
 }
 
 const Object& AgentNode::ObjectFor(const TrialSpec& spec, const std::string& checksum) {
-  const std::string key = spec.object_path + "#" + checksum;
-  auto it = objects_.find(key);
-  if (it == objects_.end()) {
-    auto object = std::make_unique<Object>(LoadTrialObject(spec));
-    if (object->checksum() != checksum) {
-      throw std::runtime_error(spec.object_path + ": mesh checksum " + object->checksum() +
-                               " differs from the trial's " + checksum);
-    }
-    it = objects_.emplace(key, std::move(object)).first;
+  const Object& object = cache_.ObjectOf(spec);
+  if (object.checksum() != checksum) {
+    throw std::runtime_error(spec.object_path + ": mesh checksum " + object.checksum() +
+                             " differs from the trial's " + checksum);
   }
-  return *it->second;
+  return object;
 }
 
 bool AgentNode::WaitForReadyTeam(const Trial& trial, Clock::time_point deadline) {
@@ -253,20 +246,18 @@ void AgentNode::Serve(const msg::TrialSpec& message) {
   }
   try {
     t.object = &ObjectFor(t.spec, message.object_checksum());
-    t.metric = std::make_unique<GraspMetric>(MakeMetric(t.spec.metric, t.spec.tasks_path));
+    t.metric = &cache_.Metric(t.spec.metric, t.spec.tasks_path);
   } catch (const std::exception& e) {
     return PublishFailure(trial_id, t.attempt, e.what());
   }
-  t.pool = std::make_unique<WorkerPool>(0);
-  t.planner =
-      std::make_unique<AgentPlanner>(t.spec, t.index, hand_, *t.object, *t.metric, t.pool.get());
+  t.planner = std::make_unique<AgentPlanner>(t.spec, t.index, hand_, *t.object, *t.metric, &pool_);
   // Within the duplicate-id window the agent pre-plans without telling.
   if (!window_open_) PublishStatus(msg::AGENT_PREPLANNING, trial_id, t.attempt);
   Log("trial " + trial_id + ": pre-planning as agent " + std::to_string(t.index + 1) + " of " +
       std::to_string(t.spec.agents.size()));
   const Clock::time_point tp = Clock::now();
   try {
-    t.planner->Preplan();
+    t.planner->Preplan({}, &cache_);
   } catch (const std::exception& e) {
     return PublishFailure(trial_id, t.attempt, e.what());
   }
@@ -292,7 +283,7 @@ void AgentNode::Serve(const msg::TrialSpec& message) {
   }
   PublishStatus(msg::AGENT_POSTPLANNING, trial_id, t.attempt);
   const Clock::time_point td = Clock::now();
-  const PostPlanningDecision d = t.planner->Decide();
+  const PostPlanningDecision d = t.planner->Decide(&cache_);
   const double decide_s = Seconds(Clock::now() - td);
   const Hypothesis& executed = t.planner->hypotheses().items.at(static_cast<std::size_t>(d.index));
   if (!executed_writer_->Write(

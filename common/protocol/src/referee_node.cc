@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cograsp/planning/in_process_trial.h"
+#include "cograsp/planning/trial_session.h"
 #include "cograsp/planning/referee.h"
 #include "cograsp/planning/worker_pool.h"
 #include "node_timing.h"
@@ -75,7 +75,7 @@ struct RefereeNode::Live {
   std::uint32_t attempt = 0;
   const Object* object = nullptr;
   const std::vector<Hand>* hands = nullptr;
-  std::unique_ptr<GraspMetric> metric;
+  const GraspMetric* metric = nullptr;
   WorkerPool* pool = nullptr;                              // rebuilds and GO.
   Clock::time_point start;
   std::map<std::string, dds::WriterHandle> status_writer;  // agent id -> its status writer.
@@ -118,22 +118,13 @@ std::vector<LoadedTrial> LoadTrials(const std::vector<std::string>& paths) {
 }
 
 std::set<std::string> RecordedTrials(const std::string& results_jsonl) {
-  std::set<std::string> ids;
-  std::ifstream in(results_jsonl);
-  std::string line;
-  while (std::getline(in, line)) {
-    try {
-      const nlohmann::json j = nlohmann::json::parse(line);
-      if (j.contains("trial")) ids.insert(j["trial"].get<std::string>());
-    } catch (const std::exception&) {
-      std::cerr << "cograsp-referee: " << results_jsonl << ": ignoring a torn line" << std::endl;
-    }
-  }
-  return ids;
+  return ResultsJournal(results_jsonl, [](const std::string& w) {
+           std::cerr << "cograsp-referee: " << w << std::endl;
+         }).done_ids();
 }
 
 RefereeNode::RefereeNode(RefereeOptions options, dds::ShutdownSignal* shutdown)
-    : options_(std::move(options)), shutdown_(shutdown) {
+    : options_(std::move(options)), shutdown_(shutdown), pool_(options_.threads) {
   dds::ParticipantOptions p;
   p.domain_id = options_.domain;
   p.transport = options_.transport;
@@ -365,24 +356,13 @@ TrialRecord RefereeNode::RunTrial(const LoadedTrial& trial) {
   live.start = Clock::now();
   live.object = trial.object.get();
   live.hands = &trial.hands;
-  live.metric = std::make_unique<GraspMetric>(MakeMetric(spec.metric, spec.tasks_path));
-  WorkerPool pool(options_.threads);
-  live.pool = &pool;
+  live.metric = &cache_.Metric(spec.metric, spec.tasks_path);
+  live.pool = &pool_;
 
-  TrialRecord record;
-  record.extra["attempt"] = live.attempt;
-  record.trial = spec.id;
-  record.method = ToString(spec.method);
-  record.metric = spec.metric;
-  record.object = live.object->name();
-  record.ps = spec.ps;
-  record.seed = spec.seed;
-  for (std::size_t k = 0; k < spec.agents.size(); ++k) {
-    AgentRecord a;
-    a.id = spec.agents[k].id;
-    a.hand = (*live.hands)[k].name();
-    record.agents.push_back(a);
-  }
+  std::vector<const Hand*> hands;
+  for (const Hand& h : trial.hands) hands.push_back(&h);
+  TrialRecord record = StartRecord(spec, *live.object, hands);
+  record.extra["dds_attempt"] = live.attempt;
 
   bool ok = Announce(&live, &record) && FollowTrial(&live);
   if (!ok) {
@@ -407,13 +387,16 @@ TrialRecord RefereeNode::RunTrial(const LoadedTrial& trial) {
     }
   }
   std::vector<const HypothesisSet*> set_ptrs;
-  for (const HypothesisSet& s : sets) set_ptrs.push_back(&s);
-  record.verdict = ScoreTrial(set_ptrs, choices, *live.metric, live.pool, spec.prune);
+  std::vector<HypothesisKey> keys;
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    set_ptrs.push_back(&sets[k]);
+    keys.push_back(MakeHypothesisKey(spec, static_cast<int>(k), *live.object, *hands[k], &cache_));
+  }
+  ScoreRecord(spec, set_ptrs, keys, choices, *live.metric, live.pool, &cache_, &record);
   nlohmann::json latencies = nlohmann::json::object();
   for (std::size_t k = 0; k < spec.agents.size(); ++k) {
     const std::string& id = spec.agents[k].id;
     AgentRecord& a = record.agents[k];
-    a.choice = choices[k];
     a.hypotheses = static_cast<int>(sets[k].items.size());
     a.preplan_seconds = live.hypotheses[id].preplan_s();
     a.decide_seconds = live.executed[id].postplan_s();
@@ -435,14 +418,15 @@ TrialRecord RefereeNode::RunTrial(const LoadedTrial& trial) {
   return record;
 }
 
-void RefereeNode::Record(const TrialRecord& record, std::uint32_t attempt) {
-  TrialRecord r = record;
+void RefereeNode::Record(TrialRecord* record, ResultsJournal* journal, std::uint32_t attempt) {
+  TrialRecord& r = *record;
   r.extra["transport"] = dds::ToString(options_.transport);
   r.extra["domain"] = options_.domain;
   r.extra["runner"] = "dds";
+  r.attempt = journal->NextAttempt(r.trial);
+  WriteJsonFile(options_.results_dir + "/" + r.trial + "/result.json", ToJson(r));
+  journal->Append(&r);
   const nlohmann::json json = ToJson(r);
-  WriteJsonFile(options_.results_dir + "/" + r.trial + "/result.json", json);
-  AppendJsonLine(options_.results_dir + "/results.jsonl", json);
   if (!result_writer_->Write(ToTrialResultMessage(r, attempt, json))) {
     Log("warning: trial result not published");
   }
@@ -450,21 +434,22 @@ void RefereeNode::Record(const TrialRecord& record, std::uint32_t attempt) {
 
 int RefereeNode::Run(const std::vector<LoadedTrial>& trials) {
   std::filesystem::create_directories(options_.results_dir);
-  const std::set<std::string> done = RecordedTrials(options_.results_dir + "/results.jsonl");
+  ResultsJournal journal(options_.results_dir + "/results.jsonl",
+                         [this](const std::string& w) { Log("warning: " + w); });
   int code = kRefereeOk;
   std::vector<TrialRecord> records;
   for (const LoadedTrial& trial : trials) {
     if (shutdown_->requested()) return kRefereeSignal;
-    if (done.count(trial.spec.id)) {
+    if (journal.done(trial.spec.id)) {
       Log("trial " + trial.spec.id + ": already in results.jsonl, skipped");
       continue;
     }
-    const TrialRecord record = RunTrial(trial);
+    TrialRecord record = RunTrial(trial);
     if (shutdown_->requested()) {
       Log("trial " + trial.spec.id + ": interrupted by a signal, not recorded");
       return kRefereeSignal;
     }
-    Record(record, record.extra["attempt"].get<std::uint32_t>());
+    Record(&record, &journal, record.extra["dds_attempt"].get<std::uint32_t>());
     records.push_back(record);
     if (record.status == "ok") {
       Log("trial " + trial.spec.id + ": ok, achieved " +

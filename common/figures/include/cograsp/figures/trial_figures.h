@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "cograsp/planning/in_process_trial.h"
+#include "cograsp/planning/trial_session.h"
 #include "cograsp/planning/matrices.h"
 #include "cograsp/plot/plot.h"
 
@@ -17,12 +17,12 @@ namespace cograsp {
 /// a red ring on the GO pair labelled @p go_label and a blue cross on the pair
 /// the trial chose, labelled "<method> choice". Title and axis labels are left
 /// to the caller (the axis labels keep the plot library's defaults).
-HeatmapSpec HeatmapSpecFromMatrix(const QualityMatrix& qt, const InProcessTrial& trial,
+HeatmapSpec HeatmapSpecFromMatrix(const QualityMatrix& qt, const TrialSession& trial,
                                   const std::string& go_label);
 
 /// Writes @p path (glTF binary): the object, every agent's hand at its chosen
 /// grasp (blue, green, purple, yellow, …) named "<id>_chosen", and at its GO
 /// grasp (translucent orange) named "<id>_go".
-void WriteTrialScene(const InProcessTrial& trial, const std::string& path);
+void WriteTrialScene(const TrialSession& trial, const std::string& path);
 
 }  // namespace cograsp

@@ -3,6 +3,7 @@
 /// the observations it receives. The in-process tool and the agent process run
 /// exactly this code.
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "cograsp/planning/preplanner.h"
 #include "cograsp/planning/strategy.h"
 #include "cograsp/planning/trial.h"
+#include "cograsp/planning/trial_cache.h"
 #include "cograsp/planning/worker_pool.h"
 
 namespace cograsp {
@@ -42,11 +44,12 @@ class AgentPlanner {
                const GraspMetric& metric, WorkerPool* pool);
 
   /// Generates and keeps the hypotheses (deterministic from the trial seed);
-  /// closed grasps come from @p cache when it holds them.
-  const HypothesisSet& Preplan(const ProgressFn& progress = {}, PreplanCache* cache = nullptr);
+  /// they come from @p cache when it holds a set of the same HypothesisKey.
+  /// @throws std::runtime_error when no hypothesis touches the object.
+  const HypothesisSet& Preplan(const ProgressFn& progress = {}, TrialCache* cache = nullptr);
 
   /// The hypotheses (after Preplan).
-  const HypothesisSet& hypotheses() const { return hypotheses_; }
+  const HypothesisSet& hypotheses() const { return *hypotheses_; }
 
   /// Takes the observation of an earlier agent; its grasp is re-created with
   /// this agent's own hand (pose model) or from the observed contacts.
@@ -55,8 +58,10 @@ class AgentPlanner {
   /// Turn indices of earlier agents not observed yet.
   std::vector<int> MissingObservations() const;
 
-  /// The decision (after Preplan and every earlier observation).
-  PostPlanningDecision Decide() const;
+  /// The decision (after Preplan and every earlier observation). The first
+  /// agent's decision comes from @p cache when a trial with the same
+  /// FirstDecisionKey made it; @p reused tells whether it did.
+  PostPlanningDecision Decide(TrialCache* cache = nullptr, bool* reused = nullptr) const;
 
   /// This agent's index in the turn order.
   int index() const { return index_; }
@@ -68,7 +73,8 @@ class AgentPlanner {
   const Object& object_;
   const GraspMetric& metric_;
   WorkerPool* pool_;
-  HypothesisSet hypotheses_;
+  std::shared_ptr<const HypothesisSet> hypotheses_ = std::make_shared<HypothesisSet>();
+  std::optional<HypothesisKey> key_;  // set by Preplan when a cache is given.
   std::vector<std::optional<Hypothesis>> context_;  // per earlier agent.
 };
 

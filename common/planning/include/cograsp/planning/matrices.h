@@ -25,6 +25,9 @@ struct QualityMatrix {
 /// Evaluates every pair (i, j) of a two-slot oracle.
 QualityMatrix EvaluateAllPairs(const JointQualityOracle& oracle);
 
+/// The largest rho of each row (0 for a row of infeasible pairs).
+std::vector<double> RowMaxima(const QualityMatrix& m);
+
 /// Writes rho (0 where infeasible) as CSV, no header, one row per line.
 void WriteRhoCsv(const std::string& path, const QualityMatrix& m);
 

@@ -1,7 +1,7 @@
 #pragma once
-/// @file The referee's computations (complete information): the global optimum
-/// GO over every agent's hypotheses with true hands, and the score of what the
-/// agents chose.
+/// @file The referee's verdict (complete information): the global optimum GO
+/// over every agent's hypotheses with true hands, and the score of what the
+/// agents chose (computed by ScoreRecord in trial_session.h).
 
 #include <string>
 #include <vector>
@@ -23,12 +23,6 @@ struct RefereeVerdict {
   long pairs_evaluated = 0;        ///< distinct joint grasps GO and the score evaluated.
   long pairs_total = 0;            ///< tuples in GO's search space.
 };
-
-/// Scores @p choices (one hypothesis index per agent, turn order) against GO.
-/// @p sets hold every agent's hypotheses with its true hand.
-RefereeVerdict ScoreTrial(const std::vector<const HypothesisSet*>& sets,
-                          const std::vector<int>& choices, const GraspMetric& metric,
-                          WorkerPool* pool, bool prune);
 
 /// Epsilon of the joint grasp @p tuple with true hands (0 if hands collide).
 double JointEpsilon(const std::vector<const HypothesisSet*>& sets, const Tuple& tuple);

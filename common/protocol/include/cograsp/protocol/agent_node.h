@@ -16,6 +16,8 @@
 #include "cograsp/dds/writer.h"
 #include "cograsp/model/hand.h"
 #include "cograsp/model/object.h"
+#include "cograsp/planning/trial_cache.h"
+#include "cograsp/planning/worker_pool.h"
 #include "cograsp/protocol/convert.h"
 
 namespace cograsp {
@@ -78,7 +80,10 @@ class AgentNode {
   // STARTING (it may already pre-plan a trial announced meanwhile).
   bool window_open_ = true;
   std::chrono::steady_clock::time_point window_end_;
-  std::map<std::string, std::unique_ptr<Object>> objects_;  // by path + checksum.
+  // Loaded files, hypotheses and first decisions, reused across the trials of
+  // this process when the trial's object, hand, pre-planner, seed and N match.
+  TrialCache cache_;
+  WorkerPool pool_{0};
   std::unique_ptr<dds::Participant> participant_;
   dds::ShutdownSignal::Registration interrupt_on_signal_;
   std::unique_ptr<dds::Writer<msg::AgentStatus>> status_writer_;

@@ -21,6 +21,8 @@
 #include "cograsp/model/object.h"
 #include "cograsp/planning/result.h"
 #include "cograsp/planning/trial.h"
+#include "cograsp/planning/trial_cache.h"
+#include "cograsp/planning/worker_pool.h"
 #include "cograsp/protocol/convert.h"
 
 namespace cograsp {
@@ -56,7 +58,7 @@ struct LoadedTrial {
 /// once). @throws TrialError naming the file and key.
 std::vector<LoadedTrial> LoadTrials(const std::vector<std::string>& paths);
 
-/// Trial ids already recorded in a results.jsonl (a torn last line is ignored).
+/// Trial ids done in a results.jsonl: those with an ok record (ResultsJournal).
 std::set<std::string> RecordedTrials(const std::string& results_jsonl);
 
 /// A short table of trials (one line each) for the user.
@@ -88,10 +90,12 @@ class RefereeNode {
   void NoteStatus(Live* live, const dds::WriterHandle& writer, const msg::AgentStatus& s);
   void NoteLoss(Live* live, const dds::WriterLost<msg::AgentStatus>& lost);
   bool Forget(const std::string& id, const dds::WriterHandle& writer);
-  void Record(const TrialRecord& record, std::uint32_t attempt);
+  void Record(TrialRecord* record, ResultsJournal* journal, std::uint32_t attempt);
 
   RefereeOptions options_;
   dds::ShutdownSignal* shutdown_;
+  TrialCache cache_;       // metrics and GO, shared by the trials of this run.
+  WorkerPool pool_;        // rebuilds of hypotheses and GO.
   std::unique_ptr<dds::Participant> participant_;
   dds::ShutdownSignal::Registration interrupt_on_signal_;
   std::unique_ptr<dds::Writer<msg::TrialSpec>> spec_writer_;

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "cograsp/planning/engine.h"
-#include "cograsp/planning/in_process_trial.h"
+#include "cograsp/planning/trial_session.h"
 #include "cograsp/planning/matrices.h"
 #include "cograsp/test_support/support.h"
 
@@ -37,11 +37,11 @@ std::string Agents(const std::vector<std::pair<std::string, std::string>>& agent
   return s;
 }
 
-TEST(InProcessTrial, SameSpecSameResult) {
+TEST(TrialSession, SameSpecSameResult) {
   const std::string path = WriteTrial(
       "det", TrialText("det", "DE", Agents({{"a1", kBarrett}, {"a2", kBarrett}}),
                        "{model: pose, sigma_position: 0.005, sigma_rotation_deg: 2.0}"));
-  InProcessTrial first(LoadTrial(path)), second(LoadTrial(path));
+  TrialSession first(LoadTrial(path)), second(LoadTrial(path));
   const nlohmann::json a = ToJson(first.Run()), b = ToJson(second.Run());
   EXPECT_EQ(a["choices"], b["choices"]);
   EXPECT_EQ(a["go"], b["go"]);
@@ -50,12 +50,12 @@ TEST(InProcessTrial, SameSpecSameResult) {
   EXPECT_LE(a["achieved_quality"].get<double>(), a["go_quality"].get<double>());
 }
 
-TEST(InProcessTrial, NoiselessSecondAgentMaximisesRowOfQT) {
+TEST(TrialSession, NoiselessSecondAgentMaximisesRowOfQT) {
   for (const std::string method : {"DI", "DA", "DE"}) {
     const std::string path = WriteTrial(
         "row" + method, TrialText("row", method, Agents({{"a1", kBarrett}, {"a2", kBarrett}}),
                                   "{model: pose, sigma_position: 0, sigma_rotation_deg: 0}"));
-    InProcessTrial trial(LoadTrial(path));
+    TrialSession trial(LoadTrial(path));
     const TrialRecord r = trial.Run();
     const auto sets = trial.hypothesis_sets();
     TrueHandsOracle qt({sets[0], sets[1]}, trial.metric(), nullptr);
@@ -78,12 +78,12 @@ TEST(InProcessTrial, NoiselessSecondAgentMaximisesRowOfQT) {
   }
 }
 
-TEST(InProcessTrial, ThreeAgents) {
+TEST(TrialSession, ThreeAgents) {
   const std::string path = WriteTrial(
       "three", TrialText("three", "DE",
                          Agents({{"a1", kBarrett}, {"a2", kBarrett}, {"a3", kBarrett}}),
                          "{model: pose, sigma_position: 0.005, sigma_rotation_deg: 2.0}", 8));
-  InProcessTrial trial(LoadTrial(path));
+  TrialSession trial(LoadTrial(path));
   const TrialRecord r = trial.Run();
   ASSERT_EQ(r.agents.size(), 3u);
   EXPECT_FALSE(r.agents[0].decision.exact);  // two agents after a1: Monte Carlo.
@@ -94,12 +94,12 @@ TEST(InProcessTrial, ThreeAgents) {
   EXPECT_LE(r.verdict.achieved.rho, r.verdict.go.quality.rho);
 }
 
-TEST(InProcessTrial, HeterogeneousTeamAndContactsModel) {
+TEST(TrialSession, HeterogeneousTeamAndContactsModel) {
   const std::string path = WriteTrial(
       "mixed", TrialText("mixed", "DA", Agents({{"a1", kBarrett}, {"a2", kJaw}}),
                          "{model: contacts, sigma_position: 0.005, sigma_rotation_deg: 2.0, "
                          "sigma_contact: 0.002}"));
-  InProcessTrial trial(LoadTrial(path));
+  TrialSession trial(LoadTrial(path));
   const TrialRecord r = trial.Run();
   EXPECT_EQ(r.agents[0].hand, "barrett_bh8_280");
   EXPECT_NE(r.agents[1].hand, r.agents[0].hand);
