@@ -39,6 +39,7 @@ test_packages=(
   chromium nodejs npm
   clang-14 libfuzzer-14-dev libclang-rt-14-dev
   tcpdump tshark
+  python3-jsonschema
 )
 [ "$tests" = 1 ] && packages+=("${test_packages[@]}")
 

@@ -27,6 +27,8 @@ expected=26
 [ "$(wc -l < "$out/trials/index.jsonl")" -eq $expected ] || fail "index has $(wc -l < "$out/trials/index.jsonl") trials"
 [ "$(wc -l < "$out/results.jsonl")" -eq $expected ] || fail "results.jsonl has $(wc -l < "$out/results.jsonl") lines"
 grep -qF "$expected of $expected planned trials have an ok record" "$report" || fail "report counts"
+python3 "$root/tests/support/validate_records.py" "$root/docs/schema/trial_record.schema.json" \
+  "$out/results.jsonl" || fail "records do not follow docs/schema/trial_record.schema.json"
 python3 - "$out/results.jsonl" <<'PY' || fail "record checks"
 import json, sys
 n = 0

@@ -8,3 +8,7 @@ cograsp_gtest(test_plan_tool SOURCES test_plan_tool.cc LIBS nlohmann_json::nlohm
               LABELS integration)
 target_compile_definitions(test_plan_tool PRIVATE COGRASP_PLAN="$<TARGET_FILE:cograsp-plan>")
 add_dependencies(test_plan_tool cograsp-plan)
+add_test(NAME record_schema
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/record_schema.sh $<TARGET_FILE:cograsp-plan>
+          ${CMAKE_CURRENT_BINARY_DIR}/record_schema_out)
+set_tests_properties(record_schema PROPERTIES LABELS integration)
