@@ -32,5 +32,6 @@ target_compile_definitions(cograsp_planning PRIVATE COGRASP_SOURCE_DIR="${COGRAS
 cograsp_warnings(cograsp_planning)
 
 add_executable(cograsp-plan tools/cograsp_plan.cc tools/plan_exports.cc)
-target_link_libraries(cograsp-plan PRIVATE cograsp_planning cograsp_figures cograsp_plot CLI11::CLI11)
+target_link_libraries(cograsp-plan PRIVATE cograsp_planning cograsp_figures cograsp_plot CLI11::CLI11
+                      spdlog::spdlog)
 cograsp_warnings(cograsp-plan)

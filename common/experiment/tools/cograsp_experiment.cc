@@ -4,6 +4,8 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
 
 #include "cograsp/experiment/experiment.h"
 #include "cograsp/experiment/report.h"
@@ -13,7 +15,7 @@ namespace {
 
 using namespace cograsp;
 
-void Log(const std::string& line) { std::cerr << "cograsp-experiment: " << line << std::endl; }
+void Log(const std::string& line) { spdlog::info("{}", line); }
 
 }  // namespace
 
@@ -23,6 +25,8 @@ int main(int argc, char** argv) {
   std::string config, out;
   int threads = 0;
   bool no_heatmaps = false;
+  std::string log_level = "info";
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off");
   auto* expand = app.add_subcommand("expand", "write OUT/trials/<id>.yaml and OUT/trials/index.jsonl");
   auto* run = app.add_subcommand("run", "run the pending trials in one process, appending OUT/results.jsonl");
   auto* pending = app.add_subcommand("pending", "print the trial files not yet in OUT/results.jsonl");
@@ -41,6 +45,14 @@ int main(int argc, char** argv) {
     std::cerr << "cograsp-experiment: " << e.what() << std::endl;
     return 2;
   }
+  spdlog::set_default_logger(spdlog::stderr_color_mt("cograsp-experiment"));
+  spdlog::set_pattern("%n: %v");
+  const spdlog::level::level_enum level = spdlog::level::from_str(log_level);
+  if (level == spdlog::level::off && log_level != "off") {
+    std::cerr << "cograsp-experiment: --log-level: unknown level '" << log_level << "'" << std::endl;
+    return 2;
+  }
+  spdlog::set_level(level);
   ExperimentSpec spec;
   std::vector<PlannedTrial> trials;
   try {
@@ -78,7 +90,7 @@ int main(int argc, char** argv) {
           std::to_string(s.missing) + " of " + std::to_string(s.expected) + " planned trials missing)");
     }
   } catch (const std::exception& e) {
-    std::cerr << "cograsp-experiment: " << e.what() << std::endl;
+    spdlog::error("{}", e.what());
     return 1;
   }
   return 0;

@@ -3,6 +3,8 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
 
 #include "cograsp/figures/trial_figures.h"
 #include "cograsp/planning/engine.h"
@@ -16,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace cograsp;
 
-void Log(const std::string& line) { std::cerr << "cograsp-plan: " << line << std::endl; }
+void Log(const std::string& line) { spdlog::info("{}", line); }
 
 // Hypothesis CSVs, matrices and pictures beside result.json.
 void WriteArtifacts(TrialSession& trial, const std::string& out, bool matrices) {
@@ -48,11 +50,13 @@ int main(int argc, char** argv) {
   bool matrices = false;
   int threads = 0;
   std::string append;
+  std::string log_level = "info";
   app.add_option("--trial", trial_path, "trial YAML")->required();
   app.add_option("--out", out, "output directory")->required();
   app.add_flag("--export-matrices", matrices, "write QT/Q_<agent>/status CSVs and heatmap_QT.png");
   app.add_option("--threads", threads, "worker threads (0 = all cores)");
   app.add_option("--append", append, "also append the result as one line to this JSONL file");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -60,11 +64,19 @@ int main(int argc, char** argv) {
     std::cerr << "cograsp-plan: " << e.what() << std::endl;
     return 2;
   }
+  spdlog::set_default_logger(spdlog::stderr_color_mt("cograsp-plan"));
+  spdlog::set_pattern("%n: %v");
+  const spdlog::level::level_enum level = spdlog::level::from_str(log_level);
+  if (level == spdlog::level::off && log_level != "off") {
+    std::cerr << "cograsp-plan: --log-level: unknown level '" << log_level << "'" << std::endl;
+    return 2;
+  }
+  spdlog::set_level(level);
   std::unique_ptr<TrialSession> trial;
   try {
     trial = std::make_unique<TrialSession>(LoadTrial(trial_path), threads);
   } catch (const std::exception& e) {
-    std::cerr << "cograsp-plan: " << e.what() << std::endl;
+    spdlog::error("{}", e.what());
     return 2;
   }
   try {
@@ -80,7 +92,7 @@ int main(int argc, char** argv) {
     WriteArtifacts(*trial, out, matrices);
     std::cout << json.dump() << std::endl;
   } catch (const std::exception& e) {
-    std::cerr << "cograsp-plan: " << e.what() << std::endl;
+    spdlog::error("{}", e.what());
     return 1;
   }
   return 0;
