@@ -3,15 +3,15 @@
 #include <memory>
 #include <stdexcept>
 
-#include "cograsp/planning/in_process_trial.h"
+#include "cograsp/planning/trial_session.h"
 #include "cograsp/planning/trial.h"
 
 namespace cograsp {
 
 TrialRecord RunTrialFile(const std::string& path, int threads) {
-  std::unique_ptr<InProcessTrial> trial;
+  std::unique_ptr<TrialSession> trial;
   try {
-    trial = std::make_unique<InProcessTrial>(LoadTrial(path), threads);
+    trial = std::make_unique<TrialSession>(LoadTrial(path), threads);
   } catch (const std::exception& e) {
     throw std::invalid_argument(e.what());  // cograsp-plan's exit code 2: bad input
   }

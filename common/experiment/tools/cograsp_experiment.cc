@@ -4,6 +4,8 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
 
 #include "cograsp/experiment/experiment.h"
 #include "cograsp/experiment/report.h"
@@ -13,7 +15,7 @@ namespace {
 
 using namespace cograsp;
 
-void Log(const std::string& line) { std::cerr << "cograsp-experiment: " << line << std::endl; }
+void Log(const std::string& line) { spdlog::info("{}", line); }
 
 }  // namespace
 
@@ -23,17 +25,17 @@ int main(int argc, char** argv) {
   std::string config, out;
   int threads = 0;
   bool no_heatmaps = false;
+  std::string log_level = "info";
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off");
   auto* expand = app.add_subcommand("expand", "write OUT/trials/<id>.yaml and OUT/trials/index.jsonl");
   auto* run = app.add_subcommand("run", "run the pending trials in one process, appending OUT/results.jsonl");
   auto* pending = app.add_subcommand("pending", "print the trial files not yet in OUT/results.jsonl");
   auto* report = app.add_subcommand("report", "write OUT/report.md and its figures");
-  auto* augment = app.add_subcommand("augment", "add task qualities to NTS records that lack them (DDS runs)");
-  for (auto* sub : {expand, run, pending, report, augment}) {
+  for (auto* sub : {expand, run, pending, report}) {
     sub->add_option("config", config, "experiment YAML")->required();
     sub->add_option("out", out, "output directory")->required();
   }
   run->add_option("--threads,--jobs", threads, "worker threads (0 = all cores)");
-  augment->add_option("--threads,--jobs", threads, "worker threads (0 = all cores)");
   report->add_option("--threads,--jobs", threads, "worker threads (0 = all cores)");
   report->add_flag("--no-heatmaps", no_heatmaps, "skip the in-process re-runs for heatmaps and scenes");
   try {
@@ -43,6 +45,14 @@ int main(int argc, char** argv) {
     std::cerr << "cograsp-experiment: " << e.what() << std::endl;
     return 2;
   }
+  spdlog::set_default_logger(spdlog::stderr_color_mt("cograsp-experiment"));
+  spdlog::set_pattern("%n: %v");
+  const spdlog::level::level_enum level = spdlog::level::from_str(log_level);
+  if (level == spdlog::level::off && log_level != "off") {
+    std::cerr << "cograsp-experiment: --log-level: unknown level '" << log_level << "'" << std::endl;
+    return 2;
+  }
+  spdlog::set_level(level);
   ExperimentSpec spec;
   std::vector<PlannedTrial> trials;
   try {
@@ -58,12 +68,10 @@ int main(int argc, char** argv) {
       WriteTrialFiles(trials, out + "/trials");
       Log(std::to_string(trials.size()) + " trials written to " + out + "/trials/");
     } else if (pending->parsed()) {
-      const ResultsFile done = ReadResults(results, Log);
+      const ResultsJournal journal(results, Log);
       for (const auto& t : trials) {
-        if (!done.done.count(t.id)) std::cout << out << "/trials/" << t.id << ".yaml\n";
+        if (!journal.done(t.id)) std::cout << out << "/trials/" << t.id << ".yaml\n";
       }
-    } else if (augment->parsed()) {
-      AugmentResults(trials, results, threads, Log);
     } else if (run->parsed()) {
       std::filesystem::create_directories(out);
       const BatchSummary s = RunBatch(trials, results, threads, Log);
@@ -82,7 +90,7 @@ int main(int argc, char** argv) {
           std::to_string(s.missing) + " of " + std::to_string(s.expected) + " planned trials missing)");
     }
   } catch (const std::exception& e) {
-    std::cerr << "cograsp-experiment: " << e.what() << std::endl;
+    spdlog::error("{}", e.what());
     return 1;
   }
   return 0;

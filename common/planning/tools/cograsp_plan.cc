@@ -3,10 +3,12 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
 
 #include "cograsp/figures/trial_figures.h"
 #include "cograsp/planning/engine.h"
-#include "cograsp/planning/in_process_trial.h"
+#include "cograsp/planning/trial_session.h"
 #include "cograsp/planning/matrices.h"
 #include "cograsp/planning/result.h"
 #include "cograsp/replay/replay.h"
@@ -17,10 +19,10 @@ namespace {
 namespace fs = std::filesystem;
 using namespace cograsp;
 
-void Log(const std::string& line) { std::cerr << "cograsp-plan: " << line << std::endl; }
+void Log(const std::string& line) { spdlog::info("{}", line); }
 
 // Hypothesis CSVs, matrices and pictures beside result.json.
-void WriteArtifacts(InProcessTrial& trial, const std::string& out, bool matrices) {
+void WriteArtifacts(TrialSession& trial, const std::string& out, bool matrices) {
   const auto sets = trial.hypothesis_sets();
   for (std::size_t k = 0; k < sets.size(); ++k) {
     WriteHypothesesCsv(out + "/hypotheses/" + trial.spec().agents[k].id + ".csv", *sets[k]);
@@ -42,7 +44,7 @@ void WriteArtifacts(InProcessTrial& trial, const std::string& out, bool matrices
 }
 
 // DIR/replay.html (common/replay), its absolute path printed for the user.
-void WriteReplay(InProcessTrial& trial, const TrialRecord& record, const std::string& out) {
+void WriteReplay(TrialSession& trial, const TrialRecord& record, const std::string& out) {
   if (!ReplayViewerAvailable()) {
     Log("replay.html not written: this build has no viewer (npm was missing at build time)");
     return;
@@ -60,11 +62,13 @@ int main(int argc, char** argv) {
   bool matrices = false;
   int threads = 0;
   std::string append;
+  std::string log_level = "info";
   app.add_option("--trial", trial_path, "trial YAML")->required();
   app.add_option("--out", out, "output directory")->required();
   app.add_flag("--export-matrices", matrices, "write QT/Q_<agent>/status CSVs and heatmap_QT.png");
   app.add_option("--threads", threads, "worker threads (0 = all cores)");
   app.add_option("--append", append, "also append the result as one line to this JSONL file");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -72,11 +76,19 @@ int main(int argc, char** argv) {
     std::cerr << "cograsp-plan: " << e.what() << std::endl;
     return 2;
   }
-  std::unique_ptr<InProcessTrial> trial;
+  spdlog::set_default_logger(spdlog::stderr_color_mt("cograsp-plan"));
+  spdlog::set_pattern("%n: %v");
+  const spdlog::level::level_enum level = spdlog::level::from_str(log_level);
+  if (level == spdlog::level::off && log_level != "off") {
+    std::cerr << "cograsp-plan: --log-level: unknown level '" << log_level << "'" << std::endl;
+    return 2;
+  }
+  spdlog::set_level(level);
+  std::unique_ptr<TrialSession> trial;
   try {
-    trial = std::make_unique<InProcessTrial>(LoadTrial(trial_path), threads);
+    trial = std::make_unique<TrialSession>(LoadTrial(trial_path), threads);
   } catch (const std::exception& e) {
-    std::cerr << "cograsp-plan: " << e.what() << std::endl;
+    spdlog::error("{}", e.what());
     return 2;
   }
   try {
@@ -93,7 +105,7 @@ int main(int argc, char** argv) {
     WriteReplay(*trial, record, out);
     std::cout << json.dump() << std::endl;
   } catch (const std::exception& e) {
-    std::cerr << "cograsp-plan: " << e.what() << std::endl;
+    spdlog::error("{}", e.what());
     return 1;
   }
   return 0;

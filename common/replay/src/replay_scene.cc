@@ -7,7 +7,7 @@
 #include "cograsp/model/scene_export.h"
 #include "cograsp/planning/agent_planner.h"
 #include "cograsp/planning/engine.h"
-#include "cograsp/planning/in_process_trial.h"
+#include "cograsp/planning/trial_session.h"
 #include "cograsp/planning/result.h"
 #include "cograsp/replay/replay.h"
 
@@ -202,7 +202,7 @@ json BuildReplayJson(const ReplayInput& input) {
   return scene;
 }
 
-ReplayInput ReplayInputFromTrial(const InProcessTrial& trial, const TrialRecord& record,
+ReplayInput ReplayInputFromTrial(const TrialSession& trial, const TrialRecord& record,
                                  const QualityMatrix* matrix) {
   ReplayInput input;
   input.object = &trial.object();
@@ -215,7 +215,7 @@ ReplayInput ReplayInputFromTrial(const InProcessTrial& trial, const TrialRecord&
   for (std::size_t k = 0; k < trial.spec().agents.size(); ++k) {
     ReplayAgent agent;
     agent.id = trial.spec().agents[k].id;
-    agent.hand = k < trial.hands().size() ? &trial.hands()[k] : nullptr;
+    agent.hand = k < trial.hands().size() ? trial.hands()[k] : nullptr;
     agent.hypotheses = k < sets.size() ? sets[k] : nullptr;
     agent.choice = k < choices.size() ? choices[k] : -1;
     input.agents.push_back(agent);
@@ -238,7 +238,7 @@ ReplayInput ReplayInputFromTrial(const InProcessTrial& trial, const TrialRecord&
   return input;
 }
 
-void WriteTrialReplay(InProcessTrial& trial, const TrialRecord& record, const std::string& path,
+void WriteTrialReplay(TrialSession& trial, const TrialRecord& record, const std::string& path,
                       const QualityMatrix* qt) {
   QualityMatrix own;
   const auto sets = trial.hypothesis_sets();

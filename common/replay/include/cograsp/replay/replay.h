@@ -21,7 +21,7 @@
 
 namespace cograsp {
 
-class InProcessTrial;
+class TrialSession;
 struct TrialRecord;
 
 /// What a later agent saw of an earlier agent's executed grasp.
@@ -59,13 +59,13 @@ nlohmann::json BuildReplayJson(const ReplayInput& input);
 /// The adapter for a cograsp-plan trial after Run: agents, hands, hypotheses,
 /// choices, the observations each later agent received (redrawn from the trial's
 /// seed exactly as Run drew them), GO, and @p record. @p matrix is optional.
-ReplayInput ReplayInputFromTrial(const InProcessTrial& trial, const TrialRecord& record,
+ReplayInput ReplayInputFromTrial(const TrialSession& trial, const TrialRecord& record,
                                  const QualityMatrix* matrix);
 
 /// Writes the replay page of a cograsp-plan trial after Run to @p path. For two
 /// agents the heatmap shows @p qt, or (null) the full matrix of the true hands,
 /// evaluated here. @throws std::runtime_error as WriteReplayHtml.
-void WriteTrialReplay(InProcessTrial& trial, const TrialRecord& record, const std::string& path,
+void WriteTrialReplay(TrialSession& trial, const TrialRecord& record, const std::string& path,
                       const QualityMatrix* qt = nullptr);
 
 /// @p text with <, >, & and " as HTML entities (for element text and attribute values).
