@@ -154,6 +154,26 @@ TEST_F(EngineTest, ContextJoinsEveryEvaluation) {
   }
 }
 
+// Issue 16.2: observation noise can make two observed grasps, re-created with the
+// observer's hand, overlap each other. That overlap must not make every option a
+// collision (all tied, lowest index wins): the last agent still takes the best
+// option that is collision-free with each observed grasp.
+TEST_F(EngineTest, OverlappingObservationsDoNotMakeEveryOptionCollide) {
+  for (std::size_t observed : {0u, 3u, 7u}) {
+    // Two observations at one pose: they collide with each other.
+    const Hypothesis first = set_a_->items[observed], second = set_a_->items[observed];
+    ASSERT_TRUE(HypothesesCollide(*hand_, first, *hand_, second));
+    OwnHandOracle overlapping(set_a_.get(), {&first, &second}, *task_, pool_.get());
+    OwnHandOracle single(set_a_.get(), {&first}, *task_, pool_.get());
+    const TupleChoice got = ArgMaxTuple(overlapping, 1);
+    const TupleChoice want = ArgMaxTuple(single, 1);
+    EXPECT_NE(got.quality.status, JointStatus::kCollision) << observed;
+    EXPECT_EQ(got.tuple, want.tuple) << observed;
+    EXPECT_EQ(got.quality.rho, want.quality.rho) << observed;
+    EXPECT_FALSE(HypothesesCollide(*hand_, first, *hand_, set_a_->items[got.tuple[0]]));
+  }
+}
+
 TEST_F(EngineTest, PreplanCacheGivesTheSameHypotheses) {
   PreplannerSpec spec;
   spec.kind = "primitive";

@@ -12,8 +12,9 @@ JointQuality CachedOracle::Compute(const Tuple& tuple) const {
   std::vector<const Hand*> hands;
   std::vector<const Hypothesis*> grasps;
   Entries(tuple, &hands, &grasps);
+  const std::size_t fixed = ContextEntries();
   for (std::size_t a = 0; a < grasps.size(); ++a) {
-    for (std::size_t b = a + 1; b < grasps.size(); ++b) {
+    for (std::size_t b = std::max(a + 1, fixed); b < grasps.size(); ++b) {
       if (grasps[a] == grasps[b] ||
           HypothesesCollide(*hands[a], *grasps[a], *hands[b], *grasps[b])) {
         return InfeasibleQuality();

@@ -34,8 +34,13 @@ class CachedOracle : public JointQualityOracle {
   /// The entries (hand, hypothesis) of the joint grasp, context included.
   virtual void Entries(const Tuple& tuple, std::vector<const Hand*>* hands,
                        std::vector<const Hypothesis*>* grasps) const = 0;
+  /// How many of Entries()'s first entries are a fixed context (observed grasps)
+  /// rather than choices of the tuple.
+  virtual std::size_t ContextEntries() const { return 0; }
   /// Joint quality of explicit entries: infeasible if any two hands collide,
-  /// else the metric of the union of their wrenches.
+  /// except two context entries (both grasps were executed: an overlap between
+  /// them is observation noise, and no choice can change it); else the metric
+  /// of the union of their wrenches.
   JointQuality Compute(const Tuple& tuple) const;
   /// The bound of the metric for the union of @p grasps' support tables.
   double BoundOf(const std::vector<const Hypothesis*>& grasps,
@@ -71,6 +76,13 @@ class TrueHandsOracle final : public CachedOracle {
 /// executed by x's own hand, joined with a fixed context (the grasps x observed,
 /// re-created with x's own hand). Slots are interchangeable (the cache is symmetric);
 /// a tuple that repeats a hypothesis is infeasible (one pose, two hands).
+///
+/// Collision contract: a tuple is infeasible (kCollision) when one of its
+/// hypotheses collides with another of them or with an observed grasp. Two
+/// observed grasps that collide with each other do not make it infeasible: both
+/// were executed, so their overlap is observation noise (it happens at
+/// sigma_p = 5 mm with hands a few millimetres apart), and counting it would give
+/// every option the same collision and leave the choice to the lowest index.
 class OwnHandOracle final : public CachedOracle {
  public:
   /// @p own and @p context are not owned and must outlive the oracle.
@@ -82,6 +94,7 @@ class OwnHandOracle final : public CachedOracle {
 
  protected:
   Tuple Key(const Tuple& tuple) const override;
+  std::size_t ContextEntries() const override { return context_.size(); }
 
  private:
   void Entries(const Tuple& tuple, std::vector<const Hand*>* hands,

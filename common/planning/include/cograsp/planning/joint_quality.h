@@ -29,8 +29,11 @@ struct JointQuality {
 /// A collision: rho 0, signed quality -infinity (it loses every tie).
 JointQuality InfeasibleQuality();
 
-/// True when @p a ranks strictly above @p b: larger rho, then larger signed quality.
-/// (The lower index rule of DESIGN §4.5 is applied by the callers.)
+/// True when @p a ranks strictly above @p b (DESIGN §4.5): larger rho, then larger
+/// signed quality. So when every option has rho 0, a feasible option (signed
+/// quality -d_Q^+, finite) ranks above every collision (-infinity), and among the
+/// feasible ones the nearest to closure (smallest d_Q^+) ranks first. Two
+/// collisions tie. (The lower index rule is applied by the callers.)
 bool RanksAbove(const JointQuality& a, const JointQuality& b);
 
 /// Indices of grasps, one per slot.

@@ -26,10 +26,19 @@ struct TupleChoice {
 };
 
 /// Exact arg-max of the joint quality over every tuple of @p num_slots slots
-/// (slot s ranges over oracle.SlotSize(s)); ties by signed quality, then the
-/// lexicographically lowest tuple. One slot: the best single choice (DI of the
-/// first agent, the best response of any agent given its context). Two or more:
-/// GO, by branch and bound on the oracle's bounds when options.prune.
+/// (slot s ranges over oracle.SlotSize(s)). One slot: the best single choice (DI
+/// of the first agent, the best response of any agent given its context). Two or
+/// more: GO, by branch and bound on the oracle's bounds when options.prune.
+///
+/// Ties (the contract; pruned and unpruned searches return the same tuple):
+///  1. larger rho;
+///  2. at equal rho, larger signed quality (RanksAbove). When every option scores
+///     rho 0 this prefers an option that is collision-free (with the other slots
+///     and with the observed grasps of an agent's context: see OwnHandOracle for
+///     what collides) over every colliding one, then the one nearest to closure;
+///  3. the lexicographically lowest tuple.
+/// Three or more slots: pairs the oracle reports incompatible (Compatible) are
+/// never evaluated: such tuples are collisions, the lowest rank.
 TupleChoice ArgMaxTuple(const JointQualityOracle& oracle, int num_slots,
                         const SearchOptions& options = {});
 
