@@ -94,7 +94,11 @@ TEST_F(EngineTest, SupportBoundsAreUpperBounds) {
     int closure = 0;
     for (std::size_t k = 0; k < all.size(); ++k) {
       EXPECT_GE(q.UpperBound(all[k]), values[k].rho - 1e-12) << metric->name();
-      EXPECT_GE(q.UpperBoundOfCompletions({all[k][0]}, 2), q.UpperBound(all[k]) - 1e-15);
+      // The completion bound covers the compatible completions (the others collide: rho 0).
+      if (values[k].status != JointStatus::kCollision) {
+        EXPECT_GE(q.UpperBoundOfCompletions({all[k][0]}, 2), q.UpperBound(all[k]) - 1e-15);
+      }
+      EXPECT_EQ(q.Compatible(0, all[k][0], 1, all[k][1]), values[k].status != JointStatus::kCollision);
       closure += values[k].status == JointStatus::kOk;
     }
     EXPECT_GT(closure, 0) << metric->name();
@@ -115,6 +119,30 @@ TEST_F(EngineTest, PrunedGoEqualsBruteForce) {
     EXPECT_EQ(a.quality.rho, b.quality.rho) << metric->name();
     EXPECT_EQ(brute.evaluated(), n);
     EXPECT_LT(pruned.evaluated(), n) << metric->name();
+  }
+}
+
+// Three and four Barrett hands on the box: most tuples collide. Best-first
+// branch and bound with the pairwise collision tables equals brute force.
+TEST_F(EngineTest, PrunedTeamGoEqualsBruteForce) {
+  const HypothesisSet six_a = Truncated(*set_a_, 6), six_b = Truncated(*set_b_, 6);
+  const std::vector<std::vector<const HypothesisSet*>> teams{
+      {small_a_.get(), small_b_.get(), small_a_.get()},
+      {small_b_.get(), small_a_.get(), small_b_.get()},
+      {&six_a, &six_b, &six_a, &six_b}};
+  for (const auto& sets : teams) {
+    TrueHandsOracle brute(sets, *task_, pool_.get());
+    TrueHandsOracle pruned(sets, *task_, pool_.get());
+    SearchOptions off;
+    off.prune = false;
+    const int m = static_cast<int>(sets.size());
+    const TupleChoice a = ArgMaxTuple(brute, m, off);
+    const TupleChoice b = ArgMaxTuple(pruned, m);
+    EXPECT_EQ(a.tuple, b.tuple) << m;
+    EXPECT_EQ(a.quality.rho, b.quality.rho) << m;
+    EXPECT_EQ(a.quality.status, b.quality.status) << m;
+    EXPECT_EQ(brute.evaluated(), a.candidates) << m;
+    EXPECT_LT(pruned.evaluated(), brute.evaluated()) << m;
   }
 }
 

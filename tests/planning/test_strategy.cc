@@ -1,4 +1,6 @@
 // Strategies of DESIGN §6 on small hand-made oracles with known answers.
+#include <algorithm>
+#include <cstdint>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -213,6 +215,128 @@ TEST(ChooseByExpectation, MonteCarloWithTwoLaterAgents) {
   EXPECT_EQ(d.index, 1);
   EXPECT_NEAR(d.expected_quality, 0.5 + 0.8, 1e-12);
 }
+
+}  // namespace
+}  // namespace cograsp
+
+namespace cograsp {
+namespace {
+
+// M slots of N hypotheses with random pairwise collisions: a tuple with an
+// incompatible pair is a collision; otherwise rho = sum_s v[s][t_s] when that sum
+// reaches the closure threshold, else 0 with signed quality sum - threshold.
+class PairwiseOracle : public JointQualityOracle {
+ public:
+  PairwiseOracle(int slots, int n, double infeasible, double threshold, std::uint64_t seed)
+      : slots_(slots), n_(n), threshold_(threshold) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    v_.assign(static_cast<std::size_t>(slots), std::vector<double>(static_cast<std::size_t>(n)));
+    for (auto& s : v_) for (double& x : s) x = u(rng);
+    clash_.assign(static_cast<std::size_t>(slots * slots * n * n), 0);
+    for (int a = 0; a < slots; ++a) {
+      for (int b = a + 1; b < slots; ++b) {
+        for (int i = 0; i < n; ++i) {
+          for (int j = 0; j < n; ++j) {
+            const bool c = u(rng) < infeasible;
+            clash_[Index(a, i, b, j)] = c;
+            clash_[Index(b, j, a, i)] = c;
+          }
+        }
+      }
+    }
+  }
+  int SlotSize(int slot) const override { return slot < slots_ ? n_ : 0; }
+  JointQuality Evaluate(const Tuple& t) const override {
+    ++evaluations;
+    for (std::size_t a = 0; a < t.size(); ++a) {
+      for (std::size_t b = a + 1; b < t.size(); ++b) {
+        if (clash_[Index(static_cast<int>(a), t[a], static_cast<int>(b), t[b])]) {
+          return InfeasibleQuality();
+        }
+      }
+    }
+    const double sum = Sum(t);
+    if (sum >= threshold_) return Ok(sum);
+    return Open(sum - threshold_);
+  }
+  double UpperBound(const Tuple& t) const override { return Sum(t); }
+  double UpperBoundOfCompletions(const Tuple& prefix, int total) const override {
+    double b = Sum(prefix);
+    for (int s = static_cast<int>(prefix.size()); s < total; ++s) {
+      b += *std::max_element(v_[static_cast<std::size_t>(s)].begin(),
+                             v_[static_cast<std::size_t>(s)].end());
+    }
+    return b;
+  }
+  bool Compatible(int a, int i, int b, int j) const override {
+    return a == b || !clash_[Index(a, i, b, j)];
+  }
+  mutable long evaluations = 0;
+
+ private:
+  std::size_t Index(int a, int i, int b, int j) const {
+    return static_cast<std::size_t>(((a * slots_ + b) * n_ + i) * n_ + j);
+  }
+  double Sum(const Tuple& t) const {
+    double s = 0.0;
+    for (std::size_t k = 0; k < t.size(); ++k) s += v_[k][static_cast<std::size_t>(t[k])];
+    return s;
+  }
+  int slots_, n_;
+  double threshold_;
+  std::vector<std::vector<double>> v_;
+  std::vector<std::uint8_t> clash_;
+};
+
+struct TeamCase {
+  const char* name;
+  int slots, n;
+  double infeasible;  // probability that a pair of hypotheses collides.
+  double threshold;   // closure threshold of the sum (above the maximum: no closure).
+  std::uint64_t seed;
+};
+
+class TeamSearch : public ::testing::TestWithParam<TeamCase> {};
+
+TEST_P(TeamSearch, BranchAndBoundEqualsBruteForce) {
+  const TeamCase c = GetParam();
+  PairwiseOracle brute(c.slots, c.n, c.infeasible, c.threshold, c.seed);
+  PairwiseOracle pruned(c.slots, c.n, c.infeasible, c.threshold, c.seed);
+  SearchOptions off;
+  off.prune = false;
+  SearchOptions small_batches;
+  small_batches.batch = 3;
+  const TupleChoice a = ArgMaxTuple(brute, c.slots, off);
+  for (const SearchOptions& on : {SearchOptions{}, small_batches}) {
+    const TupleChoice b = ArgMaxTuple(pruned, c.slots, on);
+    EXPECT_EQ(a.tuple, b.tuple) << c.name;
+    EXPECT_EQ(a.quality.rho, b.quality.rho) << c.name;
+    EXPECT_EQ(a.quality.signed_quality, b.quality.signed_quality) << c.name;
+    EXPECT_EQ(a.quality.status, b.quality.status) << c.name;
+    EXPECT_EQ(b.candidates, a.candidates) << c.name;
+    EXPECT_LE(b.evaluations, a.evaluations) << c.name;
+  }
+  long total = 1;
+  for (int s = 0; s < c.slots; ++s) total *= c.n;
+  EXPECT_EQ(a.evaluations, total) << c.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, TeamSearch,
+    ::testing::Values(TeamCase{"three_free", 3, 12, 0.0, 0.5, 1},
+                      TeamCase{"three_half_collide", 3, 12, 0.5, 0.5, 2},
+                      TeamCase{"three_mostly_infeasible", 3, 12, 0.85, 0.5, 3},
+                      TeamCase{"three_one_feasible_at_most", 3, 10, 0.97, 0.5, 4},
+                      TeamCase{"three_all_infeasible", 3, 8, 1.0, 0.5, 5},
+                      TeamCase{"three_no_closure", 3, 10, 0.6, 10.0, 6},
+                      TeamCase{"four_free", 4, 7, 0.0, 1.0, 7},
+                      TeamCase{"four_mostly_infeasible", 4, 8, 0.7, 1.0, 8},
+                      TeamCase{"four_nearly_all_infeasible", 4, 8, 0.93, 1.0, 9},
+                      TeamCase{"four_all_infeasible", 4, 5, 1.0, 1.0, 10},
+                      TeamCase{"four_no_closure", 4, 6, 0.5, 10.0, 11},
+                      TeamCase{"four_all_closure", 4, 6, 0.3, 0.0, 12}),
+    [](const ::testing::TestParamInfo<TeamCase>& info) { return info.param.name; });
 
 }  // namespace
 }  // namespace cograsp

@@ -1,7 +1,9 @@
 // Exact arg-max over tuples by branch and bound (DESIGN §6 GO, §9).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
+#include <queue>
 #include <stdexcept>
 
 #include "cograsp/planning/strategy.h"
@@ -29,6 +31,8 @@ class BestTracker {
   }
   // True when a tuple whose rho is at most @p bound cannot beat the best.
   bool Dominates(double bound) const { return has_ && CannotReach(bound, best_.quality); }
+  // True when nothing feasible was found: collisions (all tied) decide by index.
+  bool OnlyCollisions() const { return !has_ || best_.quality.status == JointStatus::kCollision; }
   TupleChoice& best() { return best_; }
 
  private:
@@ -97,6 +101,88 @@ void Search(const JointQualityOracle& oracle, int num_slots, const SearchOptions
   }
 }
 
+// A node of the best-first search: a prefix (or a whole tuple) and the bound of
+// every completion of it.
+struct Node {
+  double bound;
+  Tuple tuple;
+};
+
+// Heap order: the highest bound first; among equal bounds the lowest tuple.
+struct LowerPriority {
+  bool operator()(const Node& a, const Node& b) const {
+    if (a.bound != b.bound) return a.bound < b.bound;
+    return a.tuple > b.tuple;
+  }
+};
+
+// True when index i of slot prefix.size() is compatible with every entry of prefix.
+bool FitsPrefix(const JointQualityOracle& oracle, const Tuple& prefix, int i) {
+  const int slot = static_cast<int>(prefix.size());
+  for (int a = 0; a < slot; ++a) {
+    if (!oracle.Compatible(a, prefix[static_cast<std::size_t>(a)], slot, i)) return false;
+  }
+  return true;
+}
+
+// Best-first branch and bound over three or more slots: always expand the open
+// prefix of highest bound; a child is kept only if it is compatible with its
+// prefix (pairwise collision tables) and its bound can still reach the best;
+// whole tuples are evaluated in batches in bound order. It stops when the best
+// open bound cannot reach the best value found.
+void BestFirst(const JointQualityOracle& oracle, int num_slots, const SearchOptions& options,
+               BestTracker* tracker, long* evaluations) {
+  std::priority_queue<Node, std::vector<Node>, LowerPriority> open;
+  open.push({std::numeric_limits<double>::infinity(), Tuple{}});
+  const std::size_t batch = static_cast<std::size_t>(std::max(1, options.batch));
+  const std::size_t full = static_cast<std::size_t>(num_slots);
+  while (!open.empty() && !tracker->Dominates(open.top().bound)) {
+    if (open.top().tuple.size() == full) {
+      std::vector<Tuple> leaves;
+      while (!open.empty() && open.top().tuple.size() == full && leaves.size() < batch &&
+             !tracker->Dominates(open.top().bound)) {
+        leaves.push_back(open.top().tuple);
+        open.pop();
+      }
+      const std::vector<JointQuality> values = oracle.EvaluateBatch(leaves);
+      *evaluations += static_cast<long>(leaves.size());
+      for (std::size_t k = 0; k < leaves.size(); ++k) tracker->Offer(leaves[k], values[k]);
+      continue;
+    }
+    const Node node = open.top();
+    open.pop();
+    const int slot = static_cast<int>(node.tuple.size());
+    for (int i = 0; i < oracle.SlotSize(slot); ++i) {
+      if (!FitsPrefix(oracle, node.tuple, i)) continue;
+      Tuple child = node.tuple;
+      child.push_back(i);
+      const double bound = child.size() == full ? oracle.UpperBound(child)
+                                                : oracle.UpperBoundOfCompletions(child, num_slots);
+      if (tracker->Dominates(bound)) continue;
+      open.push({std::min(bound, node.bound), std::move(child)});
+    }
+  }
+}
+
+// The lexicographically lowest tuple with an incompatible pair, in *prefix
+// (false when there is none). Used only when no feasible tuple was found: all
+// collisions tie, and the lowest tuple wins, skipped or not.
+bool LowestIncompatible(const JointQualityOracle& oracle, int num_slots, Tuple* prefix) {
+  const int slot = static_cast<int>(prefix->size());
+  if (slot == num_slots) return false;
+  for (int i = 0; i < oracle.SlotSize(slot); ++i) {
+    const bool clash = !FitsPrefix(oracle, *prefix, i);
+    prefix->push_back(i);
+    if (clash) {
+      prefix->resize(static_cast<std::size_t>(num_slots), 0);
+      return true;
+    }
+    if (LowestIncompatible(oracle, num_slots, prefix)) return true;
+    prefix->pop_back();
+  }
+  return false;
+}
+
 }  // namespace
 
 TupleChoice ArgMaxTuple(const JointQualityOracle& oracle, int num_slots,
@@ -121,6 +207,12 @@ TupleChoice ArgMaxTuple(const JointQualityOracle& oracle, int num_slots,
       }
     }
     Scan(oracle, &pairs, options, &tracker, &evaluations);
+  } else if (options.prune && num_slots >= 3) {
+    BestFirst(oracle, num_slots, options, &tracker, &evaluations);
+    Tuple lowest;
+    if (tracker.OnlyCollisions() && LowestIncompatible(oracle, num_slots, &lowest)) {
+      tracker.Offer(lowest, InfeasibleQuality());
+    }
   } else {
     Tuple prefix;
     Search(oracle, num_slots, options, &prefix, &tracker, &evaluations);

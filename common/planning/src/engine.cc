@@ -1,6 +1,7 @@
 #include "cograsp/planning/engine.h"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace cograsp {
@@ -104,11 +105,68 @@ double TrueHandsOracle::UpperBoundOfCompletions(const Tuple& prefix, int total_s
   std::vector<const Hand*> hands;
   std::vector<const Hypothesis*> grasps;
   Entries(prefix, &hands, &grasps);
-  SupportTable h = sets_[prefix.size()]->envelope;
-  for (int s = static_cast<int>(prefix.size()) + 1; s < total_slots; ++s) {
-    h = h.cwiseMax(sets_[static_cast<std::size_t>(s)]->envelope);
+  const int depth = static_cast<int>(prefix.size());
+  SupportTable h = grasps.front()->support;
+  for (const Hypothesis* g : grasps) h = h.cwiseMax(g->support);
+  for (int s = depth; s < total_slots; ++s) {
+    const HypothesisSet& set = *sets_[static_cast<std::size_t>(s)];
+    SupportTable envelope = SupportTable::Constant(h.size(), -std::numeric_limits<double>::infinity());
+    bool any = false;
+    for (int j = 0; j < static_cast<int>(set.items.size()); ++j) {
+      bool fits = true;
+      for (int a = 0; a < depth && fits; ++a) fits = Compatible(a, prefix[static_cast<std::size_t>(a)], s, j);
+      if (!fits) continue;
+      envelope = envelope.cwiseMax(set.items[static_cast<std::size_t>(j)].support);
+      any = true;
+    }
+    if (!any) return 0.0;  // every completion collides: rho 0.
+    h = h.cwiseMax(envelope);
   }
-  return BoundOf(grasps, &h);
+  return metric_.UpperBound(h);
+}
+
+void TrueHandsOracle::ComputeCompatibility() const {
+  const int m = static_cast<int>(sets_.size());
+  compatible_.assign(static_cast<std::size_t>(m * m), {});
+  struct Job {
+    int a, b;
+  };
+  std::vector<Job> jobs;
+  for (int a = 0; a < m; ++a) {
+    for (int b = a + 1; b < m; ++b) jobs.push_back({a, b});
+  }
+  for (const Job& job : jobs) {
+    const HypothesisSet& sa = *sets_[static_cast<std::size_t>(job.a)];
+    const HypothesisSet& sb = *sets_[static_cast<std::size_t>(job.b)];
+    const int na = static_cast<int>(sa.items.size()), nb = static_cast<int>(sb.items.size());
+    std::vector<std::uint8_t>& table = compatible_[static_cast<std::size_t>(job.a * m + job.b)];
+    table.assign(static_cast<std::size_t>(na * nb), 0);
+    auto row = [&](int i) {
+      const Hypothesis& x = sa.items[static_cast<std::size_t>(i)];
+      for (int j = 0; j < nb; ++j) {
+        const Hypothesis& y = sb.items[static_cast<std::size_t>(j)];
+        table[static_cast<std::size_t>(i * nb + j)] =
+            !(&x == &y || HypothesesCollide(*sa.hand, x, *sb.hand, y));
+      }
+    };
+    if (pool()) {
+      pool()->ParallelFor(na, row);
+    } else {
+      for (int i = 0; i < na; ++i) row(i);
+    }
+  }
+}
+
+bool TrueHandsOracle::Compatible(int slot_a, int i, int slot_b, int j) const {
+  std::call_once(compatibility_once_, [this] { ComputeCompatibility(); });
+  if (slot_a == slot_b) return true;
+  if (slot_a > slot_b) {
+    std::swap(slot_a, slot_b);
+    std::swap(i, j);
+  }
+  const int m = static_cast<int>(sets_.size());
+  const int nb = static_cast<int>(sets_[static_cast<std::size_t>(slot_b)]->items.size());
+  return compatible_[static_cast<std::size_t>(slot_a * m + slot_b)][static_cast<std::size_t>(i * nb + j)] != 0;
 }
 
 OwnHandOracle::OwnHandOracle(const HypothesisSet* own, std::vector<const Hypothesis*> context,

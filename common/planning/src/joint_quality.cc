@@ -41,6 +41,8 @@ double JointQualityOracle::UpperBoundOfCompletions(const Tuple&, int) const {
   return std::numeric_limits<double>::infinity();
 }
 
+bool JointQualityOracle::Compatible(int, int, int, int) const { return true; }
+
 DenseOracle::DenseOracle(std::vector<JointQuality> single)
     : values_{std::move(single)}, single_(true) {}
 

@@ -3,6 +3,7 @@
 /// hypothesis sets, with cached, parallel, exactly bounded evaluation (DESIGN §4.5, §9).
 
 #include <atomic>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -47,6 +48,7 @@ class CachedOracle : public JointQualityOracle {
                  const SupportTable* extra = nullptr) const;
 
   const GraspMetric& metric_;
+  WorkerPool* pool() const { return pool_; }
 
  private:
   WorkerPool* pool_;
@@ -64,12 +66,24 @@ class TrueHandsOracle final : public CachedOracle {
                   WorkerPool* pool);
   int SlotSize(int slot) const override;
   double UpperBound(const Tuple& tuple) const override;
+  /// The metric's bound of the union of the prefix's support tables with, for
+  /// each later slot, the envelope of only its hypotheses compatible with every
+  /// entry of the prefix (0 when a later slot has none: every completion collides).
   double UpperBoundOfCompletions(const Tuple& prefix, int total_slots) const override;
+  /// Exact pairwise feasibility: false iff the two hands collide at the two
+  /// hypotheses (HypothesesCollide, or one hypothesis used twice), the very test
+  /// Compute applies. All pairs of every two slots are computed once, on the
+  /// first call, in parallel (N_a x N_b collision checks per pair of slots).
+  bool Compatible(int slot_a, int i, int slot_b, int j) const override;
 
  private:
   void Entries(const Tuple& tuple, std::vector<const Hand*>* hands,
                std::vector<const Hypothesis*>* grasps) const override;
+  void ComputeCompatibility() const;
   std::vector<const HypothesisSet*> sets_;
+  mutable std::once_flag compatibility_once_;
+  // compatible_[a * M + b][i * N_b + j] for slots a < b.
+  mutable std::vector<std::vector<std::uint8_t>> compatible_;
 };
 
 /// What agent x can compute alone: every slot indexes x's own hypotheses, all

@@ -63,6 +63,12 @@ class JointQualityOracle {
   /// An upper bound on the rho of every completion of @p prefix to
   /// @p total_slots slots; +infinity when none is known.
   virtual double UpperBoundOfCompletions(const Tuple& prefix, int total_slots) const;
+
+  /// False only when every tuple that holds index @p i in slot @p slot_a and
+  /// index @p j in slot @p slot_b is infeasible (kCollision), so that a search
+  /// may skip those tuples without evaluating them (exact: they rank last).
+  /// The default knows nothing and says true.
+  virtual bool Compatible(int slot_a, int i, int slot_b, int j) const;
 };
 
 /// An oracle over explicit values, for tests and for exported matrices:
