@@ -1,7 +1,9 @@
 // Benchmarks of the planning engine: exact GO with branch and bound against
 // brute force, and a whole 2-agent DE trial (DESIGN §9, issue "planning").
 //   build/tests/planning/bench_planning --benchmark_repetitions=3
+#include <algorithm>
 #include <memory>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 
@@ -91,6 +93,83 @@ void BM_DeTrial(benchmark::State& state) {
   state.counters["go_rho"] = go;
 }
 BENCHMARK(BM_DeTrial)->Arg(200)->Iterations(3)->Unit(benchmark::kSecond)->UseRealTime();
+
+// Teams on the 1.20 m beam: Barrett hypotheses of the primitive planner (one set,
+// as every agent of identical hands plans it), built once per N.
+struct BeamFixture {
+  BeamFixture()
+      : object(LoadObject(COGRASP_SOURCE_DIR "/config/objects/beam.yaml")),
+        hand(LoadHand(COGRASP_SOURCE_DIR "/config/hands/barrett_bh8_280.yaml")),
+        metric(MakeMetric("T4", DefaultTaskLibraryPath())),
+        pool(0) {
+    PreplannerSpec spec;
+    spec.kind = "primitive";
+    const auto planner = MakePrePlanner(spec);
+    set = GenerateHypotheses(*planner, hand, object, metric, 100, 1, &pool);
+  }
+  Object object;
+  Hand hand;
+  GraspMetric metric;
+  WorkerPool pool;
+  HypothesisSet set;
+};
+
+BeamFixture& Beam() {
+  static BeamFixture f;
+  return f;
+}
+
+HypothesisSet TopOf(const HypothesisSet& set, int n) {
+  HypothesisSet t = set;
+  t.items.resize(static_cast<std::size_t>(std::min<int>(n, static_cast<int>(set.items.size()))));
+  ComputeEnvelope(&t);
+  return t;
+}
+
+// Exact GO over M agents x N hypotheses (args: M, N), best-first branch and bound.
+void BM_TeamGo(benchmark::State& state) {
+  BeamFixture& f = Beam();
+  const int m = static_cast<int>(state.range(0));
+  const HypothesisSet set = TopOf(f.set, static_cast<int>(state.range(1)));
+  std::vector<const HypothesisSet*> sets(static_cast<std::size_t>(m), &set);
+  long evaluated = 0;
+  double rho = 0, total = 0;
+  for (auto _ : state) {
+    TrueHandsOracle oracle(sets, f.metric, &f.pool);
+    const TupleChoice c = ArgMaxTuple(oracle, m);
+    evaluated = oracle.evaluated();
+    rho = c.quality.rho;
+    total = static_cast<double>(c.candidates);
+  }
+  state.counters["tuples"] = total;
+  state.counters["evaluated"] = static_cast<double>(evaluated);
+  state.counters["fraction"] = static_cast<double>(evaluated) / total;
+  state.counters["go_rho"] = rho;
+}
+BENCHMARK(BM_TeamGo)->Args({3, 20})->Args({3, 40})->Args({3, 60})->Args({3, 100})
+    ->Args({4, 20})->Args({4, 40})->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Agent 1's DE decision with M - 1 agents after it (args: M, N), 64 rollouts.
+void BM_TeamDeDecision(benchmark::State& state) {
+  BeamFixture& f = Beam();
+  const int m = static_cast<int>(state.range(0));
+  const HypothesisSet set = TopOf(f.set, static_cast<int>(state.range(1)));
+  long evaluated = 0;
+  for (auto _ : state) {
+    OwnHandOracle oracle(&set, {}, f.metric, &f.pool);
+    ExpectationOptions o;
+    o.model = FutureModel::kGeometric;
+    o.success_probability = 0.5;
+    o.monte_carlo_samples = 64;
+    o.seed = 1;
+    const ExpectationChoice c = ChooseByExpectation(oracle, m - 1, o);
+    evaluated = oracle.evaluated();
+    benchmark::DoNotOptimize(c);
+  }
+  state.counters["evaluated"] = static_cast<double>(evaluated);
+}
+BENCHMARK(BM_TeamDeDecision)->Args({3, 30})->Args({3, 60})->Iterations(1)
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace cograsp

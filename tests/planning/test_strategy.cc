@@ -1,6 +1,7 @@
 // Strategies of DESIGN §6 on small hand-made oracles with known answers.
 #include <algorithm>
 #include <cstdint>
+#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -205,6 +206,8 @@ TEST(ChooseByExpectation, MonteCarloWithTwoLaterAgents) {
   EXPECT_EQ(c.index, 1);
   EXPECT_FALSE(c.exact);
   EXPECT_EQ(c.samples, 200);
+  // Hoeffding, values in [0, rho_max]: rho_max = 0.5 + 0.4 + 0.4 (exact completion bound).
+  EXPECT_NEAR(c.error_bound, 1.3 * std::sqrt(std::log(2.0 / 0.05) / 400.0), 1e-12);
   // E = a_1 + 2 mean(b) = 0.5 + 0.35, up to Monte Carlo error.
   EXPECT_NEAR(c.expected_quality, 0.85, 0.05);
   // Same seed, same answer; DE rollouts run too.

@@ -106,7 +106,8 @@ double TrueHandsOracle::UpperBoundOfCompletions(const Tuple& prefix, int total_s
   std::vector<const Hypothesis*> grasps;
   Entries(prefix, &hands, &grasps);
   const int depth = static_cast<int>(prefix.size());
-  SupportTable h = grasps.front()->support;
+  SupportTable h = SupportTable::Constant(GraspMetric::Directions().cols(),
+                                          -std::numeric_limits<double>::infinity());
   for (const Hypothesis* g : grasps) h = h.cwiseMax(g->support);
   for (int s = depth; s < total_slots; ++s) {
     const HypothesisSet& set = *sets_[static_cast<std::size_t>(s)];

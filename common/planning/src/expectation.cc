@@ -230,6 +230,11 @@ ExpectationChoice MonteCarlo(const JointQualityOracle& oracle, int later,
   }
   choice.index = best.index;
   choice.expected_quality = best.value.rho;
+  const double rho_max = std::max(0.0, oracle.UpperBoundOfCompletions({}, later + 1));
+  choice.error_bound = std::isfinite(rho_max)
+                           ? rho_max * std::sqrt(std::log(2.0 / kMonteCarloDelta) /
+                                                 (2.0 * static_cast<double>(draws.size())))
+                           : std::numeric_limits<double>::infinity();
   return choice;
 }
 

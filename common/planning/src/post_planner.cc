@@ -44,6 +44,7 @@ PostPlanningDecision ExpectationDecision(const PostPlanningProblem& problem, Fut
   d.evaluations = c.evaluations;
   d.exact = c.exact;
   d.samples = c.samples;
+  d.error_bound = c.error_bound;
   return d;
 }
 

@@ -64,7 +64,15 @@ struct ExpectationChoice {
   long evaluations = 0;           ///< joint qualities evaluated exactly.
   bool exact = true;              ///< false when Monte Carlo rollouts were used.
   int samples = 0;                ///< rollouts per candidate (0 when exact).
+  /// Monte Carlo only (0 when exact): Hoeffding's bound on |estimate - expectation|
+  /// of each candidate, rho_max sqrt(ln(2/delta) / (2 S)) with delta =
+  /// kMonteCarloDelta, S = samples and rho_max the oracle's bound on every
+  /// completion (the rollout values lie in [0, rho_max]).
+  double error_bound = 0.0;
 };
+
+/// The failure probability delta of ExpectationChoice::error_bound.
+inline constexpr double kMonteCarloDelta = 0.05;
 
 /// The DA/DE choice of an agent with @p later_agents agents after it (>= 1).
 /// Slot 0 of @p oracle is the agent's own choice, slots 1..later_agents the
@@ -102,6 +110,7 @@ struct PostPlanningDecision {
   long evaluations = 0;      ///< joint qualities evaluated.
   bool exact = true;         ///< false when a Monte Carlo estimate was maximised.
   int samples = 0;           ///< Monte Carlo rollouts per candidate, 0 if exact.
+  double error_bound = 0.0;  ///< Monte Carlo: ExpectationChoice::error_bound; 0 if exact.
 };
 
 /// One decentralized post-planning strategy (OMPL style: a new strategy is one
