@@ -94,7 +94,11 @@ TEST_F(EngineTest, SupportBoundsAreUpperBounds) {
     int closure = 0;
     for (std::size_t k = 0; k < all.size(); ++k) {
       EXPECT_GE(q.UpperBound(all[k]), values[k].rho - 1e-12) << metric->name();
-      EXPECT_GE(q.UpperBoundOfCompletions({all[k][0]}, 2), q.UpperBound(all[k]) - 1e-15);
+      // The completion bound covers the compatible completions (the others collide: rho 0).
+      if (values[k].status != JointStatus::kCollision) {
+        EXPECT_GE(q.UpperBoundOfCompletions({all[k][0]}, 2), q.UpperBound(all[k]) - 1e-15);
+      }
+      EXPECT_EQ(q.Compatible(0, all[k][0], 1, all[k][1]), values[k].status != JointStatus::kCollision);
       closure += values[k].status == JointStatus::kOk;
     }
     EXPECT_GT(closure, 0) << metric->name();
@@ -115,6 +119,30 @@ TEST_F(EngineTest, PrunedGoEqualsBruteForce) {
     EXPECT_EQ(a.quality.rho, b.quality.rho) << metric->name();
     EXPECT_EQ(brute.evaluated(), n);
     EXPECT_LT(pruned.evaluated(), n) << metric->name();
+  }
+}
+
+// Three and four Barrett hands on the box: most tuples collide. Best-first
+// branch and bound with the pairwise collision tables equals brute force.
+TEST_F(EngineTest, PrunedTeamGoEqualsBruteForce) {
+  const HypothesisSet six_a = Truncated(*set_a_, 6), six_b = Truncated(*set_b_, 6);
+  const std::vector<std::vector<const HypothesisSet*>> teams{
+      {small_a_.get(), small_b_.get(), small_a_.get()},
+      {small_b_.get(), small_a_.get(), small_b_.get()},
+      {&six_a, &six_b, &six_a, &six_b}};
+  for (const auto& sets : teams) {
+    TrueHandsOracle brute(sets, *task_, pool_.get());
+    TrueHandsOracle pruned(sets, *task_, pool_.get());
+    SearchOptions off;
+    off.prune = false;
+    const int m = static_cast<int>(sets.size());
+    const TupleChoice a = ArgMaxTuple(brute, m, off);
+    const TupleChoice b = ArgMaxTuple(pruned, m);
+    EXPECT_EQ(a.tuple, b.tuple) << m;
+    EXPECT_EQ(a.quality.rho, b.quality.rho) << m;
+    EXPECT_EQ(a.quality.status, b.quality.status) << m;
+    EXPECT_EQ(brute.evaluated(), a.candidates) << m;
+    EXPECT_LT(pruned.evaluated(), brute.evaluated()) << m;
   }
 }
 
@@ -151,6 +179,26 @@ TEST_F(EngineTest, ContextJoinsEveryEvaluation) {
   OwnHandOracle with_context(set_a_.get(), {&set_a_->items[0]}, *task_, nullptr);
   for (int j = 1; j < 8; ++j) {
     EXPECT_EQ(with_context.Evaluate({j}).rho, pair.Evaluate({0, j}).rho) << j;
+  }
+}
+
+// Issue 16.2: observation noise can make two observed grasps, re-created with the
+// observer's hand, overlap each other. That overlap must not make every option a
+// collision (all tied, lowest index wins): the last agent still takes the best
+// option that is collision-free with each observed grasp.
+TEST_F(EngineTest, OverlappingObservationsDoNotMakeEveryOptionCollide) {
+  for (std::size_t observed : {0u, 3u, 7u}) {
+    // Two observations at one pose: they collide with each other.
+    const Hypothesis first = set_a_->items[observed], second = set_a_->items[observed];
+    ASSERT_TRUE(HypothesesCollide(*hand_, first, *hand_, second));
+    OwnHandOracle overlapping(set_a_.get(), {&first, &second}, *task_, pool_.get());
+    OwnHandOracle single(set_a_.get(), {&first}, *task_, pool_.get());
+    const TupleChoice got = ArgMaxTuple(overlapping, 1);
+    const TupleChoice want = ArgMaxTuple(single, 1);
+    EXPECT_NE(got.quality.status, JointStatus::kCollision) << observed;
+    EXPECT_EQ(got.tuple, want.tuple) << observed;
+    EXPECT_EQ(got.quality.rho, want.quality.rho) << observed;
+    EXPECT_FALSE(HypothesesCollide(*hand_, first, *hand_, set_a_->items[got.tuple[0]]));
   }
 }
 

@@ -3,6 +3,7 @@
 /// hypothesis sets, with cached, parallel, exactly bounded evaluation (DESIGN §4.5, §9).
 
 #include <atomic>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -34,14 +35,20 @@ class CachedOracle : public JointQualityOracle {
   /// The entries (hand, hypothesis) of the joint grasp, context included.
   virtual void Entries(const Tuple& tuple, std::vector<const Hand*>* hands,
                        std::vector<const Hypothesis*>* grasps) const = 0;
+  /// How many of Entries()'s first entries are a fixed context (observed grasps)
+  /// rather than choices of the tuple.
+  virtual std::size_t ContextEntries() const { return 0; }
   /// Joint quality of explicit entries: infeasible if any two hands collide,
-  /// else the metric of the union of their wrenches.
+  /// except two context entries (both grasps were executed: an overlap between
+  /// them is observation noise, and no choice can change it); else the metric
+  /// of the union of their wrenches.
   JointQuality Compute(const Tuple& tuple) const;
   /// The bound of the metric for the union of @p grasps' support tables.
   double BoundOf(const std::vector<const Hypothesis*>& grasps,
                  const SupportTable* extra = nullptr) const;
 
   const GraspMetric& metric_;
+  WorkerPool* pool() const { return pool_; }
 
  private:
   WorkerPool* pool_;
@@ -59,18 +66,37 @@ class TrueHandsOracle final : public CachedOracle {
                   WorkerPool* pool);
   int SlotSize(int slot) const override;
   double UpperBound(const Tuple& tuple) const override;
+  /// The metric's bound of the union of the prefix's support tables with, for
+  /// each later slot, the envelope of only its hypotheses compatible with every
+  /// entry of the prefix (0 when a later slot has none: every completion collides).
   double UpperBoundOfCompletions(const Tuple& prefix, int total_slots) const override;
+  /// Exact pairwise feasibility: false iff the two hands collide at the two
+  /// hypotheses (HypothesesCollide, or one hypothesis used twice), the very test
+  /// Compute applies. All pairs of every two slots are computed once, on the
+  /// first call, in parallel (N_a x N_b collision checks per pair of slots).
+  bool Compatible(int slot_a, int i, int slot_b, int j) const override;
 
  private:
   void Entries(const Tuple& tuple, std::vector<const Hand*>* hands,
                std::vector<const Hypothesis*>* grasps) const override;
+  void ComputeCompatibility() const;
   std::vector<const HypothesisSet*> sets_;
+  mutable std::once_flag compatibility_once_;
+  // compatible_[a * M + b][i * N_b + j] for slots a < b.
+  mutable std::vector<std::vector<std::uint8_t>> compatible_;
 };
 
 /// What agent x can compute alone: every slot indexes x's own hypotheses, all
 /// executed by x's own hand, joined with a fixed context (the grasps x observed,
 /// re-created with x's own hand). Slots are interchangeable (the cache is symmetric);
 /// a tuple that repeats a hypothesis is infeasible (one pose, two hands).
+///
+/// Collision contract: a tuple is infeasible (kCollision) when one of its
+/// hypotheses collides with another of them or with an observed grasp. Two
+/// observed grasps that collide with each other do not make it infeasible: both
+/// were executed, so their overlap is observation noise (it happens at
+/// sigma_p = 5 mm with hands a few millimetres apart), and counting it would give
+/// every option the same collision and leave the choice to the lowest index.
 class OwnHandOracle final : public CachedOracle {
  public:
   /// @p own and @p context are not owned and must outlive the oracle.
@@ -82,6 +108,7 @@ class OwnHandOracle final : public CachedOracle {
 
  protected:
   Tuple Key(const Tuple& tuple) const override;
+  std::size_t ContextEntries() const override { return context_.size(); }
 
  private:
   void Entries(const Tuple& tuple, std::vector<const Hand*>* hands,

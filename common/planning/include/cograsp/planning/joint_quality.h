@@ -29,8 +29,11 @@ struct JointQuality {
 /// A collision: rho 0, signed quality -infinity (it loses every tie).
 JointQuality InfeasibleQuality();
 
-/// True when @p a ranks strictly above @p b: larger rho, then larger signed quality.
-/// (The lower index rule of DESIGN §4.5 is applied by the callers.)
+/// True when @p a ranks strictly above @p b (DESIGN §4.5): larger rho, then larger
+/// signed quality. So when every option has rho 0, a feasible option (signed
+/// quality -d_Q^+, finite) ranks above every collision (-infinity), and among the
+/// feasible ones the nearest to closure (smallest d_Q^+) ranks first. Two
+/// collisions tie. (The lower index rule is applied by the callers.)
 bool RanksAbove(const JointQuality& a, const JointQuality& b);
 
 /// Indices of grasps, one per slot.
@@ -60,6 +63,12 @@ class JointQualityOracle {
   /// An upper bound on the rho of every completion of @p prefix to
   /// @p total_slots slots; +infinity when none is known.
   virtual double UpperBoundOfCompletions(const Tuple& prefix, int total_slots) const;
+
+  /// False only when every tuple that holds index @p i in slot @p slot_a and
+  /// index @p j in slot @p slot_b is infeasible (kCollision), so that a search
+  /// may skip those tuples without evaluating them (exact: they rank last).
+  /// The default knows nothing and says true.
+  virtual bool Compatible(int slot_a, int i, int slot_b, int j) const;
 };
 
 /// An oracle over explicit values, for tests and for exported matrices:

@@ -26,10 +26,19 @@ struct TupleChoice {
 };
 
 /// Exact arg-max of the joint quality over every tuple of @p num_slots slots
-/// (slot s ranges over oracle.SlotSize(s)); ties by signed quality, then the
-/// lexicographically lowest tuple. One slot: the best single choice (DI of the
-/// first agent, the best response of any agent given its context). Two or more:
-/// GO, by branch and bound on the oracle's bounds when options.prune.
+/// (slot s ranges over oracle.SlotSize(s)). One slot: the best single choice (DI
+/// of the first agent, the best response of any agent given its context). Two or
+/// more: GO, by branch and bound on the oracle's bounds when options.prune.
+///
+/// Ties (the contract; pruned and unpruned searches return the same tuple):
+///  1. larger rho;
+///  2. at equal rho, larger signed quality (RanksAbove). When every option scores
+///     rho 0 this prefers an option that is collision-free (with the other slots
+///     and with the observed grasps of an agent's context: see OwnHandOracle for
+///     what collides) over every colliding one, then the one nearest to closure;
+///  3. the lexicographically lowest tuple.
+/// Three or more slots: pairs the oracle reports incompatible (Compatible) are
+/// never evaluated: such tuples are collisions, the lowest rank.
 TupleChoice ArgMaxTuple(const JointQualityOracle& oracle, int num_slots,
                         const SearchOptions& options = {});
 
@@ -55,7 +64,15 @@ struct ExpectationChoice {
   long evaluations = 0;           ///< joint qualities evaluated exactly.
   bool exact = true;              ///< false when Monte Carlo rollouts were used.
   int samples = 0;                ///< rollouts per candidate (0 when exact).
+  /// Monte Carlo only (0 when exact): Hoeffding's bound on |estimate - expectation|
+  /// of each candidate, rho_max sqrt(ln(2/delta) / (2 S)) with delta =
+  /// kMonteCarloDelta, S = samples and rho_max the oracle's bound on every
+  /// completion (the rollout values lie in [0, rho_max]).
+  double error_bound = 0.0;
 };
+
+/// The failure probability delta of ExpectationChoice::error_bound.
+inline constexpr double kMonteCarloDelta = 0.05;
 
 /// The DA/DE choice of an agent with @p later_agents agents after it (>= 1).
 /// Slot 0 of @p oracle is the agent's own choice, slots 1..later_agents the
@@ -93,6 +110,7 @@ struct PostPlanningDecision {
   long evaluations = 0;      ///< joint qualities evaluated.
   bool exact = true;         ///< false when a Monte Carlo estimate was maximised.
   int samples = 0;           ///< Monte Carlo rollouts per candidate, 0 if exact.
+  double error_bound = 0.0;  ///< Monte Carlo: ExpectationChoice::error_bound; 0 if exact.
 };
 
 /// One decentralized post-planning strategy (OMPL style: a new strategy is one
