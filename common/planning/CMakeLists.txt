@@ -33,3 +33,7 @@ cograsp_warnings(cograsp_planning)
 add_executable(cograsp-plan tools/cograsp_plan.cc tools/plan_exports.cc)
 target_link_libraries(cograsp-plan PRIVATE cograsp_planning cograsp_figures cograsp_plot CLI11::CLI11)
 cograsp_warnings(cograsp-plan)
+
+add_executable(cograsp-preplan tools/cograsp_preplan.cc)
+target_link_libraries(cograsp-preplan PRIVATE cograsp_planning CLI11::CLI11)
+cograsp_warnings(cograsp-preplan)

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 #include <thread>
 #include <tuple>
 
@@ -9,6 +10,7 @@
 
 #include "cograsp/model/collision.h"
 #include "cograsp/quality/quality.h"
+#include "cograsp/test_support/meshes.h"
 #include "cograsp/test_support/support.h"
 
 namespace cograsp {
@@ -225,22 +227,49 @@ TEST_F(GraspTest, StatusesForCollisionAndEmptySpace) {
   EXPECT_EQ(ToString(GraspStatus::kNoContact), "no_contact");
 }
 
-TEST_F(GraspTest, ApproachStopsAtFirstContactAndBacksOff) {
+TEST_F(GraspTest, ApproachStopsAtFirstContact) {
   const Object box = LoadObject(test::ConfigPath("objects/box.yaml"));
   GraspOptions options;
   const Isometry3d start = PalmDown(Vector3d(0.05, 0.0, 0.40));
   const GraspResult r = ApproachAndGrasp(barrett, box, start, options);
   ASSERT_EQ(r.status, GraspStatus::kOk);
-  // The palm moved straight down (its approach axis) and the open hand there is
-  // backoff away from the box.
+  // The palm moved straight down (its approach axis) until a link touched: the
+  // open hand at the final palm pose is within the contact distance (no back-off).
+  // Across the 0.10 m width the proximal links land on the box's edges 9 mm before
+  // the palm reaches the face, and closing pushes them into the edges, so they stay.
   EXPECT_TRUE(r.state.X_OP.linear().isApprox(start.linear()));
   EXPECT_NEAR(r.state.X_OP.translation().x(), 0.05, 1e-12);
   EXPECT_LT(r.state.X_OP.translation().z(), 0.40);
   const HandState open = barrett.MakeState(r.state.X_OP);
-  EXPECT_NEAR(HandObjectDistance(barrett, open, box), options.approach_backoff, 1.5e-4);
+  EXPECT_LE(HandObjectDistance(barrett, open, box), options.contact_distance);
+  EXPECT_GE(HandObjectDistance(barrett, open, box), 0.0);
+  std::set<std::string> links;
+  for (const HandContact& c : r.contacts) links.insert(c.link);
+  EXPECT_TRUE(links.count("f1_proximal") && links.count("f2_proximal") && links.count("f3_proximal"));
   // Pointing away from the object: nothing is hit.
   const GraspResult away = ApproachAndGrasp(barrett, box, PalmDown(Vector3d(0, 0, -0.3)), options);
   EXPECT_EQ(away.status, GraspStatus::kNoContact);
+}
+
+// Stand-offs back off from the one contact pose along the approach axis.
+TEST_F(GraspTest, StandoffsBackOffFromTheContactPose) {
+  const Object box = LoadObject(test::ConfigPath("objects/box.yaml"));
+  const Isometry3d start = PalmDown(Vector3d(0.0, 0.0, 0.40));
+  const std::vector<double> standoffs = {0.0, 0.01, 0.02, 0.04};
+  const std::vector<GraspResult> r = ApproachAndGraspAtStandoffs(barrett, box, start, standoffs);
+  ASSERT_EQ(r.size(), standoffs.size());
+  const double z0 = r[0].state.X_OP.translation().z();
+  EXPECT_LE(HandObjectDistance(barrett, barrett.MakeState(r[0].state.X_OP), box), 2e-4);
+  for (size_t k = 0; k < r.size(); ++k) {
+    EXPECT_NEAR(r[k].state.X_OP.translation().z(), z0 + standoffs[k], 1e-12) << k;
+  }
+  // From 2 cm above the edges the distal links wrap the sides: force closure.
+  const EpsilonResult eps = ComputeEpsilon(PrimitiveWrenches(r[2].Contacts(), box.frame()));
+  EXPECT_TRUE(eps.force_closure);
+  const std::vector<GraspResult> none =
+      ApproachAndGraspAtStandoffs(barrett, box, PalmDown(Vector3d(0, 0, -0.3)), standoffs);
+  ASSERT_EQ(none.size(), standoffs.size());
+  for (const GraspResult& g : none) EXPECT_EQ(g.status, GraspStatus::kNoContact);
 }
 
 // Deepest penetration of any link into a general object, by its signed distance
@@ -263,6 +292,73 @@ double MaxPenetration(const Hand& hand, const HandState& state, const Object& ob
     }
   }
   return deepest;
+}
+
+// A palm pose facing -@p approach_from (palm +z toward the object), palm x along
+// @p palm_x, starting @p distance from the origin.
+Isometry3d Facing(const Vector3d& approach_from, const Vector3d& palm_x, double distance) {
+  const Vector3d z = -approach_from.normalized();
+  const Vector3d x = (palm_x - palm_x.dot(z) * z).normalized();
+  Isometry3d X = Isometry3d::Identity();
+  X.linear() << x, z.cross(x), z;
+  X.translation() = distance * approach_from.normalized();
+  return X;
+}
+
+// DESIGN §5.3 / issue 11 item 0: approach-then-auto-grasp ends in contact. Each
+// case approaches from far and closes the two_opposite_one preshape; the link that
+// ended the approach is still within the contact distance, and a power grasp
+// (palm in contact, fingers wrapped) is force closure.
+TEST_F(GraspTest, ApproachEndsInContactAndPowerGraspsAreForceClosure) {
+  struct Case {
+    std::string name;
+    std::string mesh;      // OBJ text, or "" for the shipped box
+    Vector3d from;         // approach from this side
+    Vector3d palm_x;       // palm x axis (fingers flex across it)
+    std::string touching;  // the link that must end the approach
+    int min_fingers;       // fingers (distinct f1/f2/f3) in contact
+    bool force_closure;    // expected single-hand force closure
+  };
+  const std::vector<Case> cases = {
+      {"cylinder r40 side-on", test::CylinderObj(0.04, 0.30), Vector3d::UnitX(), Vector3d::UnitZ(),
+       "palm", 3, true},
+      {"cylinder r40 side-on from -y, rolled", test::CylinderObj(0.04, 0.30), -Vector3d::UnitY(),
+       -Vector3d::UnitZ(), "palm", 3, true},
+      {"cylinder r30 side-on", test::CylinderObj(0.03, 0.30), Vector3d(1, 1, 0), Vector3d::UnitZ(),
+       "palm", 3, true},
+      {"cylinder r50 side-on", test::CylinderObj(0.05, 0.30), Vector3d::UnitY(), Vector3d::UnitZ(),
+       "palm", 3, true},
+      {"ellipsoid 60x45 side-on", test::EllipsoidObj(0.045, 0.06, 0.15), Vector3d::UnitX(),
+       Vector3d::UnitZ(), "palm", 3, true},
+      // Across the box's 0.10 m width the proximal links land on its edges first
+      // and stay there; only stand-offs (the pre-planners') give closure here.
+      {"box top, across", "", Vector3d::UnitZ(), Vector3d::UnitX(), "f1_proximal", 3, false},
+  };
+  GraspOptions options;
+  options.preshape = "two_opposite_one";
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const Object object = c.mesh.empty() ? LoadObject(test::ConfigPath("objects/box.yaml"))
+                                         : LoadObject(dir_.Write("o" + std::to_string(count_++) + ".obj", c.mesh));
+    const GraspResult r = ApproachAndGrasp(barrett, object, Facing(c.from, c.palm_x, 0.4), options);
+    ASSERT_EQ(r.status, GraspStatus::kOk);
+    const std::vector<Isometry3d> X_OL = barrett.LinkPoses(r.state);
+    const int link = barrett.FindLink(c.touching);
+    EXPECT_LE(LinkObjectDistance(barrett.links()[link], X_OL[link], object).distance,
+              options.contact_distance);
+    std::set<char> fingers;
+    bool touching_contact = false;
+    for (const HandContact& hc : r.contacts) {
+      if (hc.link.size() > 1 && hc.link[0] == 'f') fingers.insert(hc.link[1]);
+      touching_contact |= hc.link == c.touching;
+    }
+    EXPECT_TRUE(touching_contact);
+    EXPECT_GE(static_cast<int>(fingers.size()), c.min_fingers);
+    EXPECT_LE(MaxPenetration(barrett, r.state, object), 1e-4);
+    const EpsilonResult eps = ComputeEpsilon(PrimitiveWrenches(r.Contacts(), object.frame()));
+    EXPECT_EQ(eps.force_closure, c.force_closure);
+    EXPECT_EQ(eps.epsilon > 0.0, c.force_closure);
+  }
 }
 
 TEST_F(GraspTest, BarrettHoldsTheAeroplaneByWingAndFuselage) {

@@ -130,7 +130,7 @@ void ExperimentRunner::PrepareSets(const TrialSpec& spec, std::vector<const Hypo
   for (int k = 0; k < m; ++k) {
     const Hand& hand = HandFor(spec, k);
     hands->push_back(&hand);
-    const std::uint64_t seed = DeriveSeed(spec.seed, kSeedPreplan, static_cast<std::uint64_t>(k));
+    const std::uint64_t seed = PreplanSeedOf(spec, k);
     std::ostringstream key;
     key << spec.object_path << "|" << spec.agents[static_cast<std::size_t>(k)].hand_path << "|"
         << planner->signature() << "|" << (planner->uses_seed() ? std::to_string(seed) : "-")

@@ -17,6 +17,13 @@ using Eigen::Vector3d;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
+// A touching link whose distance shrinks by less than this over a probe step slides
+// along (or turns away from) the surface rather than pushing into it (m).
+constexpr double kSlideTolerance = 1e-6;
+
+// Approach rounds of ApproachAndGrasp before it settles for the last grasp.
+constexpr int kMaxApproachRounds = 8;
+
 // Closing one DOF: the joints it drives, which of them are frozen, and the links
 // that move with it.
 class DofCloser {
@@ -49,8 +56,14 @@ class DofCloser {
       for (int l : active) {
         const double d = LinkObjectDistance(hand_.links()[l], X_OL[l], object_, false).distance;
         if (d <= options_.freeze_distance) {
-          Freeze(l);
-          froze = true;
+          // A touching link stops only if closing pushes it into the object; one
+          // that turns away (its back on the surface) moves on.
+          if (MovesInto(l, d, value, direction)) {
+            Freeze(l);
+            froze = true;
+          } else {
+            safe_step = 0.0;  // it is on the surface: every step is checked.
+          }
           continue;
         }
         safe_step = std::min(safe_step, (d - 0.5 * options_.freeze_distance) / Speed(l));
@@ -87,6 +100,18 @@ class DofCloser {
   }
 
   int DofIndex() const { return hand_.joints()[dof_.driver].dof; }
+
+  // Whether a step of min_travel / 5 of link @p l (at distance @p d) toward the
+  // closed limit brings it closer to the object or into it.
+  bool MovesInto(int l, double d, double value, double direction) const {
+    const double probe = 0.2 * options_.min_travel / Speed(l);
+    const double remaining = std::abs(dof_.closed - value);
+    HandState trial{state_.X_OP, JointsAt(value + direction * std::min(probe, remaining))};
+    const Isometry3d X_OL = hand_.LinkPoses(trial)[l];
+    if (LinkCollidesWithObject(hand_.links()[l], X_OL, object_, false)) return true;
+    return LinkObjectDistance(hand_.links()[l], X_OL, object_, false).distance <
+           d - kSlideTolerance;
+  }
 
   void Freeze(int link) {
     if (dof_.freeze == FreezeMode::kDof) {
@@ -309,18 +334,11 @@ GraspResult AutoGrasp(const Hand& hand, const Object& object, const Isometry3d& 
   return AutoGrasp(hand, object, hand.MakeState(X_OP, options.preshape), options);
 }
 
-GraspResult ApproachAndGrasp(const Hand& hand, const Object& object, const Isometry3d& X_OP_start,
-                             const GraspOptions& options) {
-  HandState state = hand.MakeState(X_OP_start, options.preshape);
-  GraspResult result;
-  result.state = state;
-  if (HandCollidesWithObject(hand, state, object)) {
-    result.status = GraspStatus::kStartInCollision;
-    return result;
-  }
-  const Vector3d direction = X_OP_start.rotation() * hand.approach_axis();
+ApproachResult ApproachToContact(const Hand& hand, const Object& object, const HandState& start,
+                                 const GraspOptions& options) {
+  const Vector3d direction = start.X_OP.rotation() * hand.approach_axis();
   auto at = [&](double travel) {
-    HandState s = state;
+    HandState s = start;
     s.X_OP.pretranslate(travel * direction);
     return s;
   };
@@ -350,15 +368,86 @@ GraspResult ApproachAndGrasp(const Hand& hand, const Object& object, const Isome
     }
     travel = next;
   }
-  if (!touched) {
-    const double d = HandObjectDistance(hand, at(travel), object);
-    touched = d <= options.freeze_distance;
+  ApproachResult result;
+  result.state = at(travel);
+  result.travel = travel;
+  result.touched = touched || HandObjectDistance(hand, result.state, object) <= options.freeze_distance;
+  if (!result.touched) return result;
+  const std::vector<Isometry3d> X_OL = hand.LinkPoses(result.state);
+  for (size_t l = 0; l < hand.links().size(); ++l) {
+    if (hand.links()[l].geometries.empty()) continue;
+    if (LinkObjectDistance(hand.links()[l], X_OL[l], object).distance < options.contact_distance) {
+      result.touching.push_back(static_cast<int>(l));
+    }
   }
-  if (!touched) {
-    result.status = GraspStatus::kNoContact;
-    return result;
+  return result;
+}
+
+namespace {
+
+// Whether any of @p links is within contact_distance of the object at @p state.
+bool AnyTouches(const Hand& hand, const Object& object, const HandState& state,
+                const std::vector<int>& links, const GraspOptions& options) {
+  const std::vector<Isometry3d> X_OL = hand.LinkPoses(state);
+  for (int l : links) {
+    if (LinkObjectDistance(hand.links()[l], X_OL[l], object).distance < options.contact_distance) {
+      return true;
+    }
   }
-  return AutoGrasp(hand, object, at(std::max(0.0, travel - options.approach_backoff)), options);
+  return false;
+}
+
+// AutoGrasp from the approach's contact; while the links that ended the approach
+// have turned away, approach again (fingers as they are) and close again.
+GraspResult CloseInContact(const Hand& hand, const Object& object, ApproachResult contact,
+                           const GraspOptions& options) {
+  GraspResult grasp;
+  for (int round = 0; round < kMaxApproachRounds; ++round) {
+    grasp = AutoGrasp(hand, object, contact.state, options);
+    if (grasp.status != GraspStatus::kOk ||
+        AnyTouches(hand, object, grasp.state, contact.touching, options)) {
+      return grasp;
+    }
+    ApproachResult again = ApproachToContact(hand, object, grasp.state, options);
+    if (!again.touched) return grasp;  // nothing ahead: the fingers hold what they hold.
+    contact = std::move(again);
+  }
+  return grasp;
+}
+
+}  // namespace
+
+std::vector<GraspResult> ApproachAndGraspAtStandoffs(const Hand& hand, const Object& object,
+                                                     const Isometry3d& X_OP_start,
+                                                     const std::vector<double>& standoffs,
+                                                     const GraspOptions& options) {
+  const HandState start = hand.MakeState(X_OP_start, options.preshape);
+  GraspResult failed;
+  failed.state = start;
+  if (HandCollidesWithObject(hand, start, object)) {
+    failed.status = GraspStatus::kStartInCollision;
+    return std::vector<GraspResult>(standoffs.size(), failed);
+  }
+  const ApproachResult contact = ApproachToContact(hand, object, start, options);
+  if (!contact.touched) return std::vector<GraspResult>(standoffs.size(), failed);
+  const Vector3d direction = X_OP_start.rotation() * hand.approach_axis();
+  std::vector<GraspResult> grasps;
+  grasps.reserve(standoffs.size());
+  for (const double standoff : standoffs) {
+    if (standoff <= 0.0) {
+      grasps.push_back(CloseInContact(hand, object, contact, options));
+      continue;
+    }
+    HandState back = contact.state;
+    back.X_OP.pretranslate(-std::min(standoff, contact.travel) * direction);
+    grasps.push_back(AutoGrasp(hand, object, back, options));
+  }
+  return grasps;
+}
+
+GraspResult ApproachAndGrasp(const Hand& hand, const Object& object, const Isometry3d& X_OP_start,
+                             const GraspOptions& options) {
+  return ApproachAndGraspAtStandoffs(hand, object, X_OP_start, {0.0}, options).front();
 }
 
 }  // namespace cograsp

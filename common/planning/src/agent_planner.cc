@@ -37,8 +37,7 @@ AgentPlanner::AgentPlanner(const TrialSpec& trial, int agent_index, const Hand& 
 const HypothesisSet& AgentPlanner::Preplan(const ProgressFn& progress, PreplanCache* cache) {
   const std::unique_ptr<PrePlanner> planner = MakePrePlanner(trial_.preplanner);
   hypotheses_ = GenerateHypotheses(*planner, hand_, object_, metric_, trial_.hypotheses,
-                                   DeriveSeed(trial_.seed, kSeedPreplan,
-                                              static_cast<std::uint64_t>(index_)),
+                                   PreplanSeedOf(trial_, index_),
                                    pool_, progress, cache);
   if (hypotheses_.items.empty()) {
     throw std::runtime_error("agent " + trial_.agents[static_cast<std::size_t>(index_)].id +

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <mutex>
 #include <numeric>
+#include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "cograsp/model/grasp.h"
@@ -77,8 +80,22 @@ void ApproachSampler::Add(const Eigen::Vector3d& target_O, const Eigen::Vector3d
   candidates_.push_back(c);
 }
 
+int Scaled(int n, double density) {
+  return std::max(1, static_cast<int>(std::lround(density * n)));
+}
+
+std::string SamplingSignature(const PreplannerSpec& spec) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "/density=" << spec.density << "/standoffs=";
+  for (std::size_t k = 0; k < spec.standoffs.size(); ++k) {
+    out << (k ? "," : "") << spec.standoffs[k];
+  }
+  return out.str();
+}
+
 std::unique_ptr<PrePlanner> MakePrePlanner(const PreplannerSpec& spec) {
-  if (spec.kind == "primitive") return MakePrimitivePlanner();
+  if (spec.kind == "primitive") return MakePrimitivePlanner(spec);
   if (spec.kind == "trajectory") return MakeTrajectoryPlanner(spec);
   throw std::invalid_argument("unknown pre-planner '" + spec.kind + "'");
 }
@@ -104,15 +121,17 @@ ClosedGrasps CloseCandidates(const PrePlanner& planner, const Hand& hand, const 
                              std::uint64_t seed, WorkerPool* pool, const ProgressFn& progress) {
   std::mt19937_64 rng(seed);
   const std::vector<ApproachCandidate> candidates = planner.Propose(object, hand, &rng);
+  const std::vector<double>& standoffs = planner.standoffs();
   const int n = static_cast<int>(candidates.size());
-  std::vector<GraspResult> results(static_cast<std::size_t>(n));
+  std::vector<std::vector<GraspResult>> results(static_cast<std::size_t>(n));
   std::atomic<int> done{0};
   std::mutex progress_mutex;
   auto close = [&](int k) {
     const ApproachCandidate& c = candidates[static_cast<std::size_t>(k)];
     GraspOptions options;
     options.preshape = c.preshape;
-    results[static_cast<std::size_t>(k)] = ApproachAndGrasp(hand, object, c.X_OP_start, options);
+    results[static_cast<std::size_t>(k)] =
+        ApproachAndGraspAtStandoffs(hand, object, c.X_OP_start, standoffs, options);
     const int d = ++done;
     if (progress && (d % 64 == 0 || d == n)) {
       std::lock_guard<std::mutex> lock(progress_mutex);
@@ -126,49 +145,72 @@ ClosedGrasps CloseCandidates(const PrePlanner& planner, const Hand& hand, const 
   }
   ClosedGrasps closed;
   closed.candidates = n;
-  for (const GraspResult& g : results) {
-    if (g.status != GraspStatus::kOk || g.contacts.empty()) continue;
-    closed.poses.push_back(ToPoseVector(g.state.X_OP));
-    closed.joints.push_back(g.state.joints);
+  // Distinct grasps only: two stand-offs (or two approaches) that close to the same
+  // pose and joints are one candidate.
+  std::set<std::vector<double>> seen;
+  for (const std::vector<GraspResult>& grasps : results) {
+    for (const GraspResult& g : grasps) {
+      ++closed.closes;
+      if (g.status != GraspStatus::kOk || g.contacts.empty()) continue;
+      const PoseVector pose = ToPoseVector(g.state.X_OP);
+      std::vector<double> key(pose.data(), pose.data() + pose.size());
+      key.insert(key.end(), g.state.joints.data(), g.state.joints.data() + g.state.joints.size());
+      if (!seen.insert(std::move(key)).second) continue;
+      closed.poses.push_back(pose);
+      closed.joints.push_back(g.state.joints);
+    }
+  }
+  // The rank key: epsilon of each grasp, as RebuildHypothesis would score it.
+  const GraspMetric nts;
+  const int m = static_cast<int>(closed.poses.size());
+  closed.epsilon.assign(static_cast<std::size_t>(m), 0.0);
+  closed.epsilon_signed.assign(static_cast<std::size_t>(m), 0.0);
+  auto rank = [&](int k) {
+    const std::size_t i = static_cast<std::size_t>(k);
+    const Hypothesis h = RebuildHypothesis(hand, object, closed.poses[i], closed.joints[i], nts, false);
+    closed.epsilon[i] = h.contacts.empty() ? 0.0 : h.single.rho;
+    closed.epsilon_signed[i] = h.single.signed_quality;
+  };
+  if (pool) {
+    pool->ParallelFor(m, rank);
+  } else {
+    for (int k = 0; k < m; ++k) rank(k);
   }
   return closed;
 }
 
+std::vector<int> SelectionOrder(const ClosedGrasps& closed) {
+  std::vector<int> order(closed.poses.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    const std::size_t i = static_cast<std::size_t>(a), j = static_cast<std::size_t>(b);
+    if (closed.epsilon[i] != closed.epsilon[j]) return closed.epsilon[i] > closed.epsilon[j];
+    return closed.epsilon_signed[i] > closed.epsilon_signed[j];
+  });
+  return order;
+}
+
 HypothesisSet ScoreAndKeep(const ClosedGrasps& closed, const Hand& hand, const Object& object,
                            const GraspMetric& metric, int keep, WorkerPool* pool) {
-  const int n = static_cast<int>(closed.poses.size());
-  std::vector<Hypothesis> grasps(static_cast<std::size_t>(n));
-  auto score = [&](int k) {
-    const std::size_t i = static_cast<std::size_t>(k);
-    grasps[i] = RebuildHypothesis(hand, object, closed.poses[i], closed.joints[i], metric, false);
-  };
-  if (pool) {
-    pool->ParallelFor(n, score);
-  } else {
-    for (int k = 0; k < n; ++k) score(k);
-  }
-  std::vector<int> order;
-  for (int k = 0; k < n; ++k) {
-    if (!grasps[static_cast<std::size_t>(k)].contacts.empty()) order.push_back(k);
-  }
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return RanksAbove(grasps[static_cast<std::size_t>(a)].single,
-                      grasps[static_cast<std::size_t>(b)].single);
-  });
+  std::vector<int> order = SelectionOrder(closed);
+  if (static_cast<int>(order.size()) > keep) order.resize(static_cast<std::size_t>(std::max(keep, 0)));
   HypothesisSet set;
   set.hand = &hand;
   set.candidates = closed.candidates;
-  set.closed = static_cast<int>(order.size());
-  for (int k : order) {
-    if (static_cast<int>(set.items.size()) >= keep) break;
-    set.items.push_back(std::move(grasps[static_cast<std::size_t>(k)]));
-  }
-  auto fill = [&](int k) { FillEpsilon(&set.items[static_cast<std::size_t>(k)], metric); };
+  set.closed = static_cast<int>(closed.poses.size());
+  set.items.resize(order.size());
+  auto score = [&](int k) {
+    const std::size_t i = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
+    Hypothesis h = RebuildHypothesis(hand, object, closed.poses[i], closed.joints[i], metric, false);
+    h.epsilon = closed.epsilon[i];
+    set.items[static_cast<std::size_t>(k)] = std::move(h);
+  };
   if (pool) {
-    pool->ParallelFor(static_cast<int>(set.items.size()), fill);
+    pool->ParallelFor(static_cast<int>(order.size()), score);
   } else {
-    for (int k = 0; k < static_cast<int>(set.items.size()); ++k) fill(k);
+    for (int k = 0; k < static_cast<int>(order.size()); ++k) score(k);
   }
+  for (const Hypothesis& h : set.items) set.force_closure += h.epsilon > 0.0 ? 1 : 0;
   ComputeEnvelope(&set);
   return set;
 }

@@ -8,10 +8,11 @@
 namespace cograsp {
 namespace {
 
-// Points per face axis of extent @p dim: 2 floor(dim / 0.1 m) + 1, spread evenly
-// inside the face (never on its edges): offsets (k + 1) / (n + 1) - 1/2 of dim.
-std::vector<double> GridOffsets(double dim) {
-  const int n = 2 * static_cast<int>(std::floor(dim / 0.1)) + 1;
+// Points per face axis of extent @p dim: 2 floor(dim / 0.1 m) + 1 at density 1,
+// spread evenly inside the face (never on its edges): offsets (k + 1) / (n + 1) - 1/2
+// of dim.
+std::vector<double> GridOffsets(double dim, double density) {
+  const int n = Scaled(2 * static_cast<int>(std::floor(dim / 0.1)) + 1, density);
   std::vector<double> offsets;
   for (int k = 0; k < n; ++k) offsets.push_back(((k + 1.0) / (n + 1.0) - 0.5) * dim);
   return offsets;
@@ -19,9 +20,11 @@ std::vector<double> GridOffsets(double dim) {
 
 class PrimitivePlanner final : public PrePlanner {
  public:
+  explicit PrimitivePlanner(const PreplannerSpec& spec) : spec_(spec) {}
   std::string name() const override { return "primitive"; }
-  std::string signature() const override { return "primitive/v1"; }
+  std::string signature() const override { return "primitive/v2" + SamplingSignature(spec_); }
   bool uses_seed() const override { return false; }
+  const std::vector<double>& standoffs() const override { return spec_.standoffs; }
 
   std::vector<ApproachCandidate> Propose(const Object& object, const Hand& hand,
                                          std::mt19937_64*) const override {
@@ -29,10 +32,10 @@ class PrimitivePlanner final : public PrePlanner {
     for (const Primitive& p : object.primitives()) {
       switch (p.shape) {
         case Primitive::Shape::kBox:
-          ProposeBox(p, &s);
+          ProposeBox(p, spec_.density, &s);
           break;
         case Primitive::Shape::kCylinder:
-          ProposeCylinder(p, &s);
+          ProposeCylinder(p, spec_.density, &s);
           break;
         case Primitive::Shape::kSphere:
           ProposeSphere(p, &s);
@@ -45,15 +48,15 @@ class PrimitivePlanner final : public PrePlanner {
  private:
   // Each face: a grid of approach points, approach along the inward normal,
   // thumb along both face axes and their negatives.
-  static void ProposeBox(const Primitive& p, ApproachSampler* s) {
+  static void ProposeBox(const Primitive& p, double density, ApproachSampler* s) {
     const Eigen::Matrix3d R = p.X_OS.rotation();
     for (int axis = 0; axis < 3; ++axis) {
       const int a = (axis + 1) % 3, b = (axis + 2) % 3;
       for (double side : {1.0, -1.0}) {
         const Eigen::Vector3d n_out = side * R.col(axis);
         const Eigen::Vector3d face = p.X_OS.translation() + n_out * (0.5 * p.size[axis]);
-        for (double u : GridOffsets(p.size[a])) {
-          for (double v : GridOffsets(p.size[b])) {
+        for (double u : GridOffsets(p.size[a], density)) {
+          for (double v : GridOffsets(p.size[b], density)) {
             const Eigen::Vector3d target = face + u * R.col(a) + v * R.col(b);
             for (int t : {a, b}) {
               for (double sign : {1.0, -1.0}) {
@@ -66,16 +69,17 @@ class PrimitivePlanner final : public PrePlanner {
     }
   }
 
-  // Radially at 8 angles on a grid along the axis, thumb along the axis or
-  // around it; and along the axis onto both caps.
-  static void ProposeCylinder(const Primitive& p, ApproachSampler* s) {
+  // Radially at 8 angles (at density 1) on a grid along the axis, thumb along the
+  // axis or around it; and along the axis onto both caps.
+  static void ProposeCylinder(const Primitive& p, double density, ApproachSampler* s) {
     const Eigen::Matrix3d R = p.X_OS.rotation();
     const Eigen::Vector3d z = R.col(2), x = R.col(0), y = R.col(1);
-    for (int k = 0; k < 8; ++k) {
-      const double th = 2.0 * M_PI * k / 8.0;
+    const int angles = Scaled(8, density);
+    for (int k = 0; k < angles; ++k) {
+      const double th = 2.0 * M_PI * k / angles;
       const Eigen::Vector3d radial = std::cos(th) * x + std::sin(th) * y;
       const Eigen::Vector3d tangent = z.cross(radial);
-      for (double w : GridOffsets(p.length)) {
+      for (double w : GridOffsets(p.length, density)) {
         const Eigen::Vector3d target = p.X_OS.translation() + w * z + p.radius * radial;
         for (double sign : {1.0, -1.0}) {
           s->Add(target, -radial, sign * z, p.length);
@@ -116,10 +120,14 @@ class PrimitivePlanner final : public PrePlanner {
       }
     }
   }
+
+  PreplannerSpec spec_;
 };
 
 }  // namespace
 
-std::unique_ptr<PrePlanner> MakePrimitivePlanner() { return std::make_unique<PrimitivePlanner>(); }
+std::unique_ptr<PrePlanner> MakePrimitivePlanner(const PreplannerSpec& spec) {
+  return std::make_unique<PrimitivePlanner>(spec);
+}
 
 }  // namespace cograsp

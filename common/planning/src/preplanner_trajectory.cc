@@ -20,11 +20,12 @@ class TrajectoryPlanner final : public PrePlanner {
   explicit TrajectoryPlanner(const PreplannerSpec& spec) : spec_(spec) {}
   std::string name() const override { return "trajectory"; }
   std::string signature() const override {
-    return "trajectory/v1/rings=" + std::to_string(spec_.rings) +
+    return "trajectory/v2/rings=" + std::to_string(spec_.rings) +
            "/samples=" + std::to_string(spec_.samples_per_ring) +
-           "/rolls=" + std::to_string(spec_.rolls);
+           "/rolls=" + std::to_string(spec_.rolls) + SamplingSignature(spec_);
   }
   bool uses_seed() const override { return true; }
+  const std::vector<double>& standoffs() const override { return spec_.standoffs; }
 
   std::vector<ApproachCandidate> Propose(const Object& object, const Hand& hand,
                                          std::mt19937_64* rng) const override {
@@ -32,15 +33,17 @@ class TrajectoryPlanner final : public PrePlanner {
     const BoundingBox& obb = object.obb();
     const Eigen::Matrix3d R = obb.X_OB.rotation();
     std::uniform_real_distribution<double> phase(0.0, 1.0);
+    const int rings = Scaled(spec_.rings, spec_.density);
+    const int samples = Scaled(spec_.samples_per_ring, spec_.density);
     for (int axis = 0; axis < 3; ++axis) {
       const Eigen::Vector3d a = R.col(axis);
       const Eigen::Vector3d e1 = R.col((axis + 1) % 3), e2 = R.col((axis + 2) % 3);
-      for (int ring = 0; ring < spec_.rings; ++ring) {
-        const double along = ((ring + 0.5) / spec_.rings - 0.5) * 2.0 * obb.half_extents[axis];
+      for (int ring = 0; ring < rings; ++ring) {
+        const double along = ((ring + 0.5) / rings - 0.5) * 2.0 * obb.half_extents[axis];
         const Eigen::Vector3d on_axis = obb.X_OB.translation() + along * a;
         const double offset = phase(*rng);  // a fresh phase per ring
-        for (int k = 0; k < spec_.samples_per_ring; ++k) {
-          const double th = 2.0 * M_PI * (k + offset) / spec_.samples_per_ring;
+        for (int k = 0; k < samples; ++k) {
+          const double th = 2.0 * M_PI * (k + offset) / samples;
           const Eigen::Vector3d radial = std::cos(th) * e1 + std::sin(th) * e2;
           const Eigen::Vector3d target = on_axis + SupportRadius(obb, radial) * radial;
           const Eigen::Vector3d around = a.cross(radial);

@@ -29,7 +29,13 @@ class ApproachSampler {
   std::vector<ApproachCandidate> candidates_;
 };
 
-std::unique_ptr<PrePlanner> MakePrimitivePlanner();
+std::unique_ptr<PrePlanner> MakePrimitivePlanner(const PreplannerSpec& spec);
+
+/// round(density * n), at least 1: a sample count at the spec's density.
+int Scaled(int n, double density);
+
+/// The stand-offs and density part of a planner's signature.
+std::string SamplingSignature(const PreplannerSpec& spec);
 std::unique_ptr<PrePlanner> MakeTrajectoryPlanner(const PreplannerSpec& spec);
 
 }  // namespace cograsp

@@ -93,11 +93,29 @@ PreplannerSpec ParsePreplanner(const Reader& r, const YAML::Node& trial) {
   if (node.IsScalar()) {
     p.kind = node.as<std::string>();
   } else {
-    r.CheckKeys(node, key, {"kind", "rings", "samples_per_ring", "rolls"});
+    r.CheckKeys(node, key,
+                {"kind", "rings", "samples_per_ring", "rolls", "standoffs", "density"});
     p.kind = r.Get<std::string>(node, key, "kind", p.kind, true);
     p.rings = r.Get<int>(node, key, "rings", p.rings);
     p.samples_per_ring = r.Get<int>(node, key, "samples_per_ring", p.samples_per_ring);
     p.rolls = r.Get<int>(node, key, "rolls", p.rolls);
+    p.density = r.GetFinite(node, key, "density", p.density);
+    if (!(p.density > 0.0)) r.Fail(key + ".density", "must be > 0");
+    if (const YAML::Node s = node["standoffs"]) {
+      if (!s.IsSequence() || s.size() == 0) r.Fail(key + ".standoffs", "expected a non-empty list");
+      p.standoffs.clear();
+      for (std::size_t k = 0; k < s.size(); ++k) {
+        const std::string item = key + ".standoffs[" + std::to_string(k) + "]";
+        double d = 0.0;
+        try {
+          d = s[k].as<double>();
+        } catch (const YAML::Exception&) {
+          r.Fail(item, "expected a number");
+        }
+        if (!std::isfinite(d) || d < 0.0) r.Fail(item, "must be a finite distance >= 0");
+        p.standoffs.push_back(d);
+      }
+    }
     if (p.rings < 1) r.Fail(key + ".rings", "must be >= 1");
     if (p.samples_per_ring < 1) r.Fail(key + ".samples_per_ring", "must be >= 1");
     if (p.rolls < 1) r.Fail(key + ".rolls", "must be >= 1");
@@ -176,6 +194,23 @@ std::string ResolveConfigPath(const std::string& path, const std::string& anchor
   return path;
 }
 
+const char* ToString(PreplanSeed mode) {
+  return mode == PreplanSeed::kShared ? "shared" : "per_agent";
+}
+
+std::uint64_t PreplanSeedOf(const TrialSpec& trial, int agent_index) {
+  std::size_t k = static_cast<std::size_t>(agent_index);
+  if (trial.preplan_seed == PreplanSeed::kShared && k < trial.agents.size()) {
+    for (std::size_t first = 0; first < k; ++first) {
+      if (trial.agents[first].hand_path == trial.agents[k].hand_path) {
+        k = first;
+        break;
+      }
+    }
+  }
+  return DeriveSeed(trial.seed, kSeedPreplan, static_cast<std::uint64_t>(k));
+}
+
 std::uint64_t DeriveSeed(std::uint64_t trial_seed, std::uint64_t purpose, std::uint64_t a,
                          std::uint64_t b) {
   auto mix = [](std::uint64_t z) {
@@ -201,7 +236,7 @@ TrialSpec ParseTrial(const std::string& yaml_text, const std::string& source) {
   const YAML::Node n = root["trial"];
   r.CheckKeys(n, "trial",
               {"id", "object", "metric", "method", "ps", "seed", "hypotheses", "preplanner",
-               "observation", "agents", "monte_carlo_samples", "prune", "tasks", "timeouts"});
+               "preplan_seed", "observation", "agents", "monte_carlo_samples", "prune", "tasks", "timeouts"});
   TrialSpec t;
   t.source = source;
   t.id = r.Get<std::string>(n, "trial", "id", "", true);
@@ -221,6 +256,12 @@ TrialSpec ParseTrial(const std::string& yaml_text, const std::string& source) {
   t.hypotheses = r.Get<int>(n, "trial", "hypotheses", t.hypotheses);
   if (t.hypotheses < 1) r.Fail("trial.hypotheses", "must be >= 1");
   t.preplanner = ParsePreplanner(r, n);
+  const std::string seed_mode = r.Get<std::string>(n, "trial", "preplan_seed", "per_agent");
+  if (seed_mode == "shared") {
+    t.preplan_seed = PreplanSeed::kShared;
+  } else if (seed_mode != "per_agent") {
+    r.Fail("trial.preplan_seed", "unknown '" + seed_mode + "' (expected per_agent or shared)");
+  }
   t.observation = ParseObservation(r, n["observation"]);
   t.agents = ParseAgents(r, n["agents"]);
   t.monte_carlo_samples = r.Get<int>(n, "trial", "monte_carlo_samples", t.monte_carlo_samples);

@@ -26,7 +26,6 @@ struct GraspOptions {
   /// half-width ~sqrt(2 r contact_distance): 2 mm for r = 10 mm.
   double region_min_extent = 5e-3;
   double approach_max_travel = 0.5;  ///< Approach: give up after this travel (m).
-  double approach_backoff = 1e-3;    ///< Approach: retreat after first contact (m).
 };
 
 /// Outcome of a grasp simulation.
@@ -65,12 +64,42 @@ GraspResult AutoGrasp(const Hand& hand, const Object& object, const HandState& s
 GraspResult AutoGrasp(const Hand& hand, const Object& object, const Eigen::Isometry3d& X_OP,
                       const GraspOptions& options = {});
 
-/// Moves the hand (options.preshape) from @p X_OP_start along its approach axis until
-/// a link is within freeze_distance of the object, backs off approach_backoff, then
-/// AutoGrasp. No contact within approach_max_travel gives kNoContact at the start pose.
+/// Where an approach along the palm axis ended.
+struct ApproachResult {
+  bool touched = false;     ///< A link came within freeze_distance of the object.
+  HandState state;          ///< At contact, or where the approach gave up.
+  double travel = 0.0;      ///< Distance moved along the approach axis (m).
+  std::vector<int> touching;  ///< Links within contact_distance at the end.
+};
+
+/// Moves the hand from @p start (joints unchanged) along its approach axis until a
+/// link is within freeze_distance (0.1 mm) of the object, so the approach ends with
+/// at least one link within contact_distance (0.2 mm). Not touched within
+/// approach_max_travel: touched = false. @p start must be collision free.
+ApproachResult ApproachToContact(const Hand& hand, const Object& object, const HandState& start,
+                                 const GraspOptions& options = {});
+
+/// GraspIt!'s approach-then-auto-grasp: the hand (options.preshape) moves from
+/// @p X_OP_start along its approach axis to contact (ApproachToContact) and closes
+/// there (AutoGrasp). Closing keeps the contact that ended the approach: a touching
+/// link stops if closing pushes it into the object; if instead every link that
+/// ended the approach turns away, the hand approaches again with its fingers as
+/// they are until the palm or a link touches, and closes again (at most 8 rounds).
+/// So an ok result has a link within contact_distance that ended an approach.
+/// No contact within approach_max_travel gives kNoContact at the start pose.
 GraspResult ApproachAndGrasp(const Hand& hand, const Object& object,
                              const Eigen::Isometry3d& X_OP_start,
                              const GraspOptions& options = {});
+
+/// Miller et al.'s stand-offs: one approach to contact from @p X_OP_start, then for
+/// each stand-off s (m) the grasp closed after backing off s along the approach axis
+/// (never behind the start). s = 0 is ApproachAndGrasp's grasp in contact; s > 0
+/// closes from the backed-off pose as it is. One result per stand-off, in order
+/// (all kStartInCollision or kNoContact when the approach fails).
+std::vector<GraspResult> ApproachAndGraspAtStandoffs(const Hand& hand, const Object& object,
+                                                     const Eigen::Isometry3d& X_OP_start,
+                                                     const std::vector<double>& standoffs,
+                                                     const GraspOptions& options = {});
 
 /// Contacts of the hand at @p state: for each link closer than contact_distance, the
 /// extreme points of its contact region (one point, two ends of a line, or up to four

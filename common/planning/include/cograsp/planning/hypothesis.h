@@ -64,7 +64,8 @@ struct HypothesisSet {
   const Hand* hand = nullptr;     ///< the hand they were planned with (not owned).
   std::vector<Hypothesis> items;  ///< best first.
   int candidates = 0;             ///< poses the pre-planner tried.
-  int closed = 0;                 ///< of those, grasps with at least one contact.
+  int closed = 0;                 ///< distinct closed grasps with at least one contact.
+  int force_closure = 0;          ///< of the items, single-hand force closure (epsilon > 0).
   SupportTable envelope;          ///< element-wise max of the items' support tables.
 };
 

@@ -43,15 +43,29 @@ class PrePlanner {
   virtual std::string signature() const = 0;
   /// True when Propose draws from the generator.
   virtual bool uses_seed() const = 0;
+  /// The stand-offs (m) every approach backs off by before closing (0 = in contact).
+  virtual const std::vector<double>& standoffs() const = 0;
 };
 
-/// The hand closed at every candidate that touched the object, in candidate
-/// order, before any scoring: what pre-planning costs, shared by every metric.
+/// The hand closed at every candidate that touched the object, before any trial
+/// metric: what pre-planning costs, shared by every metric. Grasps are in
+/// (approach, stand-off) order, distinct (no two share pose and joints), each with
+/// its single-hand epsilon and signed epsilon (the metric-independent rank key).
 struct ClosedGrasps {
   int candidates = 0;                  ///< approaches tried.
+  int closes = 0;                      ///< approaches x stand-offs closed.
   std::vector<PoseVector> poses;       ///< canonical palm poses after closing.
   std::vector<Eigen::VectorXd> joints; ///< joint values after closing.
+  std::vector<double> epsilon;         ///< single-hand epsilon (0 if not force closure).
+  std::vector<double> epsilon_signed;  ///< epsilon, or -d+ to the L1 ball if not closure.
 };
+
+/// The order in which an agent keeps its hypotheses (issue 11 item 2), the same
+/// for every metric a trial may plan with, so that GO_T, GO_eps, TS and NTS of one
+/// case are computed over the same pairs: epsilon descending, then signed epsilon
+/// descending (for non-closure grasps, -d+ to the unit L1 ball: closer to closure
+/// first), then (approach, stand-off) order. Returns indices into @p closed.
+std::vector<int> SelectionOrder(const ClosedGrasps& closed);
 
 /// A thread-safe cache of ClosedGrasps by (object, hand, sampler, seed if used),
 /// so that many trials in one process pre-plan each hand on each object once.
@@ -87,14 +101,15 @@ double OpenAperture(const Hand& hand);
 /// Progress of a long loop: (done, total).
 using ProgressFn = std::function<void(int, int)>;
 
-/// Approaches and closes @p hand at every candidate (in parallel).
+/// Approaches @p hand to contact at every candidate, closes it at every stand-off
+/// and ranks the distinct closed grasps by epsilon (in parallel).
 ClosedGrasps CloseCandidates(const PrePlanner& planner, const Hand& hand, const Object& object,
                              std::uint64_t seed, WorkerPool* pool,
                              const ProgressFn& progress = {});
 
-/// Scores closed grasps with @p metric (contacts rebuilt at each canonical pose)
-/// and keeps the best @p keep by single-hand quality (rho, then signed, then
-/// candidate order).
+/// Keeps the first @p keep closed grasps of SelectionOrder (whatever @p metric)
+/// and scores them with @p metric (contacts rebuilt at each canonical pose). The
+/// set's items are in that order; force_closure counts those with epsilon > 0.
 HypothesisSet ScoreAndKeep(const ClosedGrasps& closed, const Hand& hand, const Object& object,
                            const GraspMetric& metric, int keep, WorkerPool* pool);
 

@@ -45,6 +45,21 @@ struct PreplannerSpec {
   int rings = 6;                   ///< trajectory: rings per principal axis.
   int samples_per_ring = 16;       ///< trajectory: poses per ring.
   int rolls = 4;                   ///< trajectory: rolls about the approach axis.
+  /// Both: after each approach to contact, the hand backs off each of these
+  /// distances (m, >= 0) along its approach axis and closes (Miller et al.'s
+  /// stand-offs); 0 closes in contact. Every closed grasp is a candidate.
+  std::vector<double> standoffs = {0.0, 0.01, 0.02, 0.04, 0.06};
+  /// Both: sampling density, > 0. Multiplies the samples along each sampled
+  /// dimension (primitive: grid points per face axis, radial directions and axis
+  /// points of cylinders; trajectory: rings and samples per ring), rounded, >= 1.
+  double density = 1.0;
+};
+
+/// How agents' pre-planning seeds are chosen (issue 11 item 4).
+enum class PreplanSeed : std::uint8_t {
+  kPerAgent,  ///< every agent its own stream (DeriveSeed with its index).
+  kShared,    ///< agents with the same hand file share the first such agent's seed,
+              ///< so identical hands get identical hypotheses (the paper's G1 = G2).
 };
 
 /// Time-outs of the distributed run (seconds).
@@ -65,6 +80,7 @@ struct TrialSpec {
   std::uint64_t seed = 0;           ///< every random draw derives from it.
   int hypotheses = 60;              ///< N kept per agent.
   PreplannerSpec preplanner;        ///< sampler and its parameters.
+  PreplanSeed preplan_seed = PreplanSeed::kPerAgent;  ///< "per_agent" or "shared".
   ObservationSpec observation;      ///< noise model.
   std::vector<AgentSpec> agents;    ///< in turn order; at least two, unique ids.
   int monte_carlo_samples = 64;     ///< rollouts per candidate when 2+ agents remain.
@@ -98,6 +114,14 @@ std::string ResolveConfigPath(const std::string& path, const std::string& anchor
 /// (SplitMix64 of the trial seed mixed with them).
 std::uint64_t DeriveSeed(std::uint64_t trial_seed, std::uint64_t purpose, std::uint64_t a,
                          std::uint64_t b = 0);
+
+/// The pre-planning seed of agent @p agent_index of @p trial: DeriveSeed(seed,
+/// kSeedPreplan, k) with k = the agent's index (per_agent) or the index of the first
+/// agent with the same hand file (shared).
+std::uint64_t PreplanSeedOf(const TrialSpec& trial, int agent_index);
+
+/// "per_agent" or "shared".
+const char* ToString(PreplanSeed mode);
 
 /// Purposes of derived seeds.
 enum SeedPurpose : std::uint64_t {
