@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <mutex>
 #include <numeric>
 #include <set>
@@ -160,55 +162,122 @@ ClosedGrasps CloseCandidates(const PrePlanner& planner, const Hand& hand, const 
       closed.joints.push_back(g.state.joints);
     }
   }
-  // The rank key: epsilon of each grasp, as RebuildHypothesis would score it.
   const GraspMetric nts;
   const int m = static_cast<int>(closed.poses.size());
-  closed.epsilon.assign(static_cast<std::size_t>(m), 0.0);
-  closed.epsilon_signed.assign(static_cast<std::size_t>(m), 0.0);
-  auto rank = [&](int k) {
+  closed.epsilon_bound.assign(static_cast<std::size_t>(m), 0.0);
+  auto bound = [&](int k) {
     const std::size_t i = static_cast<std::size_t>(k);
-    const Hypothesis h = RebuildHypothesis(hand, object, closed.poses[i], closed.joints[i], nts, false);
-    closed.epsilon[i] = h.contacts.empty() ? 0.0 : h.single.rho;
-    closed.epsilon_signed[i] = h.single.signed_quality;
+    HandState state{FromPoseVector(closed.poses[i]), closed.joints[i]};
+    std::vector<Contact> contacts;
+    for (const HandContact& c : FindContacts(hand, object, state)) contacts.push_back(c.contact);
+    const double mu = object.friction().value_or(hand.friction());
+    for (Contact& c : contacts) c.friction = mu;
+    if (contacts.empty()) return;
+    closed.epsilon_bound[i] = nts.UpperBound(nts.Support(PrimitiveWrenches(contacts, object.frame())));
   };
   if (pool) {
-    pool->ParallelFor(m, rank);
+    pool->ParallelFor(m, bound);
   } else {
-    for (int k = 0; k < m; ++k) rank(k);
+    for (int k = 0; k < m; ++k) bound(k);
   }
   return closed;
 }
 
-std::vector<int> SelectionOrder(const ClosedGrasps& closed) {
-  std::vector<int> order(closed.poses.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    const std::size_t i = static_cast<std::size_t>(a), j = static_cast<std::size_t>(b);
-    if (closed.epsilon[i] != closed.epsilon[j]) return closed.epsilon[i] > closed.epsilon[j];
-    return closed.epsilon_signed[i] > closed.epsilon_signed[j];
+std::vector<std::pair<int, double>> SelectHypotheses(const ClosedGrasps& closed,
+                                                     const Hand& hand, const Object& object,
+                                                     int keep, WorkerPool* pool) {
+  const int n = static_cast<int>(closed.poses.size());
+  keep = std::min(std::max(keep, 0), n);
+  const GraspMetric nts;
+  // -1: not evaluated yet. Evaluate sets both keys (the signed one is -d+ when
+  // epsilon is 0).
+  std::vector<double> epsilon(static_cast<std::size_t>(n), -1.0);
+  std::vector<double> signed_eps(static_cast<std::size_t>(n), -std::numeric_limits<double>::max());
+  auto evaluate = [&](const std::vector<int>& which) {
+    auto one = [&](int k) {
+      const std::size_t i = static_cast<std::size_t>(which[static_cast<std::size_t>(k)]);
+      if (epsilon[i] >= 0.0) return;
+      const Hypothesis h =
+          RebuildHypothesis(hand, object, closed.poses[i], closed.joints[i], nts, false);
+      epsilon[i] = h.contacts.empty() ? 0.0 : h.single.rho;
+      signed_eps[i] = h.single.signed_quality;
+    };
+    if (pool) {
+      pool->ParallelFor(static_cast<int>(which.size()), one);
+    } else {
+      for (int k = 0; k < static_cast<int>(which.size()); ++k) one(k);
+    }
+  };
+  // Evaluate in decreasing bound order, a batch at a time, until the keep-th best
+  // epsilon found is above every bound not yet evaluated (ties need evaluating too).
+  std::vector<int> by_bound(static_cast<std::size_t>(n));
+  std::iota(by_bound.begin(), by_bound.end(), 0);
+  std::stable_sort(by_bound.begin(), by_bound.end(), [&](int a, int b) {
+    return closed.epsilon_bound[static_cast<std::size_t>(a)] >
+           closed.epsilon_bound[static_cast<std::size_t>(b)];
   });
-  return order;
+  std::vector<double> found;
+  std::size_t next = 0;
+  bool enough = false;
+  while (next < by_bound.size() && !enough) {
+    if (closed.epsilon_bound[static_cast<std::size_t>(by_bound[next])] <= 0.0) break;
+    const std::size_t end = std::min(by_bound.size(), next + std::max<std::size_t>(keep, 16));
+    evaluate(std::vector<int>(by_bound.begin() + static_cast<long>(next),
+                              by_bound.begin() + static_cast<long>(end)));
+    for (std::size_t k = next; k < end; ++k) {
+      const double e = epsilon[static_cast<std::size_t>(by_bound[k])];
+      if (e > 0.0) found.push_back(e);
+    }
+    next = end;
+    if (static_cast<int>(found.size()) >= keep && keep > 0) {
+      std::nth_element(found.begin(), found.begin() + (keep - 1), found.end(), std::greater<>());
+      const double kth = found[static_cast<std::size_t>(keep - 1)];
+      enough = next >= by_bound.size() ||
+               closed.epsilon_bound[static_cast<std::size_t>(by_bound[next])] < kth;
+    }
+  }
+  std::vector<int> order;
+  if (enough || keep == 0) {
+    for (std::size_t k = 0; k < next; ++k) {
+      if (epsilon[static_cast<std::size_t>(by_bound[k])] > 0.0) order.push_back(by_bound[k]);
+    }
+  } else {
+    // Fewer than keep force-closure grasps: every grasp takes part, non-closure
+    // ones ranked by their signed epsilon.
+    order = by_bound;
+    evaluate(order);
+  }
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const std::size_t i = static_cast<std::size_t>(a), j = static_cast<std::size_t>(b);
+    if (epsilon[i] != epsilon[j]) return epsilon[i] > epsilon[j];
+    if (signed_eps[i] != signed_eps[j]) return signed_eps[i] > signed_eps[j];
+    return a < b;
+  });
+  if (static_cast<int>(order.size()) > keep) order.resize(static_cast<std::size_t>(keep));
+  std::vector<std::pair<int, double>> out;
+  for (int k : order) out.emplace_back(k, epsilon[static_cast<std::size_t>(k)]);
+  return out;
 }
 
 HypothesisSet ScoreAndKeep(const ClosedGrasps& closed, const Hand& hand, const Object& object,
                            const GraspMetric& metric, int keep, WorkerPool* pool) {
-  std::vector<int> order = SelectionOrder(closed);
-  if (static_cast<int>(order.size()) > keep) order.resize(static_cast<std::size_t>(std::max(keep, 0)));
+  const std::vector<std::pair<int, double>> chosen =
+      SelectHypotheses(closed, hand, object, keep, pool);
   HypothesisSet set;
   set.hand = &hand;
   set.candidates = closed.candidates;
   set.closed = static_cast<int>(closed.poses.size());
-  set.items.resize(order.size());
+  set.items.resize(chosen.size());
   auto score = [&](int k) {
-    const std::size_t i = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
+    const std::size_t i = static_cast<std::size_t>(chosen[static_cast<std::size_t>(k)].first);
     Hypothesis h = RebuildHypothesis(hand, object, closed.poses[i], closed.joints[i], metric, false);
-    h.epsilon = closed.epsilon[i];
+    h.epsilon = chosen[static_cast<std::size_t>(k)].second;
     set.items[static_cast<std::size_t>(k)] = std::move(h);
   };
   if (pool) {
-    pool->ParallelFor(static_cast<int>(order.size()), score);
+    pool->ParallelFor(static_cast<int>(chosen.size()), score);
   } else {
-    for (int k = 0; k < static_cast<int>(order.size()); ++k) score(k);
+    for (int k = 0; k < static_cast<int>(chosen.size()); ++k) score(k);
   }
   for (const Hypothesis& h : set.items) set.force_closure += h.epsilon > 0.0 ? 1 : 0;
   ComputeEnvelope(&set);

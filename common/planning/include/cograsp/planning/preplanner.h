@@ -49,23 +49,26 @@ class PrePlanner {
 
 /// The hand closed at every candidate that touched the object, before any trial
 /// metric: what pre-planning costs, shared by every metric. Grasps are in
-/// (approach, stand-off) order, distinct (no two share pose and joints), each with
-/// its single-hand epsilon and signed epsilon (the metric-independent rank key).
+/// (approach, stand-off) order and distinct (no two share pose and joints); each
+/// has the exact upper bound max(0, min_u h_W(u)) on its epsilon (DESIGN §9).
 struct ClosedGrasps {
   int candidates = 0;                  ///< approaches tried.
   int closes = 0;                      ///< approaches x stand-offs closed.
   std::vector<PoseVector> poses;       ///< canonical palm poses after closing.
   std::vector<Eigen::VectorXd> joints; ///< joint values after closing.
-  std::vector<double> epsilon;         ///< single-hand epsilon (0 if not force closure).
-  std::vector<double> epsilon_signed;  ///< epsilon, or -d+ to the L1 ball if not closure.
+  std::vector<double> epsilon_bound;   ///< upper bound on each grasp's epsilon.
 };
 
-/// The order in which an agent keeps its hypotheses (issue 11 item 2), the same
-/// for every metric a trial may plan with, so that GO_T, GO_eps, TS and NTS of one
-/// case are computed over the same pairs: epsilon descending, then signed epsilon
-/// descending (for non-closure grasps, -d+ to the unit L1 ball: closer to closure
-/// first), then (approach, stand-off) order. Returns indices into @p closed.
-std::vector<int> SelectionOrder(const ClosedGrasps& closed);
+/// The first @p keep grasps of @p closed in the order an agent keeps hypotheses
+/// (issue 11 item 2). The order is the same for every metric a trial may plan
+/// with, so GO_T, GO_eps, TS and NTS of one case are computed over the same pairs:
+/// single-hand epsilon descending, then signed epsilon descending (for non-closure
+/// grasps -d+ to the unit L1 ball: closer to closure first), then (approach,
+/// stand-off) order. Exact; epsilon is computed only where the bounds cannot rule a
+/// grasp out. Returns (index into @p closed, epsilon) pairs, best first.
+std::vector<std::pair<int, double>> SelectHypotheses(const ClosedGrasps& closed,
+                                                     const Hand& hand, const Object& object,
+                                                     int keep, WorkerPool* pool);
 
 /// A thread-safe cache of ClosedGrasps by (object, hand, sampler, seed if used),
 /// so that many trials in one process pre-plan each hand on each object once.
@@ -101,13 +104,13 @@ double OpenAperture(const Hand& hand);
 /// Progress of a long loop: (done, total).
 using ProgressFn = std::function<void(int, int)>;
 
-/// Approaches @p hand to contact at every candidate, closes it at every stand-off
-/// and ranks the distinct closed grasps by epsilon (in parallel).
+/// Approaches @p hand to contact at every candidate and closes it at every
+/// stand-off (in parallel); keeps the distinct closed grasps with their bounds.
 ClosedGrasps CloseCandidates(const PrePlanner& planner, const Hand& hand, const Object& object,
                              std::uint64_t seed, WorkerPool* pool,
                              const ProgressFn& progress = {});
 
-/// Keeps the first @p keep closed grasps of SelectionOrder (whatever @p metric)
+/// Keeps the grasps of SelectHypotheses (whatever @p metric)
 /// and scores them with @p metric (contacts rebuilt at each canonical pose). The
 /// set's items are in that order; force_closure counts those with epsilon > 0.
 HypothesisSet ScoreAndKeep(const ClosedGrasps& closed, const Hand& hand, const Object& object,
