@@ -1,7 +1,8 @@
 cograsp_gtest(test_strategy SOURCES test_strategy.cc LIBS cograsp_planning)
 cograsp_gtest(test_trial SOURCES test_trial.cc LIBS cograsp_planning)
 cograsp_gtest(test_engine SOURCES test_engine.cc LIBS cograsp_planning)
-cograsp_gtest(test_preplanner SOURCES test_preplanner.cc LIBS cograsp_planning cograsp_test_support)
+cograsp_gtest(test_preplanner SOURCES test_preplanner.cc LIBS cograsp_planning cograsp_test_support
+              LABELS integration)
 cograsp_gtest(test_in_process_trial SOURCES test_in_process_trial.cc LIBS cograsp_planning cograsp_test_support
               LABELS integration)
 cograsp_benchmark(bench_planning SOURCES bench_planning.cc LIBS cograsp_planning)
