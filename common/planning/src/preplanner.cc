@@ -2,8 +2,13 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <functional>
+#include <limits>
 #include <mutex>
 #include <numeric>
+#include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "cograsp/model/grasp.h"
@@ -77,8 +82,22 @@ void ApproachSampler::Add(const Eigen::Vector3d& target_O, const Eigen::Vector3d
   candidates_.push_back(c);
 }
 
+int Scaled(int n, double density) {
+  return std::max(1, static_cast<int>(std::lround(density * n)));
+}
+
+std::string SamplingSignature(const PreplannerSpec& spec) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "/density=" << spec.density << "/standoffs=";
+  for (std::size_t k = 0; k < spec.standoffs.size(); ++k) {
+    out << (k ? "," : "") << spec.standoffs[k];
+  }
+  return out.str();
+}
+
 std::unique_ptr<PrePlanner> MakePrePlanner(const PreplannerSpec& spec) {
-  if (spec.kind == "primitive") return MakePrimitivePlanner();
+  if (spec.kind == "primitive") return MakePrimitivePlanner(spec);
   if (spec.kind == "trajectory") return MakeTrajectoryPlanner(spec);
   throw std::invalid_argument("unknown pre-planner '" + spec.kind + "'");
 }
@@ -104,15 +123,17 @@ ClosedGrasps CloseCandidates(const PrePlanner& planner, const Hand& hand, const 
                              std::uint64_t seed, WorkerPool* pool, const ProgressFn& progress) {
   std::mt19937_64 rng(seed);
   const std::vector<ApproachCandidate> candidates = planner.Propose(object, hand, &rng);
+  const std::vector<double>& standoffs = planner.standoffs();
   const int n = static_cast<int>(candidates.size());
-  std::vector<GraspResult> results(static_cast<std::size_t>(n));
+  std::vector<std::vector<GraspResult>> results(static_cast<std::size_t>(n));
   std::atomic<int> done{0};
   std::mutex progress_mutex;
   auto close = [&](int k) {
     const ApproachCandidate& c = candidates[static_cast<std::size_t>(k)];
     GraspOptions options;
     options.preshape = c.preshape;
-    results[static_cast<std::size_t>(k)] = ApproachAndGrasp(hand, object, c.X_OP_start, options);
+    results[static_cast<std::size_t>(k)] =
+        ApproachAndGraspAtStandoffs(hand, object, c.X_OP_start, standoffs, options);
     const int d = ++done;
     if (progress && (d % 64 == 0 || d == n)) {
       std::lock_guard<std::mutex> lock(progress_mutex);
@@ -126,49 +147,139 @@ ClosedGrasps CloseCandidates(const PrePlanner& planner, const Hand& hand, const 
   }
   ClosedGrasps closed;
   closed.candidates = n;
-  for (const GraspResult& g : results) {
-    if (g.status != GraspStatus::kOk || g.contacts.empty()) continue;
-    closed.poses.push_back(ToPoseVector(g.state.X_OP));
-    closed.joints.push_back(g.state.joints);
+  // Distinct grasps only: two stand-offs (or two approaches) that close to the same
+  // pose and joints are one candidate.
+  std::set<std::vector<double>> seen;
+  for (const std::vector<GraspResult>& grasps : results) {
+    for (const GraspResult& g : grasps) {
+      ++closed.closes;
+      if (g.status != GraspStatus::kOk || g.contacts.empty()) continue;
+      const PoseVector pose = ToPoseVector(g.state.X_OP);
+      std::vector<double> key(pose.data(), pose.data() + pose.size());
+      key.insert(key.end(), g.state.joints.data(), g.state.joints.data() + g.state.joints.size());
+      if (!seen.insert(std::move(key)).second) continue;
+      closed.poses.push_back(pose);
+      closed.joints.push_back(g.state.joints);
+    }
+  }
+  const GraspMetric nts;
+  const int m = static_cast<int>(closed.poses.size());
+  closed.epsilon_bound.assign(static_cast<std::size_t>(m), 0.0);
+  auto bound = [&](int k) {
+    const std::size_t i = static_cast<std::size_t>(k);
+    HandState state{FromPoseVector(closed.poses[i]), closed.joints[i]};
+    std::vector<Contact> contacts;
+    for (const HandContact& c : FindContacts(hand, object, state)) contacts.push_back(c.contact);
+    const double mu = object.friction().value_or(hand.friction());
+    for (Contact& c : contacts) c.friction = mu;
+    if (contacts.empty()) return;
+    closed.epsilon_bound[i] = nts.UpperBound(nts.Support(PrimitiveWrenches(contacts, object.frame())));
+  };
+  if (pool) {
+    pool->ParallelFor(m, bound);
+  } else {
+    for (int k = 0; k < m; ++k) bound(k);
   }
   return closed;
 }
 
-HypothesisSet ScoreAndKeep(const ClosedGrasps& closed, const Hand& hand, const Object& object,
-                           const GraspMetric& metric, int keep, WorkerPool* pool) {
+std::vector<std::pair<int, double>> SelectHypotheses(const ClosedGrasps& closed,
+                                                     const Hand& hand, const Object& object,
+                                                     int keep, WorkerPool* pool) {
   const int n = static_cast<int>(closed.poses.size());
-  std::vector<Hypothesis> grasps(static_cast<std::size_t>(n));
-  auto score = [&](int k) {
-    const std::size_t i = static_cast<std::size_t>(k);
-    grasps[i] = RebuildHypothesis(hand, object, closed.poses[i], closed.joints[i], metric, false);
+  keep = std::min(std::max(keep, 0), n);
+  const GraspMetric nts;
+  // -1: not evaluated yet. Evaluate sets both keys (the signed one is -d+ when
+  // epsilon is 0).
+  std::vector<double> epsilon(static_cast<std::size_t>(n), -1.0);
+  std::vector<double> signed_eps(static_cast<std::size_t>(n), -std::numeric_limits<double>::max());
+  auto evaluate = [&](const std::vector<int>& which) {
+    auto one = [&](int k) {
+      const std::size_t i = static_cast<std::size_t>(which[static_cast<std::size_t>(k)]);
+      if (epsilon[i] >= 0.0) return;
+      const Hypothesis h =
+          RebuildHypothesis(hand, object, closed.poses[i], closed.joints[i], nts, false);
+      epsilon[i] = h.contacts.empty() ? 0.0 : h.single.rho;
+      signed_eps[i] = h.single.signed_quality;
+    };
+    if (pool) {
+      pool->ParallelFor(static_cast<int>(which.size()), one);
+    } else {
+      for (int k = 0; k < static_cast<int>(which.size()); ++k) one(k);
+    }
   };
-  if (pool) {
-    pool->ParallelFor(n, score);
-  } else {
-    for (int k = 0; k < n; ++k) score(k);
+  // Evaluate in decreasing bound order, a batch at a time, until the keep-th best
+  // epsilon found is above every bound not yet evaluated (ties need evaluating too).
+  std::vector<int> by_bound(static_cast<std::size_t>(n));
+  std::iota(by_bound.begin(), by_bound.end(), 0);
+  std::stable_sort(by_bound.begin(), by_bound.end(), [&](int a, int b) {
+    return closed.epsilon_bound[static_cast<std::size_t>(a)] >
+           closed.epsilon_bound[static_cast<std::size_t>(b)];
+  });
+  std::vector<double> found;
+  std::size_t next = 0;
+  bool enough = false;
+  while (next < by_bound.size() && !enough) {
+    if (closed.epsilon_bound[static_cast<std::size_t>(by_bound[next])] <= 0.0) break;
+    const std::size_t end = std::min(by_bound.size(), next + std::max<std::size_t>(keep, 16));
+    evaluate(std::vector<int>(by_bound.begin() + static_cast<long>(next),
+                              by_bound.begin() + static_cast<long>(end)));
+    for (std::size_t k = next; k < end; ++k) {
+      const double e = epsilon[static_cast<std::size_t>(by_bound[k])];
+      if (e > 0.0) found.push_back(e);
+    }
+    next = end;
+    if (static_cast<int>(found.size()) >= keep && keep > 0) {
+      std::nth_element(found.begin(), found.begin() + (keep - 1), found.end(), std::greater<>());
+      const double kth = found[static_cast<std::size_t>(keep - 1)];
+      enough = next >= by_bound.size() ||
+               closed.epsilon_bound[static_cast<std::size_t>(by_bound[next])] < kth;
+    }
   }
   std::vector<int> order;
-  for (int k = 0; k < n; ++k) {
-    if (!grasps[static_cast<std::size_t>(k)].contacts.empty()) order.push_back(k);
+  if (enough || keep == 0) {
+    for (std::size_t k = 0; k < next; ++k) {
+      if (epsilon[static_cast<std::size_t>(by_bound[k])] > 0.0) order.push_back(by_bound[k]);
+    }
+  } else {
+    // Fewer than keep force-closure grasps: every grasp takes part, non-closure
+    // ones ranked by their signed epsilon.
+    order = by_bound;
+    evaluate(order);
   }
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return RanksAbove(grasps[static_cast<std::size_t>(a)].single,
-                      grasps[static_cast<std::size_t>(b)].single);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const std::size_t i = static_cast<std::size_t>(a), j = static_cast<std::size_t>(b);
+    if (epsilon[i] != epsilon[j]) return epsilon[i] > epsilon[j];
+    if (signed_eps[i] != signed_eps[j]) return signed_eps[i] > signed_eps[j];
+    return a < b;
   });
+  if (static_cast<int>(order.size()) > keep) order.resize(static_cast<std::size_t>(keep));
+  std::vector<std::pair<int, double>> out;
+  for (int k : order) out.emplace_back(k, epsilon[static_cast<std::size_t>(k)]);
+  return out;
+}
+
+HypothesisSet ScoreAndKeep(const ClosedGrasps& closed, const Hand& hand, const Object& object,
+                           const GraspMetric& metric, int keep, WorkerPool* pool) {
+  const std::vector<std::pair<int, double>> chosen =
+      SelectHypotheses(closed, hand, object, keep, pool);
   HypothesisSet set;
   set.hand = &hand;
   set.candidates = closed.candidates;
-  set.closed = static_cast<int>(order.size());
-  for (int k : order) {
-    if (static_cast<int>(set.items.size()) >= keep) break;
-    set.items.push_back(std::move(grasps[static_cast<std::size_t>(k)]));
-  }
-  auto fill = [&](int k) { FillEpsilon(&set.items[static_cast<std::size_t>(k)], metric); };
+  set.closed = static_cast<int>(closed.poses.size());
+  set.items.resize(chosen.size());
+  auto score = [&](int k) {
+    const std::size_t i = static_cast<std::size_t>(chosen[static_cast<std::size_t>(k)].first);
+    Hypothesis h = RebuildHypothesis(hand, object, closed.poses[i], closed.joints[i], metric, false);
+    h.epsilon = chosen[static_cast<std::size_t>(k)].second;
+    set.items[static_cast<std::size_t>(k)] = std::move(h);
+  };
   if (pool) {
-    pool->ParallelFor(static_cast<int>(set.items.size()), fill);
+    pool->ParallelFor(static_cast<int>(chosen.size()), score);
   } else {
-    for (int k = 0; k < static_cast<int>(set.items.size()); ++k) fill(k);
+    for (int k = 0; k < static_cast<int>(chosen.size()); ++k) score(k);
   }
+  for (const Hypothesis& h : set.items) set.force_closure += h.epsilon > 0.0 ? 1 : 0;
   ComputeEnvelope(&set);
   return set;
 }

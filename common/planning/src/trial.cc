@@ -42,13 +42,23 @@ PreplannerSpec ParsePreplanner(const ConfigReader& r, const YAML::Node& node) {
     p.kind = r.Choice(node, key, "pre-planner", kinds);
     return p;
   }
-  r.CheckKeys(node, key, {"kind", "rings", "samples_per_ring", "rolls"});
+  r.CheckKeys(node, key, {"kind", "rings", "samples_per_ring", "rolls", "standoffs", "density"});
   p.kind = r.Choice(node["kind"], key, "pre-planner", kinds);
   const Range positive = Range::AtLeast(1);
   p.rings = r.Integer(node["rings"], JoinKey(key, "rings"), p.rings, positive);
   p.samples_per_ring = r.Integer(node["samples_per_ring"], JoinKey(key, "samples_per_ring"),
                                  p.samples_per_ring, positive);
   p.rolls = r.Integer(node["rolls"], JoinKey(key, "rolls"), p.rolls, positive);
+  p.density = r.Number(node["density"], JoinKey(key, "density"), p.density, Range::Above(0.0));
+  if (const YAML::Node standoffs = node["standoffs"]) {
+    const std::string skey = JoinKey(key, "standoffs");
+    p.standoffs.clear();
+    const std::vector<YAML::Node> items = r.ScalarOrList(standoffs, skey);
+    for (std::size_t k = 0; k < items.size(); ++k) {
+      p.standoffs.push_back(
+          r.Number(items[k], skey + "[" + std::to_string(k) + "]", Range::AtLeast(0.0)));
+    }
+  }
   return p;
 }
 
@@ -120,6 +130,7 @@ const std::set<std::string> kTrialKeys = {"id",
                                           "agents",
                                           "monte_carlo_samples",
                                           "prune",
+                                          "preplan_seed",
                                           "tasks",
                                           "timeouts"};
 
@@ -147,6 +158,23 @@ const char* ToString(ObservationModel model) {
   return model == ObservationModel::kPose ? "pose" : "contacts";
 }
 
+const char* ToString(PreplanSeed mode) {
+  return mode == PreplanSeed::kShared ? "shared" : "per_agent";
+}
+
+std::uint64_t PreplanSeedOf(const TrialSpec& trial, int agent_index) {
+  std::size_t k = static_cast<std::size_t>(agent_index);
+  if (trial.preplan_seed == PreplanSeed::kShared && k < trial.agents.size()) {
+    for (std::size_t first = 0; first < k; ++first) {
+      if (trial.agents[first].hand_path == trial.agents[k].hand_path) {
+        k = first;
+        break;
+      }
+    }
+  }
+  return DeriveSeed(trial.seed, kSeedPreplan, static_cast<std::uint64_t>(k));
+}
+
 std::uint64_t DeriveSeed(std::uint64_t trial_seed, std::uint64_t purpose, std::uint64_t a,
                          std::uint64_t b) {
   auto mix = [](std::uint64_t z) {
@@ -169,6 +197,10 @@ TrialSpec ParseTrial(const std::string& yaml_text, const std::string& source) {
   t.source = source;
   ParseScalars(r, n, &t);
   t.preplanner = ParsePreplanner(r, n["preplanner"]);
+  t.preplan_seed = r.Enum(n["preplan_seed"], JoinKey(kTrial, "preplan_seed"), "pre-planning seed",
+                           std::vector<std::pair<std::string, PreplanSeed>>{
+                               {"per_agent", PreplanSeed::kPerAgent}, {"shared", PreplanSeed::kShared}},
+                           PreplanSeed::kPerAgent);
   t.observation = ParseObservation(r, n["observation"]);
   t.agents = ParseAgents(r, n["agents"]);
   t.timeouts = ParseTimeouts(r, n["timeouts"]);

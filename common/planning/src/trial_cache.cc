@@ -130,7 +130,7 @@ HypothesisKey MakeHypothesisKey(const TrialSpec& spec, int k, const Object& obje
   key.hand_checksum = hand.checksum();
   key.preplanner = planner->signature();
   if (planner->uses_seed()) {
-    key.seed = DeriveSeed(spec.seed, kSeedPreplan, static_cast<std::uint64_t>(k));
+    key.seed = PreplanSeedOf(spec, k);
   }
   key.metric = spec.metric;
   if (!spec.metric_is_epsilon()) key.tasks_checksum = cache->TasksChecksum(spec.tasks_path);
