@@ -12,6 +12,7 @@ endif()
 option(COGRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(COGRASP_BUILD_DDS "Build the DDS messages, agent and referee" ON)
 option(COGRASP_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(COGRASP_FUZZ "libFuzzer build (clang): tests/fuzz targets only (target cograsp_fuzz_targets)" OFF)
 
 if(COGRASP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -19,6 +20,14 @@ if(COGRASP_SANITIZE)
   # GCC 12 reports a false -Wmaybe-uninitialized when copying structs that hold
   # std::optional<Eigen::Vector3d> (cograsp::Contact) at the sanitizer's -O1.
   add_compile_options(-Wno-maybe-uninitialized)
+endif()
+
+if(COGRASP_FUZZ)
+  # Every library the targets link is instrumented for coverage, ASan and UBSan;
+  # only the fuzz programs link libFuzzer's main (tests/fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined -O1 -g1)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cograsp/dds/security.h"
 #include "cograsp/protocol/agent_node.h"
 
 int main(int argc, char** argv) {
@@ -11,6 +12,7 @@ int main(int argc, char** argv) {
   AgentOptions options;
   std::string transport = "default";
   double lease_s = 2.0;
+  std::string keystore;
   app.add_option("--id", options.id, "agent id (unique on the domain)")->required();
   app.add_option("--hand", options.hand_path, "hand YAML (config/hands/NAME.yaml)")->required();
   app.add_option("--domain", options.domain, "DDS domain id (0..232)")->check(CLI::Range(0, 232));
@@ -22,6 +24,8 @@ int main(int argc, char** argv) {
   app.add_option("--idle-timeout", options.idle_timeout_s,
                  "exit with code 4 after this many seconds without a trial (0: never)")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--security", keystore,
+                 "DDS Security keystore (enclave = --id; default: $COGRASP_SECURITY_KEYSTORE)");
   try {
     app.parse(argc, argv);
     options.transport = cograsp::dds::ParseTransport(transport);
@@ -35,6 +39,10 @@ int main(int argc, char** argv) {
   }
   if (options.id.empty()) {
     std::cerr << "cograsp-agent: --id: empty" << std::endl;
+    return kAgentBadInput;
+  }
+  if (auto problem = cograsp::dds::EnableSecurity(keystore, options.id)) {
+    std::cerr << "cograsp-agent: " << *problem << std::endl;
     return kAgentBadInput;
   }
   options.lease = std::chrono::milliseconds(static_cast<long>(lease_s * 1000.0));

@@ -2,8 +2,14 @@
 
 # cograsp_warnings(TARGET): our own code builds with -Wall -Wextra -Werror.
 # Generated code (fastddsgen) does not call this.
+# The libFuzzer build uses clang, whose warnings differ from GCC's: there they
+# are reported, not fatal (the GCC build keeps -Werror).
 function(cograsp_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+  if(COGRASP_FUZZ)
+    target_compile_options(${target} PRIVATE -Wall -Wextra)
+  else()
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+  endif()
 endfunction()
 
 # cograsp_gtest(NAME SOURCES... LIBS libs... [LABELS labels...]):

@@ -4,7 +4,11 @@
 #
 #   launch_scripts/run_trial.sh TRIAL.yaml [OUT]
 #   launch_scripts/run_trial.sh [--out OUT] [--transport default|udp] [--domain D]
-#                               [--lease S] TRIAL.yaml [TRIAL.yaml ...]
+#                               [--lease S] [--security KEYSTORE] TRIAL.yaml [TRIAL.yaml ...]
+#
+# --security KEYSTORE: DDS Security (docs/security.md); the keystore, or the
+# enclaves it lacks for the referee and the trials' agents, are made first
+# (launch_scripts/make_keystore.sh). Default: $COGRASP_SECURITY_KEYSTORE.
 #
 # Results: OUT/<trial id>/result.json and one line per trial in OUT/results.jsonl
 # (default OUT: results/). Exit code: the referee's (0 ok, 2 bad input, 3 aborted).
@@ -13,13 +17,15 @@ set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${COGRASP_BUILD:-$root/build}"
 out="" transport="default" domain="${COGRASP_DOMAIN:-}" lease="2" trials=()
+keystore="${COGRASP_SECURITY_KEYSTORE:-}"
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out="$2"; shift 2 ;;
     --transport) transport="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
     --lease) lease="$2"; shift 2 ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    --security) keystore="$2"; shift 2 ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     -*) echo "run_trial.sh: unknown option $1" >&2; exit 2 ;;
     *) trials+=("$1"); shift ;;
   esac
@@ -38,6 +44,15 @@ if [ ! -x "$build/agent/cograsp-agent" ] || [ ! -x "$build/observer/cograsp-refe
 fi
 agent_bin="$build/agent/cograsp-agent"
 referee_bin="$build/observer/cograsp-referee"
+
+security=()
+if [ -n "$keystore" ]; then
+  names=$("$referee_bin" --print-agents --trial "${trials[@]}") || exit 2
+  # shellcheck disable=SC2046  # one word per agent id
+  bash "$root/launch_scripts/make_keystore.sh" "$keystore" referee \
+    $(awk '{print $1}' <<<"$names" | sort -u) || exit 2
+  security=(--security "$keystore")
+fi
 
 mkdir -p "$out/logs"
 pids=()
@@ -58,13 +73,13 @@ cleanup() {
 trap cleanup EXIT
 trap 'echo "run_trial.sh: interrupted" >&2; exit 130' INT TERM
 
-echo "run_trial.sh: domain $domain, transport $transport, ${#trials[@]} trial(s), results in $out" >&2
+echo "run_trial.sh: domain $domain, transport $transport${keystore:+, security $keystore}, ${#trials[@]} trial(s), results in $out" >&2
 # The referee first: it prints the agents the trials name (id and hand; an
 # empty line ends the list), then joins the domain and loads the trials while
 # the agents start; it announces a trial once all its agents are there. The
 # rest of its stdout (the summary table) is passed on.
 coproc referee_io { exec "$referee_bin" --agents-first --trial "${trials[@]}" --results "$out" \
-  --domain "$domain" --transport "$transport" --lease "$lease" </dev/null \
+  --domain "$domain" --transport "$transport" --lease "$lease" "${security[@]}" </dev/null \
   2> >(tee "$out/logs/referee.log" >&2); }
 referee=$referee_io_PID
 pids+=($referee)
@@ -93,7 +108,7 @@ while read -r id hand; do
 done <<<"$agents"
 for id in "${ids[@]}"; do
   "$agent_bin" --id "$id" --hand "${hand_of[$id]}" --domain "$domain" --transport "$transport" \
-    --lease "$lease" >"$out/logs/agent-$id.log" 2>&1 &
+    --lease "$lease" "${security[@]}" >"$out/logs/agent-$id.log" 2>&1 &
   pids+=($!)
 done
 wait "$referee"

@@ -29,7 +29,7 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libqhull-dev coinor-libclp-dev liburdfdom-dev liburdfdom-headers-dev
   libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libpng-dev libfreetype-dev fonts-dejavu-core
-  libcairo2-dev libboost-math-dev libcpp-httplib-dev openssl
+  libcairo2-dev libboost-math-dev libcpp-httplib-dev openssl libssl-dev
   iproute2 nftables procps python3
 )
 # What only the test suite needs.

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cograsp/dds/security.h"
 #include "cograsp/protocol/referee_node.h"
 
 namespace {
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
   RefereeOptions options;
   std::string transport = "default";
   double lease_s = 2.0;
+  std::string keystore;
   app.add_option("--trial", options.trial_paths, "trial YAML (one or more, run in order)")
       ->required();
   app.add_option("--results", options.results_dir, "results directory")->required();
@@ -65,6 +67,8 @@ int main(int argc, char** argv) {
   app.add_option("--lease", lease_s, "agents' liveliness lease in seconds")
       ->check(CLI::PositiveNumber);
   app.add_option("--threads", options.threads, "worker threads for GO (0: all cores)");
+  app.add_option("--security", keystore,
+                 "DDS Security keystore (enclave \"referee\"; default: $COGRASP_SECURITY_KEYSTORE)");
   bool print_agents = false;
   app.add_flag("--print-agents", print_agents,
                "print 'id hand' for every agent of the trials and exit (for launch scripts)");
@@ -88,6 +92,10 @@ int main(int argc, char** argv) {
   if (print_agents) return PrintAgents(options.trial_paths) ? kRefereeOk : kRefereeBadInput;
   if (options.results_dir.empty()) {
     std::cerr << "cograsp-referee: --results: required" << std::endl;
+    return kRefereeBadInput;
+  }
+  if (auto problem = cograsp::dds::EnableSecurity(keystore, "referee")) {
+    std::cerr << "cograsp-referee: " << *problem << std::endl;
     return kRefereeBadInput;
   }
   if (agents_first) {

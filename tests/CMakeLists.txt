@@ -1,8 +1,14 @@
+# The libFuzzer build (COGRASP_FUZZ, clang) builds the fuzz targets only.
+if(COGRASP_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 # The test tree mirrors the sources: tests/<library>/ holds one gtest file per
 # unit (test_*.cc), and that library's benchmark programs (bench_*.cc).
-foreach(dir support quality model plot planning experiment dds integration faults)
+foreach(dir support quality model plot planning experiment dds integration faults security fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    if(dir STREQUAL "dds" AND NOT COGRASP_BUILD_DDS)
+    if((dir STREQUAL "dds" OR dir STREQUAL "security") AND NOT COGRASP_BUILD_DDS)
       continue()
     endif()
     add_subdirectory(${dir})

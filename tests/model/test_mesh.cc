@@ -1,9 +1,14 @@
 #include "cograsp/model/mesh.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <sstream>
 
 #include <gtest/gtest.h>
+
+#include "cograsp/model/object.h"
+#include "cograsp/test_support/support.h"
 
 namespace cograsp {
 namespace {
@@ -85,6 +90,109 @@ TEST(Mesh, WeldMergesDuplicatesAndDropsDegenerateTriangles) {
   const TriangleMesh welded = WeldVertices(soup);
   EXPECT_EQ(welded.vertices.cols(), 3);
   EXPECT_EQ(welded.triangles.cols(), 1);
+}
+
+// ASCII STL of MakeBox(h) shifted by +h (so one corner sits at the origin),
+// one facet per triangle with its own copies of the corners, as CAD exports
+// write them. Every coordinate that is 0 is written as `zero` in facets of odd
+// index: the seams then differ only by rounding when zero is 1e-16. Facets
+// listed in `skip` are left out (an open surface).
+std::string BoxStl(const Vector3d& h, const std::string& zero, const std::vector<int>& skip = {}) {
+  const TriangleMesh box = MakeBox(h);
+  std::ostringstream stl;
+  stl.precision(17);
+  stl << "solid box\n";
+  for (int t = 0; t < box.triangles.cols(); ++t) {
+    if (std::find(skip.begin(), skip.end(), t) != skip.end()) continue;
+    stl << " facet normal 0 0 0\n  outer loop\n";
+    for (int k = 0; k < 3; ++k) {
+      const Vector3d p = box.vertices.col(box.triangles(k, t)) + h;
+      stl << "   vertex";
+      for (int d = 0; d < 3; ++d) {
+        if (p[d] == 0.0 && t % 2 == 1) {
+          stl << ' ' << zero;
+        } else {
+          stl << ' ' << p[d];
+        }
+      }
+      stl << "\n";
+    }
+    stl << "  endloop\n endfacet\n";
+  }
+  stl << "endsolid box\n";
+  return stl.str();
+}
+
+TEST(MeshWeld, SeamsThatDifferByRoundingLoadClosed) {
+  const test::ScratchDir dir("cograsp_mesh_weld");
+  const Vector3d h(0.05, 0.03, 0.02);
+  // Before the tolerance weld such a file loaded as an open surface.
+  WeldReport report;
+  const TriangleMesh mesh = LoadTriangleMesh(dir.Write("seam.stl", BoxStl(h, "1e-16")), &report);
+  EXPECT_GT(report.welded, 0);
+  EXPECT_NEAR(report.tolerance, kDefaultWeldTolerance * (2 * h).norm(), 1e-12);
+  EXPECT_EQ(report.dropped_triangles, 0);
+  EXPECT_EQ(mesh.vertices.cols(), 8);
+  EXPECT_EQ(mesh.triangles.cols(), 12);
+  EXPECT_EQ(DescribeClosednessDefect(mesh), "");
+  EXPECT_NEAR(ComputeMassProperties(mesh).volume, 8 * h.prod(), 1e-12);
+  // The object loader accepts it as a closed volume.
+  const Object object = LoadObject(dir.path() + "/seam.stl");
+  EXPECT_NEAR(object.volume(), 8 * h.prod(), 1e-12);
+}
+
+TEST(MeshWeld, ExactSeamsWeldNothingBeyondExactMerges) {
+  const test::ScratchDir dir("cograsp_mesh_weld");
+  WeldReport report;
+  const TriangleMesh mesh =
+      LoadTriangleMesh(dir.Write("exact.stl", BoxStl(Vector3d(0.05, 0.03, 0.02), "0")), &report);
+  EXPECT_EQ(report.welded, 0);
+  EXPECT_EQ(mesh.vertices.cols(), 8);
+  EXPECT_EQ(DescribeClosednessDefect(mesh), "");
+}
+
+TEST(MeshWeld, TrulyOpenSurfacesStayOpen) {
+  const test::ScratchDir dir("cograsp_mesh_weld");
+  // Rounded seams and one missing facet: welding closes the seams, not the hole.
+  const std::string path = dir.Write("open.stl", BoxStl(Vector3d(0.05, 0.03, 0.02), "1e-16", {3}));
+  WeldReport report;
+  const TriangleMesh mesh = LoadTriangleMesh(path, &report);
+  EXPECT_GT(report.welded, 0);
+  EXPECT_NE(DescribeClosednessDefect(mesh).find("open surface"), std::string::npos);
+  EXPECT_THROW(LoadObject(path), std::runtime_error);
+}
+
+TEST(MeshWeld, ToleranceIsRelativeToTheMeshSize) {
+  // Two triangles sharing an edge whose copies differ by 1e-4 of the size:
+  // welded at tolerance 1e-3, kept apart at 1e-6 (the default) and at 0.
+  for (const double size : {1e-3, 1.0, 1e3}) {
+    TriangleMesh pair;
+    pair.vertices.resize(3, 6);
+    pair.vertices << 0, 1, 0, 1, 0, 1,
+                     0, 0, 1, 0, 1, 1,
+                     0, 0, 0, 0, 0, 0;
+    pair.vertices(0, 3) += 1e-4;
+    pair.vertices *= size;
+    pair.triangles.resize(3, 2);
+    pair.triangles << 0, 3,
+                      1, 5,
+                      2, 4;
+    WeldReport loose, strict, none;
+    EXPECT_EQ(WeldVertices(pair, 1e-3, &loose).vertices.cols(), 4) << size;
+    EXPECT_EQ(loose.welded, 1) << size;        // the shifted copy of (1, 0, 0)
+    EXPECT_EQ(loose.merged_exact, 1) << size;  // the exact copy of (0, 1, 0)
+    EXPECT_EQ(WeldVertices(pair, kDefaultWeldTolerance, &strict).vertices.cols(), 5) << size;
+    EXPECT_EQ(strict.welded, 0) << size;
+    EXPECT_EQ(strict.merged_exact, 1) << size;
+    EXPECT_EQ(WeldVertices(pair, 0.0, &none).vertices.cols(), 5) << size;
+    EXPECT_EQ(none.welded, 0) << size;
+  }
+}
+
+TEST(MeshWeld, NonFiniteVerticesAreRefused) {
+  TriangleMesh m = MakeBox(Vector3d::Ones());
+  m.vertices(1, 2) = std::nan("");
+  EXPECT_THROW(WeldVertices(m), std::invalid_argument);
 }
 
 TEST(Mesh, FlipReversesTheVolumeSign) {

@@ -8,6 +8,9 @@
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/log/Log.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
+#include <fastdds/rtps/reader/ReaderDiscoveryInfo.h>
+#include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
 namespace cograsp {
@@ -60,13 +63,31 @@ ParticipantCore::ParticipantCore(const ParticipantOptions& options) : options_(o
   fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
   qos.name(options.name);
   if (options.transport == Transport::kUdp) SelectUdpOnly(qos);
-  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(options.domain_id), qos);
+  ApplySecurity(options.security, qos);
+  // The listener only records remote writers' partitions (for
+  // WriterPublishesAs); every other callback stays with the endpoints.
+  participant_ = factory->create_participant(
+      static_cast<fdds::DomainId_t>(options.domain_id), qos,
+      options.security.enabled() ? this : nullptr, fdds::StatusMask::none());
   if (participant_ == nullptr) {
-    throw std::runtime_error("dds: cannot create a participant on domain " +
-                             std::to_string(options.domain_id));
+    throw std::runtime_error(
+        "dds: cannot create a participant on domain " + std::to_string(options.domain_id) +
+        (options.security.enabled() ? " with enclave " + options.security.enclave +
+                                          " of keystore " + options.security.keystore
+                                    : std::string()));
   }
-  publisher_ = participant_->create_publisher(participant_->get_default_publisher_qos());
-  subscriber_ = participant_->create_subscriber(participant_->get_default_subscriber_qos());
+  fdds::PublisherQos publisher_qos = participant_->get_default_publisher_qos();
+  fdds::SubscriberQos subscriber_qos = participant_->get_default_subscriber_qos();
+  if (options.security.enabled()) {
+    // Writers speak only as the enclave (its permissions allow no other
+    // partition); readers hear every partition.
+    publisher_qos.partition().clear();
+    publisher_qos.partition().push_back(options.security.enclave.c_str());
+    subscriber_qos.partition().clear();
+    subscriber_qos.partition().push_back("*");
+  }
+  publisher_ = participant_->create_publisher(publisher_qos);
+  subscriber_ = participant_->create_subscriber(subscriber_qos);
   if (publisher_ == nullptr || subscriber_ == nullptr) {
     participant_->delete_contained_entities();
     factory->delete_participant(participant_);
@@ -79,6 +100,45 @@ ParticipantCore::~ParticipantCore() {
   // subscriber and any leftover topic remain.
   participant_->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+void ParticipantCore::on_publisher_discovery(fdds::DomainParticipant* /*participant*/,
+                                             eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) {
+  using Status = eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERY_STATUS;
+  const eprosima::fastrtps::rtps::InstanceHandle_t handle(info.info.guid());
+  std::array<std::uint8_t, 16> writer{};
+  for (std::size_t i = 0; i < writer.size(); ++i) writer[i] = handle.value[i];
+  {
+    std::lock_guard<std::mutex> lock(writers_mutex_);
+    if (info.status == Status::REMOVED_WRITER || info.status == Status::IGNORED_WRITER) {
+      writer_partitions_.erase(writer);
+    } else {
+      std::vector<std::string> names;
+      for (const std::string& name : info.info.m_qos.m_partition.names()) names.push_back(name);
+      writer_partitions_[writer] = std::move(names);
+    }
+  }
+  writers_changed_.notify_all();
+}
+
+bool ParticipantCore::WriterPublishesAs(const std::array<std::uint8_t, 16>& writer,
+                                        const std::string& id,
+                                        std::chrono::milliseconds timeout) const {
+  if (!secure()) return true;
+  // A writer of this participant speaks as its enclave.
+  const eprosima::fastrtps::rtps::GuidPrefix_t& own = participant_->guid().guidPrefix;
+  bool local = true;
+  for (std::size_t i = 0; i < own.size; ++i) local = local && writer[i] == own.value[i];
+  if (local) return id == options_.security.enclave;
+  std::unique_lock<std::mutex> lock(writers_mutex_);
+  writers_changed_.wait_for(lock, timeout, [&] {
+    return writer_partitions_.count(writer) > 0 || interrupted();
+  });
+  auto it = writer_partitions_.find(writer);
+  if (it == writer_partitions_.end()) return false;
+  // Exactly one partition, the claimed id: a wildcard partition would be
+  // refused by the permissions, but say so here too.
+  return it->second.size() == 1 && it->second.front() == id;
 }
 
 fdds::Topic* ParticipantCore::AcquireTopic(const std::string& name,

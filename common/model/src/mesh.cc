@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -45,7 +46,7 @@ void AppendNodeMeshes(const aiScene* scene, const aiNode* node, const aiMatrix4x
 
 }  // namespace
 
-TriangleMesh LoadTriangleMesh(const std::string& path) {
+TriangleMesh LoadTriangleMesh(const std::string& path, WeldReport* report) {
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
@@ -63,30 +64,115 @@ TriangleMesh LoadTriangleMesh(const std::string& path) {
   for (size_t i = 0; i < points.size(); ++i) mesh.vertices.col(i) = points[i];
   mesh.triangles.resize(3, static_cast<int>(faces.size()));
   for (size_t i = 0; i < faces.size(); ++i) mesh.triangles.col(i) = faces[i];
-  mesh = WeldVertices(mesh);
+  WeldReport weld;
+  try {
+    mesh = WeldVertices(mesh, kDefaultWeldTolerance, &weld);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(path + ": mesh: " + e.what());
+  }
+  if (report != nullptr) {
+    *report = weld;
+  } else if (weld.welded > 0) {
+    std::cerr << path << ": mesh: welded " << weld.welded << " vertices within " << weld.tolerance
+              << " of another (seams that differ by rounding)" << std::endl;
+  }
   if (mesh.triangles.cols() == 0) throw std::runtime_error(path + ": mesh: no triangles");
   return mesh;
 }
 
-TriangleMesh WeldVertices(const TriangleMesh& mesh) {
-  std::map<std::tuple<double, double, double>, int> index_of;
-  std::vector<int> remap(mesh.vertices.cols());
-  std::vector<Vector3d> kept;
-  for (int v = 0; v < mesh.vertices.cols(); ++v) {
-    const Vector3d p = mesh.vertices.col(v);
-    const auto key = std::make_tuple(p.x(), p.y(), p.z());
-    auto it = index_of.find(key);
-    if (it == index_of.end()) {
-      it = index_of.emplace(key, static_cast<int>(kept.size())).first;
-      kept.push_back(p);
+TriangleMesh WeldVertices(const TriangleMesh& mesh, double relative_tolerance,
+                          WeldReport* report) {
+  const int n_vertices = static_cast<int>(mesh.vertices.cols());
+  for (int v = 0; v < n_vertices; ++v) {
+    if (!mesh.vertices.col(v).allFinite()) {
+      throw std::invalid_argument("vertex " + std::to_string(v) + " is not finite");
     }
-    remap[v] = it->second;
+  }
+  for (int t = 0; t < mesh.triangles.cols(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const int i = mesh.triangles(k, t);
+      if (i < 0 || i >= n_vertices) {
+        throw std::invalid_argument("triangle " + std::to_string(t) + " names vertex " +
+                                    std::to_string(i) + " of " + std::to_string(n_vertices));
+      }
+    }
+  }
+  WeldReport local;
+  WeldReport& r = report != nullptr ? *report : local;
+  r = WeldReport();
+  Vector3d lo = Vector3d::Zero();
+  double tolerance = 0.0;
+  if (n_vertices > 0) {
+    lo = mesh.vertices.rowwise().minCoeff();
+    const double diagonal = (mesh.vertices.rowwise().maxCoeff() - lo).norm();
+    tolerance = std::max(0.0, relative_tolerance) * diagonal;
+  }
+  r.tolerance = tolerance;
+  // Kept vertices bucketed in cubes of side `tolerance` (offset from the
+  // lower corner, so cell indices stay below 1/relative_tolerance): a vertex
+  // within tolerance of a kept one lies in one of the 27 cubes around it.
+  using Cell = std::array<long long, 3>;
+  auto cell_of = [&](const Vector3d& p) {
+    Cell c{0, 0, 0};
+    if (tolerance > 0.0) {
+      for (int k = 0; k < 3; ++k) c[k] = static_cast<long long>(std::floor((p[k] - lo[k]) / tolerance));
+    }
+    return c;
+  };
+  std::map<Cell, std::vector<int>> kept_in_cell;
+  std::map<std::tuple<double, double, double>, int> exact;  // used when tolerance == 0
+  std::vector<int> remap(n_vertices);
+  std::vector<Vector3d> kept;
+  for (int v = 0; v < n_vertices; ++v) {
+    const Vector3d p = mesh.vertices.col(v);
+    int found = -1;
+    if (tolerance > 0.0) {
+      const Cell c = cell_of(p);
+      double best = tolerance * tolerance;
+      for (long long dx = -1; dx <= 1; ++dx) {
+        for (long long dy = -1; dy <= 1; ++dy) {
+          for (long long dz = -1; dz <= 1; ++dz) {
+            auto it = kept_in_cell.find(Cell{c[0] + dx, c[1] + dy, c[2] + dz});
+            if (it == kept_in_cell.end()) continue;
+            for (int k : it->second) {
+              const double d2 = (kept[k] - p).squaredNorm();
+              if (d2 <= best && (found < 0 || k < found || d2 < best)) {
+                best = d2;
+                found = k;
+              }
+            }
+          }
+        }
+      }
+      if (found < 0) {
+        found = static_cast<int>(kept.size());
+        kept.push_back(p);
+        kept_in_cell[c].push_back(found);
+      } else if (kept[found] == p) {
+        ++r.merged_exact;
+      } else {
+        ++r.welded;
+      }
+    } else {
+      auto [it, inserted] = exact.emplace(std::make_tuple(p.x(), p.y(), p.z()),
+                                          static_cast<int>(kept.size()));
+      if (inserted) {
+        kept.push_back(p);
+      } else {
+        ++r.merged_exact;
+      }
+      found = it->second;
+    }
+    remap[v] = found;
   }
   std::vector<Eigen::Vector3i> faces;
   for (int t = 0; t < mesh.triangles.cols(); ++t) {
     const Eigen::Vector3i f(remap[mesh.triangles(0, t)], remap[mesh.triangles(1, t)],
                             remap[mesh.triangles(2, t)]);
-    if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) continue;
+    if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) {
+      ++r.dropped_triangles;
+      continue;
+    }
     faces.push_back(f);
   }
   TriangleMesh out;

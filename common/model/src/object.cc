@@ -163,9 +163,9 @@ Object LoadObjectYaml(const std::string& path) {
 
 Object::Object(std::string name, TriangleMesh mesh, const std::string& source)
     : name_(std::move(name)) {
+  if (!mesh.vertices.allFinite()) throw FieldError(source, "mesh", "non-finite vertex");
   mesh = WeldVertices(mesh);
   if (mesh.triangles.cols() == 0) throw FieldError(source, "mesh", "no triangles");
-  if (!mesh.vertices.allFinite()) throw FieldError(source, "mesh", "non-finite vertex");
   const std::string defect = DescribeClosednessDefect(mesh);
   if (!defect.empty()) throw FieldError(source, "mesh", defect + "; a closed volume is needed");
   MassProperties props = ComputeMassProperties(mesh);

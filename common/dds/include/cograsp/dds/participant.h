@@ -12,11 +12,16 @@
 #include <string>
 #include <vector>
 
+#include <array>
+
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "cograsp/dds/security.h"
 
 namespace cograsp {
 namespace dds {
@@ -46,6 +51,10 @@ struct ParticipantOptions {
   Transport transport = Transport::kDefault;
   /// Participant name announced in discovery (e.g. "cograsp-agent-a1").
   std::string name = "cograsp";
+  /// DDS Security: keystore and enclave (off by default; a program's main
+  /// sets the process default with SetDefaultSecurity). With security on, the
+  /// publisher's partition is the enclave name and the subscriber's is "*".
+  SecurityOptions security = DefaultSecurity();
 };
 
 namespace internal {
@@ -61,13 +70,13 @@ struct WaitState {
 
 /// The participant's entities, shared by the Participant and its endpoints so
 /// that the DomainParticipant outlives every Writer and Reader made from it.
-class ParticipantCore {
+class ParticipantCore : private eprosima::fastdds::dds::DomainParticipantListener {
  public:
   /// Creates the DomainParticipant, one Publisher and one Subscriber; throws
   /// std::runtime_error when Fast DDS refuses.
   explicit ParticipantCore(const ParticipantOptions& options);
   /// Deletes the Publisher, Subscriber, topics, then the DomainParticipant.
-  ~ParticipantCore();
+  ~ParticipantCore() override;
   ParticipantCore(const ParticipantCore&) = delete;
   ParticipantCore& operator=(const ParticipantCore&) = delete;
 
@@ -96,6 +105,16 @@ class ParticipantCore {
   /// passes; true unless it timed out.
   bool WaitForActivity(std::uint64_t seen, std::chrono::milliseconds timeout) const;
 
+  /// True when this participant runs DDS Security.
+  bool secure() const { return options_.security.enabled(); }
+  /// With security on: whether the remote writer `writer` (GUID bytes, as in
+  /// SampleInfo::publication_handle) publishes in partition `id`, i.e. whether
+  /// its participant's permissions let it speak as `id`. Waits up to `timeout`
+  /// for the writer's discovery data when a sample overtook it. True when
+  /// security is off.
+  bool WriterPublishesAs(const std::array<std::uint8_t, 16>& writer, const std::string& id,
+                         std::chrono::milliseconds timeout) const;
+
   /// The options this participant was made with.
   const ParticipantOptions& options() const { return options_; }
   /// The Fast DDS participant.
@@ -111,6 +130,9 @@ class ParticipantCore {
     int uses = 0;
   };
 
+  void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
+
   ParticipantOptions options_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
@@ -123,6 +145,10 @@ class ParticipantCore {
   mutable std::mutex activity_mutex_;
   mutable std::condition_variable activity_changed_;
   std::uint64_t activity_ = 0;  // guarded by activity_mutex_
+  mutable std::mutex writers_mutex_;
+  mutable std::condition_variable writers_changed_;
+  // Partitions of every remote writer discovered (guarded by writers_mutex_).
+  std::map<std::array<std::uint8_t, 16>, std::vector<std::string>> writer_partitions_;
 };
 
 }  // namespace internal

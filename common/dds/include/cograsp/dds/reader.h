@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <deque>
 #include <functional>
+#include <iostream>
 #include <iterator>
 #include <map>
 #include <mutex>
@@ -171,6 +172,10 @@ class Reader {
     while (reader.take_next_sample(&sample.data, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       sample.meta.writer = internal::ToWriterHandle(info.publication_handle);
+      if (!SenderAuthentic(sample)) {
+        sample = Sample<T>();
+        continue;
+      }
       sample.meta.source_time = internal::ToTimePoint(info.source_timestamp);
       sample.meta.reception_time = internal::ToTimePoint(info.reception_timestamp);
       {
@@ -181,6 +186,20 @@ class Reader {
       state().changed.notify_all();
       sample = Sample<T>();
     }
+  }
+
+  // With DDS Security: true when the sample's writer publishes in the
+  // partition of the identity the sample claims (MessageTraits<T>::Sender);
+  // otherwise logs one line and the sample is dropped.
+  bool SenderAuthentic(const Sample<T>& sample) const {
+    const internal::ParticipantCore& core = endpoint_.core();
+    if (!core.secure()) return true;
+    const std::string sender = MessageTraits<T>::Sender(sample.data);
+    if (core.WriterPublishesAs(sample.meta.writer, sender, std::chrono::seconds(2))) return true;
+    std::cerr << "dds: " << endpoint_.topic_name() << ": dropped a sample claiming sender '"
+              << sender.substr(0, 64) << "' from writer " << ToString(sample.meta.writer)
+              << ", which is not authorised to publish as it" << std::endl;
+    return false;
   }
 
   // Fast DDS thread: queues a writer loss and runs the user callback.

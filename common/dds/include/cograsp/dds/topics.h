@@ -3,6 +3,8 @@
 /// Topic names (ROS 2 convention: "rt/" prefix) and the type traits that tie
 /// each generated message type to its PubSubType and default topic.
 
+#include <string>
+
 #include <cograsp/msg/AgentStatusPubSubTypes.h>
 #include <cograsp/msg/ExecutedGraspPubSubTypes.h>
 #include <cograsp/msg/HypothesesPubSubTypes.h>
@@ -37,6 +39,9 @@ struct MessageTraits<msg::TrialSpec> {
   using PubSubType = msg::TrialSpecPubSubType;
   /// Default topic.
   static constexpr const char* kTopic = kTrialSpecTopic;
+  /// Identity the sample claims to come from: with DDS Security its writer
+  /// must publish in exactly this partition, else the reader drops it.
+  static std::string Sender(const msg::TrialSpec&) { return "referee"; }
 };
 
 /// Agent status traits.
@@ -46,6 +51,9 @@ struct MessageTraits<msg::AgentStatus> {
   using PubSubType = msg::AgentStatusPubSubType;
   /// Default topic.
   static constexpr const char* kTopic = kAgentStatusTopic;
+  /// Identity the sample claims to come from: with DDS Security its writer
+  /// must publish in exactly this partition, else the reader drops it.
+  static std::string Sender(const msg::AgentStatus& m) { return m.agent_id(); }
 };
 
 /// Hypotheses traits.
@@ -55,6 +63,9 @@ struct MessageTraits<msg::Hypotheses> {
   using PubSubType = msg::HypothesesPubSubType;
   /// Default topic.
   static constexpr const char* kTopic = kHypothesesTopic;
+  /// Identity the sample claims to come from: with DDS Security its writer
+  /// must publish in exactly this partition, else the reader drops it.
+  static std::string Sender(const msg::Hypotheses& m) { return m.agent_id(); }
 };
 
 /// Executed grasp traits.
@@ -64,6 +75,9 @@ struct MessageTraits<msg::ExecutedGrasp> {
   using PubSubType = msg::ExecutedGraspPubSubType;
   /// Default topic.
   static constexpr const char* kTopic = kExecutedGraspTopic;
+  /// Identity the sample claims to come from: with DDS Security its writer
+  /// must publish in exactly this partition, else the reader drops it.
+  static std::string Sender(const msg::ExecutedGrasp& m) { return m.agent_id(); }
 };
 
 /// Observation traits.
@@ -73,6 +87,9 @@ struct MessageTraits<msg::Observation> {
   using PubSubType = msg::ObservationPubSubType;
   /// Default topic.
   static constexpr const char* kTopic = kObservationTopic;
+  /// Identity the sample claims to come from: with DDS Security its writer
+  /// must publish in exactly this partition, else the reader drops it.
+  static std::string Sender(const msg::Observation& m) { return m.observed_agent(); }
 };
 
 /// Trial result traits.
@@ -82,6 +99,9 @@ struct MessageTraits<msg::TrialResult> {
   using PubSubType = msg::TrialResultPubSubType;
   /// Default topic.
   static constexpr const char* kTopic = kTrialResultTopic;
+  /// Identity the sample claims to come from: with DDS Security its writer
+  /// must publish in exactly this partition, else the reader drops it.
+  static std::string Sender(const msg::TrialResult&) { return "referee"; }
 };
 
 }  // namespace dds

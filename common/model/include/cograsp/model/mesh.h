@@ -18,15 +18,37 @@ struct TriangleMesh {
   Eigen::Matrix3Xi triangles; ///< 3 x T vertex indices.
 };
 
-/// Reads every triangle of every mesh of a file that assimp can import
-/// (OBJ, STL, PLY, OFF, DAE, glTF, ...), in the file's units, and merges
-/// vertices that share a position.
-/// @throws std::runtime_error "FILE: mesh: problem" if unreadable or without triangles.
-TriangleMesh LoadTriangleMesh(const std::string& path);
+/// Default weld tolerance, relative to the diagonal of the mesh's bounding box:
+/// well above the rounding of single-precision exports (STL stores floats,
+/// about 1.2e-7 relative), well below any feature a grasp can tell apart.
+inline constexpr double kDefaultWeldTolerance = 1e-6;
 
-/// Merges vertices at exactly the same position and drops degenerate triangles
-/// (repeated indices).
-TriangleMesh WeldVertices(const TriangleMesh& mesh);
+/// What WeldVertices did.
+struct WeldReport {
+  double tolerance = 0.0;     ///< absolute tolerance used, in the mesh's units.
+  int merged_exact = 0;       ///< vertices merged into one at exactly their position.
+  int welded = 0;             ///< vertices merged into one at a different position within tolerance.
+  int dropped_triangles = 0;  ///< triangles that became degenerate (a repeated vertex).
+};
+
+/// Reads every triangle of every mesh of a file that assimp can import
+/// (OBJ, STL, PLY, OFF, DAE, glTF, ...), in the file's units, and welds
+/// vertices within kDefaultWeldTolerance (WeldVertices). `report`, if given,
+/// receives what was welded; without it, a weld of distinct positions is
+/// reported as one line on stderr ("FILE: mesh: welded N vertices ...").
+/// @throws std::runtime_error "FILE: mesh: problem" if unreadable, without
+/// triangles, or with a non-finite vertex.
+TriangleMesh LoadTriangleMesh(const std::string& path, WeldReport* report = nullptr);
+
+/// Merges vertices closer than `relative_tolerance` times the bounding-box
+/// diagonal (each into the first such vertex in index order; 0: only exactly
+/// equal positions) and drops triangles that become degenerate (repeated
+/// indices). Seams whose vertices differ only by rounding (1e-16 against 0)
+/// thus close, while a truly open surface stays open.
+/// @throws std::invalid_argument naming the vertex if one is not finite.
+TriangleMesh WeldVertices(const TriangleMesh& mesh,
+                          double relative_tolerance = kDefaultWeldTolerance,
+                          WeldReport* report = nullptr);
 
 /// An empty string if every undirected edge is shared by exactly two triangles that
 /// traverse it in opposite directions (a closed, consistently oriented, edge-manifold

@@ -1,0 +1,417 @@
+// DDS Security with real processes (issue 12 item 1): a secure trial gives
+// cograsp-plan's answer while outsiders (plain Fast DDS, a foreign CA) read
+// and inject nothing; the wire carries no trial id or payload in clear; an
+// agent cannot speak as another; bad credentials end our programs with exit 2
+// and one line naming the file. Each test makes its own keystore; domains
+// 200..215 belong to these tests.
+#include <signal.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cograsp/test_support/process.h"
+#include "cograsp/test_support/support.h"
+
+namespace cograsp {
+namespace {
+
+using std::chrono::seconds;
+using test::ChildOptions;
+using test::ChildProcess;
+using test::RunToEnd;
+
+const std::string kSource = COGRASP_SOURCE_DIR;
+const std::string kBarrett = kSource + "/config/hands/barrett_bh8_280.yaml";
+const std::string kMakeKeystore = kSource + "/launch_scripts/make_keystore.sh";
+const std::string kRunTrial = kSource + "/launch_scripts/run_trial.sh";
+
+// A small two-agent trial on the box, with a trial id that is easy to find in
+// a packet capture.
+std::string TrialText(const std::string& id) {
+  return "trial:\n  id: " + id + "\n  object: " + kSource +
+         "/config/objects/box.yaml\n"
+         "  metric: T3\n  method: DE\n  ps: 0.5\n  seed: 11\n  hypotheses: 10\n"
+         "  preplanner: {kind: trajectory, rings: 2, samples_per_ring: 6, rolls: 2}\n"
+         "  monte_carlo_samples: 8\n"
+         "  observation: {model: pose, sigma_position: 0.005, sigma_rotation_deg: 2.0}\n"
+         "  timeouts: {discovery: 20, preplan: 60, turn: 30}\n  agents:\n"
+         "    - {id: a1, hand: " + kBarrett + "}\n    - {id: a2, hand: " + kBarrett + "}\n";
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void WriteText(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+nlohmann::json ReadJson(const std::string& path) { return nlohmann::json::parse(ReadFile(path)); }
+
+std::optional<int> Run(const std::vector<std::string>& argv, const std::string& log,
+                       seconds timeout = seconds(120)) {
+  ChildOptions options;
+  options.log_path = log;
+  options.own_group = true;
+  return RunToEnd(argv, options, timeout, SIGTERM, seconds(5));
+}
+
+void MakeKeystore(const std::string& keystore, const std::vector<std::string>& names,
+                  const std::string& log) {
+  std::vector<std::string> argv{"bash", kMakeKeystore, keystore};
+  argv.insert(argv.end(), names.begin(), names.end());
+  ASSERT_EQ(Run(argv, log), 0) << ReadFile(log);
+}
+
+// cograsp-plan's result.json for `trial`.
+nlohmann::json InProcess(const std::string& dir, const std::string& trial) {
+  EXPECT_EQ(Run({COGRASP_PLAN, "--trial", trial, "--out", dir + "/plan"}, dir + "/plan.log",
+                seconds(300)),
+            0)
+      << ReadFile(dir + "/plan.log");
+  return ReadJson(dir + "/plan/result.json");
+}
+
+void ExpectSameAnswer(const nlohmann::json& dds, const nlohmann::json& local) {
+  EXPECT_EQ(dds["status"], "ok") << dds.dump();
+  for (const char* key : {"choices", "go", "go_quality", "achieved_quality", "achieved_epsilon",
+                          "go_epsilon", "percent_from_go"}) {
+    EXPECT_EQ(dds[key], local[key]) << key;
+  }
+}
+
+// A packet capture of one domain's RTPS ports (any interface), from start
+// until Stop().
+class Capture {
+ public:
+  Capture(const std::string& pcap, int domain, const std::string& log) : pcap_(pcap) {
+    const int base = 7400 + 250 * domain;
+    ChildOptions options;
+    options.log_path = log;
+    process_ = std::make_unique<ChildProcess>(
+        std::vector<std::string>{"tcpdump", "-i", "any", "-U", "-n", "-w", pcap, "udp", "portrange",
+                                 std::to_string(base) + "-" + std::to_string(base + 249)},
+        options);
+    EXPECT_TRUE(process_->WaitForLog("listening on", seconds(30))) << process_->Log();
+  }
+  // Ends the capture; the captured bytes.
+  std::string Stop() {
+    process_->Signal(SIGINT);
+    EXPECT_TRUE(process_->Wait(seconds(30)).has_value());
+    return ReadFile(pcap_);
+  }
+
+ private:
+  std::string pcap_;
+  std::unique_ptr<ChildProcess> process_;
+};
+
+// A peer outside the team (security_peer spy); Stop() returns its "read N matched M".
+class Spy {
+ public:
+  Spy(std::vector<std::string> argv, const std::string& log) {
+    ChildOptions options;
+    options.log_path = log;
+    process_ = std::make_unique<ChildProcess>(std::move(argv), options);
+    EXPECT_TRUE(process_->WaitForLog("ready", seconds(30))) << process_->Log();
+  }
+  std::string Stop() {
+    process_->Signal(SIGTERM);
+    EXPECT_EQ(process_->Wait(seconds(30)), 0) << process_->Log();
+    const std::string log = process_->Log();
+    const std::size_t at = log.find("read ");
+    return at == std::string::npos ? log : log.substr(at, log.find('\n', at) - at);
+  }
+
+ private:
+  std::unique_ptr<ChildProcess> process_;
+};
+
+bool Contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}
+
+// Runs the trial with run_trial.sh over UDP (every byte on the wire) while a
+// plain and a foreign-CA spy run and tcpdump captures; returns the result.json.
+struct CapturedRun {
+  std::optional<int> code;
+  nlohmann::json result;
+  std::string pcap;
+  std::string plain_spy, foreign_spy;
+};
+
+CapturedRun RunCaptured(const std::string& dir, const std::string& trial, int domain,
+                        const std::string& keystore, const std::string& foreign_keystore) {
+  CapturedRun run;
+  Capture capture(dir + "/trial.pcap", domain, dir + "/tcpdump.log");
+  Spy plain({SECURITY_PEER, "spy", std::to_string(domain)}, dir + "/spy-plain.log");
+  Spy foreign({SECURITY_PEER, "spy", std::to_string(domain), foreign_keystore, "a1"},
+              dir + "/spy-foreign.log");
+  std::vector<std::string> argv{"bash",         kRunTrial,   "--out", dir + "/out",
+                                "--domain",     std::to_string(domain), "--transport", "udp"};
+  if (!keystore.empty()) {
+    argv.push_back("--security");
+    argv.push_back(keystore);
+  }
+  argv.push_back(trial);
+  ChildOptions options;
+  options.log_path = dir + "/run_trial.log";
+  options.own_group = true;
+  options.env = {{"COGRASP_BUILD", COGRASP_BUILD_DIR}};
+  run.code = RunToEnd(argv, options, seconds(240), SIGTERM, seconds(5));
+  run.plain_spy = plain.Stop();
+  run.foreign_spy = foreign.Stop();
+  run.pcap = capture.Stop();
+  const std::string jsonl = dir + "/out/results.jsonl";
+  if (std::filesystem::exists(jsonl)) {
+    const std::string first_line = ReadFile(jsonl).substr(0, ReadFile(jsonl).find('\n'));
+    const std::string id = nlohmann::json::parse(first_line)["trial"].get<std::string>();
+    run.result = ReadJson(dir + "/out/" + id + "/result.json");
+  }
+  return run;
+}
+
+TEST(Security, SecureTrialGivesThePlanAnswerAndOutsidersSeeNothing) {
+  const test::ScratchDir scratch("cograsp_security_trial");
+  const std::string dir = scratch.path();
+  const std::string keystore = dir + "/keystore";
+  const std::string foreign = dir + "/foreign";
+  MakeKeystore(foreign, {"a1"}, dir + "/foreign.log");
+  const std::string trial_id = "sectrial-7f3a9c";
+  const std::string trial = scratch.Write("trial.yaml", TrialText(trial_id));
+  // run_trial.sh makes the keystore (referee, a1, a2) since it is missing.
+  const CapturedRun run = RunCaptured(dir, trial, 201, keystore, foreign);
+  ASSERT_EQ(run.code, 0) << ReadFile(dir + "/run_trial.log");
+  ASSERT_TRUE(std::filesystem::exists(keystore + "/enclaves/a2/permissions.p7s"));
+  ExpectSameAnswer(run.result, InProcess(dir, trial));
+  // Outsiders neither matched nor read anything; what they injected changed
+  // nothing (same answer as cograsp-plan above).
+  EXPECT_EQ(run.plain_spy, "read 0 matched 0");
+  EXPECT_EQ(run.foreign_spy, "read 0 matched 0");
+  // The capture holds RTPS traffic, but no trial id, hand id or object file in clear.
+  EXPECT_TRUE(Contains(run.pcap, "RTPS"));
+  EXPECT_GT(run.pcap.size(), 10000u);
+  EXPECT_FALSE(Contains(run.pcap, trial_id));
+  EXPECT_FALSE(Contains(run.pcap, "barrett_bh8_280"));
+  EXPECT_FALSE(Contains(run.pcap, "box.yaml"));
+  EXPECT_FALSE(Contains(run.pcap, "rt/cograsp/"));  // topic names too (protected discovery)
+}
+
+TEST(Security, PlainTrialShowsWhatTheCaptureWouldFind) {
+  // The control for the test above: without security the same capture finds
+  // the trial id and the hand id, and the plain spy reads the trial (what it
+  // injects may well abort it: its status says a1 failed).
+  const test::ScratchDir scratch("cograsp_security_plain");
+  const std::string dir = scratch.path();
+  MakeKeystore(dir + "/foreign", {"a1"}, dir + "/foreign.log");
+  const std::string trial_id = "plaintrial-51be07";
+  const std::string trial = scratch.Write("trial.yaml", TrialText(trial_id));
+  const CapturedRun run = RunCaptured(dir, trial, 202, "", dir + "/foreign");
+  EXPECT_TRUE(Contains(run.pcap, trial_id));
+  EXPECT_TRUE(Contains(run.pcap, "barrett_bh8_280"));
+  EXPECT_NE(run.plain_spy.rfind("read 0 ", 0), 0u) << run.plain_spy;
+  EXPECT_EQ(run.foreign_spy, "read 0 matched 0");  // secure alone: plain peers do not match it
+}
+
+TEST(Security, AnAgentCannotSpeakAsAnother) {
+  const test::ScratchDir scratch("cograsp_security_forge");
+  const std::string dir = scratch.path();
+  const std::string keystore = dir + "/keystore";
+  MakeKeystore(keystore, {"a1", "a3"}, dir + "/keystore.log");
+  const std::string domain = "203";
+  ChildOptions listen_options;
+  listen_options.log_path = dir + "/listen.log";
+  ChildProcess listener({SECURITY_PEER, "listen", domain, keystore}, listen_options);
+  ASSERT_TRUE(listener.WaitForLog("ready", seconds(30))) << listener.Log();
+  ChildOptions forge_options;
+  forge_options.log_path = dir + "/forge.log";
+  ChildProcess forger({SECURITY_PEER, "forge", domain, keystore}, forge_options);
+  // a1 wrote "from a2" first, then "from a1"; the reader keeps the writer's
+  // order, so once "from a1" is in, the forged sample had its chance.
+  ASSERT_TRUE(listener.WaitForLog("observed a1", seconds(60))) << listener.Log() << forger.Log();
+  EXPECT_TRUE(forger.WaitForLog("sent", seconds(30))) << forger.Log();
+  const std::string log = listener.Log();
+  EXPECT_FALSE(Contains(log, "observed a2")) << log;
+  EXPECT_TRUE(Contains(log, "dropped a sample claiming sender 'a2'")) << log;
+}
+
+// cograsp-agent with `keystore`: its exit code and its output.
+std::pair<std::optional<int>, std::string> RunAgent(const std::string& dir,
+                                                    const std::string& keystore,
+                                                    const std::string& tag) {
+  const std::string log = dir + "/agent-" + tag + ".log";
+  const auto code = Run({COGRASP_AGENT, "--id", "a1", "--hand", kBarrett, "--domain", "204",
+                         "--security", keystore, "--idle-timeout", "1"},
+                        log, seconds(60));
+  return {code, ReadFile(log)};
+}
+
+// One line, naming `file`, with `reason`.
+void ExpectOneLine(const std::string& log, const std::string& file, const std::string& reason) {
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
+  EXPECT_TRUE(Contains(log, file)) << log;
+  EXPECT_TRUE(Contains(log, reason)) << log;
+}
+
+TEST(Security, BadCredentialsEndTheAgentWithExit2AndOneLine) {
+  const test::ScratchDir scratch("cograsp_security_bad");
+  const std::string dir = scratch.path();
+  const std::string good = dir + "/good";
+  const std::string foreign = dir + "/foreign";
+  MakeKeystore(good, {"a1", "referee"}, dir + "/good.log");
+  MakeKeystore(foreign, {"a1"}, dir + "/foreign.log");
+  namespace fs = std::filesystem;
+  auto copy_of = [&](const std::string& tag) {
+    const std::string copy = dir + "/" + tag;
+    fs::copy(good, copy, fs::copy_options::recursive);
+    return copy;
+  };
+
+  {  // Tampered permissions: a1 grants itself every partition.
+    const std::string ks = copy_of("tampered");
+    const std::string p7s = ks + "/enclaves/a1/permissions.p7s";
+    std::string text = ReadFile(p7s);
+    const std::string own = "<partition>a1</partition>";
+    ASSERT_TRUE(Contains(text, own));
+    text.replace(text.find(own), own.size(), "<partition>*</partition>");
+    WriteText(p7s, text);
+    const auto [code, log] = RunAgent(dir, ks, "tampered");
+    EXPECT_EQ(code, 2);
+    ExpectOneLine(log, "enclaves/a1/permissions.p7s", "signature does not verify");
+  }
+  {  // Tampered governance: unauthenticated participants allowed.
+    const std::string ks = copy_of("governance");
+    const std::string p7s = ks + "/enclaves/a1/governance.p7s";
+    std::string text = ReadFile(p7s);
+    const std::string rule = "<allow_unauthenticated_participants>false";
+    ASSERT_TRUE(Contains(text, rule));
+    text.replace(text.find(rule), rule.size(), "<allow_unauthenticated_participants>true ");
+    WriteText(p7s, text);
+    const auto [code, log] = RunAgent(dir, ks, "governance");
+    EXPECT_EQ(code, 2);
+    ExpectOneLine(log, "enclaves/a1/governance.p7s", "signature does not verify");
+  }
+  {  // Missing key.
+    const std::string ks = copy_of("missing");
+    fs::remove(ks + "/enclaves/a1/key.pem");
+    const auto [code, log] = RunAgent(dir, ks, "missing");
+    EXPECT_EQ(code, 2);
+    ExpectOneLine(log, "enclaves/a1/key.pem", "missing");
+  }
+  {  // Missing enclave.
+    const auto [code, log] = RunAgent(dir, dir + "/nowhere", "nowhere");
+    EXPECT_EQ(code, 2);
+    ExpectOneLine(log, "nowhere", "keystore directory missing");
+  }
+  {  // Identity from a foreign CA.
+    const std::string ks = copy_of("foreign-ca");
+    for (const char* file : {"cert.pem", "key.pem"}) {
+      fs::copy_file(foreign + "/enclaves/a1/" + file, ks + "/enclaves/a1/" + file,
+                    fs::copy_options::overwrite_existing);
+    }
+    const auto [code, log] = RunAgent(dir, ks, "foreign-ca");
+    EXPECT_EQ(code, 2);
+    ExpectOneLine(log, "enclaves/a1/cert.pem", "not accepted by");
+  }
+  {  // Permissions signed by a foreign permissions CA.
+    const std::string ks = copy_of("foreign-permissions");
+    fs::copy_file(foreign + "/enclaves/a1/permissions.p7s", ks + "/enclaves/a1/permissions.p7s",
+                  fs::copy_options::overwrite_existing);
+    const auto [code, log] = RunAgent(dir, ks, "foreign-permissions");
+    EXPECT_EQ(code, 2);
+    ExpectOneLine(log, "enclaves/a1/permissions.p7s", "signature does not verify");
+  }
+  {  // Another enclave's permissions (validly signed, for the referee).
+    const std::string ks = copy_of("wrong-subject");
+    fs::copy_file(good + "/enclaves/referee/permissions.p7s", ks + "/enclaves/a1/permissions.p7s",
+                  fs::copy_options::overwrite_existing);
+    const auto [code, log] = RunAgent(dir, ks, "wrong-subject");
+    EXPECT_EQ(code, 2);
+    ExpectOneLine(log, "enclaves/a1/permissions.p7s", "not the certificate's subject");
+  }
+  {  // Expired identity certificate, signed by our own CA (openssl ca with past dates).
+    const std::string ks = copy_of("expired");
+    const std::string ca_dir = dir + "/expired-ca";
+    fs::create_directories(ca_dir);
+    WriteText(ca_dir + "/index.txt", "");
+    WriteText(ca_dir + "/serial", "1000\n");
+    WriteText(ca_dir + "/ca.cnf",
+              "[ca]\ndefault_ca = own\n[own]\ndatabase = " + ca_dir + "/index.txt\nnew_certs_dir = " +
+                  ca_dir + "\nserial = " + ca_dir + "/serial\ndefault_md = sha256\n"
+                  "policy = any\n[any]\ncommonName = supplied\n");
+    const std::string enclave = ks + "/enclaves/a1";
+    ASSERT_EQ(Run({"openssl", "req", "-new", "-key", enclave + "/key.pem", "-subj", "/CN=a1",
+                   "-out", ca_dir + "/a1.csr"},
+                  ca_dir + "/req.log"),
+              0);
+    ASSERT_EQ(Run({"openssl", "ca", "-batch", "-config", ca_dir + "/ca.cnf", "-cert",
+                   ks + "/public/identity_ca.cert.pem", "-keyfile",
+                   ks + "/private/identity_ca.key.pem", "-in", ca_dir + "/a1.csr", "-out",
+                   enclave + "/cert.pem", "-startdate", "20200101000000Z", "-enddate",
+                   "20200201000000Z", "-notext"},
+                  ca_dir + "/ca.log"),
+              0)
+        << ReadFile(ca_dir + "/ca.log");
+    const auto [code, log] = RunAgent(dir, ks, "expired");
+    EXPECT_EQ(code, 2);
+    ExpectOneLine(log, "enclaves/a1/cert.pem", "expired");
+  }
+  {  // The good keystore passes the check (the agent then idles out: exit 4).
+    const auto [code, log] = RunAgent(dir, good, "good");
+    EXPECT_EQ(code, 4) << log;
+  }
+}
+
+TEST(Security, TheRefereeChecksItsEnclaveToo) {
+  const test::ScratchDir scratch("cograsp_security_referee");
+  const std::string dir = scratch.path();
+  const std::string keystore = dir + "/keystore";
+  MakeKeystore(keystore, {"a1"}, dir + "/keystore.log");  // no referee enclave
+  const std::string trial = scratch.Write("trial.yaml", TrialText("t"));
+  const std::string log = dir + "/referee.log";
+  ChildOptions options;
+  options.log_path = log;
+  options.env = {{"COGRASP_SECURITY_KEYSTORE", keystore}};  // the environment variable form
+  EXPECT_EQ(RunToEnd({COGRASP_REFEREE, "--trial", trial, "--results", dir + "/results",
+                      "--domain", "205"},
+                     options, seconds(60), SIGTERM, seconds(5)),
+            2);
+  ExpectOneLine(ReadFile(log), keystore + "/enclaves/referee", "enclave missing");
+}
+
+TEST(Security, MakeKeystoreIsIdempotentAndExtends) {
+  const test::ScratchDir scratch("cograsp_security_keystore");
+  const std::string ks = scratch.path() + "/ks";
+  MakeKeystore(ks, {"referee", "a1"}, scratch.path() + "/1.log");
+  const std::string ca = ReadFile(ks + "/public/identity_ca.cert.pem");
+  const std::string a1 = ReadFile(ks + "/enclaves/a1/cert.pem");
+  MakeKeystore(ks, {"referee", "a1", "a2"}, scratch.path() + "/2.log");
+  EXPECT_EQ(ReadFile(ks + "/public/identity_ca.cert.pem"), ca);
+  EXPECT_EQ(ReadFile(ks + "/enclaves/a1/cert.pem"), a1);
+  for (const char* file : {"cert.pem", "key.pem", "identity_ca.cert.pem", "permissions_ca.cert.pem",
+                           "governance.p7s", "permissions.p7s"}) {
+    EXPECT_TRUE(std::filesystem::exists(ks + "/enclaves/a2/" + file)) << file;
+  }
+  EXPECT_TRUE(std::filesystem::exists(ks + "/private/identity_ca.key.pem"));
+  // The agent's grant: it publishes only in its own partition, and never reads ExecutedGrasp.
+  const std::string a2 = ReadFile(ks + "/enclaves/a2/permissions.xml");
+  EXPECT_TRUE(Contains(a2, "<partition>a2</partition>"));
+  EXPECT_FALSE(Contains(a2.substr(a2.find("<subscribe>")), "executed_grasp"));
+  const std::string referee = ReadFile(ks + "/enclaves/referee/permissions.xml");
+  EXPECT_TRUE(Contains(referee.substr(referee.find("<subscribe>")), "executed_grasp"));
+  EXPECT_FALSE(Contains(referee.substr(referee.find("<subscribe>")), "observation"));
+  // A bad name is refused.
+  EXPECT_EQ(Run({"bash", kMakeKeystore, ks, "../escape"}, scratch.path() + "/3.log"), 2);
+}
+
+}  // namespace
+}  // namespace cograsp
