@@ -6,7 +6,7 @@
 #       [--loss P] [--loss-out HOST:P] [--loss-in HOST:P]
 #       [--bandwidth HOST[:in|:out]:RATE] [--partition HOST:DUR[@AFTER]]
 #       [--kill HOST@plan|HOST@turn|HOST@SECONDS] [--restart] [--at-trial ID]
-#       [--lease S] [--profile XML] [--timeout S] [--keep]
+#       [--lease S] [--profile XML] [--timeout S] [--keep] [--security KEYSTORE]
 #   launch_scripts/fault_trial.sh --cleanup      (remove leftovers of killed runs)
 #
 # HOST is "referee" or an agent id. P is a drop probability 0..1 for UDP
@@ -23,7 +23,9 @@
 # a killed referee at once. Results: DIR/<trial>/result.json, DIR/results.jsonl,
 # logs in DIR/logs. Exit code: the (last) referee's; 124 on --timeout;
 # 2 bad usage; 77 when not root or network namespaces are unavailable.
-# Environment: COGRASP_BUILD (build tree, default build/).
+# --security KEYSTORE: DDS Security (docs/security.md), the keystore made or
+# extended for the trials' agents first.
+# Environment: COGRASP_BUILD (build tree, default build/), COGRASP_SECURITY_KEYSTORE.
 set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # shellcheck source=lib/netns.sh
@@ -36,6 +38,7 @@ die() { echo "fault_trial.sh: $*" >&2; exit 2; }
 
 trials=() out="" loss="" loss_out=() loss_in=() bandwidth=() partition="" kill_spec=""
 restart=0 at_trial="" lease=2 profile="$root/config/dds/udp_faults.xml" timeout=900 keep=0
+keystore="${COGRASP_SECURITY_KEYSTORE:-}"
 while [ $# -gt 0 ]; do
   case "$1" in
     --trial) trials+=("$2"); shift 2 ;;
@@ -52,8 +55,9 @@ while [ $# -gt 0 ]; do
     --profile) profile="$2"; shift 2 ;;
     --timeout) timeout="$2"; shift 2 ;;
     --keep) keep=1; shift ;;
+    --security) keystore="$2"; shift 2 ;;
     --cleanup) CG_PREFIX=cg$$; cg_cleanup_stale; exit 0 ;;
-    -h|--help) sed -n '2,25p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,28p' "$0"; exit 0 ;;
     *) die "unknown argument $1 (see --help)" ;;
   esac
 done
@@ -71,6 +75,13 @@ referee_bin="$build/observer/cograsp-referee"
 
 # Agents the trials name: "id hand" lines, one per id.
 agent_lines="$("$referee_bin" --print-agents --trial "${trials[@]}" | sort -u)" || exit 2
+security=()
+if [ -n "$keystore" ]; then
+  # shellcheck disable=SC2046  # one word per agent id
+  bash "$root/launch_scripts/make_keystore.sh" "$keystore" referee \
+    $(awk '{print $1}' <<<"$agent_lines" | sort -u) || exit 2
+  security=(--security "$keystore")
+fi
 [ -z "$(echo "$agent_lines" | awk '{print $1}' | uniq -d)" ] ||
   die "an agent id runs different hands in these trials; run them separately"
 agent_ids=()
@@ -163,14 +174,14 @@ start_agent() {
   local id="$1"
   ip netns exec "$(cg_ns "$id")" env FASTRTPS_DEFAULT_PROFILES_FILE="$profile" \
     "$agent_bin" --id "$id" --hand "${hand_of[$id]}" --domain $domain --transport udp \
-    --lease "$lease" >>"$logs/agent-$id.log" 2>&1 &
+    --lease "$lease" "${security[@]}" >>"$logs/agent-$id.log" 2>&1 &
   pid_of[$id]=$!; pids+=($!)
   say "started agent $id (pid $!) on host $(cg_ns "$id")"
 }
 start_referee() {
   ip netns exec "$(cg_ns referee)" env FASTRTPS_DEFAULT_PROFILES_FILE="$profile" \
     "$referee_bin" --trial "${trials[@]}" --results "$out" --domain $domain --transport udp \
-    --lease "$lease" >>"$logs/referee.out" 2>>"$logs/referee.log" &
+    --lease "$lease" "${security[@]}" >>"$logs/referee.out" 2>>"$logs/referee.log" &
   pid_of[referee]=$!; pids+=($!)
   say "started referee (pid $!) on host $(cg_ns referee)"
 }

@@ -30,6 +30,9 @@ command -v openssl >/dev/null || { echo "make_keystore.sh: openssl not found" >&
 
 mkdir -p "$keystore/public" "$keystore/private" "$keystore/enclaves"
 chmod 700 "$keystore/private"
+# One writer at a time (run_experiments.sh --jobs runs several run_trial.sh at once).
+exec 9>"$keystore/.lock"
+flock 9
 umask 077
 
 # ECDSA P-256 self-signed CA: $1 = file stem, $2 = common name.

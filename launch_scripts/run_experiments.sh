@@ -4,12 +4,14 @@
 # with its figures. See docs/experiments.md.
 #
 #   launch_scripts/run_experiments.sh CONFIG.yaml OUT [--in-process] [--jobs N] [--no-heatmaps]
+#                                     [--security KEYSTORE]
 #
 # Default: every trial over DDS processes (launch_scripts/run_trial.sh, batches of
 # COGRASP_DDS_BATCH=10 trials per call, --jobs N batches at a time, each on the
 # domain run_trial.sh picks). --in-process: one process, shared
 # pre-planning, --jobs N worker threads. Environment: COGRASP_BUILD (build tree,
-# default build/; built with setup.sh when the tools are missing).
+# default build/; built with setup.sh when the tools are missing),
+# COGRASP_SECURITY_KEYSTORE (= --security: DDS Security for the DDS runs, docs/security.md).
 # Exit codes: 0 ok, 1 some trials failed, 2 bad input, 3 DDS launcher missing.
 set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -20,7 +22,8 @@ while [ $# -gt 0 ]; do
     --in-process) in_process=1; shift ;;
     --jobs) jobs="${2:-}"; shift 2 ;;
     --no-heatmaps) report_flags+=(--no-heatmaps); shift ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    --security) export COGRASP_SECURITY_KEYSTORE="${2:-}"; shift 2 ;;  # read by run_trial.sh
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     -*) echo "run_experiments.sh: unknown option $1" >&2; exit 2 ;;
     *) if [ -z "$config" ]; then config="$1"; elif [ -z "$out" ]; then out="$1";
        else echo "run_experiments.sh: unexpected argument $1" >&2; exit 2; fi; shift ;;

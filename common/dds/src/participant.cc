@@ -110,7 +110,7 @@ void ParticipantCore::on_publisher_discovery(fdds::DomainParticipant* /*particip
   for (std::size_t i = 0; i < writer.size(); ++i) writer[i] = handle.value[i];
   {
     std::lock_guard<std::mutex> lock(writers_mutex_);
-    if (info.status == Status::REMOVED_WRITER || info.status == Status::IGNORED_WRITER) {
+    if (info.status == Status::REMOVED_WRITER) {
       writer_partitions_.erase(writer);
     } else {
       std::vector<std::string> names;

@@ -203,10 +203,10 @@ std::mutex default_mutex;
 SecurityOptions default_security;  // guarded by default_mutex
 
 std::string FileUri(const std::string& path) {
-  if (!path.empty() && path[0] == '/') return "file:" + path;
+  if (!path.empty() && path[0] == '/') return "file://" + path;
   char* absolute = ::realpath(path.c_str(), nullptr);
-  if (absolute == nullptr) return "file:" + path;
-  std::string uri = std::string("file:") + absolute;
+  if (absolute == nullptr) return "file://" + path;
+  std::string uri = std::string("file://") + absolute;
   std::free(absolute);
   return uri;
 }

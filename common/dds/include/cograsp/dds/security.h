@@ -51,7 +51,7 @@ EnclaveFiles EnclavePaths(const SecurityOptions& options);
 /// line "FILE: reason" naming the first bad file.
 std::optional<std::string> CheckEnclave(const SecurityOptions& options);
 
-/// Sets the DDS Security properties on `qos` (plugins and file: URIs of the
+/// Sets the DDS Security properties on `qos` (plugins and file:// URIs of the
 /// enclave's files). No-op when `options` is not enabled.
 void ApplySecurity(const SecurityOptions& options,
                    eprosima::fastdds::dds::DomainParticipantQos& qos);
