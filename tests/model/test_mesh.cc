@@ -135,10 +135,11 @@ TEST(MeshWeld, SeamsThatDifferByRoundingLoadClosed) {
   EXPECT_EQ(mesh.vertices.cols(), 8);
   EXPECT_EQ(mesh.triangles.cols(), 12);
   EXPECT_EQ(DescribeClosednessDefect(mesh), "");
-  EXPECT_NEAR(ComputeMassProperties(mesh).volume, 8 * h.prod(), 1e-12);
+  // assimp reads single precision: the volume to float accuracy.
+  EXPECT_NEAR(ComputeMassProperties(mesh).volume, 8 * h.prod(), 1e-6 * 8 * h.prod());
   // The object loader accepts it as a closed volume.
   const Object object = LoadObject(dir.path() + "/seam.stl");
-  EXPECT_NEAR(object.volume(), 8 * h.prod(), 1e-12);
+  EXPECT_NEAR(object.volume(), 8 * h.prod(), 1e-6 * 8 * h.prod());
 }
 
 TEST(MeshWeld, ExactSeamsWeldNothingBeyondExactMerges) {

@@ -57,8 +57,8 @@ void WriteText(const std::string& path, const std::string& text) {
 
 nlohmann::json ReadJson(const std::string& path) { return nlohmann::json::parse(ReadFile(path)); }
 
-std::optional<int> Run(const std::vector<std::string>& argv, const std::string& log,
-                       seconds timeout = seconds(120)) {
+std::optional<int> RunLogged(const std::vector<std::string>& argv, const std::string& log,
+                             seconds timeout = seconds(120)) {
   ChildOptions options;
   options.log_path = log;
   options.own_group = true;
@@ -69,12 +69,12 @@ void MakeKeystore(const std::string& keystore, const std::vector<std::string>& n
                   const std::string& log) {
   std::vector<std::string> argv{"bash", kMakeKeystore, keystore};
   argv.insert(argv.end(), names.begin(), names.end());
-  ASSERT_EQ(Run(argv, log), 0) << ReadFile(log);
+  ASSERT_EQ(RunLogged(argv, log), 0) << ReadFile(log);
 }
 
 // cograsp-plan's result.json for `trial`.
 nlohmann::json InProcess(const std::string& dir, const std::string& trial) {
-  EXPECT_EQ(Run({COGRASP_PLAN, "--trial", trial, "--out", dir + "/plan"}, dir + "/plan.log",
+  EXPECT_EQ(RunLogged({COGRASP_PLAN, "--trial", trial, "--out", dir + "/plan"}, dir + "/plan.log",
                 seconds(300)),
             0)
       << ReadFile(dir + "/plan.log");
@@ -249,7 +249,7 @@ std::pair<std::optional<int>, std::string> RunAgent(const std::string& dir,
                                                     const std::string& keystore,
                                                     const std::string& tag) {
   const std::string log = dir + "/agent-" + tag + ".log";
-  const auto code = Run({COGRASP_AGENT, "--id", "a1", "--hand", kBarrett, "--domain", "204",
+  const auto code = RunLogged({COGRASP_AGENT, "--id", "a1", "--hand", kBarrett, "--domain", "204",
                          "--security", keystore, "--idle-timeout", "1"},
                         log, seconds(60));
   return {code, ReadFile(log)};
@@ -349,11 +349,11 @@ TEST(Security, BadCredentialsEndTheAgentWithExit2AndOneLine) {
                   ca_dir + "\nserial = " + ca_dir + "/serial\ndefault_md = sha256\n"
                   "policy = any\n[any]\ncommonName = supplied\n");
     const std::string enclave = ks + "/enclaves/a1";
-    ASSERT_EQ(Run({"openssl", "req", "-new", "-key", enclave + "/key.pem", "-subj", "/CN=a1",
+    ASSERT_EQ(RunLogged({"openssl", "req", "-new", "-key", enclave + "/key.pem", "-subj", "/CN=a1",
                    "-out", ca_dir + "/a1.csr"},
                   ca_dir + "/req.log"),
               0);
-    ASSERT_EQ(Run({"openssl", "ca", "-batch", "-config", ca_dir + "/ca.cnf", "-cert",
+    ASSERT_EQ(RunLogged({"openssl", "ca", "-batch", "-config", ca_dir + "/ca.cnf", "-cert",
                    ks + "/public/identity_ca.cert.pem", "-keyfile",
                    ks + "/private/identity_ca.key.pem", "-in", ca_dir + "/a1.csr", "-out",
                    enclave + "/cert.pem", "-startdate", "20200101000000Z", "-enddate",
@@ -410,7 +410,7 @@ TEST(Security, MakeKeystoreIsIdempotentAndExtends) {
   EXPECT_TRUE(Contains(referee.substr(referee.find("<subscribe>")), "executed_grasp"));
   EXPECT_FALSE(Contains(referee.substr(referee.find("<subscribe>")), "observation"));
   // A bad name is refused.
-  EXPECT_EQ(Run({"bash", kMakeKeystore, ks, "../escape"}, scratch.path() + "/3.log"), 2);
+  EXPECT_EQ(RunLogged({"bash", kMakeKeystore, ks, "../escape"}, scratch.path() + "/3.log"), 2);
 }
 
 }  // namespace
