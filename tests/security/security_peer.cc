@@ -15,6 +15,8 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -30,53 +32,64 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// Readers of every topic, counting what they receive from other participants
-// (the spy's own writers match its own readers too).
-struct Spy {
-  explicit Spy(dds::Participant& p)
-      : own(p.native().guid().guidPrefix),
-        spec(p, dds::TrialSpecQos()),
-        status(p, dds::StatusQos()),
-        hypotheses(p, dds::ReliableQos()),
-        executed(p, dds::ReliableQos()),
-        observation(p, dds::ReliableQos()),
-        result(p, dds::ResultQos()) {}
-  template <class T>
-  std::size_t Foreign(const std::vector<dds::Sample<T>>& samples) const {
+// An endpoint the participant may create: a foreign-CA spy is enrolled in a
+// role of its own keystore, whose permissions refuse some topics.
+template <class Endpoint>
+std::unique_ptr<Endpoint> TryMake(dds::Participant& p, const dds::TopicQos& qos) {
+  try {
+    return std::make_unique<Endpoint>(p, qos);
+  } catch (const std::runtime_error& refused) {
+    std::cerr << "security_peer: " << refused.what() << " (refused by its own permissions)\n";
+    return nullptr;
+  }
+}
+
+bool Mine(const eprosima::fastrtps::rtps::GuidPrefix_t& own, const dds::WriterHandle& writer) {
+  for (std::size_t i = 0; i < own.size; ++i) {
+    if (writer[i] != own.value[i]) return false;
+  }
+  return true;
+}
+
+// One topic: a reader counting samples from other participants and, where
+// allowed, a writer injecting `fake`. The spy's own writer matches its own
+// reader: it waits for that match, then counts every further match.
+template <class T>
+struct Tap {
+  Tap(dds::Participant& p, const dds::TopicQos& qos, std::optional<T> fake)
+      : own(p.native().guid().guidPrefix), reader(TryMake<dds::Reader<T>>(p, qos)),
+        fake(std::move(fake)) {
+    if (this->fake) writer = TryMake<dds::Writer<T>>(p, qos);
+  }
+  bool WaitForSelf() const {
+    if (!reader || !writer) return true;
+    return writer->WaitForReaders(1, std::chrono::seconds(30)) &&
+           reader->WaitForWriters(1, std::chrono::seconds(30));
+  }
+  void Inject() {
+    if (writer) (void)writer->Write(*fake);
+  }
+  std::size_t Drain() {
     std::size_t count = 0;
-    for (const auto& sample : samples) {
-      bool mine = true;
-      for (std::size_t i = 0; i < own.size; ++i) mine = mine && sample.meta.writer[i] == own.value[i];
-      if (!mine) ++count;
+    if (reader) {
+      for (const auto& sample : reader->TakeAll()) count += Mine(own, sample.meta.writer) ? 0 : 1;
     }
     return count;
   }
-  std::size_t Drain() {
-    return Foreign(spec.TakeAll()) + Foreign(status.TakeAll()) + Foreign(hypotheses.TakeAll()) +
-           Foreign(executed.TakeAll()) + Foreign(observation.TakeAll()) +
-           Foreign(result.TakeAll());
-  }
-  // Writers matched, less the spy's own writer on spec, status and observation.
   std::size_t Matched() const {
-    auto less_own = [](std::size_t n) { return n > 0 ? n - 1 : 0; };
-    return less_own(spec.matched_writers()) + less_own(status.matched_writers()) +
-           hypotheses.matched_writers() + executed.matched_writers() +
-           less_own(observation.matched_writers()) + result.matched_writers();
+    const std::size_t self = reader && writer ? 1 : 0;
+    std::size_t n = 0;
+    if (reader) n += reader->matched_writers() - std::min(self, reader->matched_writers());
+    if (writer) n += writer->matched_readers() - std::min(self, writer->matched_readers());
+    return n;
   }
   eprosima::fastrtps::rtps::GuidPrefix_t own;
-  dds::Reader<msg::TrialSpec> spec;
-  dds::Reader<msg::AgentStatus> status;
-  dds::Reader<msg::Hypotheses> hypotheses;
-  dds::Reader<msg::ExecutedGrasp> executed;
-  dds::Reader<msg::Observation> observation;
-  dds::Reader<msg::TrialResult> result;
+  std::unique_ptr<dds::Reader<T>> reader;
+  std::unique_ptr<dds::Writer<T>> writer;
+  std::optional<T> fake;
 };
 
 int RunSpy(dds::Participant& participant, const dds::ShutdownSignal& shutdown) {
-  Spy spy(participant);
-  dds::Writer<msg::TrialSpec> spec_writer(participant, dds::TrialSpecQos());
-  dds::Writer<msg::AgentStatus> status_writer(participant, dds::StatusQos());
-  dds::Writer<msg::Observation> observation_writer(participant, dds::ReliableQos());
   msg::TrialSpec spec;
   spec.trial_id("intruder-trial");
   msg::AgentStatus status;
@@ -87,26 +100,35 @@ int RunSpy(dds::Participant& participant, const dds::ShutdownSignal& shutdown) {
   observation.trial_id("intruder-trial");
   observation.observed_agent("a1");
   observation.recipient("a2");
-  // Each writer first matches the spy's own reader: from then on, a count
-  // above one is someone else.
-  if (!spec_writer.WaitForReaders(1, 30s) || !status_writer.WaitForReaders(1, 30s) ||
-      !observation_writer.WaitForReaders(1, 30s)) {
-    std::cerr << "security_peer: the spy's own readers did not match" << std::endl;
+  Tap<msg::TrialSpec> spec_tap(participant, dds::TrialSpecQos(), spec);
+  Tap<msg::AgentStatus> status_tap(participant, dds::StatusQos(), status);
+  Tap<msg::Hypotheses> hypotheses_tap(participant, dds::ReliableQos(), std::nullopt);
+  Tap<msg::ExecutedGrasp> executed_tap(participant, dds::ReliableQos(), std::nullopt);
+  Tap<msg::Observation> observation_tap(participant, dds::ReliableQos(), observation);
+  Tap<msg::TrialResult> result_tap(participant, dds::ResultQos(), std::nullopt);
+  if (!spec_tap.WaitForSelf() || !status_tap.WaitForSelf() || !observation_tap.WaitForSelf()) {
+    std::cerr << "security_peer: the spy's own endpoints did not match" << std::endl;
     return 1;
   }
+  auto drain = [&] {
+    return spec_tap.Drain() + status_tap.Drain() + hypotheses_tap.Drain() + executed_tap.Drain() +
+           observation_tap.Drain() + result_tap.Drain();
+  };
+  auto matched = [&] {
+    return spec_tap.Matched() + status_tap.Matched() + hypotheses_tap.Matched() +
+           executed_tap.Matched() + observation_tap.Matched() + result_tap.Matched();
+  };
   std::cout << "ready" << std::endl;
-  std::size_t read = 0, matched = 0;
+  std::size_t read = 0, most_matched = 0;
   while (!shutdown.WaitFor(200ms)) {
-    (void)spec_writer.Write(spec);
-    (void)status_writer.Write(status);
-    (void)observation_writer.Write(observation);
-    read += spy.Drain();
-    matched = std::max(matched, spy.Matched() + spec_writer.matched_readers() - 1 +
-                                    status_writer.matched_readers() - 1 +
-                                    observation_writer.matched_readers() - 1);
+    spec_tap.Inject();
+    status_tap.Inject();
+    observation_tap.Inject();
+    read += drain();
+    most_matched = std::max(most_matched, matched());
   }
-  read += spy.Drain();
-  std::cout << "read " << read << " matched " << matched << std::endl;
+  read += drain();
+  std::cout << "read " << read << " matched " << most_matched << std::endl;
   return 0;
 }
 

@@ -154,7 +154,9 @@ CapturedRun RunCaptured(const std::string& dir, const std::string& trial, int do
   CapturedRun run;
   Capture capture(dir + "/trial.pcap", domain, dir + "/tcpdump.log");
   Spy plain({SECURITY_PEER, "spy", std::to_string(domain)}, dir + "/spy-plain.log");
-  Spy foreign({SECURITY_PEER, "spy", std::to_string(domain), foreign_keystore, "a1"},
+  // Enrolled as "referee" of its own CA: it would read the executed grasps
+  // and announce trials, were it in the team.
+  Spy foreign({SECURITY_PEER, "spy", std::to_string(domain), foreign_keystore, "referee"},
               dir + "/spy-foreign.log");
   std::vector<std::string> argv{"bash",         kRunTrial,   "--out", dir + "/out",
                                 "--domain",     std::to_string(domain), "--transport", "udp"};
@@ -185,7 +187,7 @@ TEST(Security, SecureTrialGivesThePlanAnswerAndOutsidersSeeNothing) {
   const std::string dir = scratch.path();
   const std::string keystore = dir + "/keystore";
   const std::string foreign = dir + "/foreign";
-  MakeKeystore(foreign, {"a1"}, dir + "/foreign.log");
+  MakeKeystore(foreign, {"referee"}, dir + "/foreign.log");
   const std::string trial_id = "sectrial-7f3a9c";
   const std::string trial = scratch.Write("trial.yaml", TrialText(trial_id));
   // run_trial.sh makes the keystore (referee, a1, a2) since it is missing.
@@ -203,7 +205,7 @@ TEST(Security, SecureTrialGivesThePlanAnswerAndOutsidersSeeNothing) {
   EXPECT_FALSE(Contains(run.pcap, trial_id));
   EXPECT_FALSE(Contains(run.pcap, "barrett_bh8_280"));
   EXPECT_FALSE(Contains(run.pcap, "box.yaml"));
-  EXPECT_FALSE(Contains(run.pcap, "rt/cograsp/"));  // topic names too (protected discovery)
+  // (Topic names are not checked here: the plain spy announces the same names in clear.)
 }
 
 TEST(Security, PlainTrialShowsWhatTheCaptureWouldFind) {
@@ -212,7 +214,7 @@ TEST(Security, PlainTrialShowsWhatTheCaptureWouldFind) {
   // injects may well abort it: its status says a1 failed).
   const test::ScratchDir scratch("cograsp_security_plain");
   const std::string dir = scratch.path();
-  MakeKeystore(dir + "/foreign", {"a1"}, dir + "/foreign.log");
+  MakeKeystore(dir + "/foreign", {"referee"}, dir + "/foreign.log");
   const std::string trial_id = "plaintrial-51be07";
   const std::string trial = scratch.Write("trial.yaml", TrialText(trial_id));
   const CapturedRun run = RunCaptured(dir, trial, 202, "", dir + "/foreign");
