@@ -6,7 +6,7 @@ target_link_libraries(security_peer PRIVATE cograsp_dds)
 cograsp_warnings(security_peer)
 
 cograsp_gtest(test_security SOURCES test_security.cc
-              LIBS cograsp_test_support nlohmann_json::nlohmann_json LABELS integration security)
+              LIBS cograsp_test_support nlohmann_json::nlohmann_json LABELS integration)
 target_compile_definitions(test_security PRIVATE
   SECURITY_PEER="$<TARGET_FILE:security_peer>"
   COGRASP_AGENT="$<TARGET_FILE:cograsp-agent>"
