@@ -12,6 +12,7 @@ endif()
 option(COGRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(COGRASP_BUILD_DDS "Build the DDS messages, agent and referee" ON)
 option(COGRASP_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(COGRASP_BUILD_VIEWER "Bundle the replay viewer (npm ci + esbuild) into cograsp_replay" ON)
 option(COGRASP_FUZZ "libFuzzer build (clang): tests/fuzz targets only (target cograsp_fuzz_targets)" OFF)
 
 if(COGRASP_SANITIZE)

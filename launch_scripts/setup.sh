@@ -30,13 +30,14 @@ packages=(
   libqhull-dev coinor-libclp-dev liburdfdom-dev liburdfdom-headers-dev
   libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libpng-dev libfreetype-dev fonts-dejavu-core
   libcairo2-dev libboost-math-dev libcpp-httplib-dev openssl libssl-dev
+  nodejs npm
   iproute2 nftables procps python3
 )
 # What only the test suite needs.
 test_packages=(
   pybind11-dev python3-dev python3-pytest python3-numpy python3-pandas python3-venv
   cyclonedds-dev cyclonedds-tools
-  chromium nodejs npm
+  chromium
   clang-14 libfuzzer-14-dev libclang-rt-14-dev
   tcpdump tshark
   python3-jsonschema
