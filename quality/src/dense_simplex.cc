@@ -38,9 +38,19 @@ Eigen::VectorXd DenseSimplex::solution() const {
   return x;
 }
 
+void DenseSimplex::SuggestBasis(const std::vector<int>& basis) {
+  suggested_ = basis;
+  warm_ = false;
+}
+
 SimplexStatus DenseSimplex::Solve(const Eigen::VectorXd& b) {
   iterations_ = 0;
-  if (warm_) {
+  if (!suggested_.empty()) {
+    const SimplexStatus status = SuggestedSolve(b);
+    suggested_.clear();
+    if (status == SimplexStatus::kOptimal || status == SimplexStatus::kInfeasible) return status;
+    iterations_ = 0;
+  } else if (warm_) {
     const SimplexStatus status = WarmSolve(b);
     if (status == SimplexStatus::kOptimal || status == SimplexStatus::kInfeasible) return status;
     iterations_ = 0;
@@ -218,6 +228,44 @@ SimplexStatus DenseSimplex::WarmSolve(const Eigen::VectorXd& b) {
   } else {
     x_.noalias() = Binv_ * b;
   }
+  return DualPhase(b);
+}
+
+// Starts from suggested_: kIterationLimit asks the caller for a cold start.
+SimplexStatus DenseSimplex::SuggestedSolve(const Eigen::VectorXd& b) {
+  warm_ = false;
+  if (static_cast<int>(suggested_.size()) != m_) return SimplexStatus::kIterationLimit;
+  std::vector<bool> used(n_, false);
+  for (const int j : suggested_) {
+    if (j < 0 || j >= n_ || used[j]) return SimplexStatus::kIterationLimit;
+    used[j] = true;
+  }
+  basis_ = suggested_;
+  if (!Refactor(b)) return SimplexStatus::kIterationLimit;
+  bool dual_feasible = true;
+  for (int j = 0; j < n_ && dual_feasible; ++j) dual_feasible = d_(j) >= -tol_.optimality;
+  if (dual_feasible) return DualPhase(b);
+  for (int r = 0; r < m_; ++r) {
+    if (x_(r) < -tol_.feasibility) return SimplexStatus::kIterationLimit;
+  }
+  const SimplexStatus status = PrimalIterate(false);
+  if (status != SimplexStatus::kOptimal) return status;
+  // Accept the primal result only if the refactored basis is still optimal.
+  if (!Refactor(b)) return SimplexStatus::kIterationLimit;
+  for (int r = 0; r < m_; ++r) {
+    if (x_(r) < -tol_.feasibility) return SimplexStatus::kIterationLimit;
+  }
+  for (int j = 0; j < n_; ++j) {
+    if (d_(j) < -tol_.optimality) return SimplexStatus::kIterationLimit;
+  }
+  if (!ResidualOk(b)) return SimplexStatus::kIterationLimit;
+  Finish();
+  return SimplexStatus::kOptimal;
+}
+
+// Dual simplex from a dual feasible basis with x_B = B^-1 b, until optimal with a small
+// residual (refactoring once if the residual is too large).
+SimplexStatus DenseSimplex::DualPhase(const Eigen::VectorXd& b) {
   for (int round = 0; round < 2; ++round) {
     const SimplexStatus status = DualIterate();
     if (status != SimplexStatus::kOptimal) return status;  // kInfeasible: basis stays warm

@@ -22,7 +22,9 @@ enum class SimplexStatus { kOptimal, kInfeasible, kUnbounded, kIterationLimit };
 /// Revised simplex with an explicit basis inverse (m <= 8 rows). Solve(b) cold-starts with a
 /// two-phase primal simplex; a later Solve(b') on the same A, c warm-starts from the last
 /// optimal basis with the dual simplex (the basis stays dual feasible because only b
-/// changed). Pricing is Dantzig (primal) / scaled most-infeasible (dual), switching to
+/// changed). A basis given by SuggestBasis (for instance the optimal basis of a similar
+/// LP with other columns) is tried by the next Solve: refactored, then the dual simplex if
+/// it is dual feasible, the primal simplex if it is primal feasible, else a cold start. Pricing is Dantzig (primal) / scaled most-infeasible (dual), switching to
 /// Bland's rule after kBlandAfter iterations of a solve, so degenerate problems cannot cycle.
 /// The basis is refactored from scratch after every cold solve, every 100 warm pivots and
 /// whenever the residual |B x_B - b| of a result is too large.
@@ -42,6 +44,19 @@ class DenseSimplex {
   /// x (size A.cols()) of the last optimal solve.
   Eigen::VectorXd solution() const;
 
+  /// Column indices for the next Solve to start from (size A.rows()), replacing a warm
+  /// basis. A singular or out-of-range basis, or one neither primal nor dual feasible,
+  /// falls back to the cold start.
+  void SuggestBasis(const std::vector<int>& basis);
+
+  /// The basis of the last optimal solve (row r's basic column); meaningful only while
+  /// has_basis().
+  const std::vector<int>& basis() const { return basis_; }
+
+  /// True after an optimal solve whose basis is all structural and refactored: the next
+  /// Solve warm-starts from it.
+  bool has_basis() const { return warm_; }
+
   /// Simplex pivots done so far (all solves), for tests and benchmarks.
   int pivots() const { return pivots_; }
 
@@ -51,6 +66,8 @@ class DenseSimplex {
 
   SimplexStatus ColdSolve(const Eigen::VectorXd& b);
   SimplexStatus WarmSolve(const Eigen::VectorXd& b);
+  SimplexStatus SuggestedSolve(const Eigen::VectorXd& b);
+  SimplexStatus DualPhase(const Eigen::VectorXd& b);
   bool Refactor(const Eigen::VectorXd& b);
   void ComputeReducedCosts(bool phase_one);
   void ComputeRow(int row);
@@ -76,6 +93,7 @@ class DenseSimplex {
   SmallVector column_;        // B^-1 a_j.
   std::vector<int> basis_;
   bool warm_ = false;         // basis_ is an optimal, all-structural, refactored basis.
+  std::vector<int> suggested_;  // basis to try first in the next Solve; empty: none.
   double objective_ = 0.0;
   int pivots_ = 0;
   int iterations_ = 0;        // in the current solve.

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "cograsp/quality/quality.h"
@@ -44,41 +45,95 @@ std::vector<Eigen::Index> WarmStartOrder(const WrenchMatrix& vertices) {
   return order;
 }
 
+using Vertex = Eigen::Matrix<double, 6, 1>;
+
+}  // namespace
+
+namespace internal {
+
+// The solver's memory: the wrench set of the last call, its simplex (warm), the gauges of
+// the vertices solved for it, and the optimal basis of its first LP.
+struct QDistanceState {
+  WrenchMatrix wrenches;
+  std::unique_ptr<DenseSimplex> simplex;
+  std::vector<Vertex> solved;       // distinct vertices solved for `wrenches`...
+  std::vector<double> gauges;       // ...and their gauges.
+  bool not_closure = false;         // some vertex LP of `wrenches` was infeasible.
+  std::vector<int> first_basis;     // optimal basis of the first LP of the last set.
+  long pivots_before = 0;           // pivots of the simplex objects already discarded.
+  QDistanceSolver::Stats stats;
+};
+
+}  // namespace internal
+
+namespace {
+
+using internal::QDistanceState;
+
 // t_k = max{t : t q_k in co(W)} = 1 / gauge_{co W}(q_k) when 0 is inside co(W), and
 // gauge(q) = min{1^T lambda : W lambda = q, lambda >= 0}. All these LPs share W and the
 // costs, so each one warm-starts (dual simplex) from the previous optimal basis. Some q_k
 // outside the cone of W (LP infeasible) means 0 is not inside co(W): rho = 0 for every task.
-// Distinct vertices are solved once across tasks (the background vertices are shared).
+// Distinct vertices are solved once across tasks (the background vertices are shared), and
+// once across calls on the same wrench set (they stay in @p state).
 std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
-                               const std::vector<const WrenchMatrix*>& task_vertices) {
+                               const std::vector<const WrenchMatrix*>& task_vertices,
+                               QDistanceState* state) {
   std::vector<double> rho(task_vertices.size(), 0.0);
   if (wrenches.cols() < 7) return rho;
-  // Distinct nonzero vertices, and for each task the indices of its vertices among them.
-  std::vector<Eigen::Matrix<double, 6, 1>> distinct;
+  const bool same_set = state->simplex != nullptr &&
+                        state->wrenches.cols() == wrenches.cols() && state->wrenches == wrenches;
+  if (!same_set) {
+    if (state->simplex != nullptr) state->pivots_before += state->simplex->pivots();
+    state->simplex = std::make_unique<DenseSimplex>(wrenches,
+                                                    Eigen::VectorXd::Ones(wrenches.cols()));
+    state->wrenches = wrenches;
+    state->solved.clear();
+    state->gauges.clear();
+    state->not_closure = false;
+  }
+  if (state->not_closure) return rho;
+  // Distinct nonzero vertices, indices into state->solved; the new ones are appended.
   std::vector<std::vector<int>> members(task_vertices.size());
+  const std::size_t first_new = state->solved.size();
   for (std::size_t t = 0; t < task_vertices.size(); ++t) {
     const WrenchMatrix& vertices = *task_vertices[t];
     for (Eigen::Index k = 0; k < vertices.cols(); ++k) {
       if (vertices.col(k).isZero(0.0)) continue;
       int index = -1;
-      for (std::size_t u = 0; u < distinct.size() && index < 0; ++u) {
-        if (distinct[u] == vertices.col(k)) index = static_cast<int>(u);
+      for (std::size_t u = 0; u < state->solved.size() && index < 0; ++u) {
+        if (state->solved[u] == vertices.col(k)) index = static_cast<int>(u);
       }
       if (index < 0) {
-        index = static_cast<int>(distinct.size());
-        distinct.push_back(vertices.col(k));
+        index = static_cast<int>(state->solved.size());
+        state->solved.push_back(vertices.col(k));
+      } else if (static_cast<std::size_t>(index) < first_new) {
+        ++state->stats.cached;
       }
       members[t].push_back(index);
     }
   }
-  if (distinct.empty()) return rho;
-  WrenchMatrix all(6, static_cast<Eigen::Index>(distinct.size()));
-  for (std::size_t u = 0; u < distinct.size(); ++u) all.col(u) = distinct[u];
-  DenseSimplex simplex(wrenches, Eigen::VectorXd::Ones(wrenches.cols()));
-  Eigen::VectorXd gauge(all.cols());
-  for (const Eigen::Index k : WarmStartOrder(all)) {
-    if (simplex.Solve(all.col(k)) != SimplexStatus::kOptimal) return rho;
-    gauge(k) = simplex.objective();
+  const std::size_t num_new = state->solved.size() - first_new;
+  if (state->solved.empty()) return rho;
+  state->gauges.resize(state->solved.size(), 0.0);
+  if (num_new > 0) {
+    WrenchMatrix fresh(6, static_cast<Eigen::Index>(num_new));
+    for (std::size_t u = 0; u < num_new; ++u) fresh.col(u) = state->solved[first_new + u];
+    bool first_lp = first_new == 0;
+    if (first_lp && !same_set && !state->first_basis.empty()) {
+      state->simplex->SuggestBasis(state->first_basis);
+      ++state->stats.suggested_bases;
+    }
+    for (const Eigen::Index k : WarmStartOrder(fresh)) {
+      ++state->stats.lps;
+      if (state->simplex->Solve(fresh.col(k)) != SimplexStatus::kOptimal) {
+        state->not_closure = true;
+        return rho;
+      }
+      state->gauges[first_new + k] = state->simplex->objective();
+      if (first_lp && state->simplex->has_basis()) state->first_basis = state->simplex->basis();
+      first_lp = false;
+    }
   }
   // rho below the closure tolerance (relative to the wrench scale) is no closure.
   const double scale = wrenches.colwise().norm().maxCoeff();
@@ -86,8 +141,8 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
     double max_gauge = 0.0;
     double max_length = 0.0;
     for (const int u : members[t]) {
-      max_gauge = std::max(max_gauge, gauge(u));
-      max_length = std::max(max_length, all.col(u).norm());
+      max_gauge = std::max(max_gauge, state->gauges[u]);
+      max_length = std::max(max_length, state->solved[u].norm());
     }
     if (!(max_gauge > 0.0)) continue;
     const double value = 1.0 / max_gauge;
@@ -96,16 +151,53 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
   return rho;
 }
 
+std::vector<const WrenchMatrix*> VerticesOf(const std::vector<Task>& tasks) {
+  std::vector<const WrenchMatrix*> vertices;
+  for (const Task& task : tasks) vertices.push_back(&task.vertices);
+  return vertices;
+}
+
 }  // namespace
 
 double TaskRhoLp(const WrenchMatrix& wrenches, const Task& task) {
-  return RhoOfTasks(wrenches, {&task.vertices})[0];
+  QDistanceState state;
+  return RhoOfTasks(wrenches, {&task.vertices}, &state)[0];
 }
 
 std::vector<double> TaskRhoLp(const WrenchMatrix& wrenches, const std::vector<Task>& tasks) {
-  std::vector<const WrenchMatrix*> vertices;
-  for (const Task& task : tasks) vertices.push_back(&task.vertices);
-  return RhoOfTasks(wrenches, vertices);
+  QDistanceState state;
+  return RhoOfTasks(wrenches, VerticesOf(tasks), &state);
+}
+
+QDistanceSolver::QDistanceSolver() : state_(std::make_unique<QDistanceState>()) {}
+QDistanceSolver::~QDistanceSolver() = default;
+QDistanceSolver::QDistanceSolver(QDistanceSolver&&) noexcept = default;
+QDistanceSolver& QDistanceSolver::operator=(QDistanceSolver&&) noexcept = default;
+
+double QDistanceSolver::Rho(const WrenchMatrix& wrenches, const Task& task) {
+  return RhoOfTasks(wrenches, {&task.vertices}, state_.get())[0];
+}
+
+std::vector<double> QDistanceSolver::Rho(const WrenchMatrix& wrenches,
+                                         const std::vector<Task>& tasks) {
+  return RhoOfTasks(wrenches, VerticesOf(tasks), state_.get());
+}
+
+TaskQuality QDistanceSolver::Evaluate(const WrenchMatrix& wrenches, const Task& task) {
+  TaskQuality quality;
+  quality.rho = Rho(wrenches, task);
+  quality.signed_quality =
+      quality.rho > 0.0 ? quality.rho : -TaskDistancePlus(wrenches, task);
+  return quality;
+}
+
+void QDistanceSolver::Reset() { *state_ = QDistanceState(); }
+
+QDistanceSolver::Stats QDistanceSolver::stats() const {
+  Stats stats = state_->stats;
+  stats.pivots = state_->pivots_before +
+                 (state_->simplex != nullptr ? state_->simplex->pivots() : 0);
+  return stats;
 }
 
 // min 1^T mu s.t. W lambda - Q mu = 0, 1^T lambda = 1, lambda, mu >= 0 (DESIGN §4.3).

@@ -24,7 +24,7 @@ if(TARGET test_quality_tool)
 endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_quality.cc)
-  cograsp_benchmark(bench_quality SOURCES bench_quality.cc LIBS cograsp_quality Qhull::qhull_r)
+  cograsp_benchmark(bench_quality SOURCES bench_quality.cc LIBS cograsp_quality Qhull::qhull_r PkgConfig::CLP)
 endif()
 if(TARGET bench_quality)
   target_include_directories(bench_quality PRIVATE ${_quality_internal})

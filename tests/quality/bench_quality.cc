@@ -1,17 +1,24 @@
 /// @file Speed of the grasp-quality library on wrench sets of two-hand size
 /// (6, 10, 14 contacts x 8 edges): epsilon, rho for one task and for all six tasks,
+/// rho cold against warm-started (QDistanceSolver) for the tasks of one grasp and for a row of
+/// pairs sharing one hand, Clp cold and warm on the same LPs,
 /// d+ (non-closure), and the full qhull hull under GraspIt!'s options as the baseline.
 /// Run: bench_quality --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
 
+#include <ClpSimplex.hpp>
 #include <benchmark/benchmark.h>
 
 #include "cograsp/quality/quality.h"
 #include "cograsp/quality/report.h"
 #include "hull.h"
+#include "quality_test_util.h"
 
 namespace cograsp {
 namespace {
@@ -180,6 +187,233 @@ void BM_RhoAllTasksSeparately(benchmark::State& state) {
   }
 }
 
+// The tasks of one grasp, one call per task, through one QDistanceSolver: the first task
+// starts cold (Reset), the later ones reuse the basis and the shared background gauges.
+void BM_RhoAllTasksSeparatelyWarm(benchmark::State& state) {
+  const WrenchMatrix w = SetFor(state);
+  QDistanceSolver solver;
+  for (auto _ : state) {
+    solver.Reset();
+    for (const Task& task : Tasks()) benchmark::DoNotOptimize(solver.Rho(w, task));
+  }
+}
+
+// A row of pairs that share one hand: hand 1 fixed (7 sphere contacts, mu 0.3-0.8), hand 2
+// one of kRowLength other such grasps; W = [hand 1 | hand 2], 112 wrenches (the counter
+// `closures` says how many pairs are force closure).
+constexpr int kRowLength = 20;
+
+std::vector<WrenchMatrix> PairRow() {
+  std::mt19937_64 rng(7000);
+  WrenchFrame frame;
+  frame.max_radius = 0.1;
+  auto hand = [&]() { return PrimitiveWrenches(test::RandomSphereContacts(7, &rng), frame); };
+  const WrenchMatrix shared = hand();
+  std::vector<WrenchMatrix> row;
+  for (int k = 0; k < kRowLength; ++k) row.push_back(UniteWrenches(shared, hand()));
+  return row;
+}
+
+// Seconds per pair (the row is one iteration).
+void PerPair(benchmark::State& state, const std::vector<WrenchMatrix>& row) {
+  state.counters["per_pair"] = benchmark::Counter(
+      static_cast<double>(row.size()),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// gauge(q) = min{1^T lambda : W lambda = q, lambda >= 0} by Clp, one ClpSimplex kept
+// between LPs: only the row bounds change between vertices (Clp's dual simplex goes on from
+// its basis), and between pairs only hand 2's coefficients (the basis is kept, the
+// factorisation redone). Cold: a new ClpSimplex per LP.
+class ClpGauge {
+ public:
+  explicit ClpGauge(const WrenchMatrix& w) {
+    const int n = static_cast<int>(w.cols());
+    std::vector<int> starts(n + 1);
+    std::vector<int> rows;
+    std::vector<double> values;
+    for (int j = 0; j < n; ++j) {
+      starts[j] = static_cast<int>(rows.size());
+      for (int i = 0; i < 6; ++i) {
+        rows.push_back(i);
+        values.push_back(w(i, j));
+      }
+    }
+    starts[n] = static_cast<int>(rows.size());
+    const std::vector<double> lower(n, 0.0), upper(n, COIN_DBL_MAX), cost(n, 1.0);
+    const std::vector<double> zero(6, 0.0);
+    model_.setLogLevel(0);
+    model_.scaling(0);
+    model_.loadProblem(n, 6, starts.data(), rows.data(), values.data(), lower.data(),
+                       upper.data(), cost.data(), zero.data(), zero.data());
+  }
+
+  // Replaces columns first..end of W (the other hand), keeping the basis.
+  void ReplaceColumns(const WrenchMatrix& w, int first) {
+    for (int j = first; j < static_cast<int>(w.cols()); ++j) {
+      for (int i = 0; i < 6; ++i) model_.modifyCoefficient(i, j, w(i, j), true);
+    }
+    model_.setWhatsChanged(0);
+  }
+
+  // The gauge, or +inf when q is outside the cone of W.
+  double Gauge(const Eigen::Matrix<double, 6, 1>& q) {
+    for (int i = 0; i < 6; ++i) model_.setRowBounds(i, q(i), q(i));
+    model_.dual();
+    if (model_.isProvenOptimal()) return model_.objectiveValue();
+    if (model_.isProvenPrimalInfeasible()) return std::numeric_limits<double>::infinity();
+    model_.primal();
+    return model_.isProvenOptimal() ? model_.objectiveValue()
+                                    : std::numeric_limits<double>::infinity();
+  }
+
+ private:
+  ClpSimplex model_;
+};
+
+double ClpRhoFromGauges(ClpGauge* clp, const Task& task) {
+  double max_gauge = 0.0;
+  for (Eigen::Index k = 0; k < task.vertices.cols(); ++k) {
+    if (task.vertices.col(k).isZero(0.0)) continue;
+    max_gauge = std::max(max_gauge, clp->Gauge(task.vertices.col(k)));
+  }
+  return std::isfinite(max_gauge) && max_gauge > 0.0 ? 1.0 / max_gauge : 0.0;
+}
+
+// Row of pairs, task T4, cold: TaskRhoLp per pair.
+void BM_RhoPairRowCold(benchmark::State& state) {
+  const std::vector<WrenchMatrix> row = PairRow();
+  const Task& task = Tasks()[3];
+  int closures = 0;
+  for (auto _ : state) {
+    closures = 0;
+    for (const WrenchMatrix& w : row) closures += TaskRhoLp(w, task) > 0.0;
+  }
+  PerPair(state, row);
+  state.counters["closures"] = closures;
+}
+
+// Row of pairs, task T4, one QDistanceSolver along the row (the basis of the previous
+// pair's first LP is suggested to the next pair).
+void BM_RhoPairRowWarm(benchmark::State& state) {
+  const std::vector<WrenchMatrix> row = PairRow();
+  const Task& task = Tasks()[3];
+  QDistanceSolver solver;
+  double max_difference = 0.0;
+  for (const WrenchMatrix& w : row) {
+    max_difference = std::max(max_difference, std::abs(solver.Rho(w, task) - TaskRhoLp(w, task)));
+  }
+  solver.Reset();
+  for (auto _ : state) {
+    for (const WrenchMatrix& w : row) benchmark::DoNotOptimize(solver.Rho(w, task));
+  }
+  PerPair(state, row);
+  state.counters["max_diff_vs_cold"] = max_difference;
+  const QDistanceSolver::Stats stats = solver.stats();
+  state.counters["pivots_per_lp"] = static_cast<double>(stats.pivots) / std::max(1L, stats.lps);
+}
+
+// Row of pairs, all six tasks per pair: cold (one TaskRhoLp call per pair) and warm.
+void BM_RhoPairRowAllTasksCold(benchmark::State& state) {
+  const std::vector<WrenchMatrix> row = PairRow();
+  for (auto _ : state) {
+    for (const WrenchMatrix& w : row) benchmark::DoNotOptimize(TaskRhoLp(w, Tasks()));
+  }
+  PerPair(state, row);
+}
+
+void BM_RhoPairRowAllTasksWarm(benchmark::State& state) {
+  const std::vector<WrenchMatrix> row = PairRow();
+  QDistanceSolver solver;
+  for (auto _ : state) {
+    for (const WrenchMatrix& w : row) benchmark::DoNotOptimize(solver.Rho(w, Tasks()));
+  }
+  PerPair(state, row);
+}
+
+// Cold pivots per LP along the row, for comparison with the warm counter.
+void BM_RhoPairRowColdPivots(benchmark::State& state) {
+  const std::vector<WrenchMatrix> row = PairRow();
+  const Task& task = Tasks()[3];
+  QDistanceSolver::Stats total;
+  for (auto _ : state) {
+    total = QDistanceSolver::Stats();
+    for (const WrenchMatrix& w : row) {
+      QDistanceSolver solver;  // a fresh solver per pair: cold
+      benchmark::DoNotOptimize(solver.Rho(w, task));
+      total.pivots += solver.stats().pivots;
+      total.lps += solver.stats().lps;
+    }
+  }
+  PerPair(state, row);
+  state.counters["pivots_per_lp"] = static_cast<double>(total.pivots) / std::max(1L, total.lps);
+}
+
+// Clp on the same row, T4: a new ClpSimplex per LP (cold), and one ClpSimplex along the
+// row (warm: row bounds changed between vertices, hand 2's columns between pairs).
+void BM_ClpPairRowCold(benchmark::State& state) {
+  const std::vector<WrenchMatrix> row = PairRow();
+  const Task& task = Tasks()[3];
+  for (auto _ : state) {
+    for (const WrenchMatrix& w : row) {
+      double max_gauge = 0.0;
+      for (Eigen::Index k = 0; k < task.vertices.cols(); ++k) {
+        ClpGauge clp(w);
+        max_gauge = std::max(max_gauge, clp.Gauge(task.vertices.col(k)));
+      }
+      benchmark::DoNotOptimize(max_gauge);
+    }
+  }
+  PerPair(state, row);
+}
+
+void BM_ClpPairRowWarm(benchmark::State& state) {
+  const std::vector<WrenchMatrix> row = PairRow();
+  const Task& task = Tasks()[3];
+  double max_difference = 0.0;
+  {
+    ClpGauge clp(row[0]);
+    for (const WrenchMatrix& w : row) {
+      clp.ReplaceColumns(w, 56);
+      max_difference = std::max(
+          max_difference, std::abs(ClpRhoFromGauges(&clp, task) - TaskRhoLp(w, task)));
+    }
+  }
+  ClpGauge clp(row[0]);
+  for (auto _ : state) {
+    for (const WrenchMatrix& w : row) {
+      clp.ReplaceColumns(w, 56);
+      benchmark::DoNotOptimize(ClpRhoFromGauges(&clp, task));
+    }
+  }
+  PerPair(state, row);
+  state.counters["max_diff_vs_ours"] = max_difference;
+}
+
+// Clp, one task (T4) on one grasp: cold (a new ClpSimplex per vertex LP) and warm (one
+// ClpSimplex for the 16 vertex LPs, as our simplex does within one call).
+void BM_ClpRhoOneTaskCold(benchmark::State& state) {
+  const WrenchMatrix w = SetFor(state);
+  const Task& task = Tasks()[3];
+  for (auto _ : state) {
+    double max_gauge = 0.0;
+    for (Eigen::Index k = 0; k < task.vertices.cols(); ++k) {
+      ClpGauge clp(w);
+      max_gauge = std::max(max_gauge, clp.Gauge(task.vertices.col(k)));
+    }
+    benchmark::DoNotOptimize(max_gauge);
+  }
+}
+
+void BM_ClpRhoOneTaskWarm(benchmark::State& state) {
+  const WrenchMatrix w = SetFor(state);
+  const Task& task = Tasks()[3];
+  for (auto _ : state) {
+    ClpGauge clp(w);
+    benchmark::DoNotOptimize(ClpRhoFromGauges(&clp, task));
+  }
+}
+
 void BM_EvaluateGraspAllTasks(benchmark::State& state) {
   const WrenchMatrix w = SetFor(state);
   for (auto _ : state) benchmark::DoNotOptimize(EvaluateGrasp(w, Tasks()));
@@ -228,6 +462,16 @@ BENCHMARK(BM_EpsilonRandomSets)->Arg(6)->Arg(10)->Arg(14)->ArgName("contacts")
 BENCHMARK(BM_RhoOneTask)->Apply(Sizes);
 BENCHMARK(BM_RhoAllTasks)->Apply(Sizes);
 BENCHMARK(BM_RhoAllTasksSeparately)->Apply(Sizes);
+BENCHMARK(BM_RhoAllTasksSeparatelyWarm)->Apply(Sizes);
+BENCHMARK(BM_ClpRhoOneTaskCold)->Apply(Sizes);
+BENCHMARK(BM_ClpRhoOneTaskWarm)->Apply(Sizes);
+BENCHMARK(BM_RhoPairRowCold)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RhoPairRowColdPivots)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RhoPairRowWarm)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RhoPairRowAllTasksCold)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RhoPairRowAllTasksWarm)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ClpPairRowCold)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ClpPairRowWarm)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EvaluateGraspAllTasks)->Apply(Sizes);
 BENCHMARK(BM_DistancePlusNonClosure)->Apply(Sizes);
 BENCHMARK(BM_FullHullGraspIt)->Apply(Sizes);

@@ -74,6 +74,65 @@ TEST(DenseSimplex, WarmStartedSequenceMatchesClp) {
   EXPECT_LT(infeasible, 60);
 }
 
+TEST(DenseSimplex, SuggestedBasisOfARelatedLpMatchesClp) {
+  // A second LP whose last columns differ from the first's (the pattern of pairs sharing
+  // one hand): it starts from the first LP's optimal basis. Also bases that are invalid
+  // (repeated or out-of-range columns, singular) fall back to the cold start.
+  std::mt19937_64 rng(57);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  const int m = 6;
+  const int n = 48;
+  int from_suggestion = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    Eigen::MatrixXd A(m, n);
+    for (int i = 0; i < m; ++i) {
+      for (int j = 0; j < n; ++j) A(i, j) = gauss(rng) + (i == 0 ? 0.5 : 0.0);
+    }
+    const Eigen::VectorXd c = Eigen::VectorXd::Ones(n);
+    Eigen::VectorXd b(m);
+    for (int i = 0; i < m; ++i) b(i) = gauss(rng) + (i == 0 ? 2.0 : 0.0);
+    DenseSimplex first(A, c);
+    if (first.Solve(b) != SimplexStatus::kOptimal || !first.has_basis()) continue;
+    std::vector<int> basis = first.basis();
+    Eigen::MatrixXd A2 = A;
+    for (int i = 0; i < m; ++i) {
+      for (int j = n / 2; j < n; ++j) A2(i, j) = gauss(rng) + (i == 0 ? 0.5 : 0.0);
+    }
+    std::vector<std::vector<int>> suggestions = {basis};
+    std::vector<int> repeated = basis;
+    repeated[1] = repeated[0];
+    std::vector<int> out_of_range = basis;
+    out_of_range[0] = n;
+    suggestions.push_back(repeated);
+    suggestions.push_back(out_of_range);
+    suggestions.push_back({0, 1, 2});
+    double expected = 0.0;
+    bool clp_infeasible = false;
+    const bool clp_optimal = ClpSolveEquality(A2, b, c, &expected, &clp_infeasible);
+    for (const std::vector<int>& suggestion : suggestions) {
+      DenseSimplex second(A2, c);
+      second.SuggestBasis(suggestion);
+      const SimplexStatus status = second.Solve(b);
+      if (clp_optimal) {
+        ASSERT_EQ(status, SimplexStatus::kOptimal) << trial;
+        EXPECT_NEAR(second.objective(), expected, 1e-9 * (1 + std::abs(expected))) << trial;
+        // The warm sequence goes on from the result.
+        const Eigen::VectorXd b2 = b + 0.1 * Eigen::VectorXd::Unit(m, trial % m);
+        double expected2 = 0.0;
+        if (ClpSolveEquality(A2, b2, c, &expected2)) {
+          ASSERT_EQ(second.Solve(b2), SimplexStatus::kOptimal);
+          EXPECT_NEAR(second.objective(), expected2, 1e-9 * (1 + std::abs(expected2)));
+        }
+      } else {
+        ASSERT_TRUE(clp_infeasible);
+        EXPECT_EQ(status, SimplexStatus::kInfeasible) << trial;
+      }
+    }
+    from_suggestion += clp_optimal;
+  }
+  EXPECT_GT(from_suggestion, 10);
+}
+
 TEST(DenseSimplex, BealeCyclingExample) {
   // Beale's example (cycles under textbook Dantzig pricing from the slack basis).
   Eigen::MatrixXd A(3, 7);

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <random>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -25,6 +26,28 @@ WrenchFrame Frame(double max_radius) {
   WrenchFrame frame;
   frame.max_radius = max_radius;
   return frame;
+}
+
+// 3 x 3 grids of contacts on the four faces x = +-0.1, y = +-0.1 of a box: many coplanar
+// wrenches.
+std::vector<Contact> BoxGridContacts() {
+  std::vector<Contact> grid;
+  for (int face = 0; face < 4; ++face) {
+    for (double u : {-0.05, 0.0, 0.05}) {
+      for (double v : {-0.05, 0.0, 0.05}) {
+        Contact c;
+        const int axis = face / 2;
+        const double side = face % 2 ? -1.0 : 1.0;
+        c.position(axis) = 0.1 * side;
+        c.position(1 - axis) = u;
+        c.position(2) = v;
+        c.normal = Eigen::Vector3d::Zero();
+        c.normal(axis) = -side;
+        grid.push_back(c);
+      }
+    }
+  }
+  return grid;
 }
 
 TEST(TaskRhoLp, CrossPolytopeClosedForm) {
@@ -170,23 +193,7 @@ TEST(TaskRhoLp, DegenerateSetsMatchClp) {
   std::mt19937_64 rng(31);
   const WrenchMatrix base = RandomGraspWrenches(6, &rng);
   const WrenchMatrix tripled = UniteWrenches(UniteWrenches(base, base), base);
-  std::vector<Contact> grid;
-  for (int face = 0; face < 4; ++face) {
-    for (double u : {-0.05, 0.0, 0.05}) {
-      for (double v : {-0.05, 0.0, 0.05}) {
-        Contact c;
-        const int axis = face / 2;
-        const double side = face % 2 ? -1.0 : 1.0;
-        c.position(axis) = 0.1 * side;
-        c.position(1 - axis) = u;
-        c.position(2) = v;
-        c.normal = Eigen::Vector3d::Zero();
-        c.normal(axis) = -side;
-        grid.push_back(c);
-      }
-    }
-  }
-  const WrenchMatrix box = PrimitiveWrenches(grid, Frame(0.15));
+  const WrenchMatrix box = PrimitiveWrenches(BoxGridContacts(), Frame(0.15));
   for (const WrenchMatrix* w : {&tripled, &box, &base}) {
     for (const Task& task : tasks) {
       const double lp = TaskRhoLp(*w, task);
@@ -195,6 +202,136 @@ TEST(TaskRhoLp, DegenerateSetsMatchClp) {
     }
   }
   EXPECT_NEAR(TaskRhoLp(tripled, tasks[2]), TaskRhoLp(base, tasks[2]), 1e-12);
+}
+
+// Wrench sets for the warm-start tests, one per kind: random grasps of several sizes (some
+// not force closure), repeated wrenches, coplanar grids on a box, contacts on one face only
+// (no closure, negative signed quality), the origin exactly on the boundary, too few
+// wrenches, and a cross-polytope with its closed form.
+struct WrenchCase {
+  std::string name;
+  WrenchMatrix wrenches;
+};
+
+std::vector<WrenchCase> WarmStartCases() {
+  std::vector<WrenchCase> cases;
+  std::mt19937_64 rng(41);
+  for (int trial = 0; trial < 16; ++trial) {
+    const int contacts = 3 + trial % 8;
+    cases.push_back({"random" + std::to_string(trial) + "_" + std::to_string(contacts),
+                     RandomGraspWrenches(contacts, &rng)});
+  }
+  const WrenchMatrix base = RandomGraspWrenches(6, &rng);
+  cases.push_back({"tripled", UniteWrenches(UniteWrenches(base, base), base)});
+  // The grid of one face moved to the top face z = 0.1 (normals -z): no upward force.
+  const std::vector<Contact> grid = BoxGridContacts();
+  std::vector<Contact> top(grid.begin(), grid.begin() + 9);
+  for (Contact& c : top) {
+    c.position = Eigen::Vector3d(c.position.y(), c.position.z(), 0.1);
+    c.normal = -Eigen::Vector3d::UnitZ();
+  }
+  cases.push_back({"box_grid", PrimitiveWrenches(BoxGridContacts(), Frame(0.15))});
+  cases.push_back({"top_face_only", PrimitiveWrenches(top, Frame(0.15))});
+  WrenchMatrix shifted = CrossPolytope(1.0);
+  shifted.colwise() += Eigen::Matrix<double, 6, 1>::Constant(1.0 / 6.0);
+  cases.push_back({"origin_on_boundary", shifted});
+  cases.push_back({"six_wrenches", CrossPolytope(1.0).leftCols(6)});
+  cases.push_back({"cross_polytope", CrossPolytope(0.5)});
+  return cases;
+}
+
+// Warm and cold agree to 1e-9 relative to the larger of the value and the wrench scale.
+void ExpectSameRho(double warm, double cold, const WrenchMatrix& w, const std::string& what) {
+  const double scale = w.cols() > 0 ? w.colwise().norm().maxCoeff() : 1.0;
+  EXPECT_LE(std::abs(warm - cold), 1e-9 * std::max(std::abs(cold), scale)) << what;
+  EXPECT_EQ(warm > 0.0, cold > 0.0) << what;
+}
+
+TEST(QDistanceSolver, TasksOfOneGraspEqualTheColdSolveAndClp) {
+  const TaskLibrary tasks = Standard();
+  QDistanceSolver one_by_one;   // every task separately, the sets one after the other
+  QDistanceSolver together;     // all tasks in one call
+  int closures = 0;
+  int non_closures = 0;
+  for (const WrenchCase& c : WarmStartCases()) {
+    const std::vector<double> cold = TaskRhoLp(c.wrenches, tasks);
+    const std::vector<double> warm = together.Rho(c.wrenches, tasks);
+    ASSERT_EQ(warm.size(), tasks.size());
+    for (std::size_t t = 0; t < tasks.size(); ++t) {
+      const std::string what = c.name + " " + tasks[t].name;
+      ExpectSameRho(warm[t], cold[t], c.wrenches, what);
+      const TaskQuality quality = one_by_one.Evaluate(c.wrenches, tasks[t]);
+      ExpectSameRho(quality.rho, cold[t], c.wrenches, what);
+      const TaskQuality expected = EvaluateTask(c.wrenches, tasks[t]);
+      EXPECT_EQ(quality.signed_quality > 0.0, expected.signed_quality > 0.0) << what;
+      EXPECT_NEAR(quality.signed_quality, expected.signed_quality,
+                  1e-9 * std::max(1.0, std::abs(expected.signed_quality))) << what;
+      if (c.wrenches.cols() >= 7) {
+        EXPECT_LE(std::abs(quality.rho - ClpRho(c.wrenches, tasks[t])),
+                  1e-9 * std::max(1.0, quality.rho)) << what;
+      }
+      // Asking again for the same task is answered from the cache.
+      EXPECT_EQ(one_by_one.Rho(c.wrenches, tasks[t]), quality.rho) << what;
+      closures += quality.rho > 0.0;
+      non_closures += quality.rho == 0.0;
+      if (quality.rho == 0.0) {
+        // The origin on the boundary of co(W) (d+ = 0) gives 0, otherwise negative.
+        EXPECT_LE(quality.signed_quality, 0.0) << what;
+        if (c.name == "top_face_only") {
+          EXPECT_LT(quality.signed_quality, 0.0) << what;
+        }
+      }
+    }
+  }
+  EXPECT_GT(closures, 30);
+  EXPECT_GT(non_closures, 12);
+  // The background vertices are shared: most of the later tasks' vertices were cached.
+  EXPECT_GT(one_by_one.stats().cached, one_by_one.stats().lps);
+}
+
+TEST(QDistanceSolver, PairsSharingOneHandEqualTheColdSolve) {
+  // A row of pairs: one hand's wrenches first, the other hand's varying (its size too, so
+  // that some suggested bases name columns that do not exist).
+  const TaskLibrary tasks = Standard();
+  std::mt19937_64 rng(43);
+  int closures = 0;
+  int pairs = 0;
+  for (int row = 0; row < 4; ++row) {
+    const WrenchMatrix shared = RandomGraspWrenches(2 + row, &rng);
+    QDistanceSolver all_tasks;
+    QDistanceSolver one_task;
+    for (int column = 0; column < 12; ++column) {
+      const int other = column % 5 == 4 ? 1 + column % 3 : 3;
+      const WrenchMatrix w = UniteWrenches(shared, RandomGraspWrenches(other, &rng));
+      const std::vector<double> cold = TaskRhoLp(w, tasks);
+      const std::vector<double> warm = all_tasks.Rho(w, tasks);
+      for (std::size_t t = 0; t < tasks.size(); ++t) {
+        ExpectSameRho(warm[t], cold[t], w, std::to_string(row) + "/" + std::to_string(column));
+      }
+      const double warm_t4 = one_task.Rho(w, tasks[3]);
+      ExpectSameRho(warm_t4, TaskRhoLp(w, tasks[3]), w, "T4");
+      EXPECT_LE(std::abs(warm_t4 - ClpRho(w, tasks[3])), 1e-9 * std::max(1.0, warm_t4));
+      closures += warm_t4 > 0.0;
+      ++pairs;
+    }
+    EXPECT_GT(all_tasks.stats().suggested_bases, 0);
+    EXPECT_GT(one_task.stats().suggested_bases, 0);
+  }
+  EXPECT_GT(closures, pairs / 4);
+  EXPECT_LT(closures, pairs);
+}
+
+TEST(QDistanceSolver, ResetAndMoveKeepResults) {
+  const TaskLibrary tasks = Standard();
+  std::mt19937_64 rng(47);
+  const WrenchMatrix w = RandomGraspWrenches(7, &rng);
+  QDistanceSolver solver;
+  const double first = solver.Rho(w, tasks[4]);
+  QDistanceSolver moved = std::move(solver);
+  EXPECT_EQ(moved.Rho(w, tasks[4]), first);
+  moved.Reset();
+  EXPECT_EQ(moved.stats().lps, 0);
+  ExpectSameRho(moved.Rho(w, tasks[4]), TaskRhoLp(w, tasks[4]), w, "after reset");
 }
 
 TEST(TaskRhoLp, ConcurrentCallsGiveTheSameResults) {

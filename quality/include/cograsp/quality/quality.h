@@ -2,6 +2,7 @@
 /// @file Grasp quality: force closure, epsilon (DESIGN §4.2) and Q-distance (DESIGN §4.3).
 /// Every function is reentrant and safe to call from several threads at once.
 
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -10,6 +11,10 @@
 #include "cograsp/quality/task.h"
 
 namespace cograsp {
+
+namespace internal {
+struct QDistanceState;  // defined in qdistance.cc
+}  // namespace internal
 
 /// Force closure needs the origin at least this far (relative to the largest wrench
 /// norm) inside co(W); see quality/README.md, "Tolerances".
@@ -42,6 +47,52 @@ double TaskRhoLp(const WrenchMatrix& wrenches, const Task& task);
 /// rho_Q for several tasks at once (LP route): each distinct vertex among the tasks is
 /// solved once (the background vertices are shared), in one warm-started sequence.
 std::vector<double> TaskRhoLp(const WrenchMatrix& wrenches, const std::vector<Task>& tasks);
+
+/// rho_Q by the LP route with warm starts between calls, for a caller that evaluates many
+/// tasks or many related wrench sets in a row (the tasks of one grasp; the pairs that share
+/// one hand's wrenches). Results equal TaskRhoLp's to 1e-9 relative to the wrench scale.
+/// - The same wrench set as the previous call (equal size and values): the simplex goes on
+///   from its last optimal basis, and vertices already solved for this set (the background
+///   vertices that all standard tasks share) are not solved again.
+/// - Another wrench set with the same number of columns: the first LP starts from the
+///   optimal basis of the first LP of the previous set (same column indices: the shared
+///   hand's wrenches keep their place when they come first in UniteWrenches); the dual
+///   simplex runs from it if it is dual feasible, the primal if primal feasible, otherwise
+///   that LP starts cold. The LPs after it warm-start from each other as in TaskRhoLp.
+/// One object per thread: it is not safe to share an object between threads.
+class QDistanceSolver {
+ public:
+  /// What the solver did so far, for tests and benchmarks.
+  struct Stats {
+    long lps = 0;               ///< vertex LPs solved.
+    long cached = 0;            ///< vertex gauges taken from the previous calls' results.
+    long suggested_bases = 0;   ///< new wrench sets started from the previous set's basis.
+    long pivots = 0;            ///< simplex pivots, all LPs.
+  };
+
+  QDistanceSolver();
+  ~QDistanceSolver();
+  QDistanceSolver(QDistanceSolver&&) noexcept;
+  QDistanceSolver& operator=(QDistanceSolver&&) noexcept;
+
+  /// rho_Q(W) for one task.
+  double Rho(const WrenchMatrix& wrenches, const Task& task);
+
+  /// rho_Q(W) for several tasks (each distinct vertex solved once).
+  std::vector<double> Rho(const WrenchMatrix& wrenches, const std::vector<Task>& tasks);
+
+  /// rho and the signed quality for one task: as EvaluateTask, with rho warm-started
+  /// (d_Q^+, needed only when rho = 0, is a cold LP).
+  TaskQuality Evaluate(const WrenchMatrix& wrenches, const Task& task);
+
+  /// Forgets the wrench set, the cached gauges and the basis: the next call starts cold.
+  void Reset();
+
+  Stats stats() const;
+
+ private:
+  std::unique_ptr<internal::QDistanceState> state_;
+};
 
 /// d_Q^+(0, co W) by LP: 0 when 0 is in co(W).
 double TaskDistancePlus(const WrenchMatrix& wrenches, const Task& task);
