@@ -48,7 +48,10 @@ SimplexStatus DenseSimplex::Solve(const Eigen::VectorXd& b) {
   if (!suggested_.empty()) {
     const SimplexStatus status = SuggestedSolve(b);
     suggested_.clear();
-    if (status == SimplexStatus::kOptimal || status == SimplexStatus::kInfeasible) return status;
+    if (status == SimplexStatus::kOptimal || status == SimplexStatus::kInfeasible) {
+      ++suggestions_accepted_;
+      return status;
+    }
     iterations_ = 0;
   } else if (warm_) {
     const SimplexStatus status = WarmSolve(b);

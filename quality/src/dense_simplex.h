@@ -24,7 +24,8 @@ enum class SimplexStatus { kOptimal, kInfeasible, kUnbounded, kIterationLimit };
 /// optimal basis with the dual simplex (the basis stays dual feasible because only b
 /// changed). A basis given by SuggestBasis (for instance the optimal basis of a similar
 /// LP with other columns) is tried by the next Solve: refactored, then the dual simplex if
-/// it is dual feasible, the primal simplex if it is primal feasible, else a cold start. Pricing is Dantzig (primal) / scaled most-infeasible (dual), switching to
+/// it is dual feasible, the primal simplex if it is primal feasible, else a cold start.
+/// Pricing is Dantzig (primal) / scaled most-infeasible (dual), switching to
 /// Bland's rule after kBlandAfter iterations of a solve, so degenerate problems cannot cycle.
 /// The basis is refactored from scratch after every cold solve, every 100 warm pivots and
 /// whenever the residual |B x_B - b| of a result is too large.
@@ -56,6 +57,9 @@ class DenseSimplex {
   /// True after an optimal solve whose basis is all structural and refactored: the next
   /// Solve warm-starts from it.
   bool has_basis() const { return warm_; }
+
+  /// Suggested bases that gave the answer without a cold start, for tests and benchmarks.
+  int suggestions_accepted() const { return suggestions_accepted_; }
 
   /// Simplex pivots done so far (all solves), for tests and benchmarks.
   int pivots() const { return pivots_; }
@@ -96,6 +100,7 @@ class DenseSimplex {
   std::vector<int> suggested_;  // basis to try first in the next Solve; empty: none.
   double objective_ = 0.0;
   int pivots_ = 0;
+  int suggestions_accepted_ = 0;
   int iterations_ = 0;        // in the current solve.
   int pivots_since_refactor_ = 0;
 };

@@ -60,7 +60,8 @@ struct QDistanceState {
   std::vector<double> gauges;       // ...and their gauges.
   bool not_closure = false;         // some vertex LP of `wrenches` was infeasible.
   std::vector<int> first_basis;     // optimal basis of the first LP of the last set.
-  long pivots_before = 0;           // pivots of the simplex objects already discarded.
+  long pivots_before = 0;           // pivots of the simplex objects already discarded...
+  long accepted_before = 0;         // ...and their accepted suggested bases.
   QDistanceSolver::Stats stats;
 };
 
@@ -84,7 +85,10 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
   const bool same_set = state->simplex != nullptr &&
                         state->wrenches.cols() == wrenches.cols() && state->wrenches == wrenches;
   if (!same_set) {
-    if (state->simplex != nullptr) state->pivots_before += state->simplex->pivots();
+    if (state->simplex != nullptr) {
+      state->pivots_before += state->simplex->pivots();
+      state->accepted_before += state->simplex->suggestions_accepted();
+    }
     state->simplex = std::make_unique<DenseSimplex>(wrenches,
                                                     Eigen::VectorXd::Ones(wrenches.cols()));
     state->wrenches = wrenches;
@@ -195,8 +199,10 @@ void QDistanceSolver::Reset() { *state_ = QDistanceState(); }
 
 QDistanceSolver::Stats QDistanceSolver::stats() const {
   Stats stats = state_->stats;
-  stats.pivots = state_->pivots_before +
-                 (state_->simplex != nullptr ? state_->simplex->pivots() : 0);
+  const DenseSimplex* simplex = state_->simplex.get();
+  stats.pivots = state_->pivots_before + (simplex != nullptr ? simplex->pivots() : 0);
+  stats.accepted_bases =
+      state_->accepted_before + (simplex != nullptr ? simplex->suggestions_accepted() : 0);
   return stats;
 }
 

@@ -311,6 +311,8 @@ void BM_RhoPairRowWarm(benchmark::State& state) {
   state.counters["max_diff_vs_cold"] = max_difference;
   const QDistanceSolver::Stats stats = solver.stats();
   state.counters["pivots_per_lp"] = static_cast<double>(stats.pivots) / std::max(1L, stats.lps);
+  state.counters["accepted_of_suggested"] =
+      static_cast<double>(stats.accepted_bases) / std::max(1L, stats.suggested_bases);
 }
 
 // Row of pairs, all six tasks per pair: cold (one TaskRhoLp call per pair) and warm.

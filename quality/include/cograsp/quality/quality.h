@@ -66,7 +66,8 @@ class QDistanceSolver {
   struct Stats {
     long lps = 0;               ///< vertex LPs solved.
     long cached = 0;            ///< vertex gauges taken from the previous calls' results.
-    long suggested_bases = 0;   ///< new wrench sets started from the previous set's basis.
+    long suggested_bases = 0;   ///< new wrench sets offered the previous set's basis...
+    long accepted_bases = 0;    ///< ...and those where it was feasible (no cold start).
     long pivots = 0;            ///< simplex pivots, all LPs.
   };
 
