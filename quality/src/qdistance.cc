@@ -178,12 +178,15 @@ QDistanceSolver::~QDistanceSolver() = default;
 QDistanceSolver::QDistanceSolver(QDistanceSolver&&) noexcept = default;
 QDistanceSolver& QDistanceSolver::operator=(QDistanceSolver&&) noexcept = default;
 
+// A moved-from solver gets a fresh state on its next use.
 double QDistanceSolver::Rho(const WrenchMatrix& wrenches, const Task& task) {
+  if (state_ == nullptr) Reset();
   return RhoOfTasks(wrenches, {&task.vertices}, state_.get())[0];
 }
 
 std::vector<double> QDistanceSolver::Rho(const WrenchMatrix& wrenches,
                                          const std::vector<Task>& tasks) {
+  if (state_ == nullptr) Reset();
   return RhoOfTasks(wrenches, VerticesOf(tasks), state_.get());
 }
 
@@ -195,9 +198,10 @@ TaskQuality QDistanceSolver::Evaluate(const WrenchMatrix& wrenches, const Task& 
   return quality;
 }
 
-void QDistanceSolver::Reset() { *state_ = QDistanceState(); }
+void QDistanceSolver::Reset() { state_ = std::make_unique<QDistanceState>(); }
 
 QDistanceSolver::Stats QDistanceSolver::stats() const {
+  if (state_ == nullptr) return Stats();
   Stats stats = state_->stats;
   const DenseSimplex* simplex = state_->simplex.get();
   stats.pivots = state_->pivots_before + (simplex != nullptr ? simplex->pivots() : 0);

@@ -329,6 +329,8 @@ TEST(QDistanceSolver, ResetAndMoveKeepResults) {
   const double first = solver.Rho(w, tasks[4]);
   QDistanceSolver moved = std::move(solver);
   EXPECT_EQ(moved.Rho(w, tasks[4]), first);
+  // A moved-from solver starts cold.
+  ExpectSameRho(solver.Rho(w, tasks[4]), first, w, "moved-from");
   moved.Reset();
   EXPECT_EQ(moved.stats().lps, 0);
   ExpectSameRho(moved.Rho(w, tasks[4]), TaskRhoLp(w, tasks[4]), w, "after reset");

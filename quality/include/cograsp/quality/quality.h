@@ -59,7 +59,8 @@ std::vector<double> TaskRhoLp(const WrenchMatrix& wrenches, const std::vector<Ta
 ///   hand's wrenches keep their place when they come first in UniteWrenches); the dual
 ///   simplex runs from it if it is dual feasible, the primal if primal feasible, otherwise
 ///   that LP starts cold. The LPs after it warm-start from each other as in TaskRhoLp.
-/// One object per thread: it is not safe to share an object between threads.
+/// One object per thread: it is not safe to share an object between threads. A moved-from
+/// object starts cold on its next call.
 class QDistanceSolver {
  public:
   /// What the solver did so far, for tests and benchmarks.
