@@ -7,7 +7,9 @@
 #                               [--lease S] TRIAL.yaml [TRIAL.yaml ...]
 #
 # Results: OUT/<trial id>/result.json and one line per trial in OUT/results.jsonl
-# (default OUT: results/). Exit code: the referee's (0 ok, 2 bad input, 3 aborted).
+# (default OUT: results/), and each trial's replay page OUT/<trial id>/replay.html
+# (ok and aborted trials; its path is printed at the end, "replay: PATH").
+# Exit code: the referee's (0 ok, 2 bad input, 3 aborted).
 # Environment: COGRASP_BUILD (build tree, default build/), COGRASP_DOMAIN.
 set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -19,7 +21,7 @@ while [ $# -gt 0 ]; do
     --transport) transport="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
     --lease) lease="$2"; shift 2 ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
     -*) echo "run_trial.sh: unknown option $1" >&2; exit 2 ;;
     *) trials+=("$1"); shift ;;
   esac
@@ -40,6 +42,9 @@ agent_bin="$build/agent/cograsp-agent"
 referee_bin="$build/observer/cograsp-referee"
 
 mkdir -p "$out/logs"
+# The replay pages of this run are those written after this stamp.
+stamp="$out/logs/.run_trial.stamp"
+: >"$stamp"
 pids=()
 # SIGTERM to every child, then wait for them: a child still alive after 5 s gets
 # SIGKILL (from a timer, so that the wait ends as soon as the last child exits).
@@ -99,4 +104,8 @@ done
 wait "$referee"
 code=$?
 wait "$table"
+# The replay page of every trial this run recorded (the referee writes it after
+# result.json; without the viewer in the build there is none, and it says so).
+find "$out" -mindepth 2 -maxdepth 2 -name replay.html -newer "$stamp" 2>/dev/null | sort |
+  while IFS= read -r page; do echo "replay: $page"; done
 exit $code

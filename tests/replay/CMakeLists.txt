@@ -5,6 +5,20 @@
 cograsp_gtest(test_replay_json SOURCES test_replay_json.cc
               LIBS cograsp_replay cograsp_test_support)
 
+# The referee's page: run_trial.sh runs box-NTS-DI over DDS and the referee writes
+# RESULTS/box-NTS-DI/replay.html; checked without a browser here (file, embedded
+# scene JSON against result.json), in chromium below.
+set(referee_out ${CMAKE_CURRENT_BINARY_DIR}/referee)
+if(TARGET cograsp_viewer_modules AND TARGET cograsp-agent AND TARGET cograsp-referee)
+  find_program(COGRASP_NODE_EXE NAMES node nodejs REQUIRED)
+  add_test(NAME replay_referee_dds
+           COMMAND ${COGRASP_NODE_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/test_referee_replay.cjs
+                   ${COGRASP_SOURCE_DIR}/config/trials/box-NTS-DI.yaml ${referee_out})
+  set_tests_properties(replay_referee_dds PROPERTIES FIXTURES_SETUP replay_referee
+    LABELS "dds" TIMEOUT 400
+    ENVIRONMENT "COGRASP_RUN_TRIAL=${COGRASP_SOURCE_DIR}/launch_scripts/run_trial.sh;COGRASP_BUILD=${CMAKE_BINARY_DIR}")
+endif()
+
 find_program(COGRASP_CHROMIUM NAMES chromium chromium-browser)
 if(NOT TARGET cograsp_viewer_modules OR NOT COGRASP_CHROMIUM)
   message(STATUS "browser tests skipped: npm/node or chromium not found")
@@ -41,4 +55,13 @@ if(TARGET cograsp-watch AND TARGET cograsp-agent AND TARGET cograsp-referee)
                    ${COGRASP_SOURCE_DIR}/config/trials/box-NTS-DI.yaml ${out}/watch)
   set_tests_properties(watch_browser PROPERTIES LABELS "browser;dds" TIMEOUT 400
     ENVIRONMENT "${browser_env};COGRASP_WATCH=$<TARGET_FILE:cograsp-watch>;COGRASP_RUN_TRIAL=${COGRASP_SOURCE_DIR}/launch_scripts/run_trial.sh;COGRASP_BUILD=${CMAKE_BINARY_DIR}")
+endif()
+
+# The referee's page of box-NTS-DI (written by replay_referee_dds) in chromium.
+if(TEST replay_referee_dds)
+  add_test(NAME replay_browser_referee
+           COMMAND ${COGRASP_NODE_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_page.cjs
+                   ${referee_out}/box-NTS-DI)
+  set_tests_properties(replay_browser_referee PROPERTIES FIXTURES_REQUIRED replay_referee
+                       LABELS "browser;dds" TIMEOUT 200 ENVIRONMENT "${browser_env}")
 endif()

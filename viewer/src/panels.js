@@ -174,7 +174,9 @@ function heatmap(view, scene, host) {
 
 // The timeline of a DDS run, reconstructed from the record's durations:
 // discovery, every agent's pre-planning (in parallel), then the turns in order,
-// with the measured message latencies, and the abort if there was one.
+// with the measured message latencies, and the abort if there was one. A page
+// written by the referee also has scene.timeline: per agent the last state it
+// saw and the latencies it measured (an aborted record has no latencies).
 function timeline(scene, host) {
   const r = scene.record || {};
   if (r.runner !== 'dds' && r.latencies === undefined && r.discovery_seconds === undefined) return;
@@ -215,12 +217,18 @@ function timeline(scene, host) {
     `0 s … ${fmt(total, 3)} s · grey: discovery · light: pre-planning · dark: decision turn`);
   box.append(svg);
   const lat = r.latencies || {};
-  const table = el('table', { class: 'cg-table' }, el('tr', {}, el('th', { text: 'agent' }),
-    el('th', { text: 'hypotheses msg s' }), el('th', { text: 'executed msg s' }), el('th', { text: 'observation s' })));
+  const seen = {};
+  for (const a of (scene.timeline && scene.timeline.agents) || []) seen[a.id] = a;
+  const table = el('table', { class: 'cg-table', id: 'cg-timeline-table' }, el('tr', {}, el('th', { text: 'agent' }),
+    el('th', { text: 'last state' }), el('th', { text: 'hypotheses msg s' }), el('th', { text: 'executed msg s' }),
+    el('th', { text: 'observation s' })));
   for (const a of agents) {
-    const l = lat[a.id] || {};
-    table.append(el('tr', {}, el('td', { text: a.id }), el('td', { text: fmt(l.hypotheses_s, 3) }),
-      el('td', { text: fmt(l.executed_s, 3) }), el('td', { text: fmt(l.observation_s, 3) })));
+    const s = seen[a.id] || {};
+    const l = { hypotheses_s: s.hypotheses_s, executed_s: s.executed_s, ...(lat[a.id] || {}) };
+    const state = s.state ? `${s.state}${s.message && s.state === 'FAILED' ? `: ${s.message}` : ''}` : undefined;
+    table.append(el('tr', {}, el('td', { text: a.id }), el('td', { text: fmt(state) }),
+      el('td', { text: fmt(l.hypotheses_s, 3) }), el('td', { text: fmt(l.executed_s, 3) }),
+      el('td', { text: fmt(l.observation_s, 3) })));
   }
   box.append(table);
   if (r.status === 'aborted') box.append(el('div', { class: 'cg-banner cg-aborted', text: `stopped: ${r.reason || ''}` }));

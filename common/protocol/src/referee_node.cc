@@ -12,6 +12,7 @@
 #include "cograsp/planning/referee.h"
 #include "cograsp/planning/worker_pool.h"
 #include "node_timing.h"
+#include "referee_replay.h"
 
 namespace cograsp {
 namespace {
@@ -89,6 +90,23 @@ struct RefereeNode::Live {
   std::string abort_reason;
 
   bool InTrial(const std::string& id) const { return AgentIndex(trial->spec, id) >= 0; }
+
+  // What the replay page draws; valid while this Live and the trial are.
+  RefereeTrace Trace() const {
+    RefereeTrace t{&trial->spec, object, hands, metric, pool, {}, {}, {}, hypotheses_latency,
+                   executed_latency};
+    for (const auto& [id, set] : sets) t.sets[id] = &set;
+    for (const auto& [id, e] : executed) t.executed[id] = static_cast<int>(e.hypothesis_index());
+    // The last state of this trial; an agent back to IDLE after its turn has
+    // its EXECUTED report kept.
+    for (const auto& [id, st] : status) {
+      const bool this_trial = st.trial_id() == trial->spec.id && st.attempt() == attempt;
+      const int state = !this_trial && reports.count(id) ? static_cast<int>(msg::AGENT_EXECUTED)
+                                                         : static_cast<int>(st.state());
+      t.states[id] = {AgentStateName(state), this_trial ? st.message() : std::string()};
+    }
+    return t;
+  }
 };
 
 std::vector<LoadedTrial> LoadTrials(const std::vector<std::string>& paths) {
@@ -350,7 +368,8 @@ bool RefereeNode::FollowTrial(Live* live) {
 
 TrialRecord RefereeNode::RunTrial(const LoadedTrial& trial) {
   const TrialSpec& spec = trial.spec;
-  Live live;
+  last_ = std::make_unique<Live>();  // kept for the replay page (Run).
+  Live& live = *last_;
   live.trial = &trial;
   live.attempt = NewAttempt();
   live.start = Clock::now();
@@ -373,23 +392,21 @@ TrialRecord RefereeNode::RunTrial(const LoadedTrial& trial) {
   }
 
   // Every agent's set, rebuilt with its true hand (by the wait for hypotheses).
-  std::vector<HypothesisSet> sets;
+  std::vector<const HypothesisSet*> set_ptrs;
   std::vector<int> choices;
   for (std::size_t k = 0; k < spec.agents.size(); ++k) {
     const std::string& id = spec.agents[k].id;
-    sets.push_back(std::move(live.sets.at(id)));
+    set_ptrs.push_back(&live.sets.at(id));
     choices.push_back(static_cast<int>(live.executed[id].hypothesis_index()));
-    if (choices.back() >= static_cast<int>(sets.back().items.size())) {
+    if (choices.back() >= static_cast<int>(set_ptrs.back()->items.size())) {
       record.status = "aborted";
       record.reason = "agent " + id + " executed hypothesis " + std::to_string(choices.back()) +
-                      " of " + std::to_string(sets.back().items.size());
+                      " of " + std::to_string(set_ptrs.back()->items.size());
       return record;
     }
   }
-  std::vector<const HypothesisSet*> set_ptrs;
   std::vector<HypothesisKey> keys;
-  for (std::size_t k = 0; k < sets.size(); ++k) {
-    set_ptrs.push_back(&sets[k]);
+  for (std::size_t k = 0; k < set_ptrs.size(); ++k) {
     keys.push_back(MakeHypothesisKey(spec, static_cast<int>(k), *live.object, *hands[k], &cache_));
   }
   ScoreRecord(spec, set_ptrs, keys, choices, *live.metric, live.pool, &cache_, &record);
@@ -397,7 +414,7 @@ TrialRecord RefereeNode::RunTrial(const LoadedTrial& trial) {
   for (std::size_t k = 0; k < spec.agents.size(); ++k) {
     const std::string& id = spec.agents[k].id;
     AgentRecord& a = record.agents[k];
-    a.hypotheses = static_cast<int>(sets[k].items.size());
+    a.hypotheses = static_cast<int>(set_ptrs[k]->items.size());
     a.preplan_seconds = live.hypotheses[id].preplan_s();
     a.decide_seconds = live.executed[id].postplan_s();
     const nlohmann::json& r = live.reports.count(id) ? live.reports[id] : nlohmann::json::object();
@@ -459,6 +476,11 @@ int RefereeNode::Run(const std::vector<LoadedTrial>& trials) {
     } else {
       Log("trial " + trial.spec.id + ": aborted: " + record.reason);
       code = kRefereeAborted;
+    }
+    // After result.json and results.jsonl: a page that fails is only a warning.
+    const std::string page = options_.results_dir + "/" + record.trial + "/replay.html";
+    if (WriteRefereeReplay(page, last_->Trace(), record, [this](const std::string& w) { Log(w); })) {
+      Log("trial " + trial.spec.id + ": replay page " + page);
     }
   }
   if (!result_writer_->WaitForAcknowledgments(kResultAckGrace)) {

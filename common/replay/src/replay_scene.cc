@@ -170,6 +170,7 @@ json BuildReplayJson(const ReplayInput& input) {
     }
   }
   scene["hands"] = hands;
+  if (!input.timeline.is_null()) scene["timeline"] = input.timeline;
   scene["agents"] = agents;
 
   scene["go"] = nullptr;
@@ -202,6 +203,21 @@ json BuildReplayJson(const ReplayInput& input) {
   return scene;
 }
 
+void AddRedrawnObservations(const TrialSpec& spec, const Object& object, ReplayInput* input) {
+  // Each (observed, recipient) pair has its own stream of the trial seed, so
+  // this is the very pose the agent received, in-process or over DDS.
+  for (std::size_t k = 0; k < input->agents.size(); ++k) {
+    const ReplayAgent& executed = input->agents[k];
+    if (executed.choice < 0 || executed.hypotheses == nullptr) continue;
+    const Hypothesis& h = executed.hypotheses->items[static_cast<std::size_t>(executed.choice)];
+    for (std::size_t later = k + 1; later < input->agents.size(); ++later) {
+      const ObservedGrasp seen =
+          ObserveExecutedGrasp(spec, object, h, static_cast<int>(k), static_cast<int>(later));
+      input->agents[later].observations.push_back({static_cast<int>(k), seen.pose});
+    }
+  }
+}
+
 ReplayInput ReplayInputFromTrial(const TrialSession& trial, const TrialRecord& record,
                                  const QualityMatrix* matrix) {
   ReplayInput input;
@@ -220,18 +236,8 @@ ReplayInput ReplayInputFromTrial(const TrialSession& trial, const TrialRecord& r
     agent.choice = k < choices.size() ? choices[k] : -1;
     input.agents.push_back(agent);
   }
-  // The observations Run passed on, redrawn: each (observed, recipient) pair has
-  // its own stream of the trial seed, so this is the very pose the agent received.
-  for (std::size_t k = 0; k < input.agents.size(); ++k) {
-    const ReplayAgent& executed = input.agents[k];
-    if (executed.choice < 0 || executed.hypotheses == nullptr) continue;
-    const Hypothesis& h = executed.hypotheses->items[static_cast<std::size_t>(executed.choice)];
-    for (std::size_t later = k + 1; later < input.agents.size(); ++later) {
-      const ObservedGrasp seen = ObserveExecutedGrasp(trial.spec(), trial.object(), h,
-                                                      static_cast<int>(k), static_cast<int>(later));
-      input.agents[later].observations.push_back({static_cast<int>(k), seen.pose});
-    }
-  }
+  // The observations Run passed on, redrawn.
+  AddRedrawnObservations(trial.spec(), trial.object(), &input);
   if (record.status == "ok" && trial.verdict().go.tuple.size() == input.agents.size()) {
     input.go = trial.verdict().go.tuple;
   }

@@ -108,6 +108,7 @@ class RefereeNode {
   // status. A trial's discovery phase starts from them: an idle agent
   // publishes nothing new until a trial is announced.
   std::map<std::string, std::map<dds::WriterHandle, msg::AgentStatus>> present_;
+  std::unique_ptr<Live> last_;  // the last trial run, until its replay page is written.
 };
 
 }  // namespace cograsp

@@ -18,6 +18,7 @@
 #include "cograsp/model/object.h"
 #include "cograsp/planning/hypothesis.h"
 #include "cograsp/planning/matrices.h"
+#include "cograsp/planning/trial.h"
 
 namespace cograsp {
 
@@ -48,6 +49,9 @@ struct ReplayInput {
   const QualityMatrix* matrix = nullptr;
   std::string quality_label = "rho";  ///< what rho is ("epsilon" or "rho T3").
   nlohmann::json record = nlohmann::json::object();  ///< result.json (status, reason, extra...).
+  /// What a DDS referee measured beyond the record (scene key "timeline", schema in
+  /// README.md); null: none.
+  nlohmann::json timeline;
 };
 
 /// The scene JSON of @p input (schema "cograsp-replay/1", documented in
@@ -55,6 +59,12 @@ struct ReplayInput {
 /// @throws std::invalid_argument if the object is missing or a choice / GO index is
 /// out of range.
 nlohmann::json BuildReplayJson(const ReplayInput& input);
+
+/// Adds to every later agent of @p input the observation of each earlier agent's
+/// executed grasp (agents with a choice and hypotheses), redrawn with
+/// ObserveExecutedGrasp from @p spec's seed: the pose the agent received, since
+/// every (observed, recipient) pair has its own stream, in-process and over DDS.
+void AddRedrawnObservations(const TrialSpec& spec, const Object& object, ReplayInput* input);
 
 /// The adapter for a cograsp-plan trial after Run: agents, hands, hypotheses,
 /// choices, the observations each later agent received (redrawn from the trial's
