@@ -17,6 +17,12 @@ if(TARGET cograsp_viewer_modules AND TARGET cograsp-agent AND TARGET cograsp-ref
   set_tests_properties(replay_referee_dds PROPERTIES FIXTURES_SETUP replay_referee
     LABELS "dds" TIMEOUT 400
     ENVIRONMENT "COGRASP_RUN_TRIAL=${COGRASP_SOURCE_DIR}/launch_scripts/run_trial.sh;COGRASP_BUILD=${CMAKE_BINARY_DIR}")
+  # An aborted trial's page: the referee alone, discovery times out.
+  add_test(NAME replay_referee_aborted
+           COMMAND ${COGRASP_NODE_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/test_referee_replay.cjs --alone
+                   ${CMAKE_CURRENT_SOURCE_DIR}/abort-discovery.yaml ${referee_out}-aborted)
+  set_tests_properties(replay_referee_aborted PROPERTIES FIXTURES_SETUP replay_referee_aborted
+    LABELS "dds" TIMEOUT 120 ENVIRONMENT "COGRASP_REFEREE=$<TARGET_FILE:cograsp-referee>")
 endif()
 
 find_program(COGRASP_CHROMIUM NAMES chromium chromium-browser)
@@ -63,5 +69,11 @@ if(TEST replay_referee_dds)
            COMMAND ${COGRASP_NODE_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_page.cjs
                    ${referee_out}/box-NTS-DI)
   set_tests_properties(replay_browser_referee PROPERTIES FIXTURES_REQUIRED replay_referee
+                       LABELS "browser;dds" TIMEOUT 200 ENVIRONMENT "${browser_env}")
+  add_test(NAME replay_browser_referee_aborted
+           COMMAND ${COGRASP_NODE_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_page.cjs
+                   ${referee_out}-aborted/box-abort-discovery)
+  set_tests_properties(replay_browser_referee_aborted PROPERTIES
+                       FIXTURES_REQUIRED replay_referee_aborted
                        LABELS "browser;dds" TIMEOUT 200 ENVIRONMENT "${browser_env}")
 endif()
