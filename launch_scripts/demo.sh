@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: installs and builds (setup.sh), then runs the shipped default
 # trial — two Barrett hands on the box, task T3, method DE — as three DDS
-# processes (referee + two agents), and prints the result table.
+# processes (referee + two agents), and prints the result table and the path of
+# the trial's replay page (OUT/<trial>/replay.html, docs/replay.md).
 #   launch_scripts/demo.sh [TRIAL.yaml] [OUT]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

@@ -42,14 +42,15 @@ agent_bin="$build/agent/cograsp-agent"
 referee_bin="$build/observer/cograsp-referee"
 
 mkdir -p "$out/logs"
-# The replay pages of this run are those written after this stamp.
-stamp="$out/logs/.run_trial.stamp"
-: >"$stamp"
+# The replay pages of this run are those written after this stamp (one per run;
+# runs sharing OUT at the same time also list each other's pages).
+stamp=$(mktemp "$out/logs/.run_trial.XXXXXX")
 pids=()
 # SIGTERM to every child, then wait for them: a child still alive after 5 s gets
 # SIGKILL (from a timer, so that the wait ends as soon as the last child exits).
 cleanup() {
   trap - EXIT INT TERM
+  rm -f "$stamp"
   [ ${#pids[@]} -gt 0 ] || return 0
   for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null; done
   ( trap 'kill "$nap" 2>/dev/null; exit 0' TERM
