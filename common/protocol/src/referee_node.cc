@@ -482,6 +482,7 @@ int RefereeNode::Run(const std::vector<LoadedTrial>& trials) {
     if (WriteRefereeReplay(page, last_->Trace(), record, [this](const std::string& w) { Log(w); })) {
       Log("trial " + trial.spec.id + ": replay page " + page);
     }
+    last_.reset();
   }
   if (!result_writer_->WaitForAcknowledgments(kResultAckGrace)) {
     Log("the last result was not acknowledged by every agent within 0.3 s (the agents do not need it)");
