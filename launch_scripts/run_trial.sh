@@ -27,7 +27,7 @@ while [ $# -gt 0 ]; do
     --domain) domain="$2"; shift 2 ;;
     --lease) lease="$2"; shift 2 ;;
     --security) keystore="$2"; shift 2 ;;
-    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     -*) echo "run_trial.sh: unknown option $1" >&2; exit 2 ;;
     *) trials+=("$1"); shift ;;
   esac
