@@ -26,5 +26,9 @@ target_compile_definitions(bench_dds_latency PRIVATE DDS_TEST_PEER="$<TARGET_FIL
 add_dependencies(bench_dds_latency dds_test_peer)
 cograsp_warnings(bench_dds_latency)
 
+# Conversions between the planning types and the messages (no DDS participants).
+cograsp_gtest(test_protocol_convert SOURCES test_protocol_convert.cc
+              LIBS cograsp_protocol cograsp_test_support)
+
 cograsp_gtest(test_referee_resume SOURCES test_referee_resume.cc
               LIBS cograsp_protocol cograsp_test_support)

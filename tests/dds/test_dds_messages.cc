@@ -43,8 +43,9 @@ TEST(DdsMessages, TrialSpecRoundTrip) {
   spec.object_checksum("sha256:abc");
   spec.object_path("config/objects/box.obj");
   spec.pose_wo(MakePose(1.0));
-  spec.task("lift");
-  spec.metric("q_distance");
+  spec.metric("lift");
+  spec.tasks_path("config/tasks.yaml");
+  spec.tasks_checksum("0123456789abcdef");
   spec.method("DE");
   spec.p_success(0.35);
   msg::AgentSlot first;
@@ -58,22 +59,29 @@ TEST(DdsMessages, TrialSpecRoundTrip) {
   msg::ObservationModel model;
   model.kind("contacts");
   model.sigma_position_m(0.005);
-  model.sigma_rotation_rad(0.0349);
+  model.sigma_rotation_deg(2.0);
   model.sigma_contact_m(0.002);
   spec.observation(model);
   spec.seed(18446744073709551557ull);
   spec.num_hypotheses(250);
-  spec.preplanner("uniform_sphere");
-  spec.rollout_samples(64);
+  msg::PreplannerParams preplanner;
+  preplanner.kind("trajectory");
+  preplanner.rings(6);
+  preplanner.samples_per_ring(16);
+  preplanner.rolls(4);
+  spec.preplanner(preplanner);
+  spec.monte_carlo_samples(64);
+  spec.prune(false);
   msg::TrialTimeouts timeouts;
-  timeouts.ready_s(30);
+  timeouts.discovery_s(30);
+  timeouts.preplan_s(120);
   timeouts.turn_s(10.5);
-  timeouts.trial_s(120);
   spec.timeouts(timeouts);
-  spec.options_json(R"({"gravity":[0,-1,0]})");
   EXPECT_EQ(RoundTrip(spec), spec);
   EXPECT_EQ(RoundTrip(spec).agents().at(1).hand_id(), "parallel_jaw");
   EXPECT_EQ(RoundTrip(spec).seed(), 18446744073709551557ull);
+  EXPECT_EQ(RoundTrip(spec).preplanner().samples_per_ring(), 16u);
+  EXPECT_FALSE(RoundTrip(spec).prune());
 }
 
 TEST(DdsMessages, AgentStatusRoundTrip) {
@@ -84,9 +92,28 @@ TEST(DdsMessages, AgentStatusRoundTrip) {
   status.state(msg::AGENT_FAILED);
   status.trial_id("t1");
   status.attempt(1);
+  status.started_ms(1765872000123);
   status.message("hand file differs from the trial");
   EXPECT_EQ(RoundTrip(status), status);
   EXPECT_EQ(RoundTrip(status).state(), msg::AGENT_FAILED);
+  EXPECT_EQ(RoundTrip(status).started_ms(), 1765872000123);
+  msg::DecisionReport report;
+  report.choice(17);
+  report.score(0.125);
+  report.evaluations(123456789012);
+  report.exact(false);
+  report.monte_carlo_samples(64);
+  report.hypotheses(60);
+  report.candidates(240);
+  report.preplan_s(1.5);
+  report.decide_s(0.25);
+  report.has_observation_latency(true);
+  report.observation_latency_s(0.0004);
+  status.state(msg::AGENT_EXECUTED);
+  status.report(report);
+  status.message("");
+  EXPECT_EQ(RoundTrip(status), status);
+  EXPECT_EQ(RoundTrip(status).report().evaluations(), 123456789012);
 }
 
 TEST(DdsMessages, HypothesesRoundTrip) {
@@ -165,7 +192,6 @@ TEST(DdsMessages, TrialResultRoundTrip) {
   timing.postplan_s(0.2);
   timing.observation_latency_s(0.0007);
   result.timings({timing});
-  result.result_json(R"({"status":"aborted"})");
   EXPECT_EQ(RoundTrip(result), result);
 }
 

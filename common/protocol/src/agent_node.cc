@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <iostream>
 
-#include <nlohmann/json.hpp>
-
 #include "cograsp/planning/agent_planner.h"
 #include "node_timing.h"
 
@@ -87,7 +85,8 @@ void AgentNode::Log(const std::string& line) const {
 }
 
 void AgentNode::PublishStatus(msg::AgentState state, const std::string& trial_id,
-                              std::uint32_t attempt, const std::string& message) {
+                              std::uint32_t attempt, const std::string& message,
+                              const msg::DecisionReport& report) {
   msg::AgentStatus s;
   s.agent_id(options_.id);
   s.hand_id(hand_.name());
@@ -95,6 +94,8 @@ void AgentNode::PublishStatus(msg::AgentState state, const std::string& trial_id
   s.state(state);
   s.trial_id(trial_id);
   s.attempt(attempt);
+  s.started_ms(started_ms_);
+  s.report(report);
   s.message(message);
   if (!status_writer_->Write(s)) Log("warning: status not published");
 }
@@ -104,12 +105,10 @@ void AgentNode::Pump() {
     const msg::AgentStatus& s = sample.data;
     if (s.agent_id() == options_.id && sample.meta.writer != status_writer_->handle()) {
       // Another live process with this id: the one that started later leaves.
-      const nlohmann::json info = nlohmann::json::parse(s.message(), nullptr, false);
-      if (info.is_object() && info.contains("started_ms")) {
-        const long other = info["started_ms"].get<long>();
-        if (other < started_ms_ || (other == started_ms_ && sample.meta.writer < status_writer_->handle())) {
-          duplicate_ = true;
-        }
+      const std::int64_t other = s.started_ms();
+      if (other < started_ms_ ||
+          (other == started_ms_ && sample.meta.writer < status_writer_->handle())) {
+        duplicate_ = true;
       }
       continue;
     }
@@ -119,10 +118,6 @@ void AgentNode::Pump() {
     finished_[sample.data.trial_id()] = sample.data.attempt();
   }
   for (auto& sample : spec_reader_->TakeAll()) pending_spec_ = sample.data;
-}
-
-std::string AgentNode::StartInfo() const {
-  return nlohmann::json{{"started_ms", started_ms_}}.dump();
 }
 
 bool AgentNode::Stopping() const { return participant_->interrupted() || shutdown_->requested(); }
@@ -228,7 +223,7 @@ void AgentNode::Serve(const msg::TrialSpec& message) {
   t.start = Clock::now();
   const std::string& trial_id = message.trial_id();
   try {
-    t.spec = FromTrialSpecMessage(message);
+    t.spec = FromTrialSpecMessage(message, {{options_.id, options_.hand_path}});
   } catch (const std::exception& e) {
     Log(std::string("cannot serve trial: ") + e.what());
     if (AwaitDuplicateWindow()) PublishStatus(msg::AGENT_FAILED, trial_id, t.attempt, e.what());
@@ -296,21 +291,10 @@ void AgentNode::Serve(const msg::TrialSpec& message) {
       Log("warning: observation not published");
     }
   }
-  std::vector<double> lat = t.latencies;
-  std::sort(lat.begin(), lat.end());
-  const nlohmann::json report = {
-      {"choice", d.index},
-      {"score", d.score},
-      {"evaluations", d.evaluations},
-      {"exact", d.exact},
-      {"monte_carlo_samples", d.samples},
-      {"hypotheses", t.planner->hypotheses().items.size()},
-      {"candidates", t.planner->hypotheses().candidates},
-      {"preplan_seconds", preplan_s},
-      {"decide_seconds", decide_s},
-      {"observation_latency_s", lat.empty() ? nlohmann::json(nullptr)
-                                            : nlohmann::json(lat[lat.size() / 2])}};
-  PublishStatus(msg::AGENT_EXECUTED, trial_id, t.attempt, report.dump());
+  const HypothesisSet& set = t.planner->hypotheses();
+  PublishStatus(msg::AGENT_EXECUTED, trial_id, t.attempt, "",
+                ToDecisionReport(d, static_cast<int>(set.items.size()), set.candidates, preplan_s,
+                                 decide_s, t.latencies));
   ++trials_served_;
   Log("trial " + trial_id + ": executed hypothesis " + std::to_string(d.index) + " (" +
       ToString(t.spec.method) + ", score " + std::to_string(d.score) + ")");
@@ -324,7 +308,7 @@ int AgentNode::Run() {
     return kAgentBadInput;
   };
   // STARTING opens the duplicate-id window (it tells the referee the agent is here).
-  PublishStatus(msg::AGENT_STARTING, "", 0, StartInfo());
+  PublishStatus(msg::AGENT_STARTING, "", 0);
   window_end_ = Clock::now() + kDuplicateWindow;
   Clock::time_point idle_since = Clock::now();
   int code = kAgentOk;
@@ -335,7 +319,7 @@ int AgentNode::Run() {
     if (duplicate_) return refuse();
     if (window_open_ && Clock::now() >= window_end_) {
       CloseDuplicateWindow();
-      PublishStatus(msg::AGENT_IDLE, "", 0, StartInfo());
+      PublishStatus(msg::AGENT_IDLE, "", 0);
     }
     if (pending_spec_) {
       const msg::TrialSpec spec = *pending_spec_;
@@ -347,7 +331,7 @@ int AgentNode::Run() {
       if (!served_before) {
         Serve(spec);
         if (duplicate_) return refuse();
-        if (!pending_spec_ && !window_open_) PublishStatus(msg::AGENT_IDLE, "", 0, StartInfo());
+        if (!pending_spec_ && !window_open_) PublishStatus(msg::AGENT_IDLE, "", 0);
       }
       idle_since = Clock::now();
       continue;

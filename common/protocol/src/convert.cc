@@ -1,11 +1,16 @@
 #include "cograsp/protocol/convert.h"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <limits>
+#include <set>
 #include <stdexcept>
 
-#include <nlohmann/json.hpp>
-
+#include "cograsp/config/config_path.h"
+#include "cograsp/config/safe_id.h"
 #include "cograsp/dds/pose.h"
+#include "cograsp/planning/trial_cache.h"
 
 namespace cograsp {
 namespace {
@@ -42,9 +47,8 @@ int AgentIndex(const TrialSpec& spec, const std::string& agent_id) {
   return -1;
 }
 
-msg::TrialSpec ToTrialSpecMessage(const TrialSpec& spec, const std::string& yaml_text,
-                                  std::uint32_t attempt, const Object& object,
-                                  const std::vector<Hand>& hands) {
+msg::TrialSpec ToTrialSpecMessage(const TrialSpec& spec, std::uint32_t attempt,
+                                  const Object& object, const std::vector<Hand>& hands) {
   msg::TrialSpec m;
   m.trial_id(spec.id);
   m.attempt(attempt);
@@ -52,8 +56,16 @@ msg::TrialSpec ToTrialSpecMessage(const TrialSpec& spec, const std::string& yaml
   m.object_checksum(object.checksum());
   m.object_path(spec.object_path);
   m.pose_wo(dds::ToMsg(Eigen::Isometry3d::Identity()));
-  m.task(spec.metric_is_epsilon() ? "" : spec.metric);
-  m.metric(spec.metric_is_epsilon() ? "epsilon" : "q_distance");
+  m.metric(spec.metric);
+  m.tasks_path(spec.tasks_path);
+  // An epsilon trial needs no task library: without one its checksum is "".
+  std::string tasks_checksum;
+  try {
+    tasks_checksum = FileChecksum(spec.tasks_path);
+  } catch (const std::exception&) {
+    if (!spec.metric_is_epsilon()) throw;
+  }
+  m.tasks_checksum(tasks_checksum);
   m.method(ToString(spec.method));
   m.p_success(spec.ps);
   for (std::size_t k = 0; k < spec.agents.size(); ++k) {
@@ -66,35 +78,162 @@ msg::TrialSpec ToTrialSpecMessage(const TrialSpec& spec, const std::string& yaml
   msg::ObservationModel o;
   o.kind(ToString(spec.observation.model));
   o.sigma_position_m(spec.observation.sigma_position);
-  o.sigma_rotation_rad(spec.observation.sigma_rotation_deg * M_PI / 180.0);
+  o.sigma_rotation_deg(spec.observation.sigma_rotation_deg);
   o.sigma_contact_m(spec.observation.sigma_contact);
   m.observation(o);
   m.seed(spec.seed);
   m.num_hypotheses(static_cast<std::uint32_t>(spec.hypotheses));
-  m.preplanner(spec.preplanner.kind);
-  m.rollout_samples(static_cast<std::uint32_t>(spec.monte_carlo_samples));
+  msg::PreplannerParams p;
+  p.kind(spec.preplanner.kind);
+  p.rings(static_cast<std::uint32_t>(spec.preplanner.rings));
+  p.samples_per_ring(static_cast<std::uint32_t>(spec.preplanner.samples_per_ring));
+  p.rolls(static_cast<std::uint32_t>(spec.preplanner.rolls));
+  m.preplanner(p);
+  m.monte_carlo_samples(static_cast<std::uint32_t>(spec.monte_carlo_samples));
+  m.prune(spec.prune);
   msg::TrialTimeouts t;
-  t.ready_s(spec.timeouts.discovery + spec.timeouts.preplan);
+  t.discovery_s(spec.timeouts.discovery);
+  t.preplan_s(spec.timeouts.preplan);
   t.turn_s(spec.timeouts.turn);
-  t.trial_s(spec.timeouts.discovery + spec.timeouts.preplan +
-            spec.timeouts.turn * static_cast<double>(spec.agents.size()));
   m.timeouts(t);
-  m.options_json(nlohmann::json{{"trial_yaml", yaml_text}, {"trial_source", spec.source}}.dump());
   return m;
 }
 
-TrialSpec FromTrialSpecMessage(const msg::TrialSpec& message) {
-  nlohmann::json options;
+std::string LocalConfigPath(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec)) return path;
+  const std::size_t at = path.rfind("config/");
+  if (at != std::string::npos && (at == 0 || path[at - 1] == '/')) {
+    const std::string found = FindConfigFile(path.substr(at));
+    if (!found.empty()) return found;
+  }
+  return path;
+}
+
+namespace {
+
+// @p spec with the message's time-outs. @throws TrialError on a bad one.
+TrialSpec WithTimeouts(const msg::TrialSpec& message, TrialSpec spec) {
+  const auto positive = [&](double v, const std::string& field) {
+    if (!std::isfinite(v) || v <= 0.0) {
+      throw TrialError(spec.source + ": timeouts." + field + ": expected a finite number above 0");
+    }
+    return v;
+  };
+  spec.timeouts.discovery = positive(message.timeouts().discovery_s(), "discovery_s");
+  spec.timeouts.preplan = positive(message.timeouts().preplan_s(), "preplan_s");
+  spec.timeouts.turn = positive(message.timeouts().turn_s(), "turn_s");
+  return spec;
+}
+
+}  // namespace
+
+TrialSpec FromTrialSpecMessage(const msg::TrialSpec& message,
+                               const std::map<std::string, std::string>& hand_paths) {
+  const std::string where = "trial spec '" + message.trial_id() + "'";
+  const auto fail = [&](const std::string& field, const std::string& problem) {
+    throw TrialError(where + ": " + field + ": " + problem);
+  };
+  const auto non_negative = [&](double v, const std::string& field) {
+    if (!std::isfinite(v) || v < 0.0) fail(field, "expected a finite number of at least 0");
+  };
+  const auto count = [&](std::uint32_t v, const std::string& field) {
+    if (v < 1 || v > static_cast<std::uint32_t>(std::numeric_limits<int>::max())) {
+      fail(field, "expected an integer of at least 1");
+    }
+    return static_cast<int>(v);
+  };
+  TrialSpec t;
+  t.source = where;
+  if (!IsValidId(message.trial_id())) fail("trial_id", IdProblem(message.trial_id()));
+  t.id = message.trial_id();
+  t.object_path = LocalConfigPath(message.object_path());
+  t.metric = message.metric();
+  if (t.metric.empty()) fail("metric", "empty (a task name or NTS)");
+  if (message.method() == "DI") {
+    t.method = Method::kDI;
+  } else if (message.method() == "DA") {
+    t.method = Method::kDA;
+  } else if (message.method() == "DE") {
+    t.method = Method::kDE;
+  } else {
+    fail("method", "unknown method '" + message.method() + "' (DI, DA or DE)");
+  }
+  t.ps = message.p_success();
+  if (!std::isfinite(t.ps) || t.ps <= 0.0 || t.ps > 1.0) fail("p_success", "expected (0, 1]");
+  t.seed = message.seed();
+  t.hypotheses = count(message.num_hypotheses(), "num_hypotheses");
+  const msg::PreplannerParams& p = message.preplanner();
+  if (p.kind() != "primitive" && p.kind() != "trajectory") {
+    fail("preplanner.kind", "unknown pre-planner '" + p.kind() + "' (primitive or trajectory)");
+  }
+  t.preplanner.kind = p.kind();
+  t.preplanner.rings = count(p.rings(), "preplanner.rings");
+  t.preplanner.samples_per_ring = count(p.samples_per_ring(), "preplanner.samples_per_ring");
+  t.preplanner.rolls = count(p.rolls(), "preplanner.rolls");
+  const msg::ObservationModel& o = message.observation();
+  if (o.kind() == "pose") {
+    t.observation.model = ObservationModel::kPose;
+  } else if (o.kind() == "contacts") {
+    t.observation.model = ObservationModel::kContacts;
+  } else {
+    fail("observation.kind", "unknown model '" + o.kind() + "' (pose or contacts)");
+  }
+  non_negative(o.sigma_position_m(), "observation.sigma_position_m");
+  non_negative(o.sigma_rotation_deg(), "observation.sigma_rotation_deg");
+  non_negative(o.sigma_contact_m(), "observation.sigma_contact_m");
+  t.observation.sigma_position = o.sigma_position_m();
+  t.observation.sigma_rotation_deg = o.sigma_rotation_deg();
+  t.observation.sigma_contact = o.sigma_contact_m();
+  std::set<std::string> ids;
+  for (std::size_t k = 0; k < message.agents().size(); ++k) {
+    const std::string& id = message.agents()[k].agent_id();
+    const std::string field = "agents[" + std::to_string(k) + "].agent_id";
+    if (!IsValidId(id)) fail(field, IdProblem(id));
+    if (!ids.insert(id).second) fail(field, "duplicate agent id '" + id + "'");
+    AgentSpec a;
+    a.id = id;
+    const auto local = hand_paths.find(id);
+    if (local != hand_paths.end()) a.hand_path = local->second;
+    t.agents.push_back(a);
+  }
+  if (t.agents.size() < 2) fail("agents", "at least two agents are needed");
+  t.monte_carlo_samples = count(message.monte_carlo_samples(), "monte_carlo_samples");
+  t.prune = message.prune();
+  t.tasks_path = LocalConfigPath(message.tasks_path());
+  if (t.metric_is_epsilon() && message.tasks_checksum().empty()) return WithTimeouts(message, t);
+  std::string checksum;
   try {
-    options = nlohmann::json::parse(message.options_json());
+    checksum = FileChecksum(t.tasks_path);
   } catch (const std::exception& e) {
-    throw TrialError("trial spec '" + message.trial_id() + "': options_json: " + e.what());
+    fail("tasks_path", e.what());
   }
-  if (!options.contains("trial_yaml") || !options["trial_yaml"].is_string()) {
-    throw TrialError("trial spec '" + message.trial_id() + "': options_json.trial_yaml: missing");
+  if (checksum != message.tasks_checksum()) {
+    fail("tasks_checksum", t.tasks_path + " has checksum " + checksum + ", the trial's is " +
+                               message.tasks_checksum());
   }
-  const std::string source = options.value("trial_source", message.trial_id() + ".yaml");
-  return ParseTrial(options["trial_yaml"].get<std::string>(), source);
+  return WithTimeouts(message, t);
+}
+
+msg::DecisionReport ToDecisionReport(const PostPlanningDecision& decision, int hypotheses,
+                                     int candidates, double preplan_seconds,
+                                     double decide_seconds,
+                                     const std::vector<double>& observation_latencies) {
+  msg::DecisionReport r;
+  r.choice(decision.index);
+  r.score(decision.score);
+  r.evaluations(decision.evaluations);
+  r.exact(decision.exact);
+  r.monte_carlo_samples(static_cast<std::uint32_t>(std::max(0, decision.samples)));
+  r.hypotheses(static_cast<std::uint32_t>(std::max(0, hypotheses)));
+  r.candidates(static_cast<std::uint32_t>(std::max(0, candidates)));
+  r.preplan_s(preplan_seconds);
+  r.decide_s(decide_seconds);
+  std::vector<double> lat = observation_latencies;
+  std::sort(lat.begin(), lat.end());
+  r.has_observation_latency(!lat.empty());
+  r.observation_latency_s(lat.empty() ? 0.0 : lat[lat.size() / 2]);
+  return r;
 }
 
 msg::Hypotheses ToHypothesesMessage(const std::string& trial_id, std::uint32_t attempt,
@@ -221,7 +360,7 @@ ObservedGrasp FromObservationMessage(const msg::Observation& message, const Tria
 }
 
 msg::TrialResult ToTrialResultMessage(const TrialRecord& record, std::uint32_t attempt,
-                                      const nlohmann::json& record_json) {
+                                      const std::map<std::string, double>& observation_latencies) {
   msg::TrialResult m;
   m.trial_id(record.trial);
   m.attempt(attempt);
@@ -234,6 +373,8 @@ msg::TrialResult ToTrialResultMessage(const TrialRecord& record, std::uint32_t a
     t.agent_id(a.id);
     t.preplan_s(a.preplan_seconds);
     t.postplan_s(a.decide_seconds);
+    const auto latency = observation_latencies.find(a.id);
+    t.observation_latency_s(latency == observation_latencies.end() ? 0.0 : latency->second);
     m.timings().push_back(t);
   }
   if (record.status == "ok") {
@@ -244,9 +385,9 @@ msg::TrialResult ToTrialResultMessage(const TrialRecord& record, std::uint32_t a
     m.go_quality_nts(record.verdict.go_epsilon);
     m.percent_from_go(record.verdict.percent_from_go);
   }
+  // GO is ArgMaxTuple's exact optimum (pruning only skips tuples that cannot win).
   m.go_is_bound(false);
   m.wall_time_s(record.seconds);
-  m.result_json(record_json.dump());
   return m;
 }
 

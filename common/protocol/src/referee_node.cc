@@ -85,7 +85,7 @@ struct RefereeNode::Live {
   std::map<std::string, HypothesisSet> sets;              // rebuilt with the true hands.
   std::map<std::string, msg::ExecutedGrasp> executed;
   std::map<std::string, double> executed_latency;
-  std::map<std::string, nlohmann::json> reports;           // EXECUTED status payloads.
+  std::map<std::string, msg::DecisionReport> reports;      // of the EXECUTED statuses.
   std::string abort_reason;
 
   bool InTrial(const std::string& id) const { return AgentIndex(trial->spec, id) >= 0; }
@@ -98,8 +98,7 @@ std::vector<LoadedTrial> LoadTrials(const std::vector<std::string>& paths) {
   std::map<std::string, Hand> hands;                              // by path
   for (const std::string& path : paths) {
     LoadedTrial t;
-    t.text = ReadTrialText(path);
-    t.spec = ParseTrial(t.text, path);
+    t.spec = LoadTrial(path);
     if (!ids.insert(t.spec.id).second) {
       throw TrialError(path + ": trial.id: '" + t.spec.id + "' is used by an earlier trial file");
     }
@@ -190,11 +189,7 @@ void RefereeNode::NoteStatus(Live* live, const dds::WriterHandle& writer,
     if (s.state() == msg::AGENT_FAILED) {
       live->abort_reason = "agent " + s.agent_id() + " failed: " + s.message();
     } else if (s.state() == msg::AGENT_EXECUTED) {
-      try {
-        live->reports[s.agent_id()] = nlohmann::json::parse(s.message());
-      } catch (const std::exception&) {
-        live->reports[s.agent_id()] = nlohmann::json::object();
-      }
+      live->reports[s.agent_id()] = s.report();
     }
   }
 }
@@ -314,8 +309,8 @@ bool RefereeNode::Announce(Live* live, TrialRecord* record) {
              })) {
     return false;
   }
-  if (!spec_writer_->Write(ToTrialSpecMessage(spec, live->trial->text, live->attempt,
-                                              *live->object, *live->hands))) {
+  if (!spec_writer_->Write(
+          ToTrialSpecMessage(spec, live->attempt, *live->object, *live->hands))) {
     Log("warning: trial spec not published");
   }
   record->extra["discovery_seconds"] = Seconds(Clock::now() - live->start);
@@ -400,17 +395,20 @@ TrialRecord RefereeNode::RunTrial(const LoadedTrial& trial) {
     a.hypotheses = static_cast<int>(sets[k].items.size());
     a.preplan_seconds = live.hypotheses[id].preplan_s();
     a.decide_seconds = live.executed[id].postplan_s();
-    const nlohmann::json& r = live.reports.count(id) ? live.reports[id] : nlohmann::json::object();
+    // An agent whose EXECUTED status did not arrive in time reports nothing.
+    const auto report = live.reports.find(id);
+    const bool reported = report != live.reports.end();
     a.decision.index = a.choice;
-    a.decision.score = r.value("score", 0.0);
-    a.decision.evaluations = r.value("evaluations", 0L);
-    a.decision.exact = r.value("exact", true);
-    a.decision.samples = r.value("monte_carlo_samples", 0);
-    a.candidates = r.value("candidates", 0);
+    a.decision.score = reported ? report->second.score() : 0.0;
+    a.decision.evaluations = reported ? static_cast<long>(report->second.evaluations()) : 0L;
+    a.decision.exact = reported ? report->second.exact() : true;
+    a.decision.samples = reported ? static_cast<int>(report->second.monte_carlo_samples()) : 0;
+    a.candidates = reported ? static_cast<int>(report->second.candidates()) : 0;
+    const bool observed = reported && report->second.has_observation_latency();
     latencies[id] = {{"hypotheses_s", live.hypotheses_latency[id]},
                      {"executed_s", live.executed_latency[id]},
-                     {"observation_s", r.contains("observation_latency_s")
-                                           ? r["observation_latency_s"]
+                     {"observation_s", observed
+                                           ? nlohmann::json(report->second.observation_latency_s())
                                            : nlohmann::json(nullptr)}};
   }
   record.extra["latencies"] = latencies;
@@ -426,8 +424,15 @@ void RefereeNode::Record(TrialRecord* record, ResultsJournal* journal, std::uint
   r.attempt = journal->NextAttempt(r.trial);
   WriteJsonFile(options_.results_dir + "/" + r.trial + "/result.json", ToJson(r));
   journal->Append(&r);
-  const nlohmann::json json = ToJson(r);
-  if (!result_writer_->Write(ToTrialResultMessage(r, attempt, json))) {
+  std::map<std::string, double> observation_latencies;
+  if (r.extra.contains("latencies") && r.extra["latencies"].is_object()) {
+    for (const auto& [id, l] : r.extra["latencies"].items()) {
+      if (l.contains("observation_s") && l["observation_s"].is_number()) {
+        observation_latencies[id] = l["observation_s"].get<double>();
+      }
+    }
+  }
+  if (!result_writer_->Write(ToTrialResultMessage(r, attempt, observation_latencies))) {
     Log("warning: trial result not published");
   }
 }

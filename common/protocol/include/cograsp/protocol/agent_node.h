@@ -4,6 +4,7 @@
 /// directly through observations.
 
 #include <chrono>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
@@ -56,14 +57,14 @@ class AgentNode {
 
   void Log(const std::string& line) const;
   void PublishStatus(msg::AgentState state, const std::string& trial_id, std::uint32_t attempt,
-                     const std::string& message = "");
+                     const std::string& message = "",
+                     const msg::DecisionReport& report = msg::DecisionReport());
   void PublishFailure(const std::string& trial_id, std::uint32_t attempt, const std::string& why);
   bool Stopping() const;
   void CloseDuplicateWindow();
   bool AwaitDuplicateWindow();
   std::chrono::steady_clock::time_point IdleWakeUp(
       std::chrono::steady_clock::time_point idle_since) const;
-  std::string StartInfo() const;
   void Pump();
   bool Abandoned(const Trial& trial) const;
   void Serve(const msg::TrialSpec& message);
@@ -74,7 +75,7 @@ class AgentNode {
   AgentOptions options_;
   dds::ShutdownSignal* shutdown_;
   Hand hand_;
-  long started_ms_;        // wall-clock start, to decide which of two same-id agents stays.
+  std::int64_t started_ms_;  // wall-clock start, to decide which of two same-id agents stays.
   bool duplicate_ = false; // an earlier-started process has this agent's id.
   // The duplicate-id window: until it closes the agent publishes nothing but
   // STARTING (it may already pre-plan a trial announced meanwhile).

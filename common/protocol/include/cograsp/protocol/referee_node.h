@@ -45,11 +45,10 @@ enum RefereeExit : int {
   kRefereeSignal = 130,  ///< stopped by SIGINT/SIGTERM (results so far are written).
 };
 
-/// A trial file as the referee holds it: its spec, the text it came from, and
-/// its object and hands, loaded once.
+/// A trial file as the referee holds it: its spec, and its object and hands,
+/// loaded once.
 struct LoadedTrial {
   TrialSpec spec;                        ///< parsed and validated.
-  std::string text;                      ///< the file's text, sent to the agents.
   std::shared_ptr<const Object> object;  ///< the trial's object (shared by trials naming it).
   std::vector<Hand> hands;               ///< every agent's true hand, in turn order.
 };
