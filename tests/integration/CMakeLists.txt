@@ -8,3 +8,42 @@ if(COGRASP_BUILD_DDS)
     COGRASP_PLAN="$<TARGET_FILE:cograsp-plan>")
   add_dependencies(test_dds_trials cograsp-agent cograsp-referee cograsp-plan)
 endif()
+
+# Interop with another vendor: a Cyclone DDS reader, compiled by Cyclone's idlc
+# from idl/TrialResult.idl and idl/Common.idl and linked only to libddsc, reads
+# the referee's TrialResult of a run_trial.sh trial. Skipped (not built) when
+# Cyclone DDS (Debian cyclonedds-dev) is not installed.
+find_program(CYCLONE_IDLC idlc)
+find_library(CYCLONE_DDSC ddsc)
+find_path(CYCLONE_INCLUDE_DIR dds/dds.h)
+if(COGRASP_BUILD_DDS AND CYCLONE_IDLC AND CYCLONE_DDSC AND CYCLONE_INCLUDE_DIR)
+  set(cyclone_gen ${CMAKE_CURRENT_BINARY_DIR}/cyclone)
+  set(idl_dir ${PROJECT_SOURCE_DIR}/idl)
+  file(MAKE_DIRECTORY ${cyclone_gen})
+  set(cyclone_sources ${cyclone_gen}/Common.c ${cyclone_gen}/TrialResult.c)
+  add_custom_command(
+    OUTPUT ${cyclone_sources} ${cyclone_gen}/Common.h ${cyclone_gen}/TrialResult.h
+    COMMAND ${CYCLONE_IDLC} -I ${idl_dir} ${idl_dir}/Common.idl
+    COMMAND ${CYCLONE_IDLC} -I ${idl_dir} ${idl_dir}/TrialResult.idl
+    DEPENDS ${idl_dir}/Common.idl ${idl_dir}/TrialResult.idl
+    WORKING_DIRECTORY ${cyclone_gen}
+    COMMENT "Cyclone idlc: Common.idl TrialResult.idl"
+    VERBATIM)
+  # Generated code: built without warnings as errors (not ours to fix).
+  set_source_files_properties(${cyclone_sources} PROPERTIES COMPILE_OPTIONS "-w")
+  add_executable(cyclone_read_trial_result cyclone/read_trial_result.c ${cyclone_sources})
+  set_target_properties(cyclone_read_trial_result PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON)
+  target_include_directories(cyclone_read_trial_result PRIVATE ${cyclone_gen} ${CYCLONE_INCLUDE_DIR})
+  target_link_libraries(cyclone_read_trial_result PRIVATE ${CYCLONE_DDSC})
+  target_compile_options(cyclone_read_trial_result PRIVATE
+    $<$<COMPILE_LANGUAGE:C>:-Wall -Wextra -Werror>)
+
+  cograsp_gtest(test_cyclone_interop SOURCES test_cyclone_interop.cc process.cc
+                LIBS cograsp_test_support nlohmann_json::nlohmann_json LABELS integration)
+  target_compile_definitions(test_cyclone_interop PRIVATE
+    CYCLONE_READER="$<TARGET_FILE:cyclone_read_trial_result>"
+    COGRASP_BUILD_DIR="${PROJECT_BINARY_DIR}"
+    COGRASP_PLAN="$<TARGET_FILE:cograsp-plan>")
+  add_dependencies(test_cyclone_interop cyclone_read_trial_result cograsp-agent cograsp-referee
+                   cograsp-plan)
+endif()
