@@ -222,6 +222,12 @@ void AgentNode::Serve(const msg::TrialSpec& message) {
   t.attempt = message.attempt();
   t.start = Clock::now();
   const std::string& trial_id = message.trial_id();
+  // A trial of other agents is none of this agent's business, valid or not.
+  const auto& slots = message.agents();
+  if (std::none_of(slots.begin(), slots.end(),
+                   [&](const msg::AgentSlot& s) { return s.agent_id() == options_.id; })) {
+    return;
+  }
   try {
     t.spec = FromTrialSpecMessage(message, {{options_.id, options_.hand_path}});
   } catch (const std::exception& e) {
@@ -230,7 +236,6 @@ void AgentNode::Serve(const msg::TrialSpec& message) {
     return;
   }
   t.index = AgentIndex(t.spec, options_.id);
-  if (t.index < 0) return;  // a trial of other agents.
   served_[trial_id] = t.attempt;
   const msg::AgentSlot& slot = message.agents().at(static_cast<std::size_t>(t.index));
   if (slot.hand_checksum() != hand_.checksum()) {
