@@ -11,7 +11,8 @@
 #   KEYSTORE/enclaves/NAME/{identity_ca,permissions_ca}.cert.pem, governance.p7s
 #   KEYSTORE/enclaves/NAME/permissions.{xml,p7s}            what NAME may publish/read
 #
-# NAME "referee" gets the referee's permissions; any other NAME is an agent id
+# NAME "referee" gets the referee's permissions, NAME "watch" the live view's (read-only,
+# no executed grasps); any other NAME is an agent id
 # and gets an agent's permissions, publishing in partition NAME only. Existing
 # CAs and enclaves are kept (idempotent); missing ones are added.
 # Environment: COGRASP_KEYSTORE_DAYS (validity of new certificates, default 3650).
@@ -118,7 +119,16 @@ permissions_xml() {
       <allow_rule>
         <domains><id_range><min>0</min><max>232</max></id_range></domains>
 EOF
-  if [ "$name" = referee ]; then
+  if [ "$name" = watch ]; then
+    # The live view (cograsp-watch): reads, never publishes; the executed grasps
+    # (ground truth) stay the referee's alone.
+    cat <<EOF
+        <subscribe>
+$(topics trial_spec trial_result agent_status hypotheses observation)
+          <partitions><partition>*</partition></partitions>
+        </subscribe>
+EOF
+  elif [ "$name" = referee ]; then
     cat <<EOF
         <publish>
 $(topics trial_spec trial_result)

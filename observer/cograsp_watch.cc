@@ -18,6 +18,7 @@
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include "cograsp/dds/security.h"
 #include "cograsp/dds/participant.h"
 #include "cograsp/dds/qos.h"
 #include "cograsp/dds/reader.h"
@@ -178,11 +179,19 @@ int main(int argc, char** argv) {
   app.add_option("--transport", transport, "default | udp (no shared memory)");
   app.add_option("--lease", lease_s, "agents' liveliness lease in seconds")
       ->check(CLI::PositiveNumber);
+  std::string keystore;
+  app.add_option("--security", keystore,
+                 "DDS Security keystore (enclave \"watch\", read-only; default: "
+                 "$COGRASP_SECURITY_KEYSTORE)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
     std::cerr << "cograsp-watch: " << e.what() << std::endl;
+    return 2;
+  }
+  if (auto problem = cograsp::dds::EnableSecurity(keystore, "watch")) {
+    std::cerr << "cograsp-watch: " << *problem << std::endl;
     return 2;
   }
   try {
