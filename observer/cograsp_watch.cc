@@ -9,6 +9,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -97,7 +98,10 @@ class Watcher {
         status_(participant_, dds::StatusQos(lease)),
         spec_(participant_, dds::TrialSpecQos()),
         hypotheses_(participant_, dds::ReliableQos()),
-        executed_(participant_, dds::ReliableQos()),
+        // Under DDS Security only the referee may read the executed grasps.
+        executed_(participant_.secure() ? nullptr
+                                        : std::make_unique<dds::Reader<msg::ExecutedGrasp>>(
+                                              participant_, dds::ReliableQos())),
         observations_(participant_, dds::ReliableQos()),
         results_(participant_, dds::ResultQos()),
         log_(log) {}
@@ -136,7 +140,7 @@ class Watcher {
       log_->Add({{"type", "hypotheses"}, {"agent_id", m.agent_id()}, {"trial_id", m.trial_id()},
                  {"count", m.hypotheses().size()}, {"poses", poses}});
     }
-    for (auto& s : executed_.TakeAll()) {
+    for (auto& s : executed_ ? executed_->TakeAll() : decltype(executed_->TakeAll()){}) {
       const msg::ExecutedGrasp& m = s.data;
       log_->Add({{"type", "executed"}, {"agent_id", m.agent_id()}, {"trial_id", m.trial_id()},
                  {"index", m.hypothesis_index()}, {"pose", Pose(m.pose_op())}});
@@ -159,7 +163,7 @@ class Watcher {
   dds::Reader<msg::AgentStatus> status_;
   dds::Reader<msg::TrialSpec> spec_;
   dds::Reader<msg::Hypotheses> hypotheses_;
-  dds::Reader<msg::ExecutedGrasp> executed_;
+  std::unique_ptr<dds::Reader<msg::ExecutedGrasp>> executed_;  // null under security
   dds::Reader<msg::Observation> observations_;
   dds::Reader<msg::TrialResult> results_;
   EventLog* log_;

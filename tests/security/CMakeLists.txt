@@ -12,5 +12,6 @@ target_compile_definitions(test_security PRIVATE
   COGRASP_AGENT="$<TARGET_FILE:cograsp-agent>"
   COGRASP_REFEREE="$<TARGET_FILE:cograsp-referee>"
   COGRASP_PLAN="$<TARGET_FILE:cograsp-plan>"
+  COGRASP_WATCH="$<TARGET_FILE:cograsp-watch>"
   COGRASP_BUILD_DIR="${CMAKE_BINARY_DIR}")
-add_dependencies(test_security security_peer cograsp-agent cograsp-referee cograsp-plan)
+add_dependencies(test_security security_peer cograsp-agent cograsp-referee cograsp-plan cograsp-watch)

@@ -11,6 +11,8 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <set>
+#include <thread>
 #include <string>
 #include <vector>
 
@@ -413,6 +415,58 @@ TEST(Security, MakeKeystoreIsIdempotentAndExtends) {
   EXPECT_FALSE(Contains(referee.substr(referee.find("<subscribe>")), "observation"));
   // A bad name is refused.
   EXPECT_EQ(RunLogged({"bash", kMakeKeystore, ks, "../escape"}, scratch.path() + "/3.log"), 2);
+}
+
+
+// The live view under DDS Security: its own read-only enclave "watch" sees the
+// agents, their hypotheses and the result of a secure trial, and publishes nothing.
+TEST(Security, TheWatchSeesASecureTrialWithItsReadOnlyEnclave) {
+  const test::ScratchDir scratch("cograsp_security_watch");
+  const std::string dir = scratch.path();
+  const std::string keystore = dir + "/keystore";
+  MakeKeystore(keystore, {"referee", "a1", "a2", "watch"}, dir + "/keystore.log");
+  const std::string permissions = ReadFile(keystore + "/enclaves/watch/permissions.xml");
+  EXPECT_FALSE(Contains(permissions, "<publish>"));
+  EXPECT_FALSE(Contains(permissions, "executed_grasp"));
+  const std::string trial = scratch.Write("trial.yaml", TrialText("watched-trial"));
+  const int domain = 213;
+  ChildOptions watch_options;
+  watch_options.log_path = dir + "/watch.log";
+  ChildProcess watch({COGRASP_WATCH, "--security", keystore, "--domain", std::to_string(domain),
+                      "--port", "0"},
+                     watch_options);
+  ASSERT_TRUE(watch.WaitForLog("http://127.0.0.1:", seconds(30))) << watch.Log();
+  const std::string log = watch.Log();
+  const std::size_t at = log.find("http://127.0.0.1:");
+  const std::string url = log.substr(at, log.find('\n', at) - at);
+  ASSERT_EQ(RunLogged({"bash", kRunTrial, "--out", dir + "/out", "--domain", std::to_string(domain),
+                       "--security", keystore, trial},
+                      dir + "/run_trial.log", seconds(240)),
+            0)
+      << ReadFile(dir + "/run_trial.log");
+  // The result is published last; give the watch's reader a moment to take it.
+  std::string state;
+  for (int attempt = 0; attempt < 50 && !Contains(state, "\"result\""); ++attempt) {
+    ASSERT_EQ(RunLogged({"curl", "-s", "-o", dir + "/state.json", url + "state"},
+                        dir + "/curl.log", seconds(10)),
+              0);
+    state = ReadFile(dir + "/state.json");
+    if (!Contains(state, "\"result\"")) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  watch.Signal(SIGTERM);
+  EXPECT_TRUE(watch.Wait(seconds(30)).has_value());
+  const nlohmann::json events = nlohmann::json::parse(state);
+  std::set<std::string> agents, hypotheses;
+  int results = 0;
+  for (const auto& e : events) {
+    if (e["type"] == "status") agents.insert(e["agent_id"].get<std::string>());
+    if (e["type"] == "hypotheses") hypotheses.insert(e["agent_id"].get<std::string>());
+    if (e["type"] == "result" && e["trial_id"] == "watched-trial") ++results;
+    EXPECT_NE(e["type"], "executed");  // not readable with the watch's permissions
+  }
+  EXPECT_EQ(agents, (std::set<std::string>{"a1", "a2"}));
+  EXPECT_EQ(hypotheses, (std::set<std::string>{"a1", "a2"}));
+  EXPECT_EQ(results, 1) << state;
 }
 
 }  // namespace
