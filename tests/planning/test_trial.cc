@@ -85,6 +85,8 @@ TEST(Trial, EachBadInputNamesItsKey) {
       {"ps: 0.25", "ps: 1.5", "t.yaml: trial.ps: must be in (0, 1]"},
       {"ps: 0.25", "ps: .nan", "t.yaml: trial.ps: not a finite number"},
       {"id: a2", "id: a1", "t.yaml: trial.agents[1].id: duplicate agent id 'a1'"},
+      {"id: a2", "id: watch", "t.yaml: trial.agents[1].id: 'watch' is reserved"},
+      {"id: a2", "id: referee", "t.yaml: trial.agents[1].id: 'referee' is reserved"},
       {"config/hands/parallel_jaw.yaml", "config/hands/none.yaml", "t.yaml: trial.agents[1].hand: no such file"},
       {"    - {id: a2, hand: config/hands/parallel_jaw.yaml}\n", "", "t.yaml: trial.agents: at least two agents"},
       {"model: contacts", "model: telepathy", "t.yaml: trial.observation.model: unknown model"},

@@ -78,6 +78,11 @@ std::vector<AgentSpec> ParseAgents(const ConfigReader& r, const YAML::Node& node
   std::set<std::string> ids;
   for (std::size_t k = 0; k < node.size(); ++k) {
     agents.push_back(ParseAgent(r, node[k], IndexKey(key, k)));
+    const std::string& id = agents.back().id;
+    if (id == "referee" || id == "watch") {
+      r.Fail(JoinKey(IndexKey(key, k), "id"),
+             "'" + id + "' is reserved (the referee's and the live view's DDS Security enclaves)");
+    }
     if (!ids.insert(agents.back().id).second) {
       r.Fail(JoinKey(IndexKey(key, k), "id"), "duplicate agent id '" + agents.back().id + "'");
     }
