@@ -1,6 +1,6 @@
-# cograsp_plot: PNG figures with FreeType text (heatmaps, bar charts, line
-# plots). Depends on libpng and FreeType only. See README.md.
-find_package(Freetype REQUIRED)
+# cograsp_plot: figures (heatmaps, bar charts, line plots) drawn with Cairo and
+# written as PNG, SVG or PDF. Depends on Cairo only. See README.md.
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET GLOBAL cairo)
 add_library(cograsp_plot
   src/canvas.cc
   src/text.cc
@@ -11,5 +11,5 @@ add_library(cograsp_plot
   src/line_plot.cc
 )
 target_include_directories(cograsp_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(cograsp_plot PRIVATE PNG::PNG Freetype::Freetype)
+target_link_libraries(cograsp_plot PRIVATE PkgConfig::CAIRO)
 cograsp_warnings(cograsp_plot)

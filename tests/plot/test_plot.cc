@@ -1,12 +1,16 @@
-// Tests of cograsp_plot: every figure is written to a temporary directory, read
-// back with libpng (independently of the writer) and checked pixel by pixel.
+// Tests of cograsp_plot: every figure is written to a temporary directory and
+// read back: PNG with Cairo's own PNG reader (cairo_image_surface_create_from_png)
+// and checked pixel by pixel, SVG and PDF as files.
 
-#include <png.h>
+#include <cairo.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -20,33 +24,59 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// An RGB image decoded with libpng's simplified reader.
+/// An RGB image decoded from a PNG file.
 struct Image {
   int width = 0;
   int height = 0;
   std::vector<std::uint8_t> rgb;
   Rgb At(int x, int y) const {
+    if (x < 0 || y < 0 || x >= width || y >= height) {
+      throw std::out_of_range("test: pixel outside the image");
+    }
     const size_t i = (static_cast<size_t>(y) * width + x) * 3;
     return Rgb{rgb[i], rgb[i + 1], rgb[i + 2]};
   }
 };
 
 Image ReadPng(const std::string& path) {
-  png_image image;
-  std::memset(&image, 0, sizeof(image));
-  image.version = PNG_IMAGE_VERSION;
-  if (png_image_begin_read_from_file(&image, path.c_str()) == 0) {
-    throw std::runtime_error("test: cannot read " + path + ": " + image.message);
+  cairo_surface_t* surface = cairo_image_surface_create_from_png(path.c_str());
+  const cairo_status_t status = cairo_surface_status(surface);
+  if (status != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(surface);
+    throw std::runtime_error("test: cannot read " + path + ": " + cairo_status_to_string(status));
   }
-  image.format = PNG_FORMAT_RGB;
+  cairo_surface_flush(surface);
+  const cairo_format_t format = cairo_image_surface_get_format(surface);
   Image out;
-  out.width = static_cast<int>(image.width);
-  out.height = static_cast<int>(image.height);
-  out.rgb.resize(PNG_IMAGE_SIZE(image));
-  if (png_image_finish_read(&image, nullptr, out.rgb.data(), 0, nullptr) == 0) {
-    throw std::runtime_error("test: cannot decode " + path + ": " + image.message);
+  out.width = cairo_image_surface_get_width(surface);
+  out.height = cairo_image_surface_get_height(surface);
+  const int stride = cairo_image_surface_get_stride(surface);
+  const unsigned char* data = cairo_image_surface_get_data(surface);
+  const bool ok = format == CAIRO_FORMAT_RGB24 || format == CAIRO_FORMAT_ARGB32;
+  for (int y = 0; ok && y < out.height; ++y) {
+    const auto* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<size_t>(y) * stride);
+    for (int x = 0; x < out.width; ++x) {
+      out.rgb.push_back((row[x] >> 16) & 0xff);
+      out.rgb.push_back((row[x] >> 8) & 0xff);
+      out.rgb.push_back(row[x] & 0xff);
+    }
   }
+  cairo_surface_destroy(surface);
+  if (!ok) throw std::runtime_error("test: " + path + " is not an RGB image");
   return out;
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+int CountOccurrences(const std::string& text, const std::string& what) {
+  int count = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++count;
+  return count;
 }
 
 /// A fresh directory for this test's files.
@@ -145,13 +175,18 @@ TEST(NiceTicks, TicksAreMultiplesOfANiceStepInsideTheRange) {
 
 // ------------------------------------------------------------ canvas / text
 
+/// @p canvas written as PNG into this test's directory and read back.
+Image Render(const Canvas& canvas) {
+  const std::string path = TestDir() + "/canvas.png";
+  canvas.Write(path);
+  return ReadPng(path);
+}
+
 TEST(Canvas, PngRoundTripKeepsSizeAndPixels) {
-  const std::string path = TestDir() + "/rects.png";
   Canvas canvas(64, 40, Rgb{10, 20, 30});
   canvas.FillRect(PixelRect{5, 6, 15, 16}, Rgb{200, 100, 50});
-  canvas.SetPixel(63, 39, Rgb{1, 2, 3});
-  canvas.WritePng(path);
-  const Image image = ReadPng(path);
+  canvas.FillRect(PixelRect{63, 39, 64, 40}, Rgb{1, 2, 3});
+  const Image image = Render(canvas);
   ASSERT_EQ(image.width, 64);
   ASSERT_EQ(image.height, 40);
   EXPECT_EQ(image.At(0, 0), (Rgb{10, 20, 30}));
@@ -162,15 +197,47 @@ TEST(Canvas, PngRoundTripKeepsSizeAndPixels) {
   EXPECT_EQ(image.At(63, 39), (Rgb{1, 2, 3}));
 }
 
-TEST(Canvas, BadPathThrowsNamingTheFile) {
-  Canvas canvas(8, 8);
-  const std::string path = "/nonexistent_cograsp_dir/sub/figure.png";
+TEST(Canvas, BlendMixesWithTheBackground) {
+  Canvas canvas(10, 10);
+  canvas.BlendRect(PixelRect{0, 0, 10, 10}, Rgb{0, 0, 255}, 0.25);
+  const Rgb c = Render(canvas).At(5, 5);
+  EXPECT_NEAR(c.r, 255 * 0.75, 1.5);
+  EXPECT_NEAR(c.g, 255 * 0.75, 1.5);
+  EXPECT_EQ(c.b, 255);
+}
+
+/// Expects @p action to throw @p Error whose message contains @p text.
+template <typename Error, typename Action>
+void ExpectErrorNaming(Action action, const std::string& text) {
   try {
-    canvas.WritePng(path);
-    FAIL() << "no exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    action();
+    ADD_FAILURE() << "no exception";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
   }
+}
+
+TEST(Canvas, BadPathThrowsNamingTheFileInEveryFormat) {
+  Canvas canvas(8, 8);
+  for (const char* ext : {".png", ".svg", ".pdf"}) {
+    const std::string path = std::string("/nonexistent_cograsp_dir/sub/figure") + ext;
+    ExpectErrorNaming<std::runtime_error>([&] { canvas.Write(path); }, path);
+  }
+  // A directory is not a file either.
+  const std::string dir = TestDir() + "/figure.png";
+  fs::create_directories(dir);
+  ExpectErrorNaming<std::runtime_error>([&] { canvas.Write(dir); }, dir);
+}
+
+TEST(Canvas, UnknownExtensionThrowsNamingTheFile) {
+  EXPECT_EQ(FigureFormatOf("a/b.PNG"), FigureFormat::kPng);
+  EXPECT_EQ(FigureFormatOf("b.svg"), FigureFormat::kSvg);
+  EXPECT_EQ(FigureFormatOf("c.Pdf"), FigureFormat::kPdf);
+  const std::string path = TestDir() + "/figure.jpg";
+  ExpectErrorNaming<std::invalid_argument>([&] { Canvas(8, 8).Write(path); }, path);
+  ExpectErrorNaming<std::invalid_argument>([] { FigureFormatOf("dir.png/figure"); },
+                                           "dir.png/figure");
+  EXPECT_FALSE(fs::exists(path));
 }
 
 TEST(Canvas, InvalidSizeThrows) {
@@ -181,46 +248,70 @@ TEST(Canvas, InvalidSizeThrows) {
 TEST(Canvas, HorizontalLineCoversItsRowsOnly) {
   Canvas canvas(40, 20);
   canvas.DrawLine(5.0, 10.0, 35.0, 10.0, colors::kBlack, 2.0);
+  const Image image = Render(canvas);
   // A 2-px line centred on y = 10 covers rows 9 and 10 fully, nothing beyond.
-  EXPECT_EQ(canvas.At(20, 9), colors::kBlack);
-  EXPECT_EQ(canvas.At(20, 10), colors::kBlack);
-  EXPECT_EQ(canvas.At(20, 8), colors::kWhite);
-  EXPECT_EQ(canvas.At(20, 11), colors::kWhite);
+  EXPECT_EQ(image.At(20, 9), colors::kBlack);
+  EXPECT_EQ(image.At(20, 10), colors::kBlack);
+  EXPECT_EQ(image.At(20, 8), colors::kWhite);
+  EXPECT_EQ(image.At(20, 11), colors::kWhite);
+}
+
+TEST(Canvas, DiagonalLineIsAntiAliased) {
+  Canvas canvas(40, 40);
+  canvas.DrawLine(5.0, 5.0, 35.0, 30.0, colors::kBlack, 1.0);
+  const Image image = Render(canvas);
+  int partial = 0;
+  for (int y = 0; y < 40; ++y) {
+    for (int x = 0; x < 40; ++x) {
+      const int g = image.At(x, y).g;
+      partial += g > 20 && g < 235;
+    }
+  }
+  EXPECT_GT(partial, 20);  // grey edge pixels, not a staircase of black ones
+}
+
+TEST(Canvas, ImageCellsAreFlatBlocks) {
+  Canvas canvas(30, 20);
+  const std::vector<Rgb> pixels = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255},
+                                   {10, 20, 30}, {40, 50, 60}, {70, 80, 90}};
+  canvas.DrawImage(PixelRect{0, 0, 30, 20}, 3, 2, pixels);
+  const Image image = Render(canvas);
+  for (int y = 0; y < 20; ++y) {
+    for (int x = 0; x < 30; ++x) ASSERT_EQ(image.At(x, y), pixels[(y / 10) * 3 + x / 10]) << x << " " << y;
+  }
+  EXPECT_THROW(canvas.DrawImage(PixelRect{0, 0, 3, 3}, 2, 2, pixels), std::invalid_argument);
 }
 
 TEST(Canvas, ClipRectangleLimitsDrawing) {
   Canvas canvas(30, 30);
   canvas.SetClip(PixelRect{10, 10, 20, 20});
   canvas.FillRect(PixelRect{0, 0, 30, 30}, colors::kBlack);
-  EXPECT_EQ(canvas.At(10, 10), colors::kBlack);
-  EXPECT_EQ(canvas.At(19, 19), colors::kBlack);
-  EXPECT_EQ(canvas.At(9, 15), colors::kWhite);
-  EXPECT_EQ(canvas.At(20, 15), colors::kWhite);
   canvas.ResetClip();
-  canvas.SetPixel(0, 0, colors::kBlack);
-  EXPECT_EQ(canvas.At(0, 0), colors::kBlack);
+  canvas.FillRect(PixelRect{0, 0, 1, 1}, colors::kBlack);
+  const Image image = Render(canvas);
+  EXPECT_EQ(image.At(10, 10), colors::kBlack);
+  EXPECT_EQ(image.At(19, 19), colors::kBlack);
+  EXPECT_EQ(image.At(9, 15), colors::kWhite);
+  EXPECT_EQ(image.At(20, 15), colors::kWhite);
+  EXPECT_EQ(image.At(0, 0), colors::kBlack);
 }
 
-/// Expects @p action to throw std::runtime_error whose message contains @p text.
-template <typename Action>
-void ExpectRuntimeErrorNaming(Action action, const std::string& text) {
-  try {
-    action();
-    ADD_FAILURE() << "no exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
-  }
-}
-
-TEST(Text, MissingOrBrokenFontGivesAnErrorNamingTheFile) {
-  const std::string missing = "/nonexistent_cograsp_dir/NoSuchFont.ttf";
-  SetFontPath(missing);
-  ExpectRuntimeErrorNaming([] { MeasureText("x", 12); }, missing);
-  const std::string not_a_font = std::string(COGRASP_SOURCE_DIR) + "/tests/plot/CMakeLists.txt";
-  SetFontPath(not_a_font);
-  ExpectRuntimeErrorNaming([] { MeasureText("x", 12); }, not_a_font);
-  SetFontPath(kDefaultFontPath);
-  EXPECT_GT(MeasureText("x", 12).width, 0);
+TEST(Canvas, SvgAndPdfAreVectorFilesOfTheFigureSize) {
+  Canvas canvas(120, 80);
+  canvas.DrawLine(0, 0, 120, 80, colors::kBlack, 2.0);
+  const std::string dir = TestDir();
+  canvas.Write(dir + "/c.svg");
+  canvas.Write(dir + "/c.pdf");
+  const std::string svg = ReadFile(dir + "/c.svg");
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("viewBox=\"0 0 120 80\""), std::string::npos) << svg.substr(0, 400);
+  EXPECT_NE(svg.find("<path"), std::string::npos);  // the line is a path, not pixels
+  EXPECT_EQ(svg.find("<image"), std::string::npos);
+  const std::string pdf = ReadFile(dir + "/c.pdf");
+  EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u);
+  EXPECT_NE(pdf.find("/MediaBox [ 0 0 120 80 ]"), std::string::npos);
+  EXPECT_NE(pdf.find("%%EOF"), std::string::npos);
 }
 
 TEST(Text, InkLiesInsideTheReturnedBox) {
@@ -229,21 +320,21 @@ TEST(Text, InkLiesInsideTheReturnedBox) {
   style.size_px = 20;
   style.color = colors::kBlack;
   const PixelRect box = canvas.DrawText("Hello, figures", 30, 60, style);
-  const PixelRect everything{0, 0, canvas.width(), canvas.height()};
+  const Image image = Render(canvas);
   int dark_inside = 0, nonwhite_outside = 0;
-  for (int y = 0; y < canvas.height(); ++y) {
-    for (int x = 0; x < canvas.width(); ++x) {
-      const bool ink = canvas.At(x, y) != colors::kWhite;
-      if (box.Contains(x, y) && canvas.At(x, y).r < 100) ++dark_inside;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const bool ink = image.At(x, y) != colors::kWhite;
+      if (box.Contains(x, y) && image.At(x, y).r < 100) ++dark_inside;
       if (!box.Contains(x, y) && ink) ++nonwhite_outside;
     }
   }
-  (void)everything;
   EXPECT_GT(dark_inside, 100);
   EXPECT_EQ(nonwhite_outside, 0);
-  // Left-aligned, bottom-anchored: the box starts near x = 30 and ends near y = 60.
-  EXPECT_NEAR(box.x0, 30, 2);
-  EXPECT_NEAR(box.y1, 60, 2);
+  // Left-aligned, bottom-anchored: the box starts at x = 30 and ends at y = 60.
+  EXPECT_EQ(box.x0, 30);
+  EXPECT_EQ(box.y1, 60);
+  EXPECT_NEAR(box.width(), MeasureText("Hello, figures", 20).width, 1);
   EXPECT_GT(box.width(), 100);
   EXPECT_LT(box.height(), 35);
 }
@@ -256,12 +347,20 @@ TEST(Text, AlignmentMovesTheBox) {
   style.align = TextAlign::kCenter;
   style.valign = TextVAlign::kMiddle;
   const PixelRect centred = canvas.DrawText("centred", 150, 50, style);
-  EXPECT_NEAR(0.5 * (centred.x0 + centred.x1), 150.0, 2.0);
-  EXPECT_NEAR(0.5 * (centred.y0 + centred.y1), 50.0, 3.0);
-  EXPECT_NEAR(centred.width(), extent.width, 3);
+  EXPECT_NEAR(0.5 * (centred.x0 + centred.x1), 150.0, 1.0);
+  EXPECT_NEAR(0.5 * (centred.y0 + centred.y1), 50.0, 1.0);
+  EXPECT_NEAR(centred.width(), extent.width, 2);
   style.align = TextAlign::kRight;
   const PixelRect right = canvas.DrawText("centred", 280, 20, style);
-  EXPECT_NEAR(right.x1, 280, 2);
+  EXPECT_EQ(right.x1, 280);
+}
+
+TEST(Text, WidthGrowsWithTextAndSize) {
+  EXPECT_EQ(MeasureText("", 14).width, 0);
+  EXPECT_GT(MeasureText("ab", 14).width, MeasureText("a", 14).width);
+  const TextExtent small = MeasureText("quality", 10), large = MeasureText("quality", 20);
+  EXPECT_NEAR(large.width, 2 * small.width, 2);  // unhinted metrics scale linearly
+  EXPECT_NEAR(large.height, 2 * small.height, 2);
 }
 
 TEST(Text, GreekAndSymbolsRenderWithInk) {
@@ -274,9 +373,10 @@ TEST(Text, GreekAndSymbolsRenderWithInk) {
   TextStyle style;
   style.size_px = 20;
   const PixelRect box = canvas.DrawText("\u03c1", 10, 30, style);
+  const Image image = Render(canvas);
   int ink = 0;
   for (int y = box.y0; y < box.y1; ++y) {
-    for (int x = box.x0; x < box.x1; ++x) ink += canvas.At(x, y) != colors::kWhite;
+    for (int x = box.x0; x < box.x1; ++x) ink += image.At(x, y) != colors::kWhite;
   }
   EXPECT_GT(ink, 10);
 }
@@ -290,17 +390,36 @@ TEST(Text, RotatedTextIsTallAndInsideItsBox) {
   style.valign = TextVAlign::kTop;
   const PixelRect box = canvas.DrawText("agent a1 hypothesis", 20, 150, style);
   EXPECT_GT(box.height(), 3 * box.width());
-  EXPECT_NEAR(box.x0, 20, 2);
-  EXPECT_NEAR(0.5 * (box.y0 + box.y1), 150.0, 2.0);
+  EXPECT_EQ(box.x0, 20);
+  EXPECT_NEAR(0.5 * (box.y0 + box.y1), 150.0, 1.0);
+  const Image image = Render(canvas);
   int outside = 0, inside = 0;
-  for (int y = 0; y < canvas.height(); ++y) {
-    for (int x = 0; x < canvas.width(); ++x) {
-      if (canvas.At(x, y) == colors::kWhite) continue;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      if (image.At(x, y) == colors::kWhite) continue;
       (box.Contains(x, y) ? inside : outside)++;
     }
   }
   EXPECT_GT(inside, 100);
   EXPECT_EQ(outside, 0);
+}
+
+TEST(Text, SvgHoldsOneGlyphUsePerCharacterAndPdfEmbedsTheFont) {
+  // Cairo's SVG surface writes text as glyph outlines: one <symbol> per
+  // distinct glyph plus the font's .notdef glyph (subset index 0), and one
+  // <use> per drawn character (spaces included).
+  const std::string text = "agent a2";
+  Canvas canvas(200, 40);
+  canvas.DrawText(text, 10, 30, TextStyle{});
+  const std::string dir = TestDir();
+  canvas.Write(dir + "/t.svg");
+  canvas.Write(dir + "/t.pdf");
+  const std::string svg = ReadFile(dir + "/t.svg");
+  EXPECT_EQ(CountOccurrences(svg, "xlink:href=\"#glyph"), static_cast<int>(text.size()));
+  EXPECT_EQ(CountOccurrences(svg, "<symbol overflow=\"visible\" id=\"glyph"),
+            static_cast<int>(std::set<char>(text.begin(), text.end()).size()) + 1);
+  const std::string pdf = ReadFile(dir + "/t.pdf");
+  EXPECT_NE(pdf.find("DejaVuSans"), std::string::npos);  // fontconfig found DejaVu Sans
 }
 
 // ------------------------------------------------------------------ heatmap
@@ -434,6 +553,37 @@ TEST(Heatmap, BadSpecThrows) {
   }
 }
 
+TEST(Heatmap, SvgDrawsTheAxisLabelsAsGlyphsAndCellsAsOneImage) {
+  // The SVG keeps text as vector glyphs: one <use> per character, so a label
+  // six characters longer adds exactly six glyph uses.
+  const std::string dir = TestDir();
+  HeatmapSpec spec = SmallHeatmap();
+  spec.x_label = "j";
+  const HeatmapLayout layout = WriteQualityHeatmap(dir + "/short.svg", spec);
+  spec.x_label = "j of a2";
+  WriteQualityHeatmap(dir + "/long.svg", spec);
+  const std::string short_svg = ReadFile(dir + "/short.svg");
+  const std::string long_svg = ReadFile(dir + "/long.svg");
+  EXPECT_EQ(CountOccurrences(long_svg, "xlink:href=\"#glyph") -
+                CountOccurrences(short_svg, "xlink:href=\"#glyph"),
+            6);
+  EXPECT_NE(short_svg.find("viewBox=\"0 0 " + std::to_string(layout.image_width) + " " +
+                           std::to_string(layout.image_height) + "\""),
+            std::string::npos);
+  // The 20 x 30 cells and the colour bar are two embedded images, not 600 paths.
+  EXPECT_EQ(CountOccurrences(short_svg, "<image"), 2);
+}
+
+TEST(Heatmap, PdfOutputIsAPdf) {
+  const std::string path = TestDir() + "/heatmap.pdf";
+  const HeatmapLayout layout = WriteQualityHeatmap(path, SmallHeatmap());
+  const std::string pdf = ReadFile(path);
+  EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u);
+  EXPECT_NE(pdf.find("/MediaBox [ 0 0 " + std::to_string(layout.image_width) + " " +
+                     std::to_string(layout.image_height) + " ]"),
+            std::string::npos);
+}
+
 // ---------------------------------------------------------------- bar chart
 
 BarChartSpec SmallBarChart() {
@@ -540,8 +690,22 @@ TEST(BarChart, BadSpecThrows) {
   BarChartSpec spec = SmallBarChart();
   spec.series[1].values.pop_back();
   EXPECT_THROW(WriteBarChart(TestDir() + "/x.png", spec), std::invalid_argument);
-  EXPECT_THROW(WriteBarChart("/nonexistent_cograsp_dir/b.png", SmallBarChart()),
-               std::runtime_error);
+  ExpectErrorNaming<std::runtime_error>(
+      [] { WriteBarChart("/nonexistent_cograsp_dir/b.svg", SmallBarChart()); },
+      "/nonexistent_cograsp_dir/b.svg");
+}
+
+TEST(BarChart, EveryFormatIsWrittenAndAnUnknownOneIsRefusedFirst) {
+  const std::string dir = TestDir();
+  for (const char* ext : {".png", ".svg", ".pdf"}) WriteBarChart(dir + "/b" + ext, SmallBarChart());
+  EXPECT_EQ(ReadPng(dir + "/b.png").width, 1000);
+  EXPECT_EQ(ReadFile(dir + "/b.svg").rfind("<?xml", 0), 0u);
+  EXPECT_EQ(ReadFile(dir + "/b.pdf").rfind("%PDF-", 0), 0u);
+  // The extension is checked before the spec.
+  BarChartSpec bad = SmallBarChart();
+  bad.groups.clear();
+  ExpectErrorNaming<std::invalid_argument>([&] { WriteBarChart(dir + "/b.gif", bad); },
+                                           dir + "/b.gif");
 }
 
 // ---------------------------------------------------------------- line plot
@@ -621,7 +785,8 @@ TEST(LinePlot, BadSpecThrows) {
                                    PointMarker::kCircle, std::nullopt, 2.0});
   EXPECT_THROW(WriteLinePlot(TestDir() + "/x.png", spec), std::invalid_argument);
   spec.series[0].y = {0, 1};
-  EXPECT_THROW(WriteLinePlot("/nonexistent_cograsp_dir/l.png", spec), std::runtime_error);
+  ExpectErrorNaming<std::runtime_error>([&] { WriteLinePlot("/nonexistent_cograsp_dir/l.pdf", spec); },
+                                        "/nonexistent_cograsp_dir/l.pdf");
 }
 
 }  // namespace

@@ -109,6 +109,7 @@ void DrawErrorBars(Canvas& canvas, const AxisMap& map, const BarChartSpec& spec)
 }  // namespace
 
 ChartLayout WriteBarChart(const std::string& path, const BarChartSpec& spec) {
+  FigureFormatOf(path);  // an unknown extension fails before any drawing
   Validate(spec);
   const auto [y_min, y_max] = YRange(spec);
   const std::vector<double> y_ticks = NiceTicks(y_min, y_max, 7);
@@ -146,7 +147,7 @@ ChartLayout WriteBarChart(const std::string& path, const BarChartSpec& spec) {
   if (!entries.empty()) {
     layout.legend = internal::DrawLegend(canvas, entries, layout.plot.x1 + 16, layout.plot.y0);
   }
-  canvas.WritePng(path);
+  canvas.Write(path);
   return layout;
 }
 

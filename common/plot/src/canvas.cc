@@ -1,96 +1,111 @@
-#include <png.h>
+// Canvas on Cairo: drawing goes to a recording surface (vectors), and Write
+// replays it onto an image surface (PNG), an SVG surface or a PDF surface.
+
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
 
 #include <algorithm>
-#include <cmath>
+#include <cctype>
 #include <cerrno>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
+#include "cairo_handles.h"
 #include "cograsp/plot/plot.h"
-#include "text.h"
 
 namespace cograsp {
 namespace {
 
-double Clamp01(double v) { return std::min(1.0, std::max(0.0, v)); }
+void SetSource(cairo_t* cr, Rgb color, double alpha = 1.0) {
+  cairo_set_source_rgba(cr, color.r / 255.0, color.g / 255.0, color.b / 255.0,
+                        std::clamp(alpha, 0.0, 1.0));
+}
 
-/// Distance from point (px, py) to the segment (x0, y0)-(x1, y1).
-double DistanceToSegment(double px, double py, double x0, double y0, double x1, double y1) {
-  const double dx = x1 - x0, dy = y1 - y0;
-  const double length_sq = dx * dx + dy * dy;
-  double t = length_sq > 0 ? ((px - x0) * dx + (py - y0) * dy) / length_sq : 0.0;
-  t = Clamp01(t);
-  return std::hypot(px - (x0 + t * dx), py - (y0 + t * dy));
+/// The open output file and the first error that happened writing it.
+struct OutputFile {
+  std::FILE* file = nullptr;
+  int error = 0;  // errno of the first failed write, 0 if none
+};
+
+/// cairo_write_func_t appending to an OutputFile.
+cairo_status_t WriteChunk(void* closure, const unsigned char* data, unsigned int length) {
+  auto* out = static_cast<OutputFile*>(closure);
+  if (std::fwrite(data, 1, length, out->file) != length) {
+    if (out->error == 0) out->error = errno != 0 ? errno : EIO;
+    return CAIRO_STATUS_WRITE_ERROR;
+  }
+  return CAIRO_STATUS_SUCCESS;
+}
+
+[[noreturn]] void ThrowWriteError(const std::string& path, const std::string& reason) {
+  throw std::runtime_error("plot: cannot write '" + path + "': " + reason);
 }
 
 }  // namespace
 
-Canvas::Canvas(int width, int height, Rgb background)
-    : width_(width), height_(height), clip_{0, 0, width, height} {
+FigureFormat FigureFormatOf(const std::string& path) {
+  const size_t dot = path.find_last_of('.');
+  const size_t slash = path.find_last_of('/');
+  std::string ext;
+  if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) {
+    ext = path.substr(dot + 1);
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  if (ext == "png") return FigureFormat::kPng;
+  if (ext == "svg") return FigureFormat::kSvg;
+  if (ext == "pdf") return FigureFormat::kPdf;
+  throw std::invalid_argument("plot: '" + path +
+                              "' has no figure extension (.png, .svg or .pdf)");
+}
+
+struct Canvas::Cairo {
+  internal::SurfacePtr recording;
+  internal::ContextPtr cr;
+};
+
+Canvas::Canvas(int width, int height, Rgb background) : width_(width), height_(height) {
   if (width < 1 || height < 1 || width > 20000 || height > 20000) {
     throw std::invalid_argument("plot: canvas size " + std::to_string(width) + "x" +
                                 std::to_string(height) + " is outside [1, 20000]");
   }
-  rgb_.resize(static_cast<size_t>(width) * height * 3);
-  for (size_t i = 0; i < rgb_.size(); i += 3) {
-    rgb_[i] = background.r;
-    rgb_[i + 1] = background.g;
-    rgb_[i + 2] = background.b;
-  }
+  const cairo_rectangle_t extents{0.0, 0.0, static_cast<double>(width),
+                                  static_cast<double>(height)};
+  cairo_ = std::make_unique<Cairo>();
+  cairo_->recording.reset(cairo_recording_surface_create(CAIRO_CONTENT_COLOR, &extents));
+  cairo_->cr = internal::MakeContext(cairo_->recording.get());
+  cairo_t* cr = cairo_->cr.get();
+  SetSource(cr, background);
+  cairo_paint(cr);
 }
 
-Rgb Canvas::At(int x, int y) const {
-  if (x < 0 || y < 0 || x >= width_ || y >= height_) {
-    throw std::out_of_range("plot: pixel (" + std::to_string(x) + ", " + std::to_string(y) +
-                            ") is outside the canvas");
-  }
-  const size_t i = (static_cast<size_t>(y) * width_ + x) * 3;
-  return Rgb{rgb_[i], rgb_[i + 1], rgb_[i + 2]};
-}
+Canvas::~Canvas() = default;
 
 void Canvas::SetClip(const PixelRect& rect) {
-  clip_ = PixelRect{std::max(0, rect.x0), std::max(0, rect.y0), std::min(width_, rect.x1),
-                    std::min(height_, rect.y1)};
+  cairo_t* cr = cairo_->cr.get();
+  cairo_reset_clip(cr);
+  cairo_rectangle(cr, rect.x0, rect.y0, std::max(0, rect.width()), std::max(0, rect.height()));
+  cairo_clip(cr);
 }
 
-void Canvas::ResetClip() { clip_ = PixelRect{0, 0, width_, height_}; }
+void Canvas::ResetClip() { cairo_reset_clip(cairo_->cr.get()); }
 
-void Canvas::SetPixel(int x, int y, Rgb color) {
-  if (!clip_.Contains(x, y)) return;
-  const size_t i = (static_cast<size_t>(y) * width_ + x) * 3;
-  rgb_[i] = color.r;
-  rgb_[i + 1] = color.g;
-  rgb_[i + 2] = color.b;
-}
-
-void Canvas::BlendPixel(int x, int y, Rgb color, double alpha) {
-  if (!clip_.Contains(x, y)) return;
-  alpha = Clamp01(alpha);
-  if (alpha <= 0.0) return;
-  const size_t i = (static_cast<size_t>(y) * width_ + x) * 3;
-  const std::uint8_t src[3] = {color.r, color.g, color.b};
-  for (int k = 0; k < 3; ++k) {
-    rgb_[i + k] = static_cast<std::uint8_t>(
-        std::lround(rgb_[i + k] * (1.0 - alpha) + src[k] * alpha));
-  }
-}
-
-void Canvas::FillRect(const PixelRect& rect, Rgb color) {
-  for (int y = std::max(0, rect.y0); y < std::min(height_, rect.y1); ++y) {
-    for (int x = std::max(0, rect.x0); x < std::min(width_, rect.x1); ++x) SetPixel(x, y, color);
-  }
-}
+void Canvas::FillRect(const PixelRect& rect, Rgb color) { BlendRect(rect, color, 1.0); }
 
 void Canvas::BlendRect(const PixelRect& rect, Rgb color, double alpha) {
-  for (int y = std::max(0, rect.y0); y < std::min(height_, rect.y1); ++y) {
-    for (int x = std::max(0, rect.x0); x < std::min(width_, rect.x1); ++x) {
-      BlendPixel(x, y, color, alpha);
-    }
-  }
+  if (rect.width() <= 0 || rect.height() <= 0) return;
+  cairo_t* cr = cairo_->cr.get();
+  SetSource(cr, color, alpha);
+  cairo_rectangle(cr, rect.x0, rect.y0, rect.width(), rect.height());
+  cairo_fill(cr);
 }
 
 void Canvas::StrokeRect(const PixelRect& rect, Rgb color) {
   if (rect.width() <= 0 || rect.height() <= 0) return;
+  // Four whole-pixel strips rather than a stroked path, so the outline is
+  // exactly one pixel wide and sharp in the PNG.
   DrawHLine(rect.x0, rect.x1 - 1, rect.y0, color);
   DrawHLine(rect.x0, rect.x1 - 1, rect.y1 - 1, color);
   DrawVLine(rect.x0, rect.y0, rect.y1 - 1, color);
@@ -99,101 +114,163 @@ void Canvas::StrokeRect(const PixelRect& rect, Rgb color) {
 
 void Canvas::DrawHLine(int x0, int x1, int y, Rgb color) {
   if (x0 > x1) std::swap(x0, x1);
-  for (int x = x0; x <= x1; ++x) SetPixel(x, y, color);
+  FillRect(PixelRect{x0, y, x1 + 1, y + 1}, color);
 }
 
 void Canvas::DrawVLine(int x, int y0, int y1, Rgb color) {
   if (y0 > y1) std::swap(y0, y1);
-  for (int y = y0; y <= y1; ++y) SetPixel(x, y, color);
+  FillRect(PixelRect{x, y0, x + 1, y1 + 1}, color);
 }
 
 void Canvas::DrawLine(double x0, double y0, double x1, double y1, Rgb color,
                       double thickness) {
-  const double half = 0.5 * thickness;
-  const int xa = std::max(0, static_cast<int>(std::floor(std::min(x0, x1) - half - 1)));
-  const int xb = std::min(width_ - 1, static_cast<int>(std::ceil(std::max(x0, x1) + half + 1)));
-  const int ya = std::max(0, static_cast<int>(std::floor(std::min(y0, y1) - half - 1)));
-  const int yb = std::min(height_ - 1, static_cast<int>(std::ceil(std::max(y0, y1) + half + 1)));
-  for (int y = ya; y <= yb; ++y) {
-    for (int x = xa; x <= xb; ++x) {
-      const double d = DistanceToSegment(x + 0.5, y + 0.5, x0, y0, x1, y1);
-      BlendPixel(x, y, color, half + 0.5 - d);
-    }
-  }
+  cairo_t* cr = cairo_->cr.get();
+  SetSource(cr, color);
+  cairo_set_line_width(cr, thickness);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_move_to(cr, x0, y0);
+  cairo_line_to(cr, x1, y1);
+  cairo_stroke(cr);
 }
 
 void Canvas::DrawCircle(double cx, double cy, double radius, Rgb color, double thickness) {
-  const double reach = radius + 0.5 * thickness + 1.0;
-  for (int y = static_cast<int>(std::floor(cy - reach)); y <= std::ceil(cy + reach); ++y) {
-    for (int x = static_cast<int>(std::floor(cx - reach)); x <= std::ceil(cx + reach); ++x) {
-      const double d = std::hypot(x + 0.5 - cx, y + 0.5 - cy);
-      BlendPixel(x, y, color, 0.5 * thickness + 0.5 - std::abs(d - radius));
-    }
-  }
+  cairo_t* cr = cairo_->cr.get();
+  SetSource(cr, color);
+  cairo_set_line_width(cr, thickness);
+  cairo_new_path(cr);
+  cairo_arc(cr, cx, cy, radius, 0.0, 2.0 * M_PI);
+  cairo_stroke(cr);
 }
 
 void Canvas::FillCircle(double cx, double cy, double radius, Rgb color) {
-  const double reach = radius + 1.0;
-  for (int y = static_cast<int>(std::floor(cy - reach)); y <= std::ceil(cy + reach); ++y) {
-    for (int x = static_cast<int>(std::floor(cx - reach)); x <= std::ceil(cx + reach); ++x) {
-      const double d = std::hypot(x + 0.5 - cx, y + 0.5 - cy);
-      BlendPixel(x, y, color, radius + 0.5 - d);
+  cairo_t* cr = cairo_->cr.get();
+  SetSource(cr, color);
+  cairo_new_path(cr);
+  cairo_arc(cr, cx, cy, radius, 0.0, 2.0 * M_PI);
+  cairo_fill(cr);
+}
+
+void Canvas::FillPolygon(const std::vector<std::pair<double, double>>& points, Rgb color,
+                         double alpha) {
+  if (points.size() < 3) return;
+  cairo_t* cr = cairo_->cr.get();
+  SetSource(cr, color, alpha);
+  cairo_new_path(cr);
+  for (const auto& [x, y] : points) cairo_line_to(cr, x, y);
+  cairo_close_path(cr);
+  cairo_fill(cr);
+}
+
+void Canvas::DrawImage(const PixelRect& rect, int columns, int rows,
+                       const std::vector<Rgb>& pixels) {
+  if (columns < 1 || rows < 1 || pixels.size() != static_cast<size_t>(columns) * rows) {
+    throw std::invalid_argument("plot: image of " + std::to_string(columns) + "x" +
+                                std::to_string(rows) + " needs that many pixels, got " +
+                                std::to_string(pixels.size()));
+  }
+  if (rect.width() <= 0 || rect.height() <= 0) return;
+  internal::SurfacePtr image(cairo_image_surface_create(CAIRO_FORMAT_RGB24, columns, rows));
+  if (cairo_surface_status(image.get()) != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error(std::string("plot: cannot create an image: ") +
+                             cairo_status_to_string(cairo_surface_status(image.get())));
+  }
+  cairo_surface_flush(image.get());
+  unsigned char* data = cairo_image_surface_get_data(image.get());
+  const int stride = cairo_image_surface_get_stride(image.get());
+  for (int r = 0; r < rows; ++r) {
+    auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<size_t>(r) * stride);
+    for (int c = 0; c < columns; ++c) {
+      const Rgb& p = pixels[static_cast<size_t>(r) * columns + c];
+      row[c] = (std::uint32_t{p.r} << 16) | (std::uint32_t{p.g} << 8) | p.b;  // native xRGB
     }
   }
+  cairo_surface_mark_dirty(image.get());
+  cairo_t* cr = cairo_->cr.get();
+  cairo_save(cr);
+  cairo_translate(cr, rect.x0, rect.y0);
+  cairo_scale(cr, static_cast<double>(rect.width()) / columns,
+              static_cast<double>(rect.height()) / rows);
+  cairo_set_source_surface(cr, image.get(), 0.0, 0.0);
+  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+  cairo_rectangle(cr, 0.0, 0.0, columns, rows);
+  cairo_fill(cr);
+  cairo_restore(cr);
 }
 
 PixelRect Canvas::DrawText(const std::string& text, double x, double y, const TextStyle& style) {
-  const internal::TextBitmap bitmap = internal::RenderText(text, style.size_px);
+  cairo_t* cr = cairo_->cr.get();
+  internal::SetFigureFont(cr, style.size_px);
+  cairo_font_extents_t font;
+  cairo_font_extents(cr, &font);
+  cairo_text_extents_t ink;
+  cairo_text_extents(cr, text.c_str(), &ink);
+  const double advance = ink.x_advance;
+  const double line_height = font.ascent + font.descent;
   const double along = style.align == TextAlign::kLeft     ? 0.0
-                       : style.align == TextAlign::kCenter ? 0.5 * bitmap.advance
-                                                           : bitmap.advance;
-  const int line_height = bitmap.ascender + bitmap.descender;
+                       : style.align == TextAlign::kCenter ? 0.5 * advance
+                                                           : advance;
   const double across = style.valign == TextVAlign::kTop      ? 0.0
                         : style.valign == TextVAlign::kMiddle ? 0.5 * line_height
                                                               : line_height;
-  const int layout_top_v = bitmap.baseline_v - bitmap.ascender;  // bitmap row of the box top
-  // Canvas position of bitmap pixel (0, 0) and the unit steps of u and v.
-  int origin_x, origin_y, du_x, du_y, dv_x, dv_y;
+  cairo_save(cr);
+  cairo_translate(cr, x, y);
+  if (style.rotated) cairo_rotate(cr, -0.5 * M_PI);  // reads upward
+  // In text coordinates (u along the text, v down across it) the layout box is
+  // [-along, advance - along) x [-across, line_height - across).
+  cairo_move_to(cr, -along, font.ascent - across);
+  SetSource(cr, style.color);
+  cairo_show_text(cr, text.c_str());
+  cairo_new_path(cr);
+  cairo_restore(cr);
+
+  double u0 = -along, u1 = advance - along, v0 = -across, v1 = line_height - across;
+  double x0, x1, y0, y1;
   if (!style.rotated) {
-    origin_x = static_cast<int>(std::lround(x - along)) - bitmap.origin_u;
-    origin_y = static_cast<int>(std::lround(y - across)) - layout_top_v;
-    du_x = 1; du_y = 0; dv_x = 0; dv_y = 1;
-  } else {
-    const int box_left = static_cast<int>(std::lround(x - across));
-    const int box_bottom = static_cast<int>(std::lround(y + along));
-    origin_x = box_left - layout_top_v;
-    origin_y = box_bottom - 1 + bitmap.origin_u;
-    du_x = 0; du_y = -1; dv_x = 1; dv_y = 0;
+    x0 = x + u0, x1 = x + u1, y0 = y + v0, y1 = y + v1;
+  } else {  // (u, v) -> (x + v, y - u)
+    x0 = x + v0, x1 = x + v1, y0 = y - u1, y1 = y - u0;
   }
-  for (int v = 0; v < bitmap.height; ++v) {
-    for (int u = 0; u < bitmap.width; ++u) {
-      const std::uint8_t a = bitmap.alpha[v * bitmap.width + u];
-      if (a == 0) continue;
-      BlendPixel(origin_x + u * du_x + v * dv_x, origin_y + u * du_y + v * dv_y, style.color,
-                 a / 255.0);
-    }
-  }
-  const int ex = origin_x + (bitmap.width - 1) * du_x + (bitmap.height - 1) * dv_x;
-  const int ey = origin_y + (bitmap.width - 1) * du_y + (bitmap.height - 1) * dv_y;
-  return PixelRect{std::min(origin_x, ex), std::min(origin_y, ey), std::max(origin_x, ex) + 1,
-                   std::max(origin_y, ey) + 1};
+  return PixelRect{static_cast<int>(std::floor(x0)), static_cast<int>(std::floor(y0)),
+                   static_cast<int>(std::ceil(x1)), static_cast<int>(std::ceil(y1))};
 }
 
-void Canvas::WritePng(const std::string& path) const {
-  png_image image;
-  std::memset(&image, 0, sizeof(image));
-  image.version = PNG_IMAGE_VERSION;
-  image.width = static_cast<png_uint_32>(width_);
-  image.height = static_cast<png_uint_32>(height_);
-  image.format = PNG_FORMAT_RGB;
+void Canvas::Write(const std::string& path) const {
+  const FigureFormat format = FigureFormatOf(path);
+  const cairo_status_t drawn = cairo_status(cairo_->cr.get());
+  if (drawn != CAIRO_STATUS_SUCCESS) {
+    ThrowWriteError(path, std::string("drawing failed: ") + cairo_status_to_string(drawn));
+  }
   errno = 0;
-  const int ok = png_image_write_to_file(&image, path.c_str(), 0, rgb_.data(), width_ * 3,
-                                         nullptr);
-  if (ok == 0) {
-    const std::string reason = image.message[0] != '\0' ? image.message : "unknown error";
-    const std::string errno_text = errno != 0 ? std::string(" (") + std::strerror(errno) + ")" : "";
-    png_image_free(&image);
-    throw std::runtime_error("plot: cannot write PNG '" + path + "': " + reason + errno_text);
+  OutputFile out;
+  out.file = std::fopen(path.c_str(), "wb");
+  if (out.file == nullptr) ThrowWriteError(path, std::strerror(errno));
+
+  internal::SurfacePtr target;
+  if (format == FigureFormat::kPng) {
+    target.reset(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_, height_));
+  } else if (format == FigureFormat::kSvg) {
+    target.reset(cairo_svg_surface_create_for_stream(WriteChunk, &out, width_, height_));
+  } else {
+    target.reset(cairo_pdf_surface_create_for_stream(WriteChunk, &out, width_, height_));
+  }
+  {
+    internal::ContextPtr cr = internal::MakeContext(target.get());
+    cairo_set_source_surface(cr.get(), cairo_->recording.get(), 0.0, 0.0);
+    cairo_paint(cr.get());
+  }
+  cairo_status_t status;
+  if (format == FigureFormat::kPng) {
+    cairo_surface_flush(target.get());
+    status = cairo_surface_write_to_png_stream(target.get(), WriteChunk, &out);
+  } else {
+    cairo_surface_finish(target.get());  // SVG and PDF are written out here
+    status = cairo_surface_status(target.get());
+  }
+  const bool closed = std::fclose(out.file) == 0;
+  if (status != CAIRO_STATUS_SUCCESS || out.error != 0 || !closed) {
+    ThrowWriteError(path, out.error != 0 ? std::strerror(out.error)
+                          : status != CAIRO_STATUS_SUCCESS ? cairo_status_to_string(status)
+                                                           : std::strerror(errno));
   }
 }
 

@@ -112,10 +112,10 @@ void DrawTitle(Canvas& canvas, const std::string& title, int x0, int x1, int top
   style.align = TextAlign::kCenter;
   style.valign = TextVAlign::kTop;
   // Centred over the plot, but kept inside the image; a title wider than the
-  // image is set smaller (down to 10 px).
+  // image is set smaller, in half-pixel steps down to 8 px.
   const int available = canvas.width() - 8;
-  while (style.size_px > 10.0 && MeasureText(title, style.size_px).width > available) {
-    style.size_px -= 1.0;  // hinted glyph widths change in whole-pixel size steps
+  while (style.size_px > 8.0 && MeasureText(title, style.size_px).width > available) {
+    style.size_px -= 0.5;
   }
   const double half = 0.5 * MeasureText(title, style.size_px).width;
   const double centre = std::min(canvas.width() - half - 4.0,
@@ -210,21 +210,22 @@ PixelRect DrawLegend(Canvas& canvas, const std::vector<LegendEntry>& entries, in
 
 void DrawPointMarker(Canvas& canvas, PointMarker marker, double cx, double cy, double radius,
                      Rgb color) {
-  if (marker == PointMarker::kNone) return;
-  const double reach = radius * 1.5 + 1.0;
-  for (int y = static_cast<int>(std::floor(cy - reach)); y <= std::ceil(cy + reach); ++y) {
-    for (int x = static_cast<int>(std::floor(cx - reach)); x <= std::ceil(cx + reach); ++x) {
-      const double dx = std::abs(x + 0.5 - cx), dy = std::abs(y + 0.5 - cy);
-      double norm = std::hypot(dx, dy);
-      double size = radius;
-      if (marker == PointMarker::kSquare) {
-        norm = std::max(dx, dy);
-        size = radius * 0.9;
-      } else if (marker == PointMarker::kDiamond) {
-        norm = dx + dy;
-        size = radius * 1.35;
-      }
-      canvas.BlendPixel(x, y, color, size + 0.5 - norm);
+  switch (marker) {
+    case PointMarker::kNone:
+      return;
+    case PointMarker::kCircle:
+      canvas.FillCircle(cx, cy, radius, color);
+      return;
+    case PointMarker::kSquare: {
+      const double a = 0.9 * radius;
+      canvas.FillPolygon({{cx - a, cy - a}, {cx + a, cy - a}, {cx + a, cy + a}, {cx - a, cy + a}},
+                         color);
+      return;
+    }
+    case PointMarker::kDiamond: {
+      const double a = 1.35 * radius;
+      canvas.FillPolygon({{cx, cy - a}, {cx + a, cy}, {cx, cy + a}, {cx - a, cy}}, color);
+      return;
     }
   }
 }

@@ -143,10 +143,9 @@ PixelRect DrawColorbar(Canvas& canvas, const HeatmapSpec& spec, int x, int y, in
   const PixelRect label_box = canvas.DrawText(spec.colorbar_label, x, y, label_style);
   const int top = spec.colorbar_label.empty() ? y : label_box.y1 + 8;
   const PixelRect bar{x, top, x + kColorbarWidth, top + height};
-  for (int row = bar.y0; row < bar.y1; ++row) {
-    const double t = 1.0 - (row - bar.y0 + 0.5) / height;
-    canvas.DrawHLine(bar.x0, bar.x1 - 1, row, ColormapViridis(t));
-  }
+  std::vector<Rgb> gradient;  // one colour per pixel row, the maximum at the top
+  for (int row = 0; row < height; ++row) gradient.push_back(ColormapViridis(1.0 - (row + 0.5) / height));
+  canvas.DrawImage(bar, 1, height, gradient);
   canvas.StrokeRect(PixelRect{bar.x0 - 1, bar.y0 - 1, bar.x1 + 1, bar.y1 + 1}, colors::kText);
   TextStyle tick_style;
   tick_style.size_px = kTickSize;
@@ -205,6 +204,7 @@ void DrawMatrixAxes(Canvas& canvas, const HeatmapSpec& spec, const PixelRect& ma
 }  // namespace
 
 HeatmapLayout WriteQualityHeatmap(const std::string& path, const HeatmapSpec& spec) {
+  FigureFormatOf(path);  // an unknown extension fails before any drawing
   Validate(spec);
   const auto [lo, hi] = ValueRange(spec);
   HeatmapLayout layout;
@@ -238,13 +238,12 @@ HeatmapLayout WriteQualityHeatmap(const std::string& path, const HeatmapSpec& sp
   Canvas canvas(layout.image_width, layout.image_height);
   layout.matrix = PixelRect{left, top, left + matrix_w, top + matrix_h};
 
-  for (int i = 0; i < spec.rows; ++i) {
-    for (int j = 0; j < spec.cols; ++j) {
-      const int x = left + j * layout.cell_px, y = top + i * layout.cell_px;
-      canvas.FillRect(PixelRect{x, y, x + layout.cell_px, y + layout.cell_px},
-                      CellColor(spec.cell(i, j), lo, hi));
-    }
-  }
+  // One image pixel per cell, scaled up without smoothing: exact flat cells
+  // in the PNG, and a single embedded image (not rows*cols paths) in SVG/PDF.
+  std::vector<Rgb> cell_colors;
+  cell_colors.reserve(spec.cells.size());
+  for (const HeatmapCell& c : spec.cells) cell_colors.push_back(CellColor(c, lo, hi));
+  canvas.DrawImage(layout.matrix, spec.cols, spec.rows, cell_colors);
   internal::DrawFrame(canvas, layout.matrix);
   DrawMatrixAxes(canvas, spec, layout.matrix, layout.cell_px);
   const double marker_r = std::max(7.0, 0.45 * layout.cell_px);
@@ -266,7 +265,7 @@ HeatmapLayout WriteQualityHeatmap(const std::string& path, const HeatmapSpec& sp
   const PixelRect legend_box =
       internal::DrawLegend(canvas, entries, column_x, layout.colorbar.y1 + 28);
   layout.legend = PixelRect{column_x, top, column_x + column_w, legend_box.y1};
-  canvas.WritePng(path);
+  canvas.Write(path);
   return layout;
 }
 

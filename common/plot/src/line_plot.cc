@@ -65,26 +65,18 @@ AxisMap DataRanges(const LinePlotSpec& spec) {
                  spec.y_min.value_or(y.first), spec.y_max.value_or(y.second)};
 }
 
-/// Shaded band between y - e and y + e, filled column by column.
+/// Shaded band between y - e and y + e: one polygon along the upper edge in
+/// x order and back along the lower edge.
 void DrawBand(Canvas& canvas, const AxisMap& map, const LineSeries& s, Rgb color) {
   std::vector<size_t> order(s.x.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&s](size_t a, size_t b) { return s.x[a] < s.x[b]; });
-  for (size_t n = 0; n + 1 < order.size(); ++n) {
-    const size_t a = order[n], b = order[n + 1];
-    const double xa = map.X(s.x[a]), xb = map.X(s.x[b]);
-    const bool last = n + 2 == order.size();
-    const int c0 = static_cast<int>(std::ceil(xa - 0.5));
-    const int c1 = static_cast<int>(std::ceil(xb - 0.5)) + (last ? 1 : 0);
-    for (int col = c0; col < c1; ++col) {
-      const double f = xb > xa ? std::clamp((col + 0.5 - xa) / (xb - xa), 0.0, 1.0) : 0.0;
-      const double y = s.y[a] + f * (s.y[b] - s.y[a]);
-      const double e = s.y_error[a] + f * (s.y_error[b] - s.y_error[a]);
-      const int r0 = static_cast<int>(std::ceil(map.Y(y + e) - 0.5));
-      const int r1 = static_cast<int>(std::ceil(map.Y(y - e) - 0.5));
-      canvas.BlendRect(PixelRect{col, r0, col + 1, r1}, color, 0.22);
-    }
+  std::vector<std::pair<double, double>> outline;
+  for (size_t k : order) outline.emplace_back(map.X(s.x[k]), map.Y(s.y[k] + s.y_error[k]));
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    outline.emplace_back(map.X(s.x[*it]), map.Y(s.y[*it] - s.y_error[*it]));
   }
+  canvas.FillPolygon(outline, color, 0.22);
 }
 
 void DrawErrorBars(Canvas& canvas, const AxisMap& map, const LineSeries& s, Rgb color) {
@@ -116,6 +108,7 @@ void DrawSeries(Canvas& canvas, const AxisMap& map, const LineSeries& s, Rgb col
 }  // namespace
 
 ChartLayout WriteLinePlot(const std::string& path, const LinePlotSpec& spec) {
+  FigureFormatOf(path);  // an unknown extension fails before any drawing
   Validate(spec);
   AxisMap map = DataRanges(spec);
   const std::vector<double> x_ticks = NiceTicks(map.x_min, map.x_max, 8);
@@ -153,7 +146,7 @@ ChartLayout WriteLinePlot(const std::string& path, const LinePlotSpec& spec) {
   if (!entries.empty()) {
     layout.legend = internal::DrawLegend(canvas, entries, layout.plot.x1 + 16, layout.plot.y0);
   }
-  canvas.WritePng(path);
+  canvas.Write(path);
   return layout;
 }
 

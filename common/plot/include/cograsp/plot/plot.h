@@ -1,11 +1,13 @@
 #pragma once
-/// @file Figures for researchers, written as PNG: a small RGB8 raster canvas
-/// with FreeType text, the joint-quality heatmap (paper Fig. 5), grouped bar
-/// charts and line plots. Depends on libpng and FreeType only.
+/// @file Figures for researchers, drawn with Cairo and written as PNG, SVG or
+/// PDF by the file's extension: a canvas, the joint-quality heatmap (paper
+/// Fig. 5), grouped bar charts and line plots. Depends on Cairo only.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cograsp {
@@ -74,58 +76,58 @@ struct TextExtent {
   int height = 0;  ///< ascender - descender in pixels.
 };
 
-/// Path of the font used for all text (DejaVu Sans, Debian package fonts-dejavu-core).
-inline constexpr const char* kDefaultFontPath =
-    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+/// Font family of all text, found through fontconfig (DejaVu Sans: Debian
+/// package fonts-dejavu-core). Fontconfig substitutes its default sans-serif
+/// font when the family is not installed.
+inline constexpr const char* kFontFamily = "DejaVu Sans";
 
-/// Uses the TrueType/OpenType font at @p path for all later text (default
-/// kDefaultFontPath). The file is loaded at the next text operation, which
-/// throws std::runtime_error naming it if it is missing or unreadable.
-void SetFontPath(const std::string& path);
-
-/// Width and line height of @p text (UTF-8) at @p size_px. Throws
-/// std::runtime_error naming the font file if it cannot be loaded.
+/// Width and line height of @p text (UTF-8) at @p size_px, from Cairo's font
+/// metrics with unhinted advances, so a layout is the same in every format.
 TextExtent MeasureText(const std::string& text, double size_px);
 
-/// An RGB8 raster image with simple drawing operations. Coordinates are pixels,
-/// x to the right, y downward; pixel (x, y) covers [x, x+1) x [y, y+1), so its
-/// centre is (x + 0.5, y + 0.5). Drawing outside the image or the clip
-/// rectangle (SetClip) is dropped.
+/// Output format of a figure file, chosen by its extension.
+enum class FigureFormat { kPng, kSvg, kPdf };
+
+/// The format named by @p path's extension (.png, .svg or .pdf, any case).
+/// Throws std::invalid_argument naming the file for any other extension.
+FigureFormat FigureFormatOf(const std::string& path);
+
+/// A figure being drawn with Cairo. Coordinates are pixels (one PDF/SVG point
+/// each), x to the right, y downward; pixel (x, y) covers [x, x+1) x [y, y+1).
+/// Drawing is recorded as vectors and written by Write in the format of the
+/// file's extension: PNG rasterises it (anti-aliased), SVG and PDF keep lines
+/// and text as vectors. Drawing outside the image or the clip rectangle is
+/// dropped.
 class Canvas {
  public:
-  /// A @p width x @p height image filled with @p background. Throws
+  /// A @p width x @p height figure filled with @p background. Throws
   /// std::invalid_argument unless both sizes are in [1, 20000].
   Canvas(int width, int height, Rgb background = colors::kWhite);
+  ~Canvas();
+  Canvas(const Canvas&) = delete;
+  Canvas& operator=(const Canvas&) = delete;
 
   /// Image width in pixels.
   int width() const { return width_; }
   /// Image height in pixels.
   int height() const { return height_; }
 
-  /// Colour of pixel (x, y); throws std::out_of_range outside the image.
-  Rgb At(int x, int y) const;
-  /// Sets pixel (x, y); ignored outside the image.
-  void SetPixel(int x, int y, Rgb color);
-  /// Mixes @p color into pixel (x, y) with opacity @p alpha in [0, 1].
-  void BlendPixel(int x, int y, Rgb color, double alpha);
-
   /// Restricts all later drawing to @p rect (intersected with the image).
   void SetClip(const PixelRect& rect);
   /// Allows drawing on the whole image again.
   void ResetClip();
-  /// The current clip rectangle.
-  const PixelRect& clip() const { return clip_; }
 
-  /// Fills @p rect (clipped) with @p color.
+  /// Fills @p rect with @p color.
   void FillRect(const PixelRect& rect, Rgb color);
-  /// Fills @p rect with @p color at opacity @p alpha.
+  /// Fills @p rect with @p color at opacity @p alpha in [0, 1].
   void BlendRect(const PixelRect& rect, Rgb color, double alpha);
   /// Draws the 1-pixel-wide outline just inside @p rect.
   void StrokeRect(const PixelRect& rect, Rgb color);
-  /// Anti-aliased line from (x0, y0) to (x1, y1) of @p thickness pixels.
+  /// Anti-aliased line from (x0, y0) to (x1, y1) of @p thickness pixels with
+  /// round caps.
   void DrawLine(double x0, double y0, double x1, double y1, Rgb color,
                 double thickness = 1.0);
-  /// Sharp axis-aligned 1-pixel line through pixel centres, e.g. for axes and
+  /// Sharp axis-aligned 1-pixel line covering whole pixels, e.g. for axes and
   /// grid lines: row @p y from column @p x0 to @p x1 inclusive.
   void DrawHLine(int x0, int x1, int y, Rgb color);
   /// Column @p x from row @p y0 to @p y1 inclusive.
@@ -134,21 +136,29 @@ class Canvas {
   void DrawCircle(double cx, double cy, double radius, Rgb color, double thickness = 1.0);
   /// Anti-aliased filled disc.
   void FillCircle(double cx, double cy, double radius, Rgb color);
+  /// Anti-aliased filled polygon through @p points ({x, y} each) at opacity @p alpha.
+  void FillPolygon(const std::vector<std::pair<double, double>>& points, Rgb color,
+                   double alpha = 1.0);
+  /// Draws the @p columns x @p rows image @p pixels (row-major) scaled to fill
+  /// @p rect without smoothing, so each source pixel stays one flat block.
+  void DrawImage(const PixelRect& rect, int columns, int rows, const std::vector<Rgb>& pixels);
 
-  /// Draws @p text (UTF-8) with FreeType anchored at (x, y) and returns the
-  /// bounding box of everything drawn (ink and layout box, after rotation).
-  /// Throws std::runtime_error naming the font file if it cannot be loaded.
+  /// Draws @p text (UTF-8) anchored at (x, y) and returns its layout box
+  /// (advance width by ascender + descender, after rotation), grown to
+  /// whole pixels.
   PixelRect DrawText(const std::string& text, double x, double y, const TextStyle& style);
 
-  /// Writes the image as an 8-bit RGB PNG. Throws std::runtime_error naming
-  /// @p path when the file cannot be written.
-  void WritePng(const std::string& path) const;
+  /// Writes the figure to @p path in the format of its extension (see
+  /// FigureFormatOf); may be called more than once. Throws
+  /// std::invalid_argument for an unknown extension and std::runtime_error
+  /// naming @p path when the file cannot be written.
+  void Write(const std::string& path) const;
 
  private:
+  struct Cairo;  // the recording surface and its context (canvas.cc)
   int width_;
   int height_;
-  PixelRect clip_;
-  std::vector<std::uint8_t> rgb_;  // row-major, 3 bytes per pixel
+  std::unique_ptr<Cairo> cairo_;
 };
 
 // ---------------------------------------------------------------------------
@@ -208,8 +218,8 @@ struct HeatmapSpec {
 
 /// Where WriteQualityHeatmap put things (for tests and annotations).
 struct HeatmapLayout {
-  int image_width = 0;   ///< PNG width.
-  int image_height = 0;  ///< PNG height.
+  int image_width = 0;   ///< figure width in pixels.
+  int image_height = 0;  ///< figure height in pixels.
   PixelRect matrix;      ///< the cells; cell (i, j) starts at (x0 + j*cell_px, y0 + i*cell_px).
   int cell_px = 0;       ///< side of one (square) cell in pixels, at least 2.
   PixelRect colorbar;    ///< the colour bar gradient (max at the top).
@@ -218,7 +228,8 @@ struct HeatmapLayout {
   double value_max = 0;  ///< value drawn at the top of the colour bar.
 };
 
-/// Draws the heatmap of @p spec and writes it to @p path. Throws
+/// Draws the heatmap of @p spec and writes it to @p path (PNG, SVG or PDF
+/// by the extension, see FigureFormatOf). Throws
 /// std::invalid_argument for an inconsistent spec (sizes, marker outside the
 /// matrix, more than 2000 rows or columns) and std::runtime_error naming the
 /// file if it cannot be written.
@@ -229,8 +240,8 @@ HeatmapLayout WriteQualityHeatmap(const std::string& path, const HeatmapSpec& sp
 
 /// Where a chart's data area is and which data range it spans.
 struct ChartLayout {
-  int image_width = 0;   ///< PNG width.
-  int image_height = 0;  ///< PNG height.
+  int image_width = 0;   ///< figure width in pixels.
+  int image_height = 0;  ///< figure height in pixels.
   PixelRect plot;        ///< data area; x_min at column plot.x0, x_max at plot.x1.
   double x_min = 0;      ///< data x at the left edge (bar charts: 0).
   double x_max = 1;      ///< data x at the right edge (bar charts: number of groups).
@@ -261,7 +272,8 @@ struct BarChartSpec {
   int height = 600;                 ///< image height in pixels.
 };
 
-/// Draws the grouped bar chart of @p spec and writes it to @p path. Throws
+/// Draws the grouped bar chart of @p spec and writes it to @p path (PNG, SVG or PDF
+/// by the extension, see FigureFormatOf). Throws
 /// std::invalid_argument for an inconsistent spec and std::runtime_error
 /// naming the file if it cannot be written.
 ChartLayout WriteBarChart(const std::string& path, const BarChartSpec& spec);
@@ -297,7 +309,8 @@ struct LinePlotSpec {
   int height = 600;                 ///< image height in pixels.
 };
 
-/// Draws the line plot of @p spec and writes it to @p path. Throws
+/// Draws the line plot of @p spec and writes it to @p path (PNG, SVG or PDF
+/// by the extension, see FigureFormatOf). Throws
 /// std::invalid_argument for an inconsistent spec and std::runtime_error
 /// naming the file if it cannot be written.
 ChartLayout WriteLinePlot(const std::string& path, const LinePlotSpec& spec);
