@@ -28,7 +28,7 @@ packages=(
   libeigen3-dev libfcl-dev libccd-dev libassimp-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libqhull-dev coinor-libclp-dev liburdfdom-dev liburdfdom-headers-dev
-  libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libpng-dev libfreetype-dev fonts-dejavu-core
+  libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev fonts-dejavu-core
   libcairo2-dev libboost-math-dev libcpp-httplib-dev openssl
   iproute2 nftables procps python3
 )

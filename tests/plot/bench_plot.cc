@@ -1,5 +1,5 @@
-// Speed of the figure writers: a 500 x 500 heatmap (the paper's largest N) and
-// a grouped bar chart, each rendered and written as PNG.
+// Speed of the figure writers: a 500 x 500 heatmap (the paper's largest N) as
+// PNG, SVG and PDF, a 50 x 50 one and a grouped bar chart as PNG.
 
 #include <benchmark/benchmark.h>
 
@@ -18,6 +18,9 @@ std::string BenchPath(const std::string& name) {
 
 void BM_Heatmap(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
+  static const char* const kExtensions[] = {".png", ".svg", ".pdf"};
+  const char* extension = kExtensions[state.range(1)];
+  state.SetLabel(extension + 1);
   HeatmapSpec spec;
   spec.Resize(n, n);
   for (int i = 0; i < n; ++i) {
@@ -29,10 +32,15 @@ void BM_Heatmap(benchmark::State& state) {
     }
   }
   spec.markers.push_back({n / 3, n / 2, MarkerShape::kRing, Rgb{230, 30, 30}, "GO optimum"});
-  const std::string path = BenchPath("heatmap.png");
+  const std::string path = BenchPath(std::string("heatmap") + extension);
   for (auto _ : state) benchmark::DoNotOptimize(WriteQualityHeatmap(path, spec));
 }
-BENCHMARK(BM_Heatmap)->Arg(50)->Arg(500)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Heatmap)
+    ->Args({50, 0})
+    ->Args({500, 0})
+    ->Args({500, 1})
+    ->Args({500, 2})
+    ->Unit(benchmark::kMillisecond);
 
 void BM_BarChart(benchmark::State& state) {
   BarChartSpec spec;
