@@ -321,16 +321,9 @@ TEST(Text, InkLiesInsideTheReturnedBox) {
   style.color = colors::kBlack;
   const PixelRect box = canvas.DrawText("Hello, figures", 30, 60, style);
   const Image image = Render(canvas);
-  int dark_inside = 0, nonwhite_outside = 0;
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      const bool ink = image.At(x, y) != colors::kWhite;
-      if (box.Contains(x, y) && image.At(x, y).r < 100) ++dark_inside;
-      if (!box.Contains(x, y) && ink) ++nonwhite_outside;
-    }
-  }
-  EXPECT_GT(dark_inside, 100);
-  EXPECT_EQ(nonwhite_outside, 0);
+  const int inside = CountNonWhite(image, box);
+  EXPECT_GT(inside, 100);
+  EXPECT_EQ(CountNonWhite(image, PixelRect{0, 0, image.width, image.height}), inside);
   // Left-aligned, bottom-anchored: the box starts at x = 30 and ends at y = 60.
   EXPECT_EQ(box.x0, 30);
   EXPECT_EQ(box.y1, 60);
@@ -393,15 +386,17 @@ TEST(Text, RotatedTextIsTallAndInsideItsBox) {
   EXPECT_EQ(box.x0, 20);
   EXPECT_NEAR(0.5 * (box.y0 + box.y1), 150.0, 1.0);
   const Image image = Render(canvas);
-  int outside = 0, inside = 0;
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      if (image.At(x, y) == colors::kWhite) continue;
-      (box.Contains(x, y) ? inside : outside)++;
-    }
-  }
+  const int inside = CountNonWhite(image, box);
   EXPECT_GT(inside, 100);
-  EXPECT_EQ(outside, 0);
+  EXPECT_EQ(CountNonWhite(image, PixelRect{0, 0, image.width, image.height}), inside);
+}
+
+TEST(Text, InvalidUtf8IsReportedByWrite) {
+  Canvas canvas(40, 20);
+  canvas.DrawText("\xff\xfe", 5, 15, TextStyle{});
+  const std::string path = TestDir() + "/bad_text.png";
+  ExpectErrorNaming<std::runtime_error>([&] { canvas.Write(path); }, path);
+  EXPECT_FALSE(fs::exists(path));
 }
 
 TEST(Text, SvgHoldsOneGlyphUsePerCharacterAndPdfEmbedsTheFont) {

@@ -268,6 +268,7 @@ void Canvas::Write(const std::string& path) const {
   }
   const bool closed = std::fclose(out.file) == 0;
   if (status != CAIRO_STATUS_SUCCESS || out.error != 0 || !closed) {
+    std::remove(path.c_str());  // leave no truncated figure behind
     ThrowWriteError(path, out.error != 0 ? std::strerror(out.error)
                           : status != CAIRO_STATUS_SUCCESS ? cairo_status_to_string(status)
                                                            : std::strerror(errno));

@@ -145,7 +145,8 @@ class Canvas {
 
   /// Draws @p text (UTF-8) anchored at (x, y) and returns its layout box
   /// (advance width by ascender + descender, after rotation), grown to
-  /// whole pixels.
+  /// whole pixels. Text that is not valid UTF-8 stops all later drawing, and
+  /// Write then throws std::runtime_error saying so.
   PixelRect DrawText(const std::string& text, double x, double y, const TextStyle& style);
 
   /// Writes the figure to @p path in the format of its extension (see
