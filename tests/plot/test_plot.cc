@@ -567,6 +567,10 @@ TEST(Heatmap, SvgDrawsTheAxisLabelsAsGlyphsAndCellsAsOneImage) {
             std::string::npos);
   // The 20 x 30 cells and the colour bar are two embedded images, not 600 paths.
   EXPECT_EQ(CountOccurrences(short_svg, "<image"), 2);
+  // The cells' image has one pixel per figure pixel, so viewers need not scale it.
+  EXPECT_NE(short_svg.find("width=\"" + std::to_string(layout.matrix.width()) + "\" height=\"" +
+                           std::to_string(layout.matrix.height()) + "\""),
+            std::string::npos);
 }
 
 TEST(Heatmap, PdfOutputIsAPdf) {

@@ -169,7 +169,14 @@ void Canvas::DrawImage(const PixelRect& rect, int columns, int rows,
                                 std::to_string(pixels.size()));
   }
   if (rect.width() <= 0 || rect.height() <= 0) return;
-  internal::SurfacePtr image(cairo_image_surface_create(CAIRO_FORMAT_RGB24, columns, rows));
+  // Each source pixel is repeated into a block of the whole pixels it covers
+  // (up to 4 million pixels in all), so the embedded image is drawn at about its own
+  // size: SVG viewers, which may smooth a scaled image (Cairo's SVG surface
+  // does not pass CAIRO_FILTER_NEAREST on), then still show flat cells.
+  int block_x = std::max(1, rect.width() / columns), block_y = std::max(1, rect.height() / rows);
+  if (static_cast<double>(columns) * block_x * rows * block_y > 4e6) block_x = block_y = 1;
+  const int image_w = columns * block_x, image_h = rows * block_y;
+  internal::SurfacePtr image(cairo_image_surface_create(CAIRO_FORMAT_RGB24, image_w, image_h));
   if (cairo_surface_status(image.get()) != CAIRO_STATUS_SUCCESS) {
     throw std::runtime_error(std::string("plot: cannot create an image: ") +
                              cairo_status_to_string(cairo_surface_status(image.get())));
@@ -177,22 +184,23 @@ void Canvas::DrawImage(const PixelRect& rect, int columns, int rows,
   cairo_surface_flush(image.get());
   unsigned char* data = cairo_image_surface_get_data(image.get());
   const int stride = cairo_image_surface_get_stride(image.get());
-  for (int r = 0; r < rows; ++r) {
-    auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<size_t>(r) * stride);
-    for (int c = 0; c < columns; ++c) {
-      const Rgb& p = pixels[static_cast<size_t>(r) * columns + c];
-      row[c] = (std::uint32_t{p.r} << 16) | (std::uint32_t{p.g} << 8) | p.b;  // native xRGB
+  for (int y = 0; y < image_h; ++y) {
+    auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<size_t>(y) * stride);
+    const size_t source_row = static_cast<size_t>(y / block_y) * columns;
+    for (int x = 0; x < image_w; ++x) {
+      const Rgb& p = pixels[source_row + x / block_x];
+      row[x] = (std::uint32_t{p.r} << 16) | (std::uint32_t{p.g} << 8) | p.b;  // native xRGB
     }
   }
   cairo_surface_mark_dirty(image.get());
   cairo_t* cr = cairo_->cr.get();
   cairo_save(cr);
   cairo_translate(cr, rect.x0, rect.y0);
-  cairo_scale(cr, static_cast<double>(rect.width()) / columns,
-              static_cast<double>(rect.height()) / rows);
+  cairo_scale(cr, static_cast<double>(rect.width()) / image_w,
+              static_cast<double>(rect.height()) / image_h);
   cairo_set_source_surface(cr, image.get(), 0.0, 0.0);
   cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
-  cairo_rectangle(cr, 0.0, 0.0, columns, rows);
+  cairo_rectangle(cr, 0.0, 0.0, image_w, image_h);
   cairo_fill(cr);
   cairo_restore(cr);
 }
