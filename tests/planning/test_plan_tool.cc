@@ -54,7 +54,7 @@ TEST(PlanTool, BadInputIsOneLineAndExitTwo) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"--trial " + unknown_key + " --out /tmp/x", "trial.colour: unknown key"},
       {"--trial " + bad_metric + " --out /tmp/x", "trial.metric: unknown task 'T42'"},
-      {"--trial /nonexistent.yaml --out /tmp/x", "/nonexistent.yaml: cannot read"},
+      {"--trial /nonexistent.yaml --out /tmp/x", "/nonexistent.yaml: file: cannot be read"},
       {"--out /tmp/x", "--trial"},
   };
   for (const auto& [args, expected] : cases) {
