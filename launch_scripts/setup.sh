@@ -30,7 +30,6 @@ packages=(
   libqhull-dev coinor-libclp-dev liburdfdom-dev liburdfdom-headers-dev
   libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev fonts-dejavu-core
   libcairo2-dev libboost-math-dev libcpp-httplib-dev openssl libssl-dev
-  nodejs npm
   iproute2 nftables procps python3
 )
 # What only the test suite needs.
@@ -43,6 +42,11 @@ test_packages=(
   python3-jsonschema
 )
 [ "$tests" = 1 ] && packages+=("${test_packages[@]}")
+# Node.js and npm (the replay viewer's build): Debian's nodejs and npm, unless the
+# machine already has a Node.js that brings its own npm (a NodeSource nodejs
+# conflicts with Debian's npm package).
+command -v node >/dev/null 2>&1 || packages+=(nodejs)
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do
