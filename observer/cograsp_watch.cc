@@ -99,7 +99,7 @@ class Watcher {
         spec_(participant_, dds::TrialSpecQos()),
         hypotheses_(participant_, dds::ReliableQos()),
         // Under DDS Security only the referee may read the executed grasps.
-        executed_(participant_.secure() ? nullptr
+        executed_(options.security.enabled() ? nullptr
                                         : std::make_unique<dds::Reader<msg::ExecutedGrasp>>(
                                               participant_, dds::ReliableQos())),
         observations_(participant_, dds::ReliableQos()),
