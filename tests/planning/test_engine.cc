@@ -72,8 +72,9 @@ std::unique_ptr<HypothesisSet> EngineTest::set_a_, EngineTest::set_b_, EngineTes
 
 TEST_F(EngineTest, HypothesesAreRankedAndScored) {
   ASSERT_EQ(set_a_->items.size(), 24u);
+  // Kept in the metric-independent order of SelectHypotheses: epsilon descending.
   for (std::size_t k = 1; k < set_a_->items.size(); ++k) {
-    EXPECT_FALSE(RanksAbove(set_a_->items[k].single, set_a_->items[k - 1].single)) << k;
+    EXPECT_GE(set_a_->items[k - 1].epsilon, set_a_->items[k].epsilon) << k;
   }
   const Hypothesis& best = set_a_->items.front();
   ASSERT_FALSE(best.contacts.empty());
