@@ -86,7 +86,8 @@ std::string Unavailable() {
 // A small trial: the box, T3, two agents, 10 hypotheses from a small
 // trajectory sampler (6 + seed % 3 samples per ring, so that consecutive
 // trials never share pre-planning through the agents' cache and each
-// pre-plans for ~0.5 s), safe time-outs: under 50 % loss Fast DDS's endpoint
+// pre-plans for ~0.5 s; one stand-off, so that a closing per approach keeps the
+// timing the fault scenarios are built around), safe time-outs: under 50 % loss Fast DDS's endpoint
 // discovery can take ~20 s, so the first trial's discovery and turns may wait
 // that long (docs/faults.md); they only cost time when something is wrong.
 struct TrialOptions {
@@ -109,7 +110,7 @@ std::string TrialText(const TrialOptions& o) {
          "\n  hypotheses: 10\n"
          "  preplanner: {kind: trajectory, rings: " + std::to_string(o.rings) +
          ", samples_per_ring: " +
-         std::to_string(6 + o.seed % 3) + ", rolls: 2}\n"
+         std::to_string(6 + o.seed % 3) + ", rolls: 2, standoffs: [0]}\n"
          "  monte_carlo_samples: 8\n"
          "  observation: {model: pose, sigma_position: 0.005, sigma_rotation_deg: 2.0}\n"
          "  timeouts: {discovery: 40, preplan: 30, turn: 40}\n  agents:\n" + agents;
