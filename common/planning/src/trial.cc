@@ -168,7 +168,15 @@ const char* ToString(PreplanSeed mode) {
 }
 
 std::uint64_t PreplanSeedOf(const TrialSpec& trial, int agent_index) {
+  return DeriveSeed(trial.seed, kSeedPreplan,
+                    static_cast<std::uint64_t>(PreplanSeedAgent(trial, agent_index)));
+}
+
+int PreplanSeedAgent(const TrialSpec& trial, int agent_index) {
   std::size_t k = static_cast<std::size_t>(agent_index);
+  if (k < trial.agents.size() && trial.agents[k].preplan_seed_agent >= 0) {
+    return trial.agents[k].preplan_seed_agent;
+  }
   if (trial.preplan_seed == PreplanSeed::kShared && k < trial.agents.size()) {
     for (std::size_t first = 0; first < k; ++first) {
       if (trial.agents[first].hand_path == trial.agents[k].hand_path) {
@@ -177,7 +185,7 @@ std::uint64_t PreplanSeedOf(const TrialSpec& trial, int agent_index) {
       }
     }
   }
-  return DeriveSeed(trial.seed, kSeedPreplan, static_cast<std::uint64_t>(k));
+  return static_cast<int>(k);
 }
 
 std::uint64_t DeriveSeed(std::uint64_t trial_seed, std::uint64_t purpose, std::uint64_t a,

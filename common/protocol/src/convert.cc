@@ -73,6 +73,7 @@ msg::TrialSpec ToTrialSpecMessage(const TrialSpec& spec, std::uint32_t attempt,
     slot.agent_id(spec.agents[k].id);
     slot.hand_id(hands.at(k).name());
     slot.hand_checksum(hands.at(k).checksum());
+    slot.preplan_seed_agent(static_cast<std::uint32_t>(PreplanSeedAgent(spec, static_cast<int>(k))));
     m.agents().push_back(slot);
   }
   msg::ObservationModel o;
@@ -88,6 +89,8 @@ msg::TrialSpec ToTrialSpecMessage(const TrialSpec& spec, std::uint32_t attempt,
   p.rings(static_cast<std::uint32_t>(spec.preplanner.rings));
   p.samples_per_ring(static_cast<std::uint32_t>(spec.preplanner.samples_per_ring));
   p.rolls(static_cast<std::uint32_t>(spec.preplanner.rolls));
+  p.density(spec.preplanner.density);
+  p.standoffs_m(spec.preplanner.standoffs);
   m.preplanner(p);
   m.monte_carlo_samples(static_cast<std::uint32_t>(spec.monte_carlo_samples));
   m.prune(spec.prune);
@@ -171,6 +174,13 @@ TrialSpec FromTrialSpecMessage(const msg::TrialSpec& message,
   t.preplanner.rings = count(p.rings(), "preplanner.rings");
   t.preplanner.samples_per_ring = count(p.samples_per_ring(), "preplanner.samples_per_ring");
   t.preplanner.rolls = count(p.rolls(), "preplanner.rolls");
+  if (!std::isfinite(p.density()) || p.density() <= 0.0) fail("preplanner.density", "expected > 0");
+  t.preplanner.density = p.density();
+  if (p.standoffs_m().empty() || p.standoffs_m().size() > 16) {
+    fail("preplanner.standoffs_m", "expected 1 to 16 values");
+  }
+  for (double d : p.standoffs_m()) non_negative(d, "preplanner.standoffs_m");
+  t.preplanner.standoffs = p.standoffs_m();
   const msg::ObservationModel& o = message.observation();
   if (o.kind() == "pose") {
     t.observation.model = ObservationModel::kPose;
@@ -193,6 +203,9 @@ TrialSpec FromTrialSpecMessage(const msg::TrialSpec& message,
     if (!ids.insert(id).second) fail(field, "duplicate agent id '" + id + "'");
     AgentSpec a;
     a.id = id;
+    const std::uint32_t seed_agent = message.agents()[k].preplan_seed_agent();
+    if (seed_agent > k) fail(field.substr(0, field.rfind('.')) + ".preplan_seed_agent", "must be <= its own index");
+    a.preplan_seed_agent = static_cast<int>(seed_agent);
     const auto local = hand_paths.find(id);
     if (local != hand_paths.end()) a.hand_path = local->second;
     t.agents.push_back(a);

@@ -39,6 +39,9 @@ struct ObservationSpec {
 struct AgentSpec {
   std::string id;         ///< unique within the trial.
   std::string hand_path;  ///< resolved hand YAML path.
+  /// Turn index whose pre-planning seed this agent uses; -1: by TrialSpec::preplan_seed
+  /// (set from DDS messages, where an agent does not know the others' hand files).
+  int preplan_seed_agent = -1;
 };
 
 /// Which pre-planner generates hypotheses, and its parameters.
@@ -116,6 +119,8 @@ std::uint64_t DeriveSeed(std::uint64_t trial_seed, std::uint64_t purpose, std::u
 /// kSeedPreplan, k) with k = the agent's index (per_agent) or the index of the first
 /// agent with the same hand file (shared).
 std::uint64_t PreplanSeedOf(const TrialSpec& trial, int agent_index);
+/// The turn index whose seed PreplanSeedOf uses for @p agent_index.
+int PreplanSeedAgent(const TrialSpec& trial, int agent_index);
 
 /// "per_agent" or "shared".
 const char* ToString(PreplanSeed mode);
