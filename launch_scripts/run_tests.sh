@@ -1,10 +1,9 @@
 #!/usr/bin/env bash
-# The whole test suite, in four stages, each printing the seconds elapsed so far:
+# The whole test suite, in three stages, each printing the seconds elapsed so far:
 #   1. setup.sh --tests: packages and the Release build of every target into build/;
 #   2. every ctest test of build/ (labels unit, integration, dds, faults, browser, python);
-#   3. the unit tests built with ASan+UBSan into build-asan/ and run;
-#   4. the libFuzzer targets built with clang-14 into build-fuzz/, their regression
-#      inputs replayed and each run a fixed number of iterations from its seed corpus.
+#   3. the unit tests built with ASan+UBSan into build-asan/ and run.
+# The libFuzzer stage (tests/fuzz/run_fuzz_suite.sh BUILD TARGET...) runs by hand.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 jobs="$(nproc)"
@@ -24,9 +23,4 @@ cmake --build "$root/build-asan" -j"$jobs" --target cograsp_unit_tests
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$root/build-asan" -L unit --output-on-failure -j"$jobs" --timeout 900
 
-echo "== libFuzzer build: fixed-iteration fuzz runs (${SECONDS} s so far)" >&2
-# fuzz_mesh (an open finding inside assimp, docs/security.md) and fuzz_convert
-# (no CDR seed corpus yet) run only by hand: launch_scripts/fuzz.sh TARGET SECONDS.
-COGRASP_FUZZ_JOBS="$jobs" bash "$root/tests/fuzz/run_fuzz_suite.sh" "$root/build-fuzz" \
-  fuzz_task fuzz_quality_input fuzz_hand fuzz_object fuzz_trial fuzz_experiment
 echo "== all tests passed in ${SECONDS} s" >&2

@@ -40,7 +40,7 @@ std::string TrialText(const TrialOptions& o) {
          "  metric: T3\n  method: " + o.method + "\n  ps: 0.5\n  seed: 11\n  hypotheses: " +
          std::to_string(o.hypotheses) + "\n  preplanner: " +
          (o.preplanner.empty() ? "{kind: trajectory, rings: " + std::to_string(o.rings) +
-                                     ", samples_per_ring: " + std::to_string(o.samples_per_ring) +
+                                     ", samples_per_ring: " + std::to_string(o.samples_per_ring) + ", standoffs: [0]" +
                                      ", rolls: 2}"
                                : o.preplanner) + "\n" +
          "  monte_carlo_samples: 8\n"
