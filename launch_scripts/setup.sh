@@ -4,16 +4,18 @@
 #   launch_scripts/setup.sh [--tests] [--no-build] [--target T]...
 #     (default)   packages and build targets for the programs only: what demo.sh runs
 #     --tests     also the packages the test suite needs (browser, second DDS vendor,
-#                 fuzzing compiler, packet capture, Python) and builds every target
+#                 packet capture, Python) and builds every target
+#     --fuzz      also clang-14 and libFuzzer (tests/fuzz/run_fuzz_suite.sh)
 #     --no-build  install packages only
 #     --target T  build target T only (repeatable)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
-tests=0 build=1 targets=()
+tests=0 fuzz=0 build=1 targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --tests) tests=1 ;;
+    --fuzz) fuzz=1 ;;
     --no-build) build=0 ;;
     --target) targets+=("$2"); shift ;;
     *) echo "setup.sh: unknown option $1" >&2; exit 2 ;;
@@ -37,11 +39,13 @@ test_packages=(
   pybind11-dev python3-dev python3-pytest python3-numpy python3-pandas python3-venv
   cyclonedds-dev cyclonedds-tools
   chromium
-  clang-14 libfuzzer-14-dev libclang-rt-14-dev
   tcpdump tshark
   python3-jsonschema
 )
+# The fuzzing compiler (run by hand, not by the suite).
+fuzz_packages=(clang-14 libfuzzer-14-dev libclang-rt-14-dev)
 [ "$tests" = 1 ] && packages+=("${test_packages[@]}")
+[ "$fuzz" = 1 ] && packages+=("${fuzz_packages[@]}")
 # Node.js and npm (the replay viewer's build): Debian's nodejs and npm, unless the
 # machine already has a Node.js that brings its own npm (a NodeSource nodejs
 # conflicts with Debian's npm package).

@@ -16,6 +16,7 @@ targets=("$@")
 jobs="${COGRASP_FUZZ_JOBS:-2}"
 
 start=$(date +%s)
+bash "$root/launch_scripts/setup.sh" --fuzz --no-build
 if [ ! -f "$build/CMakeCache.txt" ]; then
   CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Debug \
     -DCOGRASP_FUZZ=ON -DCOGRASP_BUILD_BENCHMARKS=OFF >"$build.configure.log" 2>&1 ||
