@@ -12,10 +12,13 @@ function(cograsp_warnings target)
   endif()
 endfunction()
 
-# cograsp_gtest(NAME SOURCES... LIBS libs... [LABELS labels...]):
-# one gtest executable per unit, registered with gtest_discover_tests.
+# cograsp_gtest(NAME SOURCES... LIBS libs... [LABELS labels...] [ONE_PROCESS]):
+# one gtest executable per unit, registered with gtest_discover_tests (one ctest
+# test per gtest case, each in a process of its own). ONE_PROCESS registers the
+# whole executable as one ctest test instead: for a suite whose shared fixture
+# (SetUpTestSuite) is the expensive part, which per-case processes would redo.
 function(cograsp_gtest name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "ONE_PROCESS" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE COGRASP_SOURCE_DIR="${COGRASP_SOURCE_DIR}")
@@ -25,6 +28,11 @@ function(cograsp_gtest name)
   endif()
   if("unit" IN_LIST ARG_LABELS)
     set_property(GLOBAL APPEND PROPERTY COGRASP_UNIT_TESTS ${name})
+  endif()
+  if(ARG_ONE_PROCESS)
+    add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${COGRASP_SOURCE_DIR})
+    set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 600)
+    return()
   endif()
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${COGRASP_SOURCE_DIR}

@@ -228,7 +228,12 @@ class ExpandingPolytope {
     normal.normalize();
     double offset = 0.0;
     for (int k = 0; k < 6; ++k) offset += normal.dot(w_.col(f->vertex[k]));
-    offset /= 6.0;
+    return Orient(normal, offset / 6.0, f);
+  }
+
+  // Stores the hyperplane normal.x = offset in @p f with its normal pointing away from the
+  // interior point; false if the interior point is not clearly on one side of it.
+  bool Orient(Vector6 normal, double offset, Facet* f) const {
     double height = offset - normal.dot(interior_);
     if (height < 0.0) {
       normal = -normal;
@@ -263,16 +268,7 @@ class ExpandingPolytope {
     for (int k = 0; k < 6; ++k) {
       if (std::abs(on[k] - offset) > kOnHyperplaneTolerance * scale_) return false;
     }
-    double height = offset - normal.dot(interior_);
-    if (height < 0.0) {
-      normal = -normal;
-      offset = -offset;
-      height = -height;
-    }
-    if (!(height > kMinFacetHeight * scale_)) return false;
-    f->normal = normal;
-    f->offset = offset;
-    return true;
+    return Orient(normal, offset, f);
   }
 
   // Adds wrench p beyond facet `seed`: removes the facets that see p (connected, found by a

@@ -17,11 +17,13 @@ namespace {
 
 const std::string kRoot = COGRASP_SOURCE_DIR;
 
+// The runner's memoization is the point here, not the pre-planner: a half-density
+// grid (112 box approaches) keeps each trial's pre-planning short.
 TrialSpec Trial(const std::string& id, const std::string& metric, const std::string& method,
                 std::uint64_t seed, int agents = 2, const std::string& model = "pose") {
   std::string y = "trial:\n  id: " + id + "\n  object: " + kRoot + "/config/objects/box.yaml\n" +
                   "  metric: " + metric + "\n  method: " + method + "\n  ps: 0.5\n  seed: " +
-                  std::to_string(seed) + "\n  hypotheses: 8\n  preplanner: primitive\n" +
+                  std::to_string(seed) + "\n  hypotheses: 8\n  preplanner: {kind: primitive, density: 0.5}\n" +
                   "  observation: {model: " + model + ", sigma_position: 0.01, sigma_rotation_deg: 3}\n" +
                   "  monte_carlo_samples: 8\n  agents:\n";
   for (int k = 0; k < agents; ++k) {

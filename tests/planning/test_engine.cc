@@ -206,6 +206,7 @@ TEST_F(EngineTest, OverlappingObservationsDoNotMakeEveryOptionCollide) {
 TEST_F(EngineTest, PreplanCacheGivesTheSameHypotheses) {
   PreplannerSpec spec;
   spec.kind = "primitive";
+  spec.density = 0.5;  // the cache is the point here, not the grid: 112 approaches.
   const auto planner = MakePrePlanner(spec);
   PreplanCache cache;
   const HypothesisSet direct = GenerateHypotheses(*planner, *hand_, *object_, *task_, 10, 1, pool_.get());

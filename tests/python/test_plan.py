@@ -17,7 +17,7 @@ trial:
   ps: 0.5
   seed: 42
   hypotheses: 4
-  preplanner: primitive
+  preplanner: {{kind: primitive, density: 0.5}}
   observation: {{model: pose, sigma_position: 0.005, sigma_rotation_deg: 2.0}}
   agents:
     - {{id: a1, hand: {root}/config/hands/barrett_bh8_280.yaml}}
