@@ -72,6 +72,7 @@ option(COGRASP_BUILD_PYTHON "Build the Python module (python/)" ${pybind11_FOUND
 set(COGRASP_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(common/config)
+add_subdirectory(common/logging)
 add_subdirectory(quality)
 add_subdirectory(common)
 if(COGRASP_BUILD_DDS)

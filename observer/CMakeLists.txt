@@ -7,8 +7,8 @@ cograsp_warnings(cograsp-referee)
 pkg_check_modules(HTTPLIB IMPORTED_TARGET cpp-httplib)
 if(HTTPLIB_FOUND)
   add_executable(cograsp-watch cograsp_watch.cc)
-  target_link_libraries(cograsp-watch PRIVATE cograsp_dds PkgConfig::HTTPLIB
-                        nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
+  target_link_libraries(cograsp-watch PRIVATE cograsp_dds cograsp_logging PkgConfig::HTTPLIB
+                        nlohmann_json::nlohmann_json Threads::Threads)
   cograsp_warnings(cograsp-watch)
 else()
   message(STATUS "cograsp-watch skipped: cpp-httplib not found (Debian libcpp-httplib-dev)")

@@ -18,12 +18,14 @@
 #include <CLI/CLI.hpp>
 #include <httplib.h>
 #include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
 
 #include "cograsp/dds/security.h"
 #include "cograsp/dds/participant.h"
 #include "cograsp/dds/qos.h"
 #include "cograsp/dds/reader.h"
 #include "cograsp/dds/shutdown.h"
+#include "cograsp/logging/cli.h"
 #include "cograsp_watch_page.h"
 
 namespace cograsp {
@@ -31,8 +33,6 @@ namespace {
 
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
-
-void Log(const std::string& line) { std::cerr << "cograsp-watch: " << line << std::endl; }
 
 // Every event so far, in arrival order; HTTP streams wait on it.
 class EventLog {
@@ -173,6 +173,7 @@ class Watcher {
 }  // namespace cograsp
 
 int main(int argc, char** argv) {
+  cograsp::ConfigureLogging("cograsp-watch");
   CLI::App app{"cograsp-watch: watch cograsp trials over DDS in a web page (read-only)"};
   int domain = 0, port = 8765;
   double lease_s = 2.0;
@@ -187,15 +188,21 @@ int main(int argc, char** argv) {
   app.add_option("--security", keystore,
                  "DDS Security keystore (enclave \"watch\", read-only; default: "
                  "$COGRASP_SECURITY_KEYSTORE)");
+  std::string log_level;
+  cograsp::AddLogLevelOption(app, &log_level);
   try {
     app.parse(argc, argv);
+    cograsp::SetLogLevel(log_level);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "cograsp-watch: " << e.what() << std::endl;
+    spdlog::error("{}", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("{}", e.what());
     return 2;
   }
   if (auto problem = cograsp::dds::EnableSecurity(keystore, "watch")) {
-    std::cerr << "cograsp-watch: " << *problem << std::endl;
+    spdlog::error("{}", *problem);
     return 2;
   }
   try {
@@ -234,17 +241,16 @@ int main(int argc, char** argv) {
     });
     const int bound = port == 0 ? server.bind_to_any_port("127.0.0.1") : port;
     if (port != 0 && !server.bind_to_port("127.0.0.1", port)) {
-      std::cerr << "cograsp-watch: cannot listen on 127.0.0.1:" << port << std::endl;
+      spdlog::error("cannot listen on 127.0.0.1:{}", port);
       return 1;
     }
     if (bound < 0) {
-      std::cerr << "cograsp-watch: cannot listen on 127.0.0.1" << std::endl;
+      spdlog::error("cannot listen on 127.0.0.1");
       return 1;
     }
     // The address on stdout (one line), for users and launch scripts.
     std::cout << "http://127.0.0.1:" << bound << "/" << std::endl;
-    cograsp::Log("watching DDS domain " + std::to_string(domain) + " at http://127.0.0.1:" +
-        std::to_string(bound) + "/");
+    spdlog::info("watching DDS domain {} at http://127.0.0.1:{}/", domain, bound);
     std::thread http([&server] { server.listen_after_bind(); });
     auto stop = shutdown.OnRequest([&] {
       watcher.Interrupt();
@@ -256,7 +262,7 @@ int main(int argc, char** argv) {
     server.stop();
     http.join();
   } catch (const std::exception& e) {
-    std::cerr << "cograsp-watch: " << e.what() << std::endl;
+    spdlog::error("{}", e.what());
     return 1;
   }
   return 0;

@@ -19,5 +19,5 @@ cograsp_warnings(cograsp_quality)
 
 # The command-line tool: contacts in (JSON), quality out (JSON).
 add_executable(cograsp-quality tools/cograsp_quality.cc)
-target_link_libraries(cograsp-quality PRIVATE cograsp_quality nlohmann_json::nlohmann_json spdlog::spdlog)
+target_link_libraries(cograsp-quality PRIVATE cograsp_quality cograsp_logging nlohmann_json::nlohmann_json)
 cograsp_warnings(cograsp-quality)

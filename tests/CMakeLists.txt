@@ -6,7 +6,7 @@ endif()
 
 # The test tree mirrors the sources: tests/<library>/ holds one gtest file per
 # unit (test_*.cc), and that library's benchmark programs (bench_*.cc).
-foreach(dir support config quality model plot planning experiment dds integration faults replay python security fuzz)
+foreach(dir support config logging quality model plot planning experiment dds integration faults replay python security fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     if((dir STREQUAL "dds" OR dir STREQUAL "security") AND NOT COGRASP_BUILD_DDS)
       continue()

@@ -13,5 +13,5 @@ target_link_libraries(cograsp_experiment
 cograsp_warnings(cograsp_experiment)
 
 add_executable(cograsp-experiment tools/cograsp_experiment.cc)
-target_link_libraries(cograsp-experiment PRIVATE cograsp_experiment CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(cograsp-experiment PRIVATE cograsp_experiment cograsp_logging)
 cograsp_warnings(cograsp-experiment)

@@ -17,7 +17,8 @@ target_include_directories(cograsp_model
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(cograsp_model
   PUBLIC Eigen3::Eigen
-  PRIVATE cograsp_config fcl assimp::assimp yaml-cpp ${urdfdom_LIBRARIES} Threads::Threads)
+  PRIVATE cograsp_config fcl assimp::assimp yaml-cpp ${urdfdom_LIBRARIES} Threads::Threads
+          spdlog::spdlog)
 cograsp_warnings(cograsp_model)
 
 # The tool's JSON output, shared with the Python module (python/).
@@ -28,5 +29,5 @@ target_link_libraries(cograsp_grasp_report
 cograsp_warnings(cograsp_grasp_report)
 
 add_executable(cograsp-grasp tools/cograsp_grasp.cc)
-target_link_libraries(cograsp-grasp PRIVATE cograsp_grasp_report CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(cograsp-grasp PRIVATE cograsp_grasp_report cograsp_logging)
 cograsp_warnings(cograsp-grasp)

@@ -40,5 +40,5 @@ target_link_libraries(cograsp_replay PUBLIC cograsp_planning nlohmann_json::nloh
 cograsp_warnings(cograsp_replay)
 
 add_executable(cograsp-index tools/cograsp_index.cc)
-target_link_libraries(cograsp-index PRIVATE cograsp_replay)
+target_link_libraries(cograsp-index PRIVATE cograsp_replay cograsp_logging)
 cograsp_warnings(cograsp-index)

@@ -4,9 +4,9 @@
 /// Tasks file: --tasks FILE, else $COGRASP_TASKS, else the repository's config/tasks.yaml.
 /// --repeat K evaluates the input K times in-process and adds
 /// "timing": {"epsilon_s": median, "tasks_s": median} (wall-clock seconds) to the output.
-/// Messages go through spdlog's default logger, on stderr as "cograsp-quality: message";
-/// --log-level (trace, debug, info, warning, error, critical, off; default info) filters
-/// them.
+/// Messages go through spdlog's default logger (common/logging), on stderr as
+/// "cograsp-quality: message"; --log-level (debug, info, warn, error, fatal, trace, off;
+/// default $COGRASP_LOG_LEVEL, else info) filters them.
 
 #include <algorithm>
 #include <fstream>
@@ -16,9 +16,9 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
-#include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "cograsp/logging/logging.h"
 #include "cograsp/quality/input.h"
 #include "cograsp/quality/report.h"
 
@@ -33,25 +33,12 @@ int Fail(const std::string& message) {
   return 2;
 }
 
-// The default logger writes "cograsp-quality: message" lines to stderr.
-void InstallLogger() {
-  auto logger = spdlog::stderr_logger_st("cograsp-quality");
-  logger->set_pattern("%n: %v");
-  spdlog::set_default_logger(logger);
-}
-
 struct Arguments {
   std::string input;
   std::string tasks_file;
   int repeat = 0;  // 0: no --repeat, no timing in the output
-  spdlog::level::level_enum log_level = spdlog::level::info;
+  std::string log_level;  // empty: $COGRASP_LOG_LEVEL, else info
 };
-
-// spdlog::level::from_str maps unknown names to off, so "off" is told apart by name.
-bool ParseLogLevel(const std::string& name, spdlog::level::level_enum* level) {
-  *level = spdlog::level::from_str(name);
-  return *level != spdlog::level::off || name == "off";
-}
 
 bool ParsePositiveInt(const std::string& text, int* value) {
   if (text.empty() || text.size() > 9 ||
@@ -84,12 +71,11 @@ bool ParseArguments(int argc, char** argv, Arguments* args, std::string* error) 
       }
       ++i;
     } else if (arg == "--log-level") {
-      if (i + 1 >= argc || !ParseLogLevel(argv[i + 1], &args->log_level)) {
-        *error = std::string("--log-level: unknown level '") + (i + 1 < argc ? argv[i + 1] : "") +
-                 "' (trace, debug, info, warning, error, critical, off)";
+      if (i + 1 >= argc) {
+        *error = "--log-level: missing LEVEL";
         return false;
       }
-      ++i;
+      args->log_level = argv[++i];
     } else if (arg == "-h" || arg == "--help") {
       *error = kUsage;
       return false;
@@ -110,11 +96,15 @@ bool ParseArguments(int argc, char** argv, Arguments* args, std::string* error) 
 }  // namespace
 
 int main(int argc, char** argv) {
-  InstallLogger();
+  cograsp::ConfigureLogging("cograsp-quality");
   Arguments args;
   std::string error;
   if (!ParseArguments(argc, argv, &args, &error)) return Fail(error);
-  spdlog::set_level(args.log_level);
+  try {
+    cograsp::SetLogLevel(args.log_level);
+  } catch (const std::invalid_argument& e) {
+    return Fail(e.what());
+  }
   std::string text;
   if (args.input == "-") {
     std::ostringstream buffer;

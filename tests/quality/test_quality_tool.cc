@@ -321,7 +321,8 @@ TEST(QualityTool, LogLevelFiltersMessagesNotOutput) {
   const std::string expected = RunTool("-", input).out;
   for (const LogLevelCase& c : std::vector<LogLevelCase>{
            {"trace", true}, {"debug", true}, {"info", false}, {"warning", false},
-           {"error", false}, {"off", false}}) {
+           {"error", false}, {"off", false}, {"warn", false}, {"fatal", false},
+           {"DEBUG", true}}) {
     const RunResult result = RunTool("--log-level " + c.level + " -", input);
     ASSERT_EQ(result.exit_code, 0) << c.level << ": " << result.err;
     EXPECT_EQ(result.out, expected) << c.level;
@@ -332,6 +333,24 @@ TEST(QualityTool, LogLevelFiltersMessagesNotOutput) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_EQ(bad.err.rfind("cograsp-quality: ", 0), 0u) << bad.err;
   EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+}
+
+// COGRASP_LOG_LEVEL sets the level of a run without --log-level (common/logging).
+TEST(QualityTool, LogLevelFromTheEnvironmentUnlessGiven) {
+  const std::string input = GoodInput().dump();
+  setenv("COGRASP_LOG_LEVEL", "debug", 1);
+  const RunResult from_variable = RunTool("-", input);
+  const RunResult from_option = RunTool("--log-level info -", input);
+  setenv("COGRASP_LOG_LEVEL", "loud", 1);
+  const RunResult bad = RunTool("-", input);
+  unsetenv("COGRASP_LOG_LEVEL");
+  ASSERT_EQ(from_variable.exit_code, 0) << from_variable.err;
+  EXPECT_NE(from_variable.err.find("wrenches"), std::string::npos) << from_variable.err;
+  ASSERT_EQ(from_option.exit_code, 0) << from_option.err;
+  EXPECT_EQ(from_option.err.find("wrenches"), std::string::npos) << from_option.err;
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err.rfind("cograsp-quality: COGRASP_LOG_LEVEL: unknown level 'loud'", 0), 0u)
+      << bad.err;
 }
 
 }  // namespace

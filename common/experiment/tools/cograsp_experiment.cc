@@ -4,12 +4,12 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
-#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include "cograsp/experiment/experiment.h"
 #include "cograsp/experiment/report.h"
 #include "cograsp/experiment/runner.h"
+#include "cograsp/logging/cli.h"
 
 namespace {
 
@@ -20,13 +20,14 @@ void Log(const std::string& line) { spdlog::info("{}", line); }
 }  // namespace
 
 int main(int argc, char** argv) {
+  ConfigureLogging("cograsp-experiment");
   CLI::App app{"cograsp-experiment: experiments of many trials (see docs/experiments.md)"};
   app.require_subcommand(1);
   std::string config, out;
   int threads = 0;
   bool no_heatmaps = false;
-  std::string log_level = "info";
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off");
+  std::string log_level;
+  AddLogLevelOption(app, &log_level);
   auto* expand = app.add_subcommand("expand", "write OUT/trials/<id>.yaml and OUT/trials/index.jsonl");
   auto* run = app.add_subcommand("run", "run the pending trials in one process, appending OUT/results.jsonl");
   auto* pending = app.add_subcommand("pending", "print the trial files not yet in OUT/results.jsonl");
@@ -40,26 +41,22 @@ int main(int argc, char** argv) {
   report->add_flag("--no-heatmaps", no_heatmaps, "skip the in-process re-runs for heatmaps and scenes");
   try {
     app.parse(argc, argv);
+    SetLogLevel(log_level);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "cograsp-experiment: " << e.what() << std::endl;
+    spdlog::error("{}", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("{}", e.what());
     return 2;
   }
-  spdlog::set_default_logger(spdlog::stderr_color_mt("cograsp-experiment"));
-  spdlog::set_pattern("%n: %v");
-  const spdlog::level::level_enum level = spdlog::level::from_str(log_level);
-  if (level == spdlog::level::off && log_level != "off") {
-    std::cerr << "cograsp-experiment: --log-level: unknown level '" << log_level << "'" << std::endl;
-    return 2;
-  }
-  spdlog::set_level(level);
   ExperimentSpec spec;
   std::vector<PlannedTrial> trials;
   try {
     spec = LoadExperiment(config);
     trials = ExpandExperiment(spec);
   } catch (const std::exception& e) {
-    std::cerr << "cograsp-experiment: " << e.what() << std::endl;
+    spdlog::error("{}", e.what());
     return 2;
   }
   try {

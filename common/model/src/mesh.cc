@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <iostream>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -15,6 +14,7 @@
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <spdlog/spdlog.h>
 
 namespace cograsp {
 namespace {
@@ -73,8 +73,8 @@ TriangleMesh LoadTriangleMesh(const std::string& path, WeldReport* report) {
   if (report != nullptr) {
     *report = weld;
   } else if (weld.welded > 0) {
-    std::cerr << path << ": mesh: welded " << weld.welded << " vertices within " << weld.tolerance
-              << " of another (seams that differ by rounding)" << std::endl;
+    spdlog::warn("{}: mesh: welded {} vertices within {} of another (seams that differ by rounding)",
+                 path, weld.welded, weld.tolerance);
   }
   if (mesh.triangles.cols() == 0) throw std::runtime_error(path + ": mesh: no triangles");
   return mesh;

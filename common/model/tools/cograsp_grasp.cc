@@ -1,21 +1,21 @@
 /// @file cograsp-grasp: places a hand at a palm pose on an object, closes it
 /// (optionally after approaching along the palm axis), and prints the grasp and its
 /// quality as one JSON object on stdout. Messages go to stderr through spdlog's
-/// default logger; bad arguments or files: one error line and exit code 2.
+/// default logger (common/logging); bad arguments or files: one error line and exit code 2.
 ///
 /// cograsp-grasp --object OBJECT --hand HAND --pose "x y z qw qx qy qz" [--approach]
 ///               [--preshape NAME] [--task T3] [--tasks FILE] [--export scene.glb]
-///               [--log-level trace|debug|info|warn|error|critical|off]
+///               [--log-level debug|info|warn|error|fatal|trace|off]
 
 #include <iostream>
 #include <string>
 #include <vector>
 
-#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "cograsp/logging/cli.h"
 #include "cograsp/model/grasp.h"
 #include "cograsp/model/pose.h"
 #include "cograsp/model/scene_export.h"
@@ -29,30 +29,15 @@ int Fail(const std::string& message) {
   return 2;
 }
 
-// The default logger writes to stderr (stdout carries the JSON), one line per message.
-void SetUpLogging() {
-  auto logger = spdlog::stderr_color_mt("cograsp-grasp");
-  logger->set_pattern("%n: %v");
-  spdlog::set_default_logger(logger);
-}
-
-// Applies --log-level; false for a name spdlog does not know.
-bool SetLogLevel(const std::string& name) {
-  const spdlog::level::level_enum level = spdlog::level::from_str(name);
-  if (level == spdlog::level::off && name != "off") return false;
-  spdlog::set_level(level);
-  return true;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Close a hand on an object at a palm pose and print the grasp as JSON.",
                "cograsp-grasp"};
   std::string object_path, hand_path, pose_text, task_name, tasks_path, export_path, preshape;
-  std::string log_level = "info";
+  std::string log_level;
   bool approach = false;
-  SetUpLogging();
+  cograsp::ConfigureLogging("cograsp-grasp");
   app.add_option("--object", object_path, "object YAML or bare mesh file")->required();
   app.add_option("--hand", hand_path, "hand YAML")->required();
   app.add_option("--pose", pose_text, "palm pose in the object frame: \"x y z qw qx qy qz\"")
@@ -63,15 +48,17 @@ int main(int argc, char** argv) {
   app.add_option("--tasks", tasks_path,
                  "task library (default: $COGRASP_TASKS or config/tasks.yaml)");
   app.add_option("--export", export_path, "also write the scene as glTF binary (.glb)");
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off");
+  cograsp::AddLogLevelOption(app, &log_level);
   try {
     app.parse(argc, argv);
+    cograsp::SetLogLevel(log_level);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     return Fail(e.what());
+  } catch (const std::invalid_argument& e) {
+    return Fail(e.what());
   }
-  if (!SetLogLevel(log_level)) return Fail("--log-level: unknown level '" + log_level + "'");
   Eigen::Isometry3d X_OP;
   try {
     X_OP = cograsp::ParsePoseString(pose_text);

@@ -3,10 +3,10 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
-#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include "cograsp/figures/trial_figures.h"
+#include "cograsp/logging/cli.h"
 #include "cograsp/planning/engine.h"
 #include "cograsp/planning/trial_session.h"
 #include "cograsp/planning/matrices.h"
@@ -57,33 +57,30 @@ void WriteReplay(TrialSession& trial, const TrialRecord& record, const std::stri
 }  // namespace
 
 int main(int argc, char** argv) {
+  ConfigureLogging("cograsp-plan");
   CLI::App app{"cograsp-plan: run a multi-agent grasp-planning trial in one process"};
   std::string trial_path, out;
   bool matrices = false;
   int threads = 0;
   std::string append;
-  std::string log_level = "info";
+  std::string log_level;
   app.add_option("--trial", trial_path, "trial YAML")->required();
   app.add_option("--out", out, "output directory")->required();
   app.add_flag("--export-matrices", matrices, "write QT/Q_<agent>/status CSVs and heatmap_QT.png");
   app.add_option("--threads", threads, "worker threads (0 = all cores)");
   app.add_option("--append", append, "also append the result as one line to this JSONL file");
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off");
+  AddLogLevelOption(app, &log_level);
   try {
     app.parse(argc, argv);
+    SetLogLevel(log_level);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "cograsp-plan: " << e.what() << std::endl;
+    spdlog::error("{}", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("{}", e.what());
     return 2;
   }
-  spdlog::set_default_logger(spdlog::stderr_color_mt("cograsp-plan"));
-  spdlog::set_pattern("%n: %v");
-  const spdlog::level::level_enum level = spdlog::level::from_str(log_level);
-  if (level == spdlog::level::off && log_level != "off") {
-    std::cerr << "cograsp-plan: --log-level: unknown level '" << log_level << "'" << std::endl;
-    return 2;
-  }
-  spdlog::set_level(level);
   std::unique_ptr<TrialSession> trial;
   try {
     trial = std::make_unique<TrialSession>(LoadTrial(trial_path), threads);

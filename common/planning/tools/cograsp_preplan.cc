@@ -7,6 +7,7 @@
 /// cograsp-preplan --object OBJECT --hand HAND [--preplanner primitive|trajectory]
 ///                 [--hypotheses N] [--seed S] [--density D] [--standoffs "0 0.01 ..."]
 ///                 [--metric NTS|T1..] [--tasks FILE] [--go] [--shared-seed] [--threads K]
+///                 [--log-level LEVEL]
 
 #include <chrono>
 #include <iostream>
@@ -16,7 +17,9 @@
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
 
+#include "cograsp/logging/cli.h"
 #include "cograsp/planning/engine.h"
 #include "cograsp/planning/preplanner.h"
 #include "cograsp/planning/strategy.h"
@@ -45,6 +48,7 @@ nlohmann::json SetJson(const cograsp::HypothesisSet& set, double seconds) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  cograsp::ConfigureLogging("cograsp-preplan");
   CLI::App app{"Pre-plan a hand on an object and print the hypothesis set's figures as JSON.",
                "cograsp-preplan"};
   std::string object_path, hand_path, kind = "primitive", metric_name = "NTS", tasks_path,
@@ -65,12 +69,18 @@ int main(int argc, char** argv) {
   app.add_flag("--go", go, "two agents with this hand and the exact GO over their sets");
   app.add_flag("--shared-seed", shared_seed, "with --go: both agents pre-plan with --seed");
   app.add_option("--threads", threads, "worker threads (0 = all cores)");
+  std::string log_level;
+  cograsp::AddLogLevelOption(app, &log_level);
   try {
     app.parse(argc, argv);
+    cograsp::SetLogLevel(log_level);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "cograsp-preplan: " << e.what() << "\n";
+    spdlog::error("{}", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("{}", e.what());
     return 2;
   }
   try {
@@ -111,7 +121,7 @@ int main(int argc, char** argv) {
     }
     std::cout << out.dump(2) << "\n";
   } catch (const std::exception& e) {
-    std::cerr << "cograsp-preplan: " << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 2;
   }
   return 0;

@@ -1,17 +1,19 @@
-// cograsp-index OUT: writes OUT/index.html, the page of an experiment's output
+// cograsp-index [--log-level LEVEL] OUT: writes OUT/index.html, the page of an experiment's output
 // directory: the report and its figures, and one row per trial of
 // OUT/results.jsonl linking the trial's replay page (OUT/<trial>/replay.html)
 // when there is one.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
 
+#include "cograsp/logging/cli.h"
 #include "cograsp/replay/replay.h"
 
 namespace {
@@ -42,14 +44,26 @@ std::vector<std::string> Listed(const fs::path& out, const std::string& sub, con
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2 || std::string(argv[1]) == "--help") {
-    std::cerr << "usage: cograsp-index OUT  (writes OUT/index.html)" << std::endl;
-    return argc == 2 ? 0 : 2;
+  cograsp::ConfigureLogging("cograsp-index");
+  CLI::App app{"cograsp-index: write OUT/index.html, the page of an experiment's output directory"};
+  std::string out_dir, log_level;
+  app.add_option("out", out_dir, "output directory (holds results.jsonl)")->required();
+  cograsp::AddLogLevelOption(app, &log_level);
+  try {
+    app.parse(argc, argv);
+    cograsp::SetLogLevel(log_level);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    spdlog::error("{}", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("{}", e.what());
+    return 2;
   }
-  const fs::path out = argv[1];
+  const fs::path out = out_dir;
   std::ifstream jsonl(out / "results.jsonl");
   if (!jsonl) {
-    std::cerr << "cograsp-index: " << (out / "results.jsonl").string() << ": cannot read" << std::endl;
+    spdlog::error("{}: cannot read", (out / "results.jsonl").string());
     return 2;
   }
   std::ostringstream rows;
@@ -61,7 +75,7 @@ int main(int argc, char** argv) {
     try {
       r = nlohmann::json::parse(line);
     } catch (const std::exception& e) {
-      std::cerr << "cograsp-index: results.jsonl:" << number << ": skipped: " << e.what() << std::endl;
+      spdlog::warn("results.jsonl:{}: skipped: {}", number, e.what());
       continue;
     }
     const std::string trial = r.value("trial", std::string("?"));
@@ -108,12 +122,11 @@ int main(int argc, char** argv) {
     std::ofstream file(path.string() + ".tmp", std::ios::trunc);
     file << html.str();
     if (!file) {
-      std::cerr << "cograsp-index: " << path.string() << ": cannot write" << std::endl;
+      spdlog::error("{}: cannot write", path.string());
       return 1;
     }
   }
   fs::rename(path.string() + ".tmp", path);
-  std::cerr << "cograsp-index: " << fs::absolute(path).string() << " (" << trials << " trials, "
-            << pages << " replay pages)" << std::endl;
+  spdlog::info("{} ({} trials, {} replay pages)", fs::absolute(path).string(), trials, pages);
   return 0;
 }
