@@ -3,6 +3,7 @@
 add_library(cograsp_experiment
   src/experiment.cc
   src/report.cc
+  src/report_tables.cc
   src/runner.cc
   src/statistics.cc
 )

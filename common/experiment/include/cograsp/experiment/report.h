@@ -3,12 +3,14 @@
 /// sweeps and the comparison with the paper, and the PNG figures and .glb
 /// scenes beside it (OUT/figures/, OUT/scenes/).
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "cograsp/experiment/experiment.h"
+#include "cograsp/experiment/report_tables.h"
 #include "cograsp/experiment/runner.h"
 
 namespace cograsp {
@@ -28,7 +30,30 @@ struct ReportSummary {
   std::vector<std::string> files;  ///< every file written (report.md first).
 };
 
-/// Writes OUT/report.md and its figures from OUT/results.jsonl and @p spec.
+/// How a Fig. 5 re-run compares with the trial's record.
+enum class HeatmapAgreement { kNoRecord, kAgrees, kDiffers };
+
+/// One Fig. 5 case re-run in-process: its heatmap and scene are written.
+struct HeatmapRerun {
+  std::string trial;       ///< trial id.
+  double go = 0.0;         ///< GO rho of the re-run.
+  double achieved = 0.0;   ///< achieved rho of the re-run.
+  HeatmapAgreement agreement = HeatmapAgreement::kNoRecord;  ///< GO and achieved within 1e-12.
+};
+
+/// The Fig. 5 re-runs of a report.
+struct HeatmapFigures {
+  bool rerun = false;  ///< false: skipped (ReportOptions::heatmaps).
+  /// Per case of MainStudyTables::heatmaps, in order; std::nullopt for a case with no trial.
+  std::vector<std::optional<HeatmapRerun>> cases;
+  std::vector<std::string> files;  ///< heatmap and scene of each case, in order.
+};
+
+/// report.md of @p tables and @p heatmaps. Reads its arguments only and writes nothing.
+std::string FormatReportMarkdown(const ReportTables& tables, const HeatmapFigures& heatmaps);
+
+/// Writes OUT/report.md and its figures from OUT/results.jsonl and @p spec: computes every
+/// table (ComputeReportTables), re-runs the Fig. 5 cases, draws the figures, then formats.
 /// Records are matched to the plan by trial id (the last ok record of an id wins).
 ReportSummary WriteReport(const ExperimentSpec& spec, const std::string& out_dir,
                           const ReportOptions& options = {});
