@@ -1,8 +1,9 @@
 # Tests of cograsp_experiment: statistics against hand-computed values, experiment
-# files (expansion, ids, seeds, errors), the runner against TrialSession, and an
+# files (expansion, ids, seeds, errors), the report's tables (by hand) and formatting, the runner against TrialSession, and an
 # end-to-end run of launch_scripts/run_experiments.sh (label integration).
 cograsp_gtest(test_statistics SOURCES test_statistics.cc LIBS cograsp_experiment cograsp_test_support)
 cograsp_gtest(test_experiment_file SOURCES test_experiment_file.cc LIBS cograsp_experiment cograsp_test_support)
+cograsp_gtest(test_experiment_report SOURCES test_experiment_report.cc LIBS cograsp_experiment cograsp_test_support)
 cograsp_gtest(test_experiment_runner SOURCES test_experiment_runner.cc LIBS cograsp_experiment cograsp_test_support)
 
 add_test(NAME experiment_end_to_end

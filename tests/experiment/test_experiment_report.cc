@@ -1,0 +1,173 @@
+// The experiment report: its tables are computed from the typed records before any is
+// formatted, so formatting is a pure function of them (same bytes however often and in
+// whatever combination the sections are formatted), and one table checked by hand.
+#include "cograsp/experiment/report.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "cograsp/experiment/report_tables.h"
+#include "cograsp/experiment/statistics.h"
+#include "cograsp/planning/result.h"
+#include "cograsp/test_support/support.h"
+
+namespace cograsp {
+namespace {
+
+const std::string kRoot = COGRASP_SOURCE_DIR;
+
+// One object, NTS + two tasks, DI and DE, two repetitions, and a two-value sweep.
+ExperimentSpec Spec() {
+  const std::string yaml =
+      "experiment:\n  name: hand\n  base_seed: 3\n  repetitions: 2\n"
+      "  hands: {barrett: " + kRoot + "/config/hands/barrett_bh8_280.yaml}\n"
+      "  objects: [" + kRoot + "/config/objects/box.yaml]\n"
+      "  metrics: [NTS, T3, T5]\n  methods: [DI, DE]\n  hypotheses: 8\n"
+      "  teams: [[barrett, barrett]]\n"
+      "sweeps:\n  - {name: noise, parameter: sigma_position, values: [0.0, 0.02], metrics: [T3],"
+      " methods: [DI]}\n";
+  return ParseExperiment(yaml, kRoot + "/tests/experiment/hand.yaml");
+}
+
+// GO rho of the (metric, repetition) trials; the same for every method (GO is shared).
+double GoRho(const std::string& metric, int rep) {
+  if (metric == "T3") return rep == 0 ? 0.3 : 0.4;
+  if (metric == "T5") return 0.5;
+  return 0.1;  // NTS: epsilon
+}
+
+// % from GO of each (metric, method, repetition) trial.
+double PercentFromGo(const std::string& metric, const std::string& method, int rep) {
+  if (metric == "T3" && method == "DI") return rep == 0 ? -10.0 : -30.0;
+  if (metric == "T3" && method == "DE") return rep == 0 ? 0.0 : -5.0;
+  if (metric == "T5" && method == "DI") return rep == 0 ? -2.0 : -4.0;
+  return 0.0;
+}
+
+// A made-up ok record for every planned trial, in results.jsonl.
+std::string WriteResults(const std::vector<PlannedTrial>& plan, const test::ScratchDir& dir) {
+  const std::string path = dir.path() + "/results.jsonl";
+  for (const PlannedTrial& t : plan) {
+    TrialRecord r;
+    r.trial = t.id;
+    r.metric = t.tags["metric"];
+    r.method = t.tags["method"];
+    r.object = t.tags["object"];
+    const int rep = t.tags["rep"];
+    const double go = GoRho(r.metric, rep);
+    const double percent = PercentFromGo(r.metric, r.method, rep);
+    r.verdict.go.quality.rho = go;
+    r.verdict.achieved.rho = go * (1.0 + percent / 100.0);
+    r.verdict.percent_from_go = percent;
+    if (r.metric == "NTS") {
+      r.task_qualities["T3"] = {rep == 0 ? 0.25 : 0.2, 0.2};
+      r.task_qualities["T5"] = {0.5, 0.4};
+    }
+    AppendJsonLine(path, ToJson(r));
+  }
+  return path;
+}
+
+class ReportTablesTest : public ::testing::Test {
+ protected:
+  ReportTablesTest() : spec_(Spec()), plan_(ExpandExperiment(spec_)), results_(WriteResults(plan_, dir_)) {}
+  ReportTables Compute() const {
+    const ResultsJournal journal(results_);
+    return ComputeReportTables(spec_, plan_, journal);
+  }
+
+  test::ScratchDir dir_;
+  ExperimentSpec spec_;
+  std::vector<PlannedTrial> plan_;
+  std::string results_;
+};
+
+TEST_F(ReportTablesTest, TableIVAndTableIMatchAHandComputation) {
+  const ReportTables tables = Compute();
+  EXPECT_EQ(tables.planned, 16);  // 3 metrics x 2 methods x 2 reps + 2 values x 2 reps
+  EXPECT_EQ(tables.found, 16);
+  ASSERT_TRUE(tables.main.has_value());
+  const MainStudyTables& s = *tables.main;
+  ASSERT_EQ(s.tasks, (std::vector<std::string>{"T3", "T5"}));
+  // Table IV, DI: T3 {-10, -30}, T5 {-2, -4}; Avg per repetition {-6, -17}.
+  // Half width: t(0.975, 1) s / sqrt(2) with t(0.975, 1) = 12.7062047362.
+  const double t975 = 12.7062047362;
+  const std::vector<MeanInterval>& di = s.decrease.at("box").at("DI");
+  ASSERT_EQ(di.size(), 3u);  // T3, T5, Avg
+  EXPECT_EQ(di[0].n, 2);
+  EXPECT_NEAR(di[0].mean, -20.0, 1e-12);
+  EXPECT_NEAR(di[0].half_width, t975 * 10.0, 1e-8);  // s = 14.142.., s / sqrt(2) = 10
+  EXPECT_NEAR(di[1].mean, -3.0, 1e-12);
+  EXPECT_NEAR(di[1].half_width, t975 * 1.0, 1e-8);
+  EXPECT_NEAR(di[2].mean, -11.5, 1e-12);
+  EXPECT_NEAR(di[2].half_width, t975 * 5.5, 1e-8);
+  const std::vector<MeanInterval>& de = s.decrease.at("box").at("DE");
+  EXPECT_NEAR(de[0].mean, -2.5, 1e-12);
+  EXPECT_NEAR(de[1].mean, 0.0, 1e-12);
+  EXPECT_EQ(de[1].half_width, 0.0);
+  // Table I, T3: 100 (0.3 - 0.25) / 0.25 = 20 and 100 (0.4 - 0.2) / 0.2 = 100; T5: 0 twice.
+  const IncreaseCell& t3 = s.increase.at("box").at("T3");
+  ASSERT_EQ(t3.samples.size(), 2u);
+  EXPECT_NEAR(t3.samples[0], 20.0, 1e-9);
+  EXPECT_NEAR(t3.samples[1], 100.0, 1e-9);
+  EXPECT_NEAR(t3.interval.mean, 60.0, 1e-9);
+  EXPECT_NEAR(s.increase_average.at("box").mean, 30.0, 1e-9);  // {10, 50}
+  EXPECT_EQ(s.extremes.at("box").largest, "T3");
+  EXPECT_EQ(s.extremes.at("box").smallest, "T5");
+  EXPECT_EQ(s.details.at("box").count("T3"), 1u);
+  // Sign tests: Table I's GO comparison, DE vs DI, DE vs GO; each over trials and case means.
+  ASSERT_EQ(s.sign_tests.size(), 6u);
+  EXPECT_EQ(s.sign_tests[2].comparison, "DE vs DI");
+  EXPECT_EQ(s.sign_tests[2].pairs, 4);
+  // Achieved rho DE against DI: 0.3 > 0.27, 0.38 > 0.28, 0.5 > 0.49, 0.5 > 0.48.
+  EXPECT_EQ(s.sign_tests[2].test.a_better, 4);
+  EXPECT_EQ(s.sign_tests[2].test.ties, 0);
+  EXPECT_NEAR(s.sign_tests[2].test.p_value, 0.125, 1e-12);  // 2 (1/2)^4
+  // The sweep pools its one object, metric and method: {-10, -30} % at each value.
+  ASSERT_EQ(tables.sweeps.size(), 1u);
+  ASSERT_EQ(tables.sweeps[0].rows.size(), 2u);
+  EXPECT_EQ(tables.sweeps[0].rows[1].trials, 2);
+  EXPECT_NEAR(tables.sweeps[0].rows[1].x, 20.0, 1e-12);  // sigma_position in mm
+}
+
+TEST_F(ReportTablesTest, FormattingIsAPureFunctionOfTheTables) {
+  const ReportTables tables = Compute();
+  const HeatmapFigures none;
+  const std::string first = FormatReportMarkdown(tables, none);
+  EXPECT_EQ(FormatReportMarkdown(tables, none), first);        // formatted twice
+  EXPECT_EQ(FormatReportMarkdown(Compute(), none), first);     // computed twice
+  // Each part formats alone to the same bytes as within the whole: the main study does not
+  // prepare anything the sweeps read, nor the other way round.
+  ReportTables main_only = tables;
+  main_only.sweeps.clear();
+  ReportTables sweeps_only = tables;
+  sweeps_only.main.reset();
+  ReportTables header_only = sweeps_only;
+  header_only.sweeps.clear();
+  const std::string header = FormatReportMarkdown(header_only, none);
+  const std::string main = FormatReportMarkdown(main_only, none);
+  const std::string sweeps = FormatReportMarkdown(sweeps_only, none);
+  ASSERT_EQ(main.rfind(header, 0), 0u);
+  ASSERT_EQ(sweeps.rfind(header, 0), 0u);
+  EXPECT_EQ(first, main + sweeps.substr(header.size()));
+  EXPECT_NE(first.find("## Table IV"), std::string::npos);
+  EXPECT_NE(first.find("## Sweeps"), std::string::npos);
+  // WriteReport draws the figures, then writes exactly these bytes.
+  const ReportSummary summary = WriteReport(spec_, dir_.path());
+  ASSERT_FALSE(summary.files.empty());
+  std::ifstream written(summary.files.front());
+  std::stringstream text;
+  text << written.rdbuf();
+  EXPECT_EQ(text.str(), first);
+  EXPECT_EQ(summary.files.size(), 3u);  // report.md, figures/table4_box.png, figures/sweep_noise.png
+  // The formatted tables are the computed ones.
+  EXPECT_NE(first.find("| T3 | -20.00 ± 127.06 | -2.50 ± 31.77 |"), std::string::npos) << first;
+}
+
+}  // namespace
+}  // namespace cograsp
