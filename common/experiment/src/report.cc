@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "cograsp/experiment/statistics.h"
 #include "cograsp/figures/trial_figures.h"
@@ -240,7 +241,10 @@ void Heatmaps(const MainStudyTables& s, const HeatmapFigures& figures, std::ostr
       md << "*" << c.object << " / " << c.metric << ": no such trial in the main block.*\n\n";
       continue;
     }
-    const HeatmapRerun& r = *figures.cases.at(i);
+    if (i >= figures.cases.size() || !figures.cases[i]) {
+      throw std::invalid_argument("report: no re-run of heatmap case " + c.object + " / " + c.metric);
+    }
+    const HeatmapRerun& r = *figures.cases[i];
     const std::string base = HeatmapBase(c);
     md << "**" << c.object << " / " << c.metric << "** (" << r.trial << ": GO " << G(r.go)
        << ", " << s.heatmap_method << " " << G(r.achieved) << "; " << AgreementText(r.agreement)

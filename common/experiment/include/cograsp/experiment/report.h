@@ -50,6 +50,7 @@ struct HeatmapFigures {
 };
 
 /// report.md of @p tables and @p heatmaps. Reads its arguments only and writes nothing.
+/// @throws std::invalid_argument when @p heatmaps was re-run but lacks a case that has a trial.
 std::string FormatReportMarkdown(const ReportTables& tables, const HeatmapFigures& heatmaps);
 
 /// Writes OUT/report.md and its figures from OUT/results.jsonl and @p spec: computes every
