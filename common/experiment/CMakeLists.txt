@@ -3,6 +3,7 @@
 add_library(cograsp_experiment
   src/experiment.cc
   src/report.cc
+  src/report_tables.cc
   src/runner.cc
   src/statistics.cc
 )
@@ -13,5 +14,5 @@ target_link_libraries(cograsp_experiment
 cograsp_warnings(cograsp_experiment)
 
 add_executable(cograsp-experiment tools/cograsp_experiment.cc)
-target_link_libraries(cograsp-experiment PRIVATE cograsp_experiment CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(cograsp-experiment PRIVATE cograsp_experiment cograsp_logging)
 cograsp_warnings(cograsp-experiment)
