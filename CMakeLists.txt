@@ -13,6 +13,9 @@ option(COGRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(COGRASP_BUILD_DDS "Build the DDS messages, agent and referee" ON)
 option(COGRASP_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(COGRASP_BUILD_VIEWER "Bundle the replay viewer (npm ci + esbuild) into cograsp_replay" ON)
+# OFF: the unit tests (label unit) that the sanitizer tree also runs are neither built
+# by default nor registered with ctest: run_tests.sh runs them once, in that tree.
+option(COGRASP_UNIT_TESTS "Build and register the unit tests (label unit) in this tree" ON)
 option(COGRASP_FUZZ "libFuzzer build (clang): tests/fuzz targets only (target cograsp_fuzz_targets)" OFF)
 
 if(COGRASP_SANITIZE)

@@ -6,16 +6,19 @@
 #     --tests     also the packages the test suite needs (browser, second DDS vendor,
 #                 packet capture, Python) and builds every target
 #     --fuzz      also clang-14 and libFuzzer (tests/fuzz/run_fuzz_suite.sh)
+#     --no-unit-tests  with --tests: leave out the unit tests that run_tests.sh runs in
+#                 its sanitizer tree (cmake -DCOGRASP_UNIT_TESTS=OFF)
 #     --no-build  install packages only
 #     --target T  build target T only (repeatable)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
-tests=0 fuzz=0 build=1 targets=()
+tests=0 fuzz=0 build=1 unit=ON targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --tests) tests=1 ;;
     --fuzz) fuzz=1 ;;
+    --no-unit-tests) unit=OFF ;;
     --no-build) build=0 ;;
     --target) targets+=("$2"); shift ;;
     *) echo "setup.sh: unknown option $1" >&2; exit 2 ;;
@@ -65,7 +68,7 @@ fi
 
 [ "$build" = 0 ] && exit 0
 
-cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DCOGRASP_UNIT_TESTS="$unit" >/dev/null
 if [ ${#targets[@]} -gt 0 ]; then
   cmake --build "$root/build" -j"$(nproc)" --target "${targets[@]}"
 elif [ "$tests" = 1 ]; then

@@ -2,6 +2,10 @@
 # DDS participants are labelled `integration`; each uses its own domain ids
 # (tests/dds owns domains 150..189) so they can run side by side.
 
+# These unit tests need DDS: they stay in a tree built with COGRASP_UNIT_TESTS=OFF
+# (cmake/CograspHelpers.cmake), since the sanitizer tree has no DDS.
+set(COGRASP_NEEDS_DDS ON)
+
 # Helper child process (status writer / echo peer) for the process-level tests
 # and the latency benchmark.
 add_executable(dds_test_peer dds_test_peer.cc)
