@@ -6,6 +6,7 @@ add_library(cograsp_protocol
   src/convert.cc
   src/referee_node.cc
   src/referee_replay.cc
+  src/wire_check.cc
 )
 target_include_directories(cograsp_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cograsp_protocol PUBLIC cograsp_planning cograsp_dds

@@ -101,8 +101,13 @@ void AgentNode::PublishStatus(msg::AgentState state, const std::string& trial_id
 }
 
 void AgentNode::Pump() {
+  const auto log = [this](const std::string& line) { Log(line); };
   for (auto& sample : status_reader_->TakeAll()) {
     const msg::AgentStatus& s = sample.data;
+    if (!wire::Accept(s, log, [&] { return wire::CheckSample(s); },
+                      [&] { return ledger_.Admit(s); })) {
+      continue;
+    }
     if (s.agent_id() == options_.id && sample.meta.writer != status_writer_->handle()) {
       // Another live process with this id: the one that started later leaves.
       const std::int64_t other = s.started_ms();
@@ -112,12 +117,43 @@ void AgentNode::Pump() {
       }
       continue;
     }
-    team_[s.agent_id()] = s;
+    // The furthest state each agent reached in each trial: a status of another
+    // trial, arriving late, does not hide that an agent is ready for this one.
+    int& reached = reached_[{s.agent_id(), s.trial_id(), s.attempt()}];
+    reached = std::max(reached, static_cast<int>(s.state()));
   }
   for (auto& sample : result_reader_->TakeAll()) {
-    finished_[sample.data.trial_id()] = sample.data.attempt();
+    const msg::TrialResult& r = sample.data;
+    if (!wire::Accept(r, log, [&] { return wire::CheckSample(r); },
+                      [&] { return ledger_.Admit(r); })) {
+      continue;
+    }
+    finished_[r.trial_id()] = r.attempt();
   }
-  for (auto& sample : spec_reader_->TakeAll()) pending_spec_ = sample.data;
+  for (auto& sample : spec_reader_->TakeAll()) {
+    const msg::TrialSpec& spec = sample.data;
+    if (!wire::Accept(spec, log, [&] { return wire::CheckSample(spec); },
+                      [&] { return ledger_.Admit(spec); })) {
+      continue;
+    }
+    pending_spec_ = spec;
+  }
+  for (auto& sample : observation_reader_->TakeAll()) {
+    const msg::Observation& o = sample.data;
+    if (o.recipient() != options_.id) continue;  // another agent's mail.
+    if (!wire::Accept(o, log, [&] { return wire::CheckSample(o); },
+                      [&]() -> wire::Problem {
+                        if (serving_ == nullptr) {
+                          return "trial '" + o.trial_id().substr(0, 64) + "' attempt " +
+                                 std::to_string(o.attempt()) + ": no trial is being served";
+                        }
+                        return wire::CheckForTrial(o, *serving_, options_.id);
+                      },
+                      [&] { return ledger_.Admit(o); })) {
+      continue;
+    }
+    inbox_.push_back(std::move(sample));
+  }
 }
 
 bool AgentNode::Stopping() const { return participant_->interrupted() || shutdown_->requested(); }
@@ -185,11 +221,9 @@ bool AgentNode::WaitForReadyTeam(const Trial& trial, Clock::time_point deadline)
     bool all = true;
     for (const AgentSpec& a : trial.spec.agents) {
       if (a.id == options_.id) continue;
-      const auto it = team_.find(a.id);
-      const bool ready = it != team_.end() && it->second.trial_id() == trial.spec.id &&
-                         it->second.attempt() == trial.attempt &&
-                         it->second.state() >= msg::AGENT_READY &&
-                         it->second.state() <= msg::AGENT_EXECUTED;
+      const auto it = reached_.find({a.id, trial.spec.id, trial.attempt});
+      const bool ready = it != reached_.end() && it->second >= static_cast<int>(msg::AGENT_READY) &&
+                         it->second <= static_cast<int>(msg::AGENT_EXECUTED);
       all = all && ready;
     }
     if (all) return true;
@@ -199,22 +233,24 @@ bool AgentNode::WaitForReadyTeam(const Trial& trial, Clock::time_point deadline)
 }
 
 bool AgentNode::WaitForObservations(Trial* trial, Clock::time_point deadline) {
-  const auto mine = [&](const msg::Observation& o) {
-    return o.trial_id() == trial->spec.id && o.attempt() == trial->attempt &&
-           o.recipient() == options_.id;
-  };
-  while (!trial->planner->MissingObservations().empty()) {
+  for (;;) {
     const std::uint64_t seen = participant_->activity();
-    if (auto sample = observation_reader_->TakeSampleIf(mine, milliseconds(0))) {
-      trial->planner->AddObservation(FromObservationMessage(sample->data, trial->spec));
-      trial->latencies.push_back(LatencySeconds(sample->meta));
-      continue;
-    }
     Pump();
+    // Pump admitted only observations of this trial and attempt, addressed to
+    // this agent, of earlier agents, each once (wire_check.h).
+    for (const dds::Sample<msg::Observation>& sample : inbox_) {
+      try {
+        trial->planner->AddObservation(FromObservationMessage(sample.data, trial->spec));
+        trial->latencies.push_back(LatencySeconds(sample.meta));
+      } catch (const std::exception& e) {
+        Log(wire::DroppedLine(dds::kObservationTopic, sample.data.observed_agent(), e.what()));
+      }
+    }
+    inbox_.clear();
+    if (trial->planner->MissingObservations().empty()) return true;
     if (Abandoned(*trial) || Clock::now() >= deadline) return false;
     WaitForNews(*participant_, seen, deadline);
   }
-  return true;
 }
 
 void AgentNode::Serve(const msg::TrialSpec& message) {
@@ -237,6 +273,22 @@ void AgentNode::Serve(const msg::TrialSpec& message) {
   }
   t.index = AgentIndex(t.spec, options_.id);
   served_[trial_id] = t.attempt;
+  // Observations are admitted for this trial only while it is served.
+  wire::TrialContext context;
+  context.trial_id = trial_id;
+  context.attempt = t.attempt;
+  for (const AgentSpec& a : t.spec.agents) context.agents.push_back(a.id);
+  context.num_hypotheses = static_cast<std::size_t>(t.spec.hypotheses);
+  context.contacts_observed = t.spec.observation.model == ObservationModel::kContacts;
+  inbox_.clear();
+  serving_ = &context;
+  struct EndServing {
+    AgentNode* node;
+    ~EndServing() {
+      node->serving_ = nullptr;
+      node->inbox_.clear();
+    }
+  } end_serving{this};
   const msg::AgentSlot& slot = message.agents().at(static_cast<std::size_t>(t.index));
   if (slot.hand_checksum() != hand_.checksum()) {
     return PublishFailure(trial_id, t.attempt,

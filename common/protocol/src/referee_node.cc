@@ -88,6 +88,7 @@ struct RefereeNode::Live {
   std::map<std::string, double> executed_latency;
   std::map<std::string, msg::DecisionReport> reports;      // of the EXECUTED statuses.
   std::string abort_reason;
+  wire::TrialContext context;  // what samples of this trial must match (wire_check.h).
 
   bool InTrial(const std::string& id) const { return AgentIndex(trial->spec, id) >= 0; }
 
@@ -117,6 +118,17 @@ std::vector<LoadedTrial> LoadTrials(const std::vector<std::string>& paths) {
   for (const std::string& path : paths) {
     LoadedTrial t;
     t.spec = LoadTrial(path);
+    // What the messages of a trial may carry (wire_check.h) bounds the trial files.
+    if (t.spec.agents.size() > wire::kMaxAgents) {
+      throw TrialError(path + ": trial.agents: " + std::to_string(t.spec.agents.size()) +
+                       " agents, more than a trial over DDS may have (" +
+                       std::to_string(wire::kMaxAgents) + ")");
+    }
+    if (static_cast<std::size_t>(t.spec.hypotheses) > wire::kMaxHypotheses) {
+      throw TrialError(path + ": trial.hypotheses: " + std::to_string(t.spec.hypotheses) +
+                       ", more than a trial over DDS may have (" +
+                       std::to_string(wire::kMaxHypotheses) + ")");
+    }
     if (!ids.insert(t.spec.id).second) {
       throw TrialError(path + ": trial.id: '" + t.spec.id + "' is used by an earlier trial file");
     }
@@ -248,9 +260,13 @@ void RefereeNode::NoteLoss(Live* live, const dds::WriterLost<msg::AgentStatus>& 
 // Drains every reader; sets live->abort_reason on a lost, failed, duplicate or
 // mismatched agent. Returns false once the trial must end aborted.
 bool RefereeNode::Watch(Live* live) {
-  const TrialSpec& spec = live->trial->spec;
+  const auto log = [this](const std::string& line) { Log(line); };
   for (auto& sample : status_reader_->TakeAll()) {
     const msg::AgentStatus& s = sample.data;
+    if (!wire::Accept(s, log, [&] { return wire::CheckSample(s); },
+                      [&] { return ledger_.Admit(s); })) {
+      continue;
+    }
     if (s.state() == msg::AGENT_SHUTDOWN) {
       Forget(s.agent_id(), sample.meta.writer);
       continue;
@@ -261,7 +277,9 @@ bool RefereeNode::Watch(Live* live) {
   while (auto lost = status_reader_->TakeWriterLost(milliseconds(0))) NoteLoss(live, *lost);
   for (auto& sample : hypotheses_reader_->TakeAll()) {
     const msg::Hypotheses& h = sample.data;
-    if (h.trial_id() != spec.id || h.attempt() != live->attempt || !live->InTrial(h.agent_id())) {
+    if (!wire::Accept(h, log, [&] { return wire::CheckSample(h); },
+                      [&] { return wire::CheckForTrial(h, live->context); },
+                      [&] { return ledger_.Admit(h); })) {
       continue;
     }
     live->hypotheses_latency[h.agent_id()] = LatencySeconds(sample.meta);
@@ -269,7 +287,13 @@ bool RefereeNode::Watch(Live* live) {
   }
   for (auto& sample : executed_reader_->TakeAll()) {
     const msg::ExecutedGrasp& e = sample.data;
-    if (e.trial_id() != spec.id || e.attempt() != live->attempt || !live->InTrial(e.agent_id())) {
+    const auto received = [&]() -> long {
+      const auto it = live->hypotheses.find(e.agent_id());
+      return it == live->hypotheses.end() ? -1L : static_cast<long>(it->second.hypotheses().size());
+    };
+    if (!wire::Accept(e, log, [&] { return wire::CheckSample(e); },
+                      [&] { return wire::CheckForTrial(e, live->context, received()); },
+                      [&] { return ledger_.Admit(e); })) {
       continue;
     }
     live->executed_latency[e.agent_id()] = LatencySeconds(sample.meta);
@@ -372,6 +396,14 @@ TrialRecord RefereeNode::RunTrial(const LoadedTrial& trial) {
   live.hands = &trial.hands;
   live.metric = &cache_.Metric(spec.metric, spec.tasks_path);
   live.pool = &pool_;
+  live.context.trial_id = spec.id;
+  live.context.attempt = live.attempt;
+  live.context.num_hypotheses = static_cast<std::size_t>(spec.hypotheses);
+  live.context.contacts_observed = spec.observation.model == ObservationModel::kContacts;
+  for (std::size_t k = 0; k < spec.agents.size(); ++k) {
+    live.context.agents.push_back(spec.agents[k].id);
+    live.context.joints.push_back(trial.hands.at(k).joints().size());
+  }
 
   std::vector<const Hand*> hands;
   for (const Hand& h : trial.hands) hands.push_back(&h);

@@ -9,6 +9,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "cograsp/dds/participant.h"
 #include "cograsp/dds/qos.h"
@@ -20,6 +22,7 @@
 #include "cograsp/planning/trial_cache.h"
 #include "cograsp/planning/worker_pool.h"
 #include "cograsp/protocol/convert.h"
+#include "cograsp/protocol/wire_check.h"
 
 namespace cograsp {
 
@@ -95,7 +98,14 @@ class AgentNode {
   std::unique_ptr<dds::Reader<msg::AgentStatus>> status_reader_;
   std::unique_ptr<dds::Reader<msg::Observation>> observation_reader_;
   std::unique_ptr<dds::Reader<msg::TrialResult>> result_reader_;
-  std::map<std::string, msg::AgentStatus> team_;          // latest status per agent id.
+  // (agent id, trial id, attempt) -> the furthest AgentState heard.
+  std::map<std::tuple<std::string, std::string, std::uint32_t>, int> reached_;
+  // Samples accepted so far: refuses duplicates and statuses out of order.
+  wire::SampleLedger ledger_;
+  // The trial being served (Serve), else null: observations are admitted for it only.
+  const wire::TrialContext* serving_ = nullptr;
+  // Its admitted observations, not yet added to the planner.
+  std::vector<dds::Sample<msg::Observation>> inbox_;
   std::map<std::string, std::uint32_t> finished_;         // trial id -> attempt with a result.
   std::optional<msg::TrialSpec> pending_spec_;            // a spec that arrived mid-trial.
   std::map<std::string, std::uint32_t> served_;           // trial id -> attempt served.

@@ -24,6 +24,7 @@
 #include "cograsp/planning/trial_cache.h"
 #include "cograsp/planning/worker_pool.h"
 #include "cograsp/protocol/convert.h"
+#include "cograsp/protocol/wire_check.h"
 
 namespace cograsp {
 
@@ -107,6 +108,8 @@ class RefereeNode {
   // status. A trial's discovery phase starts from them: an idle agent
   // publishes nothing new until a trial is announced.
   std::map<std::string, std::map<dds::WriterHandle, msg::AgentStatus>> present_;
+  // Samples accepted so far: refuses duplicates and statuses out of order.
+  wire::SampleLedger ledger_;
   std::unique_ptr<Live> last_;  // the last trial run, until its replay page is written.
 };
 
