@@ -32,3 +32,6 @@ cograsp_gtest(test_protocol_convert SOURCES test_protocol_convert.cc
 
 cograsp_gtest(test_referee_resume SOURCES test_referee_resume.cc
               LIBS cograsp_protocol cograsp_test_support)
+
+# What the agent and referee accept from the wire (no DDS participants).
+cograsp_gtest(test_wire_check SOURCES test_wire_check.cc LIBS cograsp_protocol)

@@ -13,6 +13,7 @@
 
 #include "cograsp/planning/trial_session.h"
 #include "cograsp/protocol/convert.h"
+#include "cograsp/protocol/wire_check.h"
 #include "cograsp/test_support/support.h"
 
 namespace cograsp {
@@ -244,6 +245,8 @@ TEST(ProtocolConvert, TypedFieldsAloneRunToTheTrialFilesResult) {
     }
     EXPECT_EQ(g, e) << observation;
     EXPECT_EQ(from_message.object().checksum(), a.message.object_checksum());
+    // Every message of a real trial passes the wire checks (wire_check.h).
+    EXPECT_EQ(wire::CheckSample(a.message), std::nullopt);
 
     // Hypotheses: typed -> HypothesisSet (true hand) -> typed.
     const std::vector<const HypothesisSet*> sets = from_message.hypothesis_sets();
@@ -255,6 +258,7 @@ TEST(ProtocolConvert, TypedFieldsAloneRunToTheTrialFilesResult) {
                                                        from_message.metric());
       EXPECT_EQ(ToHypothesesMessage("convert", 7, rebuilt.agents[k].id, back, 1.25), m);
       EXPECT_EQ(m.hypotheses().size(), sets[k]->items.size());
+      EXPECT_EQ(wire::CheckSample(m), std::nullopt);
     }
 
     // Observation: ObservedGrasp -> typed -> ObservedGrasp -> typed.
@@ -267,6 +271,7 @@ TEST(ProtocolConvert, TypedFieldsAloneRunToTheTrialFilesResult) {
     EXPECT_EQ(seen_back.recipient_agent, 1);
     EXPECT_EQ(ToObservationMessage("convert", 7, rebuilt, seen_back), om);
     EXPECT_EQ(om.has_contacts(), std::string(observation) == kContacts);
+    EXPECT_EQ(wire::CheckSample(om), std::nullopt);
 
     // ExecutedGrasp: the fields of the executed hypothesis.
     const msg::ExecutedGrasp em =
@@ -274,10 +279,12 @@ TEST(ProtocolConvert, TypedFieldsAloneRunToTheTrialFilesResult) {
     EXPECT_EQ(em.hypothesis_index(), static_cast<std::uint32_t>(from_message.choices()[0]));
     EXPECT_EQ(em.joints().size(), static_cast<std::size_t>(executed.state.joints.size()));
     EXPECT_EQ(em.contacts().size(), executed.contacts.size());
+    EXPECT_EQ(wire::CheckSample(em), std::nullopt);
 
     // TrialResult: the record's typed fields.
     const msg::TrialResult rm = ToTrialResultMessage(got, 7, {{"a2", 0.001}});
     EXPECT_EQ(rm.status(), "ok");
+    EXPECT_EQ(wire::CheckSample(rm), std::nullopt);
     EXPECT_EQ(rm.quality_ts(), got.verdict.achieved.rho);
     EXPECT_EQ(rm.go_quality_ts(), got.verdict.go.quality.rho);
     EXPECT_EQ(rm.quality_nts(), got.verdict.achieved_epsilon);
