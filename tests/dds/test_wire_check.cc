@@ -525,6 +525,40 @@ TEST(WireCheck, LedgerRefusesDuplicatesAndStatusesOutOfOrder) {
   }
 }
 
+// Senders: a process's statuses come from one participant, and an agent's
+// data from a participant its statuses came from.
+TEST(WireCheck, LedgerRefusesSamplesFromAnotherParticipantThanTheAgents) {
+  wire::SampleLedger ledger;
+  const auto writer = [](std::uint8_t participant, std::uint8_t entity) {
+    dds::WriterHandle w{};
+    w.fill(participant);
+    w[15] = entity;
+    return w;
+  };
+  // Before any status of a1, nothing to compare with.
+  EXPECT_EQ(ledger.FromAgent("a1", writer(9, 1)), std::nullopt);
+  msg::AgentStatus s = ValidStatus();
+  s.agent_id("a1");
+  s.state(msg::AGENT_STARTING);
+  s.trial_id("");
+  s.attempt(0);
+  EXPECT_EQ(ledger.Admit(s, writer(1, 1)), std::nullopt);
+  // Its data from another entity of its participant: accepted.
+  EXPECT_EQ(ledger.FromAgent("a1", writer(1, 2)), std::nullopt);
+  // From another participant: refused.
+  EXPECT_NE(ledger.FromAgent("a1", writer(9, 2)).value_or("").find("sender: participant 0909"),
+            std::string::npos);
+  // A copy of a status of that process from elsewhere: refused.
+  s.state(msg::AGENT_IDLE);
+  EXPECT_NE(ledger.Admit(s, writer(9, 1)).value_or("").find("sender: the process of agent 'a1' started at 1000 ms"),
+            std::string::npos);
+  // A second process with the agent's id (another started_ms): its own binding.
+  s.started_ms(2000);
+  EXPECT_EQ(ledger.Admit(s, writer(7, 1)), std::nullopt);
+  EXPECT_EQ(ledger.FromAgent("a1", writer(7, 3)), std::nullopt);
+  EXPECT_EQ(ledger.FromAgent("a1", writer(1, 3)), std::nullopt);
+}
+
 // Accept runs the checks in order, logs one line for the first problem, and
 // never reaches the ledger for a sample an earlier check refused.
 TEST(WireCheck, AcceptLogsOneLineAndRecordsOnlyAcceptedSamples) {

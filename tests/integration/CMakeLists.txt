@@ -7,6 +7,20 @@ if(COGRASP_BUILD_DDS)
     COGRASP_REFEREE="$<TARGET_FILE:cograsp-referee>"
     COGRASP_PLAN="$<TARGET_FILE:cograsp-plan>")
   add_dependencies(test_dds_trials cograsp-agent cograsp-referee cograsp-plan)
+
+  # Hostile input over the wire: a plain participant publishes every kind of
+  # sample the nodes must drop while real trials run (domain 91).
+  add_executable(hostile_peer hostile_peer.cc)
+  target_link_libraries(hostile_peer PRIVATE cograsp_dds)
+  cograsp_warnings(hostile_peer)
+  cograsp_gtest(test_hostile_input SOURCES test_hostile_input.cc process.cc
+                LIBS cograsp_test_support nlohmann_json::nlohmann_json LABELS integration)
+  target_compile_definitions(test_hostile_input PRIVATE
+    COGRASP_AGENT="$<TARGET_FILE:cograsp-agent>"
+    COGRASP_REFEREE="$<TARGET_FILE:cograsp-referee>"
+    COGRASP_PLAN="$<TARGET_FILE:cograsp-plan>"
+    HOSTILE_PEER="$<TARGET_FILE:hostile_peer>")
+  add_dependencies(test_hostile_input hostile_peer cograsp-agent cograsp-referee cograsp-plan)
 endif()
 
 # Interop with another vendor: a Cyclone DDS reader, compiled by Cyclone's idlc

@@ -105,7 +105,7 @@ void AgentNode::Pump() {
   for (auto& sample : status_reader_->TakeAll()) {
     const msg::AgentStatus& s = sample.data;
     if (!wire::Accept(s, log, [&] { return wire::CheckSample(s); },
-                      [&] { return ledger_.Admit(s); })) {
+                      [&] { return ledger_.Admit(s, sample.meta.writer); })) {
       continue;
     }
     if (s.agent_id() == options_.id && sample.meta.writer != status_writer_->handle()) {
@@ -143,12 +143,13 @@ void AgentNode::Pump() {
     if (o.recipient() != options_.id) continue;  // another agent's mail.
     if (!wire::Accept(o, log, [&] { return wire::CheckSample(o); },
                       [&]() -> wire::Problem {
-                        if (serving_ == nullptr) {
+                        if (!trial_context_) {
                           return "trial '" + o.trial_id().substr(0, 64) + "' attempt " +
-                                 std::to_string(o.attempt()) + ": no trial is being served";
+                                 std::to_string(o.attempt()) + ": no trial served yet";
                         }
-                        return wire::CheckForTrial(o, *serving_, options_.id);
+                        return wire::CheckForTrial(o, *trial_context_, options_.id);
                       },
+                      [&] { return ledger_.FromAgent(o.observed_agent(), sample.meta.writer); },
                       [&] { return ledger_.Admit(o); })) {
       continue;
     }
@@ -273,22 +274,15 @@ void AgentNode::Serve(const msg::TrialSpec& message) {
   }
   t.index = AgentIndex(t.spec, options_.id);
   served_[trial_id] = t.attempt;
-  // Observations are admitted for this trial only while it is served.
+  // From now on observations are admitted for this trial (and attempt) only.
   wire::TrialContext context;
   context.trial_id = trial_id;
   context.attempt = t.attempt;
   for (const AgentSpec& a : t.spec.agents) context.agents.push_back(a.id);
   context.num_hypotheses = static_cast<std::size_t>(t.spec.hypotheses);
   context.contacts_observed = t.spec.observation.model == ObservationModel::kContacts;
+  trial_context_ = std::move(context);
   inbox_.clear();
-  serving_ = &context;
-  struct EndServing {
-    AgentNode* node;
-    ~EndServing() {
-      node->serving_ = nullptr;
-      node->inbox_.clear();
-    }
-  } end_serving{this};
   const msg::AgentSlot& slot = message.agents().at(static_cast<std::size_t>(t.index));
   if (slot.hand_checksum() != hand_.checksum()) {
     return PublishFailure(trial_id, t.attempt,

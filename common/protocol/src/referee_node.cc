@@ -264,7 +264,7 @@ bool RefereeNode::Watch(Live* live) {
   for (auto& sample : status_reader_->TakeAll()) {
     const msg::AgentStatus& s = sample.data;
     if (!wire::Accept(s, log, [&] { return wire::CheckSample(s); },
-                      [&] { return ledger_.Admit(s); })) {
+                      [&] { return ledger_.Admit(s, sample.meta.writer); })) {
       continue;
     }
     if (s.state() == msg::AGENT_SHUTDOWN) {
@@ -279,6 +279,7 @@ bool RefereeNode::Watch(Live* live) {
     const msg::Hypotheses& h = sample.data;
     if (!wire::Accept(h, log, [&] { return wire::CheckSample(h); },
                       [&] { return wire::CheckForTrial(h, live->context); },
+                      [&] { return ledger_.FromAgent(h.agent_id(), sample.meta.writer); },
                       [&] { return ledger_.Admit(h); })) {
       continue;
     }
@@ -293,6 +294,7 @@ bool RefereeNode::Watch(Live* live) {
     };
     if (!wire::Accept(e, log, [&] { return wire::CheckSample(e); },
                       [&] { return wire::CheckForTrial(e, live->context, received()); },
+                      [&] { return ledger_.FromAgent(e.agent_id(), sample.meta.writer); },
                       [&] { return ledger_.Admit(e); })) {
       continue;
     }

@@ -1,5 +1,6 @@
 #include "cograsp/protocol/wire_check.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -370,6 +371,52 @@ Problem SampleLedger::Admit(const msg::TrialResult& m) {
   return First({"result", m.trial_id(), std::to_string(m.attempt())},
                "the result of trial " + Quoted(m.trial_id()) + " attempt " +
                    std::to_string(m.attempt()));
+}
+
+namespace {
+
+std::array<std::uint8_t, 12> ParticipantOf(const dds::WriterHandle& writer) {
+  std::array<std::uint8_t, 12> prefix{};
+  std::copy(writer.begin(), writer.begin() + 12, prefix.begin());
+  return prefix;
+}
+
+std::string Hex(const std::array<std::uint8_t, 12>& prefix) {
+  std::string text;
+  char byte[3];
+  for (std::uint8_t b : prefix) {
+    std::snprintf(byte, sizeof byte, "%02x", b);
+    text += byte;
+  }
+  return text;
+}
+
+}  // namespace
+
+Problem SampleLedger::FromAgent(const std::string& agent_id,
+                                const dds::WriterHandle& writer) const {
+  const ParticipantId sender = ParticipantOf(writer);
+  const auto agent = processes_.find(agent_id);
+  // Nothing to compare with before the agent's first status (under loss its
+  // status may come later than its data): the sample is judged by the rest.
+  if (agent == processes_.end()) return std::nullopt;
+  for (const auto& [started, participant] : agent->second) {
+    if (participant == sender) return std::nullopt;
+  }
+  return "sender: participant " + Hex(sender) + " is not one agent " + Quoted(agent_id) +
+         " publishes its status from";
+}
+
+Problem SampleLedger::Admit(const msg::AgentStatus& m, const dds::WriterHandle& writer) {
+  const ParticipantId sender = ParticipantOf(writer);
+  const auto [process, fresh] =
+      processes_[m.agent_id()].emplace(static_cast<std::int64_t>(m.started_ms()), sender);
+  if (!fresh && process->second != sender) {
+    return "sender: the process of agent " + Quoted(m.agent_id()) + " started at " +
+           std::to_string(m.started_ms()) + " ms publishes from participant " +
+           Hex(process->second) + ", not " + Hex(sender);
+  }
+  return Admit(m);
 }
 
 Problem SampleLedger::Admit(const msg::AgentStatus& m) {

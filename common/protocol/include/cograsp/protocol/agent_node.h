@@ -102,9 +102,12 @@ class AgentNode {
   std::map<std::tuple<std::string, std::string, std::uint32_t>, int> reached_;
   // Samples accepted so far: refuses duplicates and statuses out of order.
   wire::SampleLedger ledger_;
-  // The trial being served (Serve), else null: observations are admitted for it only.
-  const wire::TrialContext* serving_ = nullptr;
-  // Its admitted observations, not yet added to the planner.
+  // The trial served last (from the start of its Serve until the next one):
+  // observations are admitted for it only, so a late one is still named a
+  // duplicate rather than a sample of an unknown trial.
+  std::optional<wire::TrialContext> trial_context_;
+  // Its admitted observations, not yet added to the planner (cleared when the
+  // next trial is served).
   std::vector<dds::Sample<msg::Observation>> inbox_;
   std::map<std::string, std::uint32_t> finished_;         // trial id -> attempt with a result.
   std::optional<msg::TrialSpec> pending_spec_;            // a spec that arrived mid-trial.

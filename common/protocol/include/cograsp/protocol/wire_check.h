@@ -12,17 +12,26 @@
 ///    node runs or serves: the same trial id and attempt, agents of the trial,
 ///    sequences no longer than the trial allows (N hypotheses, the hand's
 ///    joints), an observation of an earlier agent by a later one.
-/// 3. `SampleLedger::Admit(sample)`: the sample against what the node accepted
-///    before: the first sample of a key wins (Hypotheses and ExecutedGrasp per
-///    trial, attempt and agent; Observation per trial, attempt, observed agent
-///    and recipient; TrialSpec per trial and attempt), and an agent's status
-///    never goes back (see Admit).
+/// 3. `SampleLedger`: the sample against what the node accepted before.
+///    - Senders (`FromAgent`): a Hypotheses, ExecutedGrasp or Observation
+///      claiming agent X must come from a participant X's statuses came from
+///      (once any status of X arrived), and a status of one agent process
+///      (agent id and started_ms) from the participant of that process's first
+///      status. An agent publishes statuses from its start, long before its
+///      data, so a copy of a real sample published by another participant is
+///      refused whichever of the two arrives first.
+///    - Duplicates (`Admit`): the first sample of a key wins (Hypotheses and
+///      ExecutedGrasp per trial, attempt and agent; Observation per trial,
+///      attempt, observed agent and recipient; TrialSpec and TrialResult per
+///      trial and attempt), e.g. a sample delivered again after its writer
+///      re-matched; and an agent's status never goes back (see Admit).
 ///
 /// A refused sample is dropped with one log line, `DroppedLine(...)`, naming
 /// the topic, the id its sender claims (MessageTraits<T>::Sender) and the
 /// reason; it changes nothing else. The limits are part of the DDS contract:
 /// common/dds/README.md ("Wire limits") and the IDL comments list them.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -38,6 +47,7 @@
 #include "cograsp/msg/Observation.h"
 #include "cograsp/msg/TrialResult.h"
 #include "cograsp/msg/TrialSpec.h"
+#include "cograsp/dds/endpoint.h"
 #include "cograsp/dds/topics.h"
 
 namespace cograsp {
@@ -124,11 +134,23 @@ class SampleLedger {
   /// order. The same state again is accepted (a repeated IDLE, a status
   /// delivered again after a writer re-matched).
   Problem Admit(const msg::AgentStatus& m);
+  /// The same for the status @p m that @p writer published, which must also be
+  /// the participant of the first status of that agent process (agent id and
+  /// started_ms); the first one binds the process to its participant.
+  Problem Admit(const msg::AgentStatus& m, const dds::WriterHandle& writer);
+
+  /// Refuses a sample claiming agent @p agent_id that @p writer published when
+  /// statuses of that agent were admitted, none from the writer's participant
+  /// (before its first status, nothing is known to compare with: accepted).
+  Problem FromAgent(const std::string& agent_id, const dds::WriterHandle& writer) const;
 
  private:
   using Key = std::vector<std::string>;
+  using ParticipantId = std::array<std::uint8_t, 12>;  // a GUID prefix.
   Problem First(const Key& key, const std::string& what);
   std::set<Key> seen_;
+  // agent id -> started_ms of each of its processes -> its participant.
+  std::map<std::string, std::map<std::int64_t, ParticipantId>> processes_;
   std::map<std::tuple<std::string, std::int64_t, std::string, std::uint32_t>, int> furthest_;
 };
 
