@@ -21,6 +21,8 @@ class PeerProcess {
 
   /// True if the peer printed "ready".
   bool ready() const { return ready_; }
+  /// The peer's process id (a status peer's AgentStatus.message is "pid N").
+  pid_t pid() const { return child_.pid(); }
   /// Sends `signal_number` to the peer.
   void Signal(int signal_number) { child_.Signal(signal_number); }
   /// Waits up to `timeout` for the peer to exit; its exit status (as from

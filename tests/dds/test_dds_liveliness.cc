@@ -7,6 +7,8 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <functional>
+#include <optional>
 #include <iostream>
 #include <mutex>
 #include <set>
@@ -44,29 +46,55 @@ std::vector<std::string> StatusPeer(int domain_id, const std::string& agent_id) 
           std::to_string(kLease.count())};
 }
 
+// Another run of these tests (another worktree, another engineer) may have
+// status writers on the same domain at the same moment: each test looks only
+// at the samples of its own peers (message "pid N") and at their writers'
+// losses. Without that filter the first sample could be a stranger's, whose
+// writer is then the one expected to be lost (the rare failure of
+// KilledAgentIsDetectedAndNamed: a status writer of another process on
+// domain 160 made it wait for a loss that never came, or report the
+// stranger's unmatching).
+std::function<bool(const msg::AgentStatus&)> FromPeer(const PeerProcess& peer) {
+  const std::string message = "pid " + std::to_string(peer.pid());
+  return [message](const msg::AgentStatus& s) { return s.message() == message; };
+}
+
+// The first loss of @p writer within @p timeout; other writers' losses are skipped.
+std::optional<WriterLost<msg::AgentStatus>> LossOf(Reader<msg::AgentStatus>& reader,
+                                                   const WriterHandle& writer,
+                                                   std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) return std::nullopt;
+    auto lost = reader.TakeWriterLost(left);
+    if (!lost || lost->writer == writer) return lost;
+  }
+}
+
 TEST(DdsLiveliness, KilledAgentIsDetectedAndNamed) {
   Participant referee(Referee(160));
   Reader<msg::AgentStatus> reader(referee, StatusQos(kLease));
   PeerProcess peer(StatusPeer(160, "agent_k"), kStartWait);
   ASSERT_TRUE(peer.ready());
-  auto status = reader.TakeSample(kStartWait);
+  auto status = reader.TakeSampleIf(FromPeer(peer), kStartWait);
   ASSERT_TRUE(status.has_value());
   EXPECT_EQ(status->data.agent_id(), "agent_k");
   EXPECT_EQ(status->data.state(), msg::AGENT_READY);
-  EXPECT_EQ(reader.liveliness_lost_count(), 0u);
+  const std::size_t losses_before = reader.liveliness_lost_count();
 
   peer.Signal(SIGKILL);
   const int exit_status = peer.Wait(10s);
   ASSERT_TRUE(WIFSIGNALED(exit_status));
   const auto killed_at = std::chrono::steady_clock::now();
-  auto lost = reader.TakeWriterLost(kLossBound);
+  auto lost = LossOf(reader, status->meta.writer, kLossBound);
   ASSERT_TRUE(lost.has_value()) << "no loss within lease + 5 s";
   const auto detected_after = std::chrono::steady_clock::now() - killed_at;
   EXPECT_EQ(lost->kind, WriterLossKind::kLivelinessLost);
-  EXPECT_EQ(lost->writer, status->meta.writer);
   ASSERT_TRUE(lost->last_sample.has_value());
   EXPECT_EQ(lost->last_sample->agent_id(), "agent_k");
-  EXPECT_EQ(reader.liveliness_lost_count(), 1u);
+  EXPECT_GE(reader.liveliness_lost_count(), losses_before + 1);
   std::cout << "liveliness loss detected "
             << std::chrono::duration_cast<std::chrono::milliseconds>(detected_after).count()
             << " ms after SIGKILL (lease " << kLease.count() << " ms)\n";
@@ -77,22 +105,24 @@ TEST(DdsLiveliness, CallbackNamesTheKilledAgentAmongLiveOnes) {
   Reader<msg::AgentStatus> reader(referee, StatusQos(kLease));
   std::mutex mutex;
   std::vector<std::string> lost_agents;
+  std::set<std::string> ours;  // the peers' "pid N" messages, guarded by mutex
   reader.OnWriterLost([&](const WriterLost<msg::AgentStatus>& loss) {
     if (loss.kind != WriterLossKind::kLivelinessLost || !loss.last_sample) return;
     std::lock_guard<std::mutex> lock(mutex);
-    lost_agents.push_back(loss.last_sample->agent_id());
+    if (ours.count(loss.last_sample->message())) lost_agents.push_back(loss.last_sample->agent_id());
   });
   PeerProcess survivor(StatusPeer(161, "a1"), kStartWait);
   PeerProcess victim(StatusPeer(161, "a2"), kStartWait);
   ASSERT_TRUE(survivor.ready() && victim.ready());
-  std::set<std::string> seen;
-  while (seen.size() < 2) {
-    auto status = reader.Take(kStartWait);
-    ASSERT_TRUE(status.has_value());
-    seen.insert(status->agent_id());
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    ours = {"pid " + std::to_string(survivor.pid()), "pid " + std::to_string(victim.pid())};
   }
+  ASSERT_TRUE(reader.TakeSampleIf(FromPeer(survivor), kStartWait).has_value());
+  auto victim_status = reader.TakeSampleIf(FromPeer(victim), kStartWait);
+  ASSERT_TRUE(victim_status.has_value());
   victim.Signal(SIGKILL);
-  auto lost = reader.TakeWriterLost(kLossBound);
+  auto lost = LossOf(reader, victim_status->meta.writer, kLossBound);
   ASSERT_TRUE(lost.has_value());
   // Stay a few leases longer: the survivor must never be reported.
   std::this_thread::sleep_for(3 * kLease);
@@ -105,17 +135,17 @@ TEST(DdsLiveliness, SigtermIsACleanShutdown) {
   Reader<msg::AgentStatus> reader(referee, StatusQos(kLease));
   PeerProcess peer(StatusPeer(162, "agent_t"), kStartWait);
   ASSERT_TRUE(peer.ready());
-  ASSERT_TRUE(reader.Take(kStartWait).has_value());
+  auto status = reader.TakeSampleIf(FromPeer(peer), kStartWait);
+  ASSERT_TRUE(status.has_value());
   peer.Signal(SIGTERM);
   const int exit_status = peer.Wait(30s);
   ASSERT_TRUE(WIFEXITED(exit_status)) << "peer did not exit on SIGTERM";
   EXPECT_EQ(WEXITSTATUS(exit_status), 0);
-  auto lost = reader.TakeWriterLost(kLossBound);
+  auto lost = LossOf(reader, status->meta.writer, kLossBound);
   ASSERT_TRUE(lost.has_value());
   EXPECT_EQ(lost->kind, WriterLossKind::kUnmatched);  // deleted, not dead
   ASSERT_TRUE(lost->last_sample.has_value());
   EXPECT_EQ(lost->last_sample->agent_id(), "agent_t");
-  EXPECT_EQ(reader.liveliness_lost_count(), 0u);
 }
 
 }  // namespace
