@@ -166,7 +166,11 @@ TEST(DdsPubSub, NamedQosIsApplied) {
   const fdds::DataReaderQos spec_qos = spec.native().get_qos();
   EXPECT_EQ(spec_qos.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
   EXPECT_EQ(spec_qos.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
-  EXPECT_EQ(spec_qos.history().depth, 1);
+  // Readers keep more specs than the writer's current one (qos.cc).
+  EXPECT_EQ(spec_qos.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
+  EXPECT_EQ(spec_qos.history().depth, kStatusHistoryDepth);
+  Writer<msg::TrialSpec> spec_writer(participant, TrialSpecQos());
+  EXPECT_EQ(spec_writer.native().get_qos().history().depth, 1);
   EXPECT_EQ(observation.native().get_qos().history().kind, fdds::KEEP_ALL_HISTORY_QOS);
   // Without an XML profile, writers use kHeartbeatPeriod, not Fast DDS's 3 s.
   EXPECT_EQ(observation.native().get_qos().reliable_writer_qos().times.heartbeatPeriod,

@@ -60,7 +60,9 @@ class HostilePeer {
   HostilePeer(int domain, std::string trial_id)
       : trial_id_(std::move(trial_id)),
         participant_(dds::ParticipantOptions{domain, dds::Transport::kDefault, "hostile-peer"}),
-        spec_writer_(participant_, dds::TrialSpecQos()),
+        // Keep-all, unlike the referee's keep-last 1: a reader that matches
+        // this writer late still receives every hostile spec, not the last.
+        spec_writer_(participant_, dds::ResultQos()),
         status_writer_(participant_, dds::StatusQos()),
         hypotheses_writer_(participant_, dds::ReliableQos()),
         executed_writer_(participant_, dds::ReliableQos()),

@@ -64,6 +64,15 @@ std::string Dropped(const std::string& topic, const std::string& sender,
   return "dropped a sample on rt/cograsp/" + topic + " claiming sender '" + sender + "': " + reason;
 }
 
+// True if @p log drops a sample on @p topic claiming @p sender for @p reason,
+// or as a sample of trial 'hostile' once the node ran or served the next one.
+bool LoggedEither(const std::string& log, const std::string& topic, const std::string& sender,
+                  const std::string& reason) {
+  return log.find(Dropped(topic, sender, reason)) != std::string::npos ||
+         log.find(Dropped(topic, sender, "unknown trial 'hostile' (this node runs 'calm')")) !=
+             std::string::npos;
+}
+
 // The lines every agent must log (it reads specs, statuses and results).
 std::vector<std::string> EveryAgentDrops() {
   return {
@@ -118,8 +127,6 @@ TEST(HostileInput, EveryKindIsDroppedWithOneLineAndChangesNoResult) {
       Dropped("hypotheses", "a2", "hypotheses: 13 entries (the trial's N is 12)"),
       Dropped("hypotheses", "a2", "unknown trial 'ghost'"),
       Dropped("hypotheses", "a9", "unknown agent 'a9'"),
-      Dropped("hypotheses", "a1", "sender: participant "),
-      Dropped("hypotheses", "a2", "sender: participant "),
       Dropped("executed_grasp", "a1", "joints[0]: infinite"),
       Dropped("executed_grasp", "a1", "pose_op.orientation: quaternion of norm 0.5"),
       Dropped("executed_grasp", "a1", "contacts: 1025 contacts (limit 1024)"),
@@ -134,21 +141,19 @@ TEST(HostileInput, EveryKindIsDroppedWithOneLineAndChangesNoResult) {
   for (const std::string& line : referee_drops) {
     EXPECT_NE(referee_log.find(line), std::string::npos) << line << "\n" << referee_log;
   }
-  // A copy of an executed grasp comes from a participant that is not the
-  // agent's while the trial runs; after its end (the copy may come later than
-  // the last wait of the trial) it is a sample of a trial the referee no
-  // longer runs.
-  for (const char* id : {"a1", "a2"}) {
-    const std::string sender = std::string("executed_grasp claiming sender '") + id + "': ";
-    EXPECT_TRUE(referee_log.find(sender + "sender: participant ") != std::string::npos ||
-                referee_log.find(sender + "unknown trial 'hostile'") != std::string::npos)
-        << id << "\n" << referee_log;
+  // A copy of a real sample, sent when the peer saw the original, comes from
+  // a participant that is not the agent's while the trial runs; if the peer
+  // was slow and the copy came after the trial (the referee takes it in the
+  // next one), it is a sample of a trial the referee no longer runs.
+  for (const char* topic : {"hypotheses", "executed_grasp"}) {
+    for (const char* id : {"a1", "a2"}) {
+      EXPECT_TRUE(LoggedEither(referee_log, topic, id, "sender: participant ")) << topic << " " << id
+                                                                              << "\n" << referee_log;
+    }
   }
 
   // The agents: what every agent reads, and the observations addressed to each.
   std::vector<std::string> a1_drops = EveryAgentDrops();
-  a1_drops.push_back(
-      Dropped("observation", "a2", "out of order: agent 'a2' (turn 2) does not act before 'a1'"));
   std::vector<std::string> a2_drops = EveryAgentDrops();
   for (const std::string& line : {
            Dropped("observation", "a1", "pose_op.position[1]: NaN"),
@@ -157,7 +162,6 @@ TEST(HostileInput, EveryKindIsDroppedWithOneLineAndChangesNoResult) {
            Dropped("observation", "a1", "has_contacts: true but the trial observes poses"),
            Dropped("observation", "a1", "unknown trial 'ghost'"),
            Dropped("observation", "a9", "unknown agent 'a9'"),
-           Dropped("observation", "a1", "sender: participant "),
        }) {
     a2_drops.push_back(line);
   }
@@ -167,6 +171,14 @@ TEST(HostileInput, EveryKindIsDroppedWithOneLineAndChangesNoResult) {
       EXPECT_TRUE(process->WaitForLog(line, seconds(30))) << line << "\n" << process->Log();
     }
   }
+  // Sent when the peer saw the agent serve the trial or the original sample:
+  // normally taken in that trial; a slow peer's copy may reach the agent once
+  // it serves the next one (then: a sample of another trial). The agents are
+  // idle by now, so what was sent has been taken.
+  EXPECT_TRUE(LoggedEither(a1.Log(), "observation", "a2",
+                           "out of order: agent 'a2' (turn 2) does not act before 'a1'"))
+      << a1.Log();
+  EXPECT_TRUE(LoggedEither(a2.Log(), "observation", "a1", "sender: participant ")) << a2.Log();
   // No node took a hostile sample into a decision or crashed: both agents
   // still serve (the referee exited 0 above).
   EXPECT_TRUE(a1.running()) << a1.Log();

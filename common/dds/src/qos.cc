@@ -10,7 +10,11 @@ namespace fdds = eprosima::fastdds::dds;
 TopicQos TrialSpecQos() {
   TopicQos qos;
   qos.durability = Durability::kTransientLocal;
-  qos.history_depth = 1;
+  qos.history_depth = 1;  // the writer keeps the current trial (late joiners get it)
+  // A reader keeps more: specs arriving in one datagram (or from a second,
+  // hostile writer) would otherwise replace each other in its history before
+  // the listener takes them, and a burst could displace the real spec.
+  qos.reader_history_depth = kStatusHistoryDepth;
   return qos;
 }
 
@@ -96,6 +100,12 @@ fdds::DataWriterQos MakeWriterQos(const internal::ParticipantCore& core, const T
 fdds::DataReaderQos MakeReaderQos(const internal::ParticipantCore& core, const TopicQos& topic) {
   fdds::DataReaderQos qos = core.subscriber()->get_default_datareader_qos();
   ApplyCommon(core, topic, qos);
+  if (topic.reader_history_depth > 0) {
+    qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+    qos.history().depth = topic.reader_history_depth;
+  } else if (topic.reader_history_depth == 0) {
+    qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
+  }
   return qos;
 }
 

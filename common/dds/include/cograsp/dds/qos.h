@@ -29,6 +29,10 @@ struct TopicQos {
   Durability durability = Durability::kVolatile;
   /// Keep-last depth per instance; 0 means keep-all (nothing is dropped).
   std::int32_t history_depth = 0;
+  /// Readers' keep-last depth when it differs from history_depth (0: keep-all;
+  /// -1: history_depth). Durability replays the writer's history only, so a
+  /// deeper reader changes what a late joiner receives in nothing.
+  std::int32_t reader_history_depth = -1;
   /// Liveliness lease (writers offer it, readers request it); empty = none.
   /// Kind MANUAL_BY_TOPIC: each Writer asserts its own liveliness from a
   /// thread every lease/20 (see qos.cc for why not AUTOMATIC), so a writer is
@@ -52,8 +56,10 @@ inline constexpr std::chrono::milliseconds kHeartbeatPeriod{10};
 /// every transition unless an agent publishes more than this many unread.
 inline constexpr std::int32_t kStatusHistoryDepth = 16;
 
-/// Trial spec: reliable, transient-local, keep-last 1 (the topic is unkeyed, so
-/// a late joiner receives the trial currently announced).
+/// Trial spec: reliable, transient-local, keep-last 1 for writers (the topic is
+/// unkeyed, so a late joiner receives the trial currently announced) and
+/// kStatusHistoryDepth for readers (a burst of specs cannot displace one
+/// before it is taken).
 TopicQos TrialSpecQos();
 
 /// Agent status: reliable, transient-local, keep-last kStatusHistoryDepth per
