@@ -1,13 +1,15 @@
 // cograsp-agent: one robot as its own process (see agent/README.md).
-#include <iostream>
-
 #include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
 
 #include "cograsp/dds/security.h"
+#include "cograsp/logging/cli.h"
+#include "cograsp/logging/logging.h"
 #include "cograsp/protocol/agent_node.h"
 
 int main(int argc, char** argv) {
   using namespace cograsp;
+  ConfigureLogging("cograsp-agent");
   CLI::App app{"cograsp-agent: one robot of a decentralized grasping team, over DDS"};
   AgentOptions options;
   std::string transport = "default";
@@ -26,23 +28,34 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--security", keystore,
                  "DDS Security keystore (enclave = --id; default: $COGRASP_SECURITY_KEYSTORE)");
+  std::string log_level;
+  AddLogLevelOption(app, &log_level);
   try {
     app.parse(argc, argv);
-    options.transport = cograsp::dds::ParseTransport(transport);
+    SetLogLevel(log_level);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "cograsp-agent: " << e.what() << std::endl;
+    spdlog::error("{}", e.what());
     return kAgentBadInput;
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("{}", e.what());
+    return kAgentBadInput;
+  }
+  try {
+    options.transport = cograsp::dds::ParseTransport(transport);
   } catch (const std::exception& e) {
-    std::cerr << "cograsp-agent: --transport: " << e.what() << std::endl;
+    spdlog::error("--transport: {}", e.what());
     return kAgentBadInput;
   }
   if (options.id.empty()) {
-    std::cerr << "cograsp-agent: --id: empty" << std::endl;
+    spdlog::error("--id: empty");
     return kAgentBadInput;
   }
+  // From here on every line names the agent, as ROS 2 names a node's logger.
+  ConfigureLogging("cograsp-agent[" + options.id + "]");
+  SetLogLevel(log_level);
   if (auto problem = cograsp::dds::EnableSecurity(keystore, options.id)) {
-    std::cerr << "cograsp-agent: " << *problem << std::endl;
+    spdlog::error("{}", *problem);
     return kAgentBadInput;
   }
   options.lease = std::chrono::milliseconds(static_cast<long>(lease_s * 1000.0));
@@ -53,12 +66,12 @@ int main(int argc, char** argv) {
     try {
       node = std::make_unique<AgentNode>(options, &shutdown);
     } catch (const std::exception& e) {
-      std::cerr << "cograsp-agent: --hand: " << e.what() << std::endl;
+      spdlog::error("--hand: {}", e.what());
       return kAgentBadInput;
     }
     code = node->Run();
   } catch (const std::exception& e) {
-    std::cerr << "cograsp-agent: " << e.what() << std::endl;
+    spdlog::error("{}", e.what());
     return 1;
   }
   // The node and its DDS entities are gone: exit without Fast DDS's 100 ms at exit.

@@ -1,5 +1,5 @@
 add_executable(cograsp-referee referee_main.cc)
-target_link_libraries(cograsp-referee PRIVATE cograsp_protocol CLI11::CLI11)
+target_link_libraries(cograsp-referee PRIVATE cograsp_protocol cograsp_logging CLI11::CLI11)
 cograsp_warnings(cograsp-referee)
 
 # cograsp-watch: read-only live view (cpp-httplib: Debian libcpp-httplib-dev,

@@ -3,8 +3,11 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
 
 #include "cograsp/dds/security.h"
+#include "cograsp/logging/cli.h"
+#include "cograsp/logging/logging.h"
 #include "cograsp/protocol/referee_node.h"
 
 namespace {
@@ -21,7 +24,7 @@ bool PrintAgents(const std::vector<std::string>& paths) {
     }
     return true;
   } catch (const std::exception& e) {
-    std::cerr << "cograsp-referee: " << e.what() << std::endl;
+    spdlog::error("{}", e.what());
     return false;
   }
 }
@@ -38,12 +41,12 @@ int RunTrials(const cograsp::RefereeOptions& options) {
     try {
       trials = LoadTrials(options.trial_paths);
     } catch (const std::exception& e) {
-      std::cerr << "cograsp-referee: " << e.what() << std::endl;
+      spdlog::error("{}", e.what());
       return kRefereeBadInput;
     }
     code = node.Run(trials);
   } catch (const std::exception& e) {
-    std::cerr << "cograsp-referee: " << e.what() << std::endl;
+    spdlog::error("{}", e.what());
     return 1;
   }
   // The node and its DDS entities are gone: exit without Fast DDS's 100 ms at exit.
@@ -54,6 +57,7 @@ int RunTrials(const cograsp::RefereeOptions& options) {
 
 int main(int argc, char** argv) {
   using namespace cograsp;
+  ConfigureLogging("cograsp-referee");
   CLI::App app{"cograsp-referee: run and score multi-agent grasp trials over DDS"};
   RefereeOptions options;
   std::string transport = "default";
@@ -77,25 +81,33 @@ int main(int argc, char** argv) {
                "print 'id hand' for every agent of the trials and an empty line on stdout, "
                "then run (launch scripts start the agents meanwhile)");
   app.get_option("--results")->required(false);
+  std::string log_level;
+  AddLogLevelOption(app, &log_level);
   try {
     app.parse(argc, argv);
-    options.transport = cograsp::dds::ParseTransport(transport);
+    SetLogLevel(log_level);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "cograsp-referee: " << e.what() << std::endl;
+    spdlog::error("{}", e.what());
     return kRefereeBadInput;
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("{}", e.what());
+    return kRefereeBadInput;
+  }
+  try {
+    options.transport = cograsp::dds::ParseTransport(transport);
   } catch (const std::exception& e) {
-    std::cerr << "cograsp-referee: --transport: " << e.what() << std::endl;
+    spdlog::error("--transport: {}", e.what());
     return kRefereeBadInput;
   }
   options.lease = std::chrono::milliseconds(static_cast<long>(lease_s * 1000.0));
   if (print_agents) return PrintAgents(options.trial_paths) ? kRefereeOk : kRefereeBadInput;
   if (options.results_dir.empty()) {
-    std::cerr << "cograsp-referee: --results: required" << std::endl;
+    spdlog::error("--results: required");
     return kRefereeBadInput;
   }
   if (auto problem = cograsp::dds::EnableSecurity(keystore, "referee")) {
-    std::cerr << "cograsp-referee: " << *problem << std::endl;
+    spdlog::error("{}", *problem);
     return kRefereeBadInput;
   }
   if (agents_first) {

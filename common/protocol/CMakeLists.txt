@@ -10,5 +10,5 @@ add_library(cograsp_protocol
 )
 target_include_directories(cograsp_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cograsp_protocol PUBLIC cograsp_planning cograsp_dds
-                      PRIVATE cograsp_replay)
+                      PRIVATE cograsp_replay spdlog::spdlog)
 cograsp_warnings(cograsp_protocol)

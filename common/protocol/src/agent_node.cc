@@ -1,7 +1,8 @@
 #include "cograsp/protocol/agent_node.h"
 
 #include <algorithm>
-#include <iostream>
+
+#include <spdlog/spdlog.h>
 
 #include "cograsp/planning/agent_planner.h"
 #include "node_timing.h"
@@ -81,7 +82,7 @@ AgentNode::~AgentNode() {
 }
 
 void AgentNode::Log(const std::string& line) const {
-  std::cerr << "cograsp-agent[" << options_.id << "]: " << line << std::endl;
+  spdlog::info("{}", line);
 }
 
 void AgentNode::PublishStatus(msg::AgentState state, const std::string& trial_id,
@@ -353,8 +354,8 @@ void AgentNode::Serve(const msg::TrialSpec& message) {
 
 int AgentNode::Run() {
   auto refuse = [&] {
-    std::cerr << "cograsp-agent: --id: another agent process with id '" << options_.id
-              << "' is running on domain " << options_.domain << std::endl;
+    spdlog::error("--id: another agent process with id '{}' is running on domain {}", options_.id,
+                  options_.domain);
     PublishStatus(msg::AGENT_SHUTDOWN, "", 0, "duplicate id");
     return kAgentBadInput;
   };

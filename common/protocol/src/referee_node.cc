@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
 
 #include "cograsp/planning/trial_session.h"
 #include "cograsp/planning/referee.h"
@@ -148,7 +149,7 @@ std::vector<LoadedTrial> LoadTrials(const std::vector<std::string>& paths) {
 
 std::set<std::string> RecordedTrials(const std::string& results_jsonl) {
   return ResultsJournal(results_jsonl, [](const std::string& w) {
-           std::cerr << "cograsp-referee: " << w << std::endl;
+           spdlog::warn("{}", w);
          }).done_ids();
 }
 
@@ -182,7 +183,7 @@ RefereeNode::~RefereeNode() {
 }
 
 void RefereeNode::Log(const std::string& line) const {
-  std::cerr << "cograsp-referee: " << line << std::endl;
+  spdlog::info("{}", line);
 }
 
 bool RefereeNode::Stopping() const {
