@@ -4,6 +4,7 @@
 pybind11_add_module(cograsp_python MODULE NO_EXTRAS
   src/module.cc
   src/convert.cc
+  src/quality_spec.cc
   src/trial_runner.cc)
 set_target_properties(cograsp_python PROPERTIES
   OUTPUT_NAME _core

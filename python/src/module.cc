@@ -18,6 +18,7 @@
 #include <pybind11/stl.h>
 
 #include "convert.h"
+#include "quality_spec.h"
 #include "cograsp/model/grasp.h"
 #include "cograsp/model/hand.h"
 #include "cograsp/model/object.h"
@@ -93,9 +94,12 @@ nlohmann::json EvaluateSpec(const nlohmann::json& spec, const std::string& tasks
   return ToJson(EvaluateGrasp(wrenches, input.tasks));
 }
 
-py::object Evaluate(py::handle spec, const std::optional<std::string>& tasks_file) {
+// evaluate() through nlohmann::json: the whole spec converted by JsonFromPython, parsed
+// by the library's ParseQualityInput, the report written by ToJson and converted back.
+// It is the reference the direct route must equal, and the route of every spec the direct
+// converter declines, so that a bad spec raises the library's own message.
+py::object EvaluateJsonRoute(py::handle spec, const std::string& tasks_path) {
   const nlohmann::json input = JsonFromPython(spec, "spec");
-  const std::string tasks_path = TasksPath(tasks_file);
   nlohmann::json output;
   {
     py::gil_scoped_release release;
@@ -104,19 +108,69 @@ py::object Evaluate(py::handle spec, const std::optional<std::string>& tasks_fil
   return PythonFromJson(output);
 }
 
-// Seconds taken by each of @p repeats EvaluateSpec calls on @p spec, converted once:
-// the C++ side of the overhead benchmark (python/bench/bench_evaluate.py).
-std::vector<double> EvaluateSeconds(py::handle spec, int repeats,
+// The spec converted straight into a QualityInput (with the GIL; tasks by name are looked
+// up without it), or nullopt when the JSON route must take it.
+std::optional<QualityInput> DirectInput(py::handle spec, const std::string& tasks_path) {
+  std::optional<DirectSpec> direct = DirectSpecFromPython(spec);
+  if (!direct) return std::nullopt;
+  if (direct->library_tasks) {
+    const auto library = LoadTasks(tasks_path);  // ValueError with the library's message
+    if (!ResolveLibraryTasks(*direct, *library)) return std::nullopt;
+  }
+  return std::move(direct->input);
+}
+
+py::object Evaluate(py::handle spec, const std::optional<std::string>& tasks_file) {
+  const std::string tasks_path = TasksPath(tasks_file);
+  std::optional<DirectSpec> direct = DirectSpecFromPython(spec);
+  if (!direct) return EvaluateJsonRoute(spec, tasks_path);
+  QualityReport report;
+  {
+    py::gil_scoped_release release;
+    if (direct->library_tasks) {
+      const auto library = LoadTasks(tasks_path);  // ValueError with the library's message
+      if (!ResolveLibraryTasks(*direct, *library)) {
+        direct.reset();  // an unknown task: the JSON route words it
+      }
+    }
+    if (direct) {
+      const QualityInput& input = direct->input;
+      report = EvaluateGrasp(PrimitiveWrenches(input.contacts, input.frame), input.tasks);
+    }
+  }
+  if (!direct) return EvaluateJsonRoute(spec, tasks_path);
+  return PythonFromReport(report);
+}
+
+// The benchmark's C++ side (python/bench/bench_evaluate.py): seconds of each of @p repeats
+// C++ evaluations of @p spec, converted once beforehand. route "direct": PrimitiveWrenches
+// and EvaluateGrasp on the QualityInput (what a C++ caller holding the input runs);
+// route "json": cograsp-quality's work on the parsed JSON document (ParseQualityInput,
+// PrimitiveWrenches, EvaluateGrasp, ToJson), the C++ side of the JSON route.
+std::vector<double> EvaluateSeconds(py::handle spec, int repeats, const std::string& route,
                                     const std::optional<std::string>& tasks_file) {
-  const nlohmann::json input = JsonFromPython(spec, "spec");
+  using Clock = std::chrono::steady_clock;
   const std::string tasks_path = TasksPath(tasks_file);
   std::vector<double> seconds;
+  if (route == "json") {
+    const nlohmann::json input = JsonFromPython(spec, "spec");
+    py::gil_scoped_release release;
+    for (int r = 0; r < repeats; ++r) {
+      const auto start = Clock::now();
+      const nlohmann::json output = EvaluateSpec(input, tasks_path);
+      seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+    }
+    return seconds;
+  }
+  if (route != "direct") throw py::value_error("route: expected 'direct' or 'json'");
+  const std::optional<QualityInput> input = DirectInput(spec, tasks_path);
+  if (!input) throw py::value_error("spec: declined by the direct converter");
   py::gil_scoped_release release;
   for (int r = 0; r < repeats; ++r) {
-    const auto start = std::chrono::steady_clock::now();
-    const nlohmann::json output = EvaluateSpec(input, tasks_path);
-    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
-    seconds.push_back(elapsed.count());
+    const auto start = Clock::now();
+    const QualityReport report =
+        EvaluateGrasp(PrimitiveWrenches(input->contacts, input->frame), input->tasks);
+    seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
   }
   return seconds;
 }
@@ -329,6 +383,7 @@ py::object Vector3(const Eigen::Vector3d& v) { return py::make_tuple(v.x(), v.y(
 PYBIND11_MODULE(_core, m) {
   using namespace cograsp;
   m.doc() = "cograsp bindings; use the `cograsp` package (python/README.md).";
+  InitDirectSpec();
 
   py::class_<Object, std::shared_ptr<Object>>(m, "Object",
                                               "An object loaded by load_object (immutable).")
@@ -361,8 +416,20 @@ PYBIND11_MODULE(_core, m) {
   m.def("evaluate", &Evaluate, py::arg("spec"), py::kw_only(), py::arg("tasks_file") = py::none(),
         "cograsp-quality on a dict of its input schema; returns its output as a dict.");
   m.def("_evaluate_seconds", &EvaluateSeconds, py::arg("spec"), py::arg("repeats"),
-        py::kw_only(), py::arg("tasks_file") = py::none(),
-        "Seconds of each of `repeats` C++ evaluations of `spec` (benchmark helper).");
+        py::arg("route") = "direct", py::kw_only(), py::arg("tasks_file") = py::none(),
+        "Seconds of each of `repeats` C++ evaluations of `spec` (benchmark helper); route "
+        "'direct' (from the QualityInput) or 'json' (cograsp-quality's work on the JSON).");
+  m.def(
+      "_evaluate_json",
+      [](py::handle spec, const std::optional<std::string>& tasks_file) {
+        return EvaluateJsonRoute(spec, TasksPath(tasks_file));
+      },
+      py::arg("spec"), py::kw_only(), py::arg("tasks_file") = py::none(),
+      "evaluate() through nlohmann::json (the reference of the direct route; tests, bench).");
+  m.def(
+      "_direct_accepts",
+      [](py::handle spec) { return DirectSpecFromPython(spec).has_value(); },
+      py::arg("spec"), "Whether evaluate() converts `spec` directly (tests).");
   m.def(
       "primitive_wrenches",
       [](py::handle positions, py::handle normals, py::handle friction, py::handle cone_edges,
