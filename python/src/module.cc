@@ -3,6 +3,7 @@
 /// the C++ work (parsing, wrenches, hulls, LPs, grasp simulation, trials).
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -68,8 +69,31 @@ TaskLibraryCache& TaskLibraries() {
   return cache;
 }
 
+// DefaultTaskLibraryPath() searches the config path (a readlink of /proc/self/exe and a
+// stat per ancestor of the interpreter's folder): tens of microseconds, more than the rest
+// of a small evaluate(). It is searched once per process, as a tool does once per run, and
+// again when $COGRASP_TASKS or $COGRASP_CONFIG_PATH changes.
+std::string DefaultTasksPath() {
+  const char* tasks = std::getenv("COGRASP_TASKS");
+  if (tasks != nullptr && tasks[0] != '\0') return tasks;  // as DefaultTaskLibraryPath()
+  const char* config = std::getenv("COGRASP_CONFIG_PATH");
+  const std::string key = config == nullptr ? std::string("unset") : std::string("=") + config;
+  static std::mutex mutex;
+  static std::string cached_key;
+  static std::string cached_path;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!cached_path.empty() && cached_key == key) return cached_path;
+  }
+  const std::string path = DefaultTaskLibraryPath();
+  std::lock_guard<std::mutex> lock(mutex);
+  cached_key = key;
+  cached_path = path;
+  return path;
+}
+
 std::string TasksPath(const std::optional<std::string>& tasks_file) {
-  return tasks_file ? *tasks_file : DefaultTaskLibraryPath();
+  return tasks_file ? *tasks_file : DefaultTasksPath();
 }
 
 // The library's tasks file errors ("FILE: field: problem") are bad input too.

@@ -4,6 +4,7 @@
 #include <climits>
 #include <cmath>
 #include <cstring>
+#include <initializer_list>
 #include <stdexcept>
 #include <utility>
 
@@ -218,15 +219,45 @@ PyObject* Get(PyObject* dict, PyObject* key, int& found) {
   return item;
 }
 
-// Keys the parser does not read must still convert to JSON (the JSON route converts the
-// whole document first): any other key is checked by converting it.
-void CheckOtherKeys(PyObject* dict, int found) {
-  if (PyDict_GET_SIZE(dict) == found) return;
+// Whether the JSON route's converter takes @p value: scalars and strings here, anything
+// else by converting it (a comment string or a number costs no nlohmann::json).
+bool Convertible(PyObject* value) {
+  if (PyFloat_Check(value) || value == Py_None || PyBool_Check(value)) return true;
+  if (PyLong_Check(value)) {
+    int overflow = 0;
+    const long long integer = PyLong_AsLongLongAndOverflow(value, &overflow);
+    if (integer == -1 && PyErr_Occurred()) {
+      PyErr_Clear();
+      return false;
+    }
+    return overflow == 0;
+  }
+  if (PyUnicode_Check(value)) {
+    if (PyUnicode_AsUTF8AndSize(value, nullptr) != nullptr) return true;
+    PyErr_Clear();
+    return false;
+  }
   try {
-    (void)JsonFromPython(dict, "spec");
+    (void)JsonFromPython(value, "spec");
+    return true;
   } catch (...) {
     PyErr_Clear();
-    Refuse();
+    return false;
+  }
+}
+
+// Keys the parser does not read (@p known, found @p found of them) must still convert to
+// JSON, since the JSON route converts the whole document first.
+void CheckOtherKeys(PyObject* dict, int found, std::initializer_list<const char*> known) {
+  if (PyDict_GET_SIZE(dict) == found) return;
+  PyObject* key = nullptr;
+  PyObject* item = nullptr;
+  Py_ssize_t position = 0;
+  while (PyDict_Next(dict, &position, &key, &item)) {
+    const std::string text = KeyText(key);
+    bool read = false;
+    for (const char* name : known) read = read || text == name;
+    if (!read && !Convertible(item)) Refuse();
   }
 }
 
@@ -257,7 +288,7 @@ Contact ReadContact(PyObject* raw, const Contact& defaults) {
     if (!((t - t.dot(contact.normal) * contact.normal).norm() > 1e-9)) Refuse();
     contact.tangent = t;
   }
-  CheckOtherKeys(dict, found);
+  CheckOtherKeys(dict, found, {"position", "normal", "friction", "cone_edges", "tangent"});
   return contact;
 }
 
@@ -296,7 +327,7 @@ Task ReadCustomTask(const std::string& name, PyObject* raw) {
   const double delta = Number(background);
   if (delta <= 0.0) Refuse();
   const WrenchMatrix matrix = Wrenches(wrenches);
-  CheckOtherKeys(dict, found);
+  CheckOtherKeys(dict, found, {"background", "wrenches"});
   return MakeCustomTask(name, matrix, delta);
 }
 
@@ -374,7 +405,8 @@ DirectSpec Read(PyObject* dict) {
         ReadContact(is_list ? PyList_GET_ITEM(c, i) : PyTuple_GET_ITEM(c, i), defaults));
   }
   ReadTasks(tasks, spec);
-  CheckOtherKeys(dict, found);
+  CheckOtherKeys(dict, found,
+                 {"friction", "cone_edges", "max_radius", "center", "contacts", "tasks"});
   return spec;
 }
 

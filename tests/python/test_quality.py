@@ -58,8 +58,52 @@ def bad(spec, **changes):
     return spec
 
 
-# One case per kind of bad input; the message must be the tool's.
+def contact0(spec, **changes):
+    """spec with its first contact changed (a value None deletes the key)."""
+    spec = copy.deepcopy(spec)
+    for key, value in changes.items():
+        if value is None:
+            spec["contacts"][0].pop(key, None)
+        else:
+            spec["contacts"][0][key] = value
+    return spec
+
+
+LIFT = {"background": 0.2, "wrenches": [[0, 1, 0, 0, 0, 0.5], [0, 1, 0, 0, 0, -0.5]]}
+
+# One case per kind of bad input; the message must be the tool's. evaluate() converts a
+# spec straight into the C++ input and hands every spec it declines to the JSON route,
+# whose parser words the message: each case checks a refusal of the direct converter.
 BAD_SPECS = {
+    "friction a bool": lambda s: bad(s, friction=True),
+    "friction a string": lambda s: bad(s, friction="0.4"),
+    "missing cone edges": lambda s: bad(s, cone_edges=None),
+    "cone edges a bool": lambda s: bad(s, cone_edges=True),
+    "cone edges too many": lambda s: bad(s, cone_edges=1001),
+    "missing max radius": lambda s: bad(s, max_radius=None),
+    "negative max radius": lambda s: bad(s, max_radius=-1),
+    "short center": lambda s: bad(s, center=[0, 0]),
+    "center not a list": lambda s: bad(s, center=0),
+    "center with a string": lambda s: bad(s, center=[0, "0", 0]),
+    "missing contacts": lambda s: bad(s, contacts=None),
+    "contacts an object": lambda s: bad(s, contacts={"a": 1}),
+    "contact not an object": lambda s: bad(s, contacts=[[0, 0, 0]]),
+    "missing position": lambda s: contact0(s, position=None),
+    "missing normal": lambda s: contact0(s, normal=None),
+    "long normal": lambda s: contact0(s, normal=[0, 1, 0, 0]),
+    "contact friction negative": lambda s: contact0(s, friction=-1),
+    "contact cone edges a float": lambda s: contact0(s, cone_edges=4.0),
+    "tangent parallel": lambda s: contact0(s, tangent=[0, 2, 0]),
+    "tangent short": lambda s: contact0(s, tangent=[1, 0]),
+    "bad contact after good ones": lambda s: bad(s, contacts=s["contacts"] + [{"position": [0, 0, 0]}]),
+    "task not a name": lambda s: bad(s, tasks=["T1", 3]),
+    "tasks a string": lambda s: bad(s, tasks="T1"),
+    "empty custom tasks": lambda s: bad(s, tasks={}),
+    "custom task not an object": lambda s: bad(s, tasks={"lift": [1]}),
+    "custom task short wrench": lambda s: bad(s, tasks={"lift": dict(LIFT, wrenches=[[0, 1, 0]])}),
+    "custom task missing wrenches": lambda s: bad(s, tasks={"lift": {"background": 0.2}}),
+    "custom tasks, the second bad": lambda s: bad(s, tasks={"b": dict(LIFT, background=0),
+                                                            "a": LIFT}),
     "missing friction": lambda s: bad(s, friction=None),
     "negative friction": lambda s: bad(s, friction=-0.1),
     "cone edges zero": lambda s: bad(s, cone_edges=0),
@@ -83,6 +127,129 @@ def test_bad_spec_raises_the_tools_message(box_grasp_spec, case):
     with pytest.raises(ValueError) as raised:
         cograsp.evaluate(spec)
     assert str(raised.value) == message[len("<stdin>: "):]
+
+
+def both_routes(spec):
+    """evaluate(spec) and the JSON route's result, or each one's ValueError message."""
+    results = []
+    for call in (cograsp.evaluate, cograsp._core._evaluate_json):
+        try:
+            results.append(call(spec))
+        except ValueError as error:
+            results.append(("ValueError", str(error)))
+    return results
+
+
+def plain_spec(spec):
+    """The spec as the JSON route reads it (numpy arrays and scalars by their tolist())."""
+    if isinstance(spec, dict):
+        return {key: plain_spec(value) for key, value in spec.items()}
+    if isinstance(spec, (list, tuple)):
+        return [plain_spec(value) for value in spec]
+    return spec.tolist() if hasattr(spec, "tolist") else spec
+
+
+def numpy_contacts(spec, make):
+    spec = copy.deepcopy(spec)
+    for contact in spec["contacts"]:
+        contact["position"] = make(contact["position"])
+        contact["normal"] = make(contact["normal"])
+    return spec
+
+
+# Valid specs in the forms evaluate() converts directly: the result must be the JSON
+# route's, in the same key order; `direct` says whether the direct converter takes it.
+VALID_SPECS = {
+    "as shipped": (lambda s: s, True),
+    "tuples": (lambda s: dict(s, center=tuple(s["center"]),
+                              contacts=tuple(dict(c, position=tuple(c["position"]))
+                                             for c in s["contacts"])), True),
+    "float64 arrays": (lambda s: numpy_contacts(dict(s, center=np.array(s["center"])),
+                                                np.array), True),
+    "float32 arrays": (lambda s: numpy_contacts(s, lambda v: np.array(v, dtype=np.float32)),
+                       True),
+    "int32 arrays": (lambda s: numpy_contacts(s, lambda v: np.array(v, dtype=np.int32) * 0 +
+                                              np.array([1, 2, 3], dtype=np.int32)), True),
+    "strided arrays": (lambda s: numpy_contacts(s, lambda v: np.repeat(np.array(v), 2)[::2]),
+                       True),
+    "numpy float scalars": (lambda s: dict(s, friction=np.float64(0.4),
+                                           max_radius=np.float32(0.25)), True),
+    "numpy int scalar": (lambda s: dict(s, cone_edges=np.int64(4)), True),
+    "per-contact friction, edges, tangent": (
+        lambda s: contact0(s, friction=0.9, cone_edges=3, tangent=[1, 0, 1]), True),
+    "no center": (lambda s: bad(s, center=None), True),
+    "tasks by name, repeated": (lambda s: bad(s, tasks=["T3", "T1", "T3"]), True),
+    "tasks as a tuple of numpy strings": (lambda s: bad(s, tasks=(np.str_("T2"),)), True),
+    "custom tasks out of name order": (
+        lambda s: bad(s, tasks={"z": LIFT, "a": dict(LIFT, wrenches=np.array(LIFT["wrenches"])),
+                                "m": dict(LIFT, wrenches=[])}), True),
+    "extra keys": (lambda s: dict(contact0(s, link="finger1"), note=[1, {"a": None}],
+                                  count=3, flag=False), True),
+    # Left to the JSON route, which takes them: the converter only declines.
+    "byte-swapped array": (lambda s: bad(s, center=np.array(s["center"], dtype=">f8")), False),
+    "float16 array": (lambda s: bad(s, center=np.array(s["center"], dtype=np.float16)), False),
+    "uint64 array": (lambda s: bad(s, center=np.array([0, 0, 1], dtype=np.uint64)), False),
+    "object array of contacts": (lambda s: dict(s, contacts=np.array(s["contacts"])), True),
+}
+
+
+@pytest.mark.parametrize("case", sorted(VALID_SPECS))
+def test_direct_conversion_equals_the_json_route(box_grasp_spec, case):
+    make, direct = VALID_SPECS[case]
+    spec = make(dict(box_grasp_spec, cone_edges=2))  # small LPs: quick
+    assert cograsp._core._direct_accepts(spec) is direct
+    result, reference = both_routes(spec)
+    assert result == reference
+    assert list(result) == list(reference)
+    assert list(result["tasks"]) == list(reference["tasks"])
+
+
+def test_direct_conversion_matches_the_tool(box_grasp_spec):
+    spec = dict(contact0(box_grasp_spec, friction=0.9, cone_edges=3, tangent=[1, 0, 1]),
+                tasks={"z": LIFT, "a": LIFT})
+    assert cograsp._core._direct_accepts(spec)
+    assert cograsp.evaluate(spec) == tool_json("cograsp-quality", "-", stdin=json.dumps(spec))
+
+
+# Bad specs outside JSON text (numpy, Python objects): the message must be the JSON
+# route's, which the direct converter hands them to.
+BAD_PYTHON_SPECS = {
+    "masked array": lambda s: bad(s, center=np.ma.masked_array([0, 0, 1], mask=[0, 1, 0])),
+    "bool array": lambda s: bad(s, center=np.array([True, False, True])),
+    "complex array": lambda s: bad(s, center=np.array([0, 0, 1j])),
+    "2-d position": lambda s: contact0(s, position=np.zeros((1, 3))),
+    "nan in an array": lambda s: contact0(s, normal=np.array([0, np.nan, 1])),
+    "nan friction": lambda s: bad(s, friction=float("nan")),
+    "infinite max radius": lambda s: bad(s, max_radius=float("inf")),
+    "huge integer": lambda s: bad(s, max_radius=2**70),
+    "huge integer in an extra key": lambda s: dict(s, note=2**70),
+    "object in an extra key": lambda s: dict(s, note=object()),
+    "object in a contact's extra key": lambda s: contact0(s, link=object()),
+    "non-string key": lambda s: dict(s, **{"x": 1}) | {3: "x"},
+    "custom task wrenches (2, 3)": lambda s: bad(s, tasks={"t": dict(LIFT,
+                                                                   wrenches=np.ones((2, 3)))}),
+    "numpy int cone edges out of range": lambda s: bad(s, cone_edges=np.int64(0)),
+    "unknown task among known": lambda s: bad(s, tasks=["T1", "T9"]),
+    "set of tasks": lambda s: bad(s, tasks={"T1"}),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD_PYTHON_SPECS))
+def test_bad_python_spec_raises_the_json_routes_message(box_grasp_spec, case):
+    spec = BAD_PYTHON_SPECS[case](box_grasp_spec)
+    assert not cograsp._core._direct_accepts(spec) or case == "unknown task among known"
+    result, reference = both_routes(spec)
+    assert isinstance(reference, tuple), reference
+    assert result == reference
+
+
+def test_bad_python_spec_messages_are_the_tools_where_json_can_say_it(box_grasp_spec):
+    # The same content as JSON text gives the tool's message for the numpy forms too.
+    spec = contact0(box_grasp_spec, normal=np.zeros(3, dtype=np.float32))
+    message = tool_error("cograsp-quality", "-", stdin=json.dumps(plain_spec(spec)))
+    with pytest.raises(ValueError) as raised:
+        cograsp.evaluate(spec)
+    assert str(raised.value) == message[len("<stdin>: "):] == "contacts[0].normal: zero vector"
 
 
 def test_bad_tasks_file_raises_the_tools_message(box_grasp_spec, tmp_path):
