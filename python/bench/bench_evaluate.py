@@ -3,15 +3,29 @@
     PYTHONPATH=build/python /usr/bin/python3 python/bench/bench_evaluate.py [SPEC.json]
         [--repeats N] [--full-repeats M]
 
-Alternates one Python evaluate(spec), timed with perf_counter_ns, and one C++
-evaluation of the same input already converted, timed inside C++ (_core._evaluate_seconds:
-parse, wrenches, epsilon, task LPs, output JSON). The median of the per-pair
-differences is the overhead: dict -> JSON -> dict, the call and the GIL release.
+Each round of a pair alternates:
+  - Python evaluate(spec), timed with perf_counter_ns: the direct route (dict ->
+    QualityInput, C++ evaluation, QualityReport -> dict);
+  - the C++ call alone on the same input converted once beforehand, timed inside C++
+    (_core._evaluate_seconds(spec, 1): PrimitiveWrenches and EvaluateGrasp on the
+    QualityInput, what a C++ caller holding the input runs);
+and, for comparison, the JSON route that evaluate() took before (and still takes for
+every spec the direct converter declines):
+  - _core._evaluate_json(spec) (dict -> nlohmann::json, cograsp-quality's work, json ->
+    dict), timed in Python;
+  - cograsp-quality's work on the converted JSON document, timed in C++
+    (_core._evaluate_seconds(spec, 1, "json"): ParseQualityInput, PrimitiveWrenches,
+    EvaluateGrasp, ToJson): the "C++ call" of the earlier figures.
+The median of the per-pair differences is the overhead of each route. An empty binding
+call (_core._noop) is timed too: the floor any call pays on this machine.
 
 Two inputs: SPEC with cone_edges = 1 (N pairs; the same contacts, tasks and output
 size, but six wrenches cannot be force closure, so the C++ call is a few small LPs and
 the overhead stands out of the noise), and SPEC as given (M pairs; epsilon's 6-D hull
 dominates).
+
+Run against a build without the direct route (no _evaluate_json), it measures
+evaluate() against _evaluate_seconds(spec, 1) as that build defines them.
 """
 
 import argparse
@@ -24,19 +38,37 @@ import cograsp
 from cograsp import _core
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
+HAS_JSON_ROUTE = hasattr(_core, "_evaluate_json")
+
+
+def timed_us(call, *args):
+    start = time.perf_counter_ns()
+    call(*args)
+    return (time.perf_counter_ns() - start) / 1e3
 
 
 def measure(spec, repeats):
     for _ in range(min(repeats, 20)):  # warm up: task library cache, allocators
         cograsp.evaluate(spec)
-    python_us, cpp_us = [], []
+        if HAS_JSON_ROUTE:
+            _core._evaluate_json(spec)
+    rows = {"direct": ([], []), "json": ([], [])}
+    noop_us = []
     for _ in range(repeats):
-        start = time.perf_counter_ns()
-        cograsp.evaluate(spec)
-        python_us.append((time.perf_counter_ns() - start) / 1e3)
+        python_us, cpp_us = rows["direct"]
+        python_us.append(timed_us(cograsp.evaluate, spec))
         cpp_us.append(_core._evaluate_seconds(spec, 1)[0] * 1e6)
-    overhead = statistics.median(p - c for p, c in zip(python_us, cpp_us))
-    return statistics.median(python_us), statistics.median(cpp_us), overhead
+        if HAS_JSON_ROUTE:
+            python_us, cpp_us = rows["json"]
+            python_us.append(timed_us(_core._evaluate_json, spec))
+            cpp_us.append(_core._evaluate_seconds(spec, 1, "json")[0] * 1e6)
+            noop_us.append(timed_us(_core._noop))
+    result = {}
+    for route, (python_us, cpp_us) in rows.items():
+        if python_us:
+            result[route] = (statistics.median(python_us), statistics.median(cpp_us),
+                             statistics.median(p - c for p, c in zip(python_us, cpp_us)))
+    return result, (statistics.median(noop_us) if noop_us else None)
 
 
 def main():
@@ -49,13 +81,20 @@ def main():
     with open(args.spec, encoding="utf-8") as f:
         spec = json.load(f)
     print(f"spec: {args.spec} ({len(spec['contacts'])} contacts)")
-    print(f"{'input':<24} {'pairs':>6} {'python':>12} {'C++':>12} {'overhead':>10}  (medians, us)")
+    if not HAS_JSON_ROUTE:
+        print("(a build without the direct route: evaluate is its JSON route)")
+    print(f"{'input':<16} {'route':<7} {'pairs':>6} {'python':>12} {'C++':>12} {'overhead':>10}"
+          "  (medians, us)")
     for label, variant, repeats in [("cone_edges = 1", dict(spec, cone_edges=1), args.repeats),
                                     ("as given", spec, args.full_repeats)]:
         if repeats <= 0:
             continue
-        python_us, cpp_us, overhead = measure(variant, repeats)
-        print(f"{label:<24} {repeats:>6} {python_us:>12.1f} {cpp_us:>12.1f} {overhead:>10.2f}")
+        result, noop = measure(variant, repeats)
+        for route, (python_us, cpp_us, overhead) in result.items():
+            print(f"{label:<16} {route:<7} {repeats:>6} {python_us:>12.1f} {cpp_us:>12.1f} "
+                  f"{overhead:>10.2f}")
+        if noop is not None:
+            print(f"{label:<16} {'noop':<7} {repeats:>6} {noop:>12.2f}  (an empty binding call)")
 
 
 if __name__ == "__main__":

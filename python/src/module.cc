@@ -151,15 +151,19 @@ py::object Evaluate(py::handle spec, const std::optional<std::string>& tasks_fil
   QualityReport report;
   {
     py::gil_scoped_release release;
+    std::shared_ptr<const TaskLibrary> library;
+    const std::vector<Task>* tasks = &direct->input.tasks;
     if (direct->library_tasks) {
-      const auto library = LoadTasks(tasks_path);  // ValueError with the library's message
-      if (!ResolveLibraryTasks(*direct, *library)) {
+      library = LoadTasks(tasks_path);  // ValueError with the library's message
+      if (direct->all_library_tasks) {
+        tasks = library.get();  // no copy of the library ("tasks" absent: all of them)
+      } else if (!ResolveLibraryTasks(*direct, *library)) {
         direct.reset();  // an unknown task: the JSON route words it
       }
     }
     if (direct) {
       const QualityInput& input = direct->input;
-      report = EvaluateGrasp(PrimitiveWrenches(input.contacts, input.frame), input.tasks);
+      report = EvaluateGrasp(PrimitiveWrenches(input.contacts, input.frame), *tasks);
     }
   }
   if (!direct) return EvaluateJsonRoute(spec, tasks_path);
@@ -450,6 +454,7 @@ PYBIND11_MODULE(_core, m) {
       },
       py::arg("spec"), py::kw_only(), py::arg("tasks_file") = py::none(),
       "evaluate() through nlohmann::json (the reference of the direct route; tests, bench).");
+  m.def("_noop", [] {}, "Does nothing: the cost of an empty binding call (benchmark).");
   m.def(
       "_direct_accepts",
       [](py::handle spec) { return DirectSpecFromPython(spec).has_value(); },
