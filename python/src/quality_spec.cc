@@ -6,6 +6,7 @@
 #include <cstring>
 #include <initializer_list>
 #include <stdexcept>
+#include <string_view>
 #include <utility>
 
 #include "convert.h"
@@ -57,7 +58,9 @@ const Keys& K() { return *keys; }
 // built-in JSON types, or a numpy array or scalar replaced by its tolist(). The order of
 // the checks is the converter's, so both routes classify every value alike.
 py::object Plain(PyObject* value) {
-  if (PyFloat_Check(value) || value == Py_None || PyBool_Check(value) || PyLong_Check(value) ||
+  if (PyList_CheckExact(value) || PyDict_CheckExact(value) || PyLong_CheckExact(value) ||
+      PyUnicode_CheckExact(value) || PyTuple_CheckExact(value) ||  // the usual, quickly
+      PyFloat_Check(value) || value == Py_None || PyBool_Check(value) || PyLong_Check(value) ||
       PyUnicode_Check(value) || PyList_Check(value) || PyTuple_Check(value) ||
       PyDict_Check(value)) {
     return py::reinterpret_borrow<py::object>(value);
@@ -76,6 +79,15 @@ double Number(PyObject* raw) {
     const double number = PyFloat_AS_DOUBLE(raw);
     if (!std::isfinite(number)) Refuse();
     return number;
+  }
+  if (PyLong_CheckExact(raw)) {  // (not a bool: bool is a subclass)
+    int overflow = 0;
+    const long long integer = PyLong_AsLongLongAndOverflow(raw, &overflow);
+    if (overflow != 0 || (integer == -1 && PyErr_Occurred())) {
+      PyErr_Clear();
+      Refuse();
+    }
+    return static_cast<double>(integer);  // as json::get<double>() of an integer
   }
   const py::object value = Plain(raw);
   PyObject* v = value.ptr();
@@ -179,6 +191,10 @@ void Vector(PyObject* raw, int size, double* out) {
     for (int i = 0; i < size; ++i) out[i] = buffer.At(i * view.strides[0]);
     return;
   }
+  if (PyList_CheckExact(raw) && PyList_GET_SIZE(raw) == size) {  // the usual, quickly
+    for (int i = 0; i < size; ++i) out[i] = Number(PyList_GET_ITEM(raw, i));
+    return;
+  }
   const py::object value = Plain(raw);
   PyObject* v = value.ptr();
   const bool list = PyList_Check(v);
@@ -197,7 +213,7 @@ Eigen::Vector3d Vector3(PyObject* raw) {
 }
 
 // A str key without NUL (the converter cuts keys at NUL), as UTF-8.
-std::string KeyText(PyObject* key) {
+std::string_view KeyView(PyObject* key) {  // valid while the key lives
   if (!PyUnicode_Check(key)) Refuse();
   Py_ssize_t size = 0;
   const char* text = PyUnicode_AsUTF8AndSize(key, &size);
@@ -206,8 +222,10 @@ std::string KeyText(PyObject* key) {
     Refuse();
   }
   if (std::memchr(text, '\0', static_cast<std::size_t>(size)) != nullptr) Refuse();
-  return std::string(text, static_cast<std::size_t>(size));
+  return std::string_view(text, static_cast<std::size_t>(size));
 }
+
+std::string KeyText(PyObject* key) { return std::string(KeyView(key)); }
 
 PyObject* Get(PyObject* dict, PyObject* key, int& found) {
   PyObject* item = PyDict_GetItemWithError(dict, key);  // borrowed
@@ -254,7 +272,7 @@ void CheckOtherKeys(PyObject* dict, int found, std::initializer_list<const char*
   PyObject* item = nullptr;
   Py_ssize_t position = 0;
   while (PyDict_Next(dict, &position, &key, &item)) {
-    const std::string text = KeyText(key);
+    const std::string_view text = KeyView(key);
     bool read = false;
     for (const char* name : known) read = read || text == name;
     if (!read && !Convertible(item)) Refuse();
