@@ -91,6 +91,7 @@ def main():
             continue
         result, noop = measure(variant, repeats)
         for route, (python_us, cpp_us, overhead) in result.items():
+            route = route if HAS_JSON_ROUTE else "(json)"
             print(f"{label:<16} {route:<7} {repeats:>6} {python_us:>12.1f} {cpp_us:>12.1f} "
                   f"{overhead:>10.2f}")
         if noop is not None:
