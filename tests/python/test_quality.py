@@ -283,6 +283,34 @@ def test_evaluate_from_several_threads(box_grasp_spec):
     assert all(result == expected for result in results)
 
 
+def test_evaluate_both_routes_from_several_threads(box_grasp_spec):
+    # Threads mixing the direct route, a spec it declines (a uint64 array: the JSON route
+    # evaluates it), an unknown task (declined after the lookup) and a bad spec.
+    base = dict(box_grasp_spec, cone_edges=2)
+    cases = [
+        (base, cograsp._core._evaluate_json(base)),
+        (bad(base, center=np.array([0, 0, 0], dtype=np.uint64)),
+         cograsp._core._evaluate_json(bad(base, center=[0, 0, 0]))),
+        (bad(base, tasks=["T1", "T9"]), ("ValueError", "tasks[1]: unknown task 'T9'")),
+        (bad(base, friction=-1), ("ValueError", "friction: must be >= 0")),
+    ]
+    failures = []
+
+    def work(offset):
+        for i in range(20):
+            spec, expected = cases[(i + offset) % len(cases)]
+            result, _ = both_routes(spec)
+            if result != expected:
+                failures.append((result, expected))
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(6)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    assert failures == []
+
+
 def test_epsilon_and_q_distance_match_the_tool(box_grasp_spec):
     expected = tool_json("cograsp-quality", BOX_GRASP)
     W = wrenches_of(box_grasp_spec)
