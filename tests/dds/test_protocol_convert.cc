@@ -25,7 +25,9 @@ std::string TrialText(const std::string& metric, const std::string& observation)
   return "trial:\n  id: convert\n  object: " + ConfigPath("objects/box.yaml") +
          "\n  metric: " + metric +
          "\n  method: DE\n  ps: 0.4\n  seed: 18446744073709551557\n  hypotheses: 10\n"
-         "  preplanner: {kind: trajectory, rings: 2, samples_per_ring: 6, rolls: 2}\n"
+         "  preplanner: {kind: trajectory, rings: 2, samples_per_ring: 6, rolls: 2, jitter: true,"
+         " density: 0.75, standoffs: [0, 0.03]}\n"
+         "  placement: {yaw_deg: 7.5, offset_m: 0.004}\n"
          "  monte_carlo_samples: 8\n  prune: false\n"
          "  observation: " + observation + "\n"
          "  timeouts: {discovery: 15, preplan: 60, turn: 30}\n  agents:\n"
@@ -71,6 +73,14 @@ void ExpectSameSpec(const TrialSpec& a, const TrialSpec& b) {
   EXPECT_EQ(a.preplanner.rings, b.preplanner.rings);
   EXPECT_EQ(a.preplanner.samples_per_ring, b.preplanner.samples_per_ring);
   EXPECT_EQ(a.preplanner.rolls, b.preplanner.rolls);
+  EXPECT_EQ(a.preplanner.density, b.preplanner.density);
+  EXPECT_EQ(a.preplanner.standoffs, b.preplanner.standoffs);
+  EXPECT_EQ(a.preplanner.jitter, b.preplanner.jitter);
+  EXPECT_EQ(a.placement.yaw_deg, b.placement.yaw_deg);
+  EXPECT_EQ(a.placement.offset_m, b.placement.offset_m);
+  // The same draw on both sides: the same scene.
+  EXPECT_EQ(PlacementOf(a).yaw, PlacementOf(b).yaw);
+  EXPECT_EQ(PlacementOf(a).offset, PlacementOf(b).offset);
   EXPECT_EQ(a.observation.model, b.observation.model);
   EXPECT_EQ(a.observation.sigma_position, b.observation.sigma_position);
   EXPECT_EQ(a.observation.sigma_rotation_deg, b.observation.sigma_rotation_deg);
@@ -95,6 +105,9 @@ TEST(ProtocolConvert, TrialSpecTypedFieldsRoundTrip) {
       const TrialSpec rebuilt = FromTrialSpecMessage(a.message, HandPaths(a.spec));
       ExpectSameSpec(rebuilt, a.spec);
       EXPECT_EQ(rebuilt.source, "trial spec 'convert'");
+      EXPECT_TRUE(rebuilt.preplanner.jitter);
+      EXPECT_EQ(rebuilt.placement.yaw_deg, 7.5);
+      EXPECT_NE(PlacementOf(rebuilt).yaw, 0.0);
       const msg::TrialSpec again =
           ToTrialSpecMessage(rebuilt, 7, LoadTrialObject(rebuilt), a.hands);
       EXPECT_EQ(again, a.message);
@@ -164,6 +177,8 @@ TEST(ProtocolConvert, MalformedTrialSpecsAreRefusedNamingTheField) {
       {"tasks_checksum", [](msg::TrialSpec* m) { m->tasks_checksum("0000000000000000"); }},
       {"tasks_path", [](msg::TrialSpec* m) { m->tasks_path("/nonexistent/tasks.yaml"); }},
       {"timeouts.turn_s", [](msg::TrialSpec* m) { m->timeouts().turn_s(0.0); }},
+      {"placement_yaw_deg", [](msg::TrialSpec* m) { m->placement_yaw_deg(181.0); }},
+      {"placement_offset_m", [&](msg::TrialSpec* m) { m->placement_offset_m(nan); }},
       {"timeouts.discovery_s", [&](msg::TrialSpec* m) { m->timeouts().discovery_s(nan); }},
   };
   for (const auto& [field, spoil] : cases) {

@@ -133,8 +133,94 @@ TEST(ExperimentFile, ShippedExperimentsParse) {
     const ExperimentSpec spec = LoadExperiment(path);
     EXPECT_FALSE(ExpandExperiment(spec).empty()) << name;
   }
-  const auto paper = ExpandExperiment(LoadExperiment(std::string(COGRASP_SOURCE_DIR) + "/config/experiments/paper.yaml"));
-  EXPECT_EQ(paper.size(), 2u * 7 * 3 * 10);  // objects x (NTS + T1..T6) x methods x reps
+}
+
+// paper.yaml is the paper's set-up; paper_noisy.yaml the noisy, repeated extension
+// (issue 11 item 5).
+TEST(ExperimentFile, ShippedPaperIsFaithfulAndNoisyIsTheExtension) {
+  const std::string dir = std::string(COGRASP_SOURCE_DIR) + "/config/experiments/";
+  const ExperimentSpec paper = LoadExperiment(dir + "paper.yaml");
+  const auto faithful = ExpandExperiment(paper);
+  EXPECT_EQ(faithful.size(), 2u * 7 * 3 * 1);  // objects x (NTS + T1..T6) x methods, one run
+  for (const auto& t : faithful) {
+    const TrialSpec s = ParseTrial(t.yaml, t.id + ".yaml");
+    EXPECT_EQ(s.observation.sigma_position, 0.0) << t.id;
+    EXPECT_EQ(s.observation.sigma_rotation_deg, 0.0) << t.id;
+    EXPECT_EQ(s.preplan_seed, PreplanSeed::kShared) << t.id;
+    EXPECT_EQ(s.preplanner.kind, t.tags["object"] == "box" ? "trajectory" : "primitive") << t.id;
+    EXPECT_FALSE(s.placement.random()) << t.id;
+    EXPECT_FALSE(s.preplanner.jitter) << t.id;
+  }
+  const ExperimentSpec noisy = LoadExperiment(dir + "paper_noisy.yaml");
+  const auto extension = ExpandExperiment(noisy);
+  int main_trials = 0;
+  for (const auto& t : extension) {
+    const TrialSpec s = ParseTrial(t.yaml, t.id + ".yaml");
+    EXPECT_TRUE(t.tags["independent_scenes"].get<bool>()) << t.id;
+    EXPECT_TRUE(s.placement.random()) << t.id;
+    const std::string block = t.tags["block"];
+    main_trials += block == "main";
+    // sigma_p and sigma_r are swept separately, the other at 0.
+    if (block == "sigma_p") {
+      EXPECT_EQ(s.observation.sigma_rotation_deg, 0.0) << t.id;
+    }
+    if (block == "sigma_r") {
+      EXPECT_EQ(s.observation.sigma_position, 0.0) << t.id;
+    }
+  }
+  EXPECT_EQ(main_trials, 2 * 7 * 3 * 10);
+  std::set<std::string> sweeps;
+  for (const auto& sw : noisy.sweeps) sweeps.insert(sw.parameter);
+  EXPECT_EQ(sweeps, (std::set<std::string>{"hypotheses", "ps", "sigma_position", "sigma_rotation_deg"}));
+}
+
+// Per-object pre-planner, shared seed, seeded sampling and placement reach the
+// trial files; the tag says whether repetitions are independent scenes.
+TEST(ExperimentFile, SceneKeysReachTheTrials) {
+  const std::string two_objects = std::string(kBase).replace(
+      std::string(kBase).find("[config/objects/box.yaml]"), 25,
+      "[config/objects/box.yaml, config/objects/aeroplane.yaml]");
+  struct Case {
+    std::string extra;
+    std::string box_kind, aeroplane_kind;
+    bool jitter, placement, box_independent, aeroplane_independent;
+  };
+  const std::vector<Case> cases = {
+      {"", "primitive", "primitive", false, false, false, false},
+      {"  preplanner: {box: trajectory, aeroplane: primitive}\n", "trajectory", "primitive",
+       false, false, true, false},
+      {"  preplanner: {default: trajectory, aeroplane: primitive}\n  sampling_jitter: true\n",
+       "trajectory", "primitive", true, false, true, true},
+      {"  placement: {yaw_deg: 10, offset_m: 0.01}\n  preplan_seed: shared\n", "primitive",
+       "primitive", false, true, true, true},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.extra);
+    const ExperimentSpec spec = ParseExperiment(two_objects + c.extra, kSource);
+    for (const auto& t : ExpandExperiment(spec)) {
+      const TrialSpec s = ParseTrial(t.yaml, t.id + ".yaml");
+      const bool box = t.tags["object"] == "box";
+      EXPECT_EQ(s.preplanner.kind, box ? c.box_kind : c.aeroplane_kind);
+      EXPECT_EQ(t.tags["preplanner"], s.preplanner.kind);
+      EXPECT_EQ(s.preplanner.jitter, c.jitter);
+      EXPECT_EQ(s.placement.random(), c.placement);
+      if (c.placement) {
+        EXPECT_EQ(s.placement.yaw_deg, 10.0);
+        EXPECT_EQ(s.placement.offset_m, 0.01);
+        EXPECT_EQ(s.preplan_seed, PreplanSeed::kShared);
+      }
+      EXPECT_EQ(t.tags["independent_scenes"].get<bool>(),
+                box ? c.box_independent : c.aeroplane_independent);
+    }
+  }
+  EXPECT_EQ(ErrorOf(two_objects + "  preplanner: {cube: trajectory}\n"),
+            kSource + ": experiment.preplanner.cube: not an object of experiment.objects");
+  EXPECT_NE(ErrorOf(two_objects + "  preplanner: {box: grid}\n").find("experiment.preplanner.box"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(two_objects + "  placement: {yaw_deg: -1}\n").find("experiment.placement.yaw_deg"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(two_objects + "  preplan_seed: all\n").find("experiment.preplan_seed"),
+            std::string::npos);
 }
 
 TEST(ExperimentFile, WritesTrialFilesAndIndex) {

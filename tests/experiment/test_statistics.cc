@@ -112,5 +112,71 @@ TEST(Statistics, Pearson) {
   EXPECT_EQ(PearsonCorrelation({1, 1, 1}, {1, 2, 3}), 0.0);
 }
 
+// The paper's 12 cases (2 objects x 6 tasks) with 10 repetitions each, A better
+// than B in every repetition: the unit decides n and p (issue 11 item 3).
+std::vector<CasePairs> TwelveCases(bool box_independent, bool aeroplane_independent) {
+  std::vector<CasePairs> cases;
+  for (int object = 0; object < 2; ++object) {
+    for (int task = 0; task < 6; ++task) {
+      CasePairs c;
+      c.independent_repetitions = object == 0 ? box_independent : aeroplane_independent;
+      for (int r = 0; r < 10; ++r) {
+        c.a.push_back(1.0 + 0.01 * r + task);
+        c.b.push_back(0.5 + task);
+      }
+      cases.push_back(c);
+    }
+  }
+  return cases;
+}
+
+TEST(Statistics, SignTestCountsIndependentUnitsOnly) {
+  struct Case {
+    bool box, aeroplane;
+    int repetition_units, case_units;
+    const char* unit;
+    double p;
+  };
+  const std::vector<Case> cases = {
+      // Copies of one scene: only the 12 case means are independent (p = 2^-11).
+      {false, false, 0, 12, "12 case means (repetitions copy one scene)", 0.00048828125},
+      // Independent scenes: every repetition (p = 2 * 2^-120).
+      {true, true, 120, 0, "120 repetitions (independent scenes)", std::ldexp(1.0, -119)},
+      {true, false, 60, 6,
+       "60 repetitions (independent scenes) + 6 case means (repetitions copy one scene)",
+       std::ldexp(1.0, -65)},
+  };
+  for (const Case& c : cases) {
+    const UnitSignTest u = SignTestOverUnits(TwelveCases(c.box, c.aeroplane));
+    EXPECT_EQ(u.repetition_units, c.repetition_units) << c.unit;
+    EXPECT_EQ(u.case_units, c.case_units) << c.unit;
+    EXPECT_EQ(u.unit, c.unit);
+    EXPECT_EQ(u.test.a_better, c.repetition_units + c.case_units) << c.unit;
+    EXPECT_EQ(u.test.b_better, 0) << c.unit;
+    EXPECT_NEAR(u.test.p_value / c.p, 1.0, 1e-9) << c.unit;
+  }
+  // A case whose mean ties is one tie, not ten.
+  CasePairs tie{{1.0, 2.0, 3.0}, {3.0, 2.0, 1.0}, false};
+  const UnitSignTest t = SignTestOverUnits({tie});
+  EXPECT_EQ(t.test.ties, 1);
+  EXPECT_EQ(SignTestOverUnits({CasePairs{{1.0, 2.0, 3.0}, {3.0, 2.0, 1.0}, true}}).test.ties, 1);
+  EXPECT_EQ(SignTestOverUnits({}).unit, "no units");
+  EXPECT_THROW(SignTestOverUnits({CasePairs{{1.0}, {}, true}}), std::invalid_argument);
+}
+
+TEST(Statistics, IntervalOverUnitsHasNoWidthForCopies) {
+  const std::vector<double> x = {1.0, 2.0, 3.0, 4.0};
+  const MeanInterval copies = IntervalOverUnits(x, false);
+  EXPECT_EQ(copies.n, 1);
+  EXPECT_DOUBLE_EQ(copies.mean, 2.5);
+  EXPECT_EQ(copies.half_width, 0.0);
+  const MeanInterval independent = IntervalOverUnits(x, true);
+  EXPECT_EQ(independent.n, 4);
+  EXPECT_DOUBLE_EQ(independent.mean, 2.5);
+  // t_{0.975, 3} s / sqrt(4), s = sqrt(5 / 3).
+  EXPECT_NEAR(independent.half_width, 3.1824463053 * std::sqrt(5.0 / 3.0) / 2.0, 1e-9);
+  EXPECT_EQ(IntervalOverUnits({}, false).n, 0);
+}
+
 }  // namespace
 }  // namespace cograsp

@@ -14,3 +14,4 @@ add_test(NAME record_schema
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/record_schema.sh $<TARGET_FILE:cograsp-plan>
           ${CMAKE_CURRENT_BINARY_DIR}/record_schema_out)
 set_tests_properties(record_schema PROPERTIES LABELS integration)
+cograsp_gtest(test_scene SOURCES test_scene.cc LIBS cograsp_planning cograsp_test_support)

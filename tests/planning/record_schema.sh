@@ -17,7 +17,18 @@ import json, sys
 r = json.load(open(sys.argv[1]))
 assert r["schema_version"] == 2 and r["attempt"] == 1, r
 assert len(r["task_qualities"]) == 6, r["task_qualities"]
+# Per agent: force-closure hypotheses kept and their fraction (issue 11 item 1).
+for a in r["agents"]:
+    assert 0 <= a["force_closure"] <= a["hypotheses"] == 8, a
+    assert abs(a["force_closure_fraction"] - a["force_closure"] / a["hypotheses"]) < 1e-12, a
+    assert 2 * a["force_closure"] >= a["hypotheses"], a
+assert r["placement"] == {"yaw_deg": 0.0, "offset_m": [0.0, 0.0, 0.0]}, r["placement"]
 PY
+python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); r["agents"][0]["force_closure_fraction"]=1.5; print(json.dumps(r))' \
+  "$out/nts/result.json" > "$out/bad_fraction.jsonl"
+if python3 "$validate" "$schema" "$out/bad_fraction.jsonl" >/dev/null; then
+  echo "record_schema: a force-closure fraction of 1.5 passed" >&2; exit 1
+fi
 python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); del r["attempt"]; print(json.dumps(r))' \
   "$out/nts/result.json" > "$out/no_attempt.jsonl"
 if python3 "$validate" "$schema" "$out/no_attempt.jsonl" >/dev/null; then

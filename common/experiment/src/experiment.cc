@@ -168,7 +168,31 @@ void ApplyGridKey(const Context& c, const std::string& key, const std::string& f
   } else if (key == "repetitions") {
     g->repetitions = r.Integer(v, full, Range::Closed(1, 100000));
   } else if (key == "preplanner") {
-    g->preplanner = r.Choice(v, full, "pre-planner", kPreplanners);
+    if (v.IsMap()) {
+      g->preplanner_by_object.clear();
+      for (const auto& kv : v) {
+        const std::string name = r.Id(kv.first, full);
+        const std::string kind = r.Choice(kv.second, full + "." + name, "pre-planner", kPreplanners);
+        if (name == "default") {
+          g->preplanner = kind;
+        } else {
+          g->preplanner_by_object[name] = kind;
+        }
+      }
+    } else {
+      g->preplanner = r.Choice(v, full, "pre-planner", kPreplanners);
+      g->preplanner_by_object.clear();
+    }
+  } else if (key == "preplan_seed") {
+    g->preplan_seed = r.Choice(v, full, "pre-planning seed", {"per_agent", "shared"});
+  } else if (key == "sampling_jitter") {
+    g->sampling_jitter = r.Scalar<bool>(v, full);
+  } else if (key == "placement") {
+    r.CheckKeys(v, full, {"yaw_deg", "offset_m"});
+    g->placement_yaw_deg =
+        r.Number(v["yaw_deg"], full + ".yaw_deg", g->placement_yaw_deg, Range::Closed(0.0, 180.0));
+    g->placement_offset_m =
+        r.Number(v["offset_m"], full + ".offset_m", g->placement_offset_m, Range::Closed(0.0, 1.0));
   } else if (key == "sigma_contact") {
     g->sigma_contact = r.Number(v, full, Range::AtLeast(0.0));
   } else if (key == "monte_carlo_samples") {
@@ -196,6 +220,13 @@ void CheckGridComplete(const Context& c, const std::string& prefix, const Experi
   if (g.metrics.empty()) c.reader.Fail(prefix + "metrics", "missing");
   if (g.methods.empty()) c.reader.Fail(prefix + "methods", "missing");
   if (g.teams.empty()) c.reader.Fail(prefix + "teams", "missing");
+  for (const auto& [name, kind] : g.preplanner_by_object) {
+    bool found = false;
+    for (const auto& o : g.objects) found = found || ObjectNameOf(o) == name;
+    if (!found && prefix == "experiment.") {
+      c.reader.Fail(prefix + "preplanner." + name, "not an object of experiment.objects");
+    }
+  }
 }
 
 // Sets the swept parameter of @p g to one value; @p label describes it.
@@ -329,6 +360,16 @@ std::string TasksPath(const ConfigReader& r, const YAML::Node& e) {
 
 }  // namespace
 
+std::string ExperimentGrid::PreplannerOf(const std::string& object_path) const {
+  const auto it = preplanner_by_object.find(ObjectNameOf(object_path));
+  return it == preplanner_by_object.end() ? preplanner : it->second;
+}
+
+bool ExperimentGrid::IndependentScenes(const std::string& object_path) const {
+  return PreplannerOf(object_path) == "trajectory" || sampling_jitter ||
+         placement_yaw_deg > 0.0 || placement_offset_m > 0.0;
+}
+
 std::uint64_t RepetitionSeed(std::uint64_t base_seed, int rep) {
   return DeriveSeed(base_seed, 100, static_cast<std::uint64_t>(rep));
 }
@@ -401,7 +442,18 @@ std::vector<PlannedTrial> ExpandGrid(const ExperimentSpec& spec, const Experimen
                         << "  ps: " << Num(ps) << "\n"
                         << "  seed: " << t.seed << "\n"
                         << "  hypotheses: " << n << "\n"
-                        << "  preplanner: " << g.preplanner << "\n"
+                        << "  preplanner: ";
+                      if (g.sampling_jitter) {
+                        y << "{kind: " << g.PreplannerOf(object) << ", jitter: true}\n";
+                      } else {
+                        y << g.PreplannerOf(object) << "\n";
+                      }
+                      y << "  preplan_seed: " << g.preplan_seed << "\n";
+                      if (g.placement_yaw_deg > 0.0 || g.placement_offset_m > 0.0) {
+                        y << "  placement: {yaw_deg: " << Num(g.placement_yaw_deg)
+                          << ", offset_m: " << Num(g.placement_offset_m) << "}\n";
+                      }
+                      y
                         << "  observation: {model: " << model << ", sigma_position: " << Num(sp)
                         << ", sigma_rotation_deg: " << Num(sr)
                         << ", sigma_contact: " << Num(g.sigma_contact) << "}\n"
@@ -425,7 +477,9 @@ std::vector<PlannedTrial> ExpandGrid(const ExperimentSpec& spec, const Experimen
                                 {"sigma_position", sp},
                                 {"sigma_rotation_deg", sr},
                                 {"ps", ps},
-                                {"estimate_correlation", g.estimate_correlation}};
+                                {"estimate_correlation", g.estimate_correlation},
+                                {"preplanner", g.PreplannerOf(object)},
+                                {"independent_scenes", g.IndependentScenes(object)}};
                       if (!parameter.empty()) {
                         t.tags["parameter"] = parameter;
                         t.tags["value"] = value;

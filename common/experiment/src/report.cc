@@ -140,6 +140,23 @@ struct Study {
   std::vector<std::string> objects, tasks, methods;
   int reps = 0;
   bool has_nts = false;
+  // Per object: its repetitions are independent scenes (else copies of one scene).
+  std::map<std::string, bool> independent;
+  bool Independent(const std::string& o) const {
+    const auto it = independent.find(o);
+    return it != independent.end() && it->second;
+  }
+  // The unit of an object's intervals, for the tables' captions.
+  std::string UnitsText() const {
+    std::string text;
+    for (const auto& o : objects) {
+      text += (text.empty() ? "" : "; ") + o + ": " +
+              (Independent(o) ? "over " + std::to_string(reps) + " repetitions (independent scenes)"
+                              : std::string("one unit per case (its ") + std::to_string(reps) +
+                                    " repetitions copy one scene: mean only, no interval)");
+    }
+    return text;
+  }
   // Table I values per object and task: per-rep increases.
   std::map<std::string, std::map<std::string, std::vector<double>>> increase;
 };
@@ -157,7 +174,10 @@ void TableI(Study* s, std::ostream& md) {
   md << "## Table I: increase in TS quality of GO, task metric instead of ε\n\n"
      << "Per object and task: 100 (ρ_T(GO_T) − ρ_T(GO_ε)) / ρ_T(GO_ε), where GO_T is the "
         "global optimum planned with task T's Q-distance and GO_ε the one planned with ε; "
-        "mean ± 95 % t-interval over repetitions (%). Avg: per-repetition mean over tasks.\n\n";
+        "mean ± 95 % t-interval over independent units (%). Avg: per-repetition mean over "
+        "tasks. Units: " << s->UnitsText() << ". GO_T and GO_ε of a case are computed on the "
+        "same hypothesis pairs (one candidate set per case), so every entry is ≥ 0 by "
+        "construction.\n\n";
   if (!s->has_nts) {
     md << "*Not available: the experiment has no NTS trials.*\n\n";
     return;
@@ -178,16 +198,21 @@ void TableI(Study* s, std::ostream& md) {
     for (const auto& t : s->tasks) {
       std::vector<double>& v = s->increase[o][t];
       for (int r = 0; r < s->reps; ++r) Push(&v, Increase(*s, o, t, r));
-      md << " " << MI(TInterval(v), 2) << " |";
+      md << " " << MI(IntervalOverUnits(v, s->Independent(o)), 2) << " |";
     }
-    md << " " << MI(TInterval(avg), 2) << " |\n";
+    md << " " << MI(IntervalOverUnits(avg, s->Independent(o)), 2) << " |\n";
   }
   md << "\n";
 }
 
 // Rows GO, DI, DA, DE for one object and task.
 void TableDetail(const Study& s, const std::string& o, const std::string& t, std::ostream& md) {
-  md << "**" << o << " / " << t << "** (mean ± 95 % interval over " << s.reps << " repetitions)\n\n"
+  md << "**" << o << " / " << t << "** ("
+     << (s.Independent(o) ? "mean ± 95 % interval over " + std::to_string(s.reps) +
+                                " repetitions (independent scenes)"
+                          : "mean of " + std::to_string(s.reps) +
+                                " repetitions that copy one scene: one unit, no interval")
+     << ")\n\n"
      << "| approach | ρ_" << t << " planned with " << t << " (TS) | ρ_" << t
      << " planned with ε (NTS) | ε planned with ε (no task) | ε of the TS-planned grasp |\n"
      << "|---|---|---|---|---|\n";
@@ -212,8 +237,10 @@ void TableDetail(const Study& s, const std::string& o, const std::string& t, std
         Push(&eps_nts, Num(b, Field::kAchievedQuality));
       }
     }
-    md << "| " << row << " | " << MI(TInterval(ts), 5) << " | " << MI(TInterval(nts), 5) << " | "
-       << MI(TInterval(eps_nts), 5) << " | " << MI(TInterval(eps_ts), 5) << " |\n";
+    const bool ind = s.Independent(o);
+    md << "| " << row << " | " << MI(IntervalOverUnits(ts, ind), 5) << " | "
+       << MI(IntervalOverUnits(nts, ind), 5) << " | " << MI(IntervalOverUnits(eps_nts, ind), 5)
+       << " | " << MI(IntervalOverUnits(eps_ts, ind), 5) << " |\n";
   }
   md << "\n";
 }
@@ -258,7 +285,8 @@ std::map<std::string, std::map<std::string, std::vector<MeanInterval>>> TableIV(
   std::map<std::string, std::map<std::string, std::vector<MeanInterval>>> out;
   md << "## Table IV: decrease of each decentralized method from GO\n\n"
      << "100 (ρ_method − ρ_GO) / ρ_GO with the task metric, mean ± 95 % t-interval over "
-        "repetitions (%). Avg: per-repetition mean over tasks, then the interval.\n\n";
+        "independent units (%). Avg: per-repetition mean over tasks, then the interval. Units: "
+     << s.UnitsText() << ".\n\n";
   for (const auto& o : s.objects) {
     md << "**" << o << "**\n\n| task |";
     for (const auto& m : s.methods) md << " " << m << " |";
@@ -280,7 +308,7 @@ std::map<std::string, std::map<std::string, std::vector<MeanInterval>>> TableIV(
             Push(&v, Num(s.data->Get("main", "", o, t, m, r), Field::kPercentFromGo));
           }
         }
-        const MeanInterval mi = TInterval(v);
+        const MeanInterval mi = IntervalOverUnits(v, s.Independent(o));
         out[o][m].push_back(mi);
         md << " " << MI(mi, 2) << " |";
       }
@@ -291,21 +319,23 @@ std::map<std::string, std::map<std::string, std::vector<MeanInterval>>> TableIV(
   return out;
 }
 
-void SignRow(const std::string& name, const std::string& unit, const std::vector<double>& a,
-             const std::vector<double>& b, std::ostream& md) {
-  const SignTest st = PairedSignTest(a, b);
+void SignRow(const std::string& name, const UnitSignTest& u, std::ostream& md) {
+  const SignTest& st = u.test;
   char p[32];
   std::snprintf(p, sizeof(p), "%.6g", st.p_value);
-  md << "| " << name << " | " << unit << " | " << a.size() << " | " << st.a_better << " | "
-     << st.b_better << " | " << st.ties << " | " << p << " |\n";
+  md << "| " << name << " | " << u.unit << " | " << (st.a_better + st.b_better + st.ties) << " | "
+     << st.a_better << " | " << st.b_better << " | " << st.ties << " | " << p << " |\n";
 }
 
 void SignTests(const Study& s, std::ostream& md) {
   md << "## Paired sign tests\n\n"
      << "Exact two-sided binomial test at p = ½ over the pairs that differ; ties (equal within "
-        "1e-9 relative) are dropped. Pairs: every (object, task, repetition), and, as in the "
-        "paper (one run per case), the 12 per-case means.\n\n"
-     << "| comparison (A vs B) | pairs | n | A better | B better | ties | p |\n"
+        "1e-9 relative) are dropped. Each test is over independent units only, named in the "
+        "unit column: a repetition is a unit when repetitions are independent scenes (seeded "
+        "sampling or a random placement); when they copy one scene (only the observation noise "
+        "differs) the case mean is the unit. Where repetitions are units, a second row repeats "
+        "the test over the per-case means (as in the paper, one run per case).\n\n"
+     << "| comparison (A vs B) | unit | n | A better | B better | ties | p |\n"
      << "|---|---|---|---|---|---|---|\n";
   struct Cmp {
     std::string name;
@@ -329,20 +359,24 @@ void SignTests(const Study& s, std::ostream& md) {
   if (Has(s.methods, "DE") && Has(s.methods, "DA")) cmps.push_back({"DE vs DA", achieved("DE"), achieved("DA")});
   if (Has(s.methods, "DE")) cmps.push_back({"DE vs GO", achieved("DE"), go});
   for (const auto& c : cmps) {
-    std::vector<double> a, b, ma, mb;
+    std::vector<CasePairs> cases, means;
     for (const auto& o : s.objects) {
       for (const auto& t : s.tasks) {
-        std::vector<double> ca, cb;
+        CasePairs pairs;
+        pairs.independent_repetitions = s.Independent(o);
         for (int r = 0; r < s.reps; ++r) {
           const double x = c.a(o, t, r), y = c.b(o, t, r);
           if (!std::isfinite(x) || !std::isfinite(y)) continue;
-          a.push_back(x), b.push_back(y), ca.push_back(x), cb.push_back(y);
+          pairs.a.push_back(x), pairs.b.push_back(y);
         }
-        if (!ca.empty()) ma.push_back(Mean(ca)), mb.push_back(Mean(cb));
+        cases.push_back(pairs);
+        pairs.independent_repetitions = false;
+        means.push_back(pairs);
       }
     }
-    SignRow(c.name, "trials", a, b, md);
-    SignRow(c.name, "case means", ma, mb, md);
+    const UnitSignTest units = SignTestOverUnits(cases);
+    SignRow(c.name, units, md);
+    if (units.repetition_units > 0 && s.reps > 1) SignRow(c.name, SignTestOverUnits(means), md);
   }
   md << "\n";
 }
@@ -455,7 +489,10 @@ void Sweeps(const ExperimentSpec& spec, const Data& data, const std::string& dir
      << "Each sweep varies one parameter of the main grid; the value shown is the % from GO of "
         "the achieved task quality, pooled over the sweep's objects, metrics and repetitions "
         "(mean ± 95 % t-interval). A trial whose GO is 0 (no feasible force-closure joint grasp "
-        "among the hypotheses) counts 0 %; the trials column says how many.\n\n";
+        "among the hypotheses) counts 0 %; the trials column says how many. The interval's "
+        "units are trials where repetitions are independent scenes, else case means; it "
+        "describes the spread of the pool (different objects and metrics), not a repeated "
+        "measurement of one case.\n\n";
   for (const auto& s : spec.sweeps) {
     md << "### " << s.name << " (" << s.parameter << ")\n\n| value |";
     for (const auto& m : s.grid.methods) md << " " << m << " |";
@@ -475,18 +512,23 @@ void Sweeps(const ExperimentSpec& spec, const Data& data, const std::string& dir
       for (std::size_t mi = 0; mi < s.grid.methods.size(); ++mi) {
         const std::string& m = s.grid.methods[mi];
         std::vector<double> x;
-        for (const auto& o : ObjectNames(s.grid)) {
+        for (const auto& object_path : s.grid.objects) {
+          const std::string o = ObjectNameOf(object_path);
+          // Units: each trial when repetitions are independent scenes, else the case mean.
+          const bool independent = s.grid.IndependentScenes(object_path);
           for (const auto& t : s.grid.metrics) {
+            std::vector<double> case_values;
             for (int r = 0; r < s.grid.repetitions; ++r) {
               const TrialRecord* rec = data.Get(s.name, s.labels[v], o, t, m, r);
               if (!rec) continue;
               ++count;
               if (!(Num(rec, Field::kGoQuality) > 0.0)) ++go_zero;
-              Push(&x, Num(rec, Field::kPercentFromGo));
+              Push(independent ? &x : &case_values, Num(rec, Field::kPercentFromGo));
               if (rec && rec->extra.contains("q1_qt")) {
                 Push(&corr, rec->extra["q1_qt"].value("row_best_correlation", NAN));
               }
             }
+            if (!case_values.empty()) x.push_back(Mean(case_values));
           }
         }
         const MeanInterval iv = TInterval(x);
@@ -566,7 +608,8 @@ void Comparison(const Study& s,
   const YAML::Node ref = YAML::LoadFile(spec.reference_path);
   md << "## Comparison with the paper's Tables I and IV\n\n"
      << "Paper: one run per case (" << spec.reference_path << "); ours: mean over " << s.reps
-     << " repetitions.\n\n| object | task | Table I paper | Table I ours |";
+     << (s.reps == 1 ? " run per case" : " repetitions") << " (" << s.UnitsText()
+     << ").\n\n| object | task | Table I paper | Table I ours |";
   for (const auto& m : s.methods) md << " IV " << m << " paper | IV " << m << " ours |";
   md << "\n|---|---|---|---|";
   for (std::size_t i = 0; i < s.methods.size(); ++i) md << "---|---|";
@@ -665,6 +708,7 @@ ReportSummary WriteReport(const ExperimentSpec& spec, const std::string& out_dir
     s.methods = spec.main.methods;
     s.reps = spec.main.repetitions;
     s.has_nts = Has(spec.main.metrics, "NTS");
+    for (const auto& p : spec.main.objects) s.independent[ObjectNameOf(p)] = spec.main.IndependentScenes(p);
     md << "Main study: objects " << s.objects.size() << ", tasks " << s.tasks.size()
        << (s.has_nts ? " + NTS" : "") << ", methods " << s.methods.size() << ", "
        << s.reps << " repetitions (seeds from base seed " << spec.base_seed << ").\n\n";

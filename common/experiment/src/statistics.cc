@@ -90,6 +90,44 @@ SignTest PairedSignTest(const std::vector<double>& a, const std::vector<double>&
   return r;
 }
 
+UnitSignTest SignTestOverUnits(const std::vector<CasePairs>& cases, double tolerance) {
+  UnitSignTest r;
+  std::vector<double> a, b;
+  for (const CasePairs& c : cases) {
+    if (c.a.size() != c.b.size()) throw std::invalid_argument("SignTestOverUnits: sizes differ");
+    if (c.a.empty()) continue;
+    if (c.independent_repetitions) {
+      a.insert(a.end(), c.a.begin(), c.a.end());
+      b.insert(b.end(), c.b.begin(), c.b.end());
+      r.repetition_units += static_cast<int>(c.a.size());
+    } else {
+      a.push_back(Mean(c.a));
+      b.push_back(Mean(c.b));
+      ++r.case_units;
+    }
+  }
+  r.test = PairedSignTest(a, b, tolerance);
+  if (r.repetition_units > 0) {
+    r.unit = std::to_string(r.repetition_units) + " repetitions (independent scenes)";
+  }
+  if (r.case_units > 0) {
+    if (!r.unit.empty()) r.unit += " + ";
+    r.unit += std::to_string(r.case_units) + " case means (repetitions copy one scene)";
+  }
+  if (r.unit.empty()) r.unit = "no units";
+  return r;
+}
+
+MeanInterval IntervalOverUnits(const std::vector<double>& repetitions, bool independent,
+                               double level) {
+  if (independent) return TInterval(repetitions, level);
+  MeanInterval m;
+  if (repetitions.empty()) return m;
+  m.mean = Mean(repetitions);
+  m.n = 1;
+  return m;
+}
+
 double PearsonCorrelation(const std::vector<double>& x, const std::vector<double>& y) {
   if (x.size() != y.size()) throw std::invalid_argument("PearsonCorrelation: sizes differ");
   if (x.size() < 2) return 0.0;

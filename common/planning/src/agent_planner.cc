@@ -35,7 +35,7 @@ AgentPlanner::AgentPlanner(const TrialSpec& trial, int agent_index, const Hand& 
 }
 
 const HypothesisSet& AgentPlanner::Preplan(const ProgressFn& progress, TrialCache* cache) {
-  const std::unique_ptr<PrePlanner> planner = MakePrePlanner(trial_.preplanner);
+  const std::unique_ptr<PrePlanner> planner = MakePrePlanner(TrialPreplanner(trial_));
   const std::uint64_t seed = PreplanSeedOf(trial_, index_);
   auto compute = [&] {
     return GenerateHypotheses(*planner, hand_, object_, metric_, trial_.hypotheses, seed, pool_,

@@ -66,8 +66,20 @@ std::string DefaultGraspPreshape(const Hand& hand) {
   return hand.preshapes().count("two_opposite_one") ? "two_opposite_one" : "";
 }
 
-ApproachSampler::ApproachSampler(const Hand& hand, const Object&)
+Eigen::Isometry3d PlacementPose(const PreplannerSpec& spec, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d offset(spec.placement_offset[0], spec.placement_offset[1],
+                               spec.placement_offset[2]);
+  Eigen::Isometry3d X_SO = Eigen::Isometry3d::Identity();
+  X_SO.translate(c + offset);
+  X_SO.rotate(Eigen::AngleAxisd(spec.placement_yaw, Eigen::Vector3d::UnitY()));
+  X_SO.translate(-c);
+  return X_SO;
+}
+
+ApproachSampler::ApproachSampler(const Hand& hand, const Object& object,
+                                 const PreplannerSpec& spec)
     : hand_(hand),
+      X_OS_(PlacementPose(spec, object.center()).inverse()),
       standoff_(hand.reach() + kStartMargin),
       aperture_(OpenAperture(hand)),
       preshape_(DefaultGraspPreshape(hand)) {}
@@ -75,9 +87,12 @@ ApproachSampler::ApproachSampler(const Hand& hand, const Object&)
 void ApproachSampler::Add(const Eigen::Vector3d& target_O, const Eigen::Vector3d& approach_O,
                           const Eigen::Vector3d& thumb_O, double extent) {
   if (extent > aperture_) return;  // the hand cannot enclose the object that way.
+  // The pattern's pose X_SP, then in the object frame.
+  Eigen::Isometry3d X_SP = Eigen::Isometry3d::Identity();
+  X_SP.linear() = PalmOrientation(hand_, approach_O, thumb_O);
+  X_SP.translation() = target_O - standoff_ * approach_O.normalized();
   ApproachCandidate c;
-  c.X_OP_start.linear() = PalmOrientation(hand_, approach_O, thumb_O);
-  c.X_OP_start.translation() = target_O - standoff_ * approach_O.normalized();
+  c.X_OP_start = X_OS_ * X_SP;
   c.preshape = preshape_;
   candidates_.push_back(c);
 }
@@ -92,6 +107,11 @@ std::string SamplingSignature(const PreplannerSpec& spec) {
   out << "/density=" << spec.density << "/standoffs=";
   for (std::size_t k = 0; k < spec.standoffs.size(); ++k) {
     out << (k ? "," : "") << spec.standoffs[k];
+  }
+  if (spec.jitter) out << "/jitter";
+  if (spec.placement_yaw != 0.0 || spec.placement_offset != std::array<double, 3>{0.0, 0.0, 0.0}) {
+    out << "/placement=" << spec.placement_yaw << "," << spec.placement_offset[0] << ","
+        << spec.placement_offset[1] << "," << spec.placement_offset[2];
   }
   return out.str();
 }

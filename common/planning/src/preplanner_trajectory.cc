@@ -29,7 +29,7 @@ class TrajectoryPlanner final : public PrePlanner {
 
   std::vector<ApproachCandidate> Propose(const Object& object, const Hand& hand,
                                          std::mt19937_64* rng) const override {
-    ApproachSampler s(hand, object);
+    ApproachSampler s(hand, object, spec_);
     const BoundingBox& obb = object.obb();
     const Eigen::Matrix3d R = obb.X_OB.rotation();
     std::uniform_real_distribution<double> phase(0.0, 1.0);

@@ -42,6 +42,10 @@ void WriteAll(int fd, const std::string& text, const std::string& path) {
 
 }  // namespace
 
+double ForceClosureFraction(const AgentRecord& a) {
+  return a.hypotheses > 0 ? static_cast<double>(a.force_closure) / a.hypotheses : 0.0;
+}
+
 nlohmann::json ToJson(const TrialRecord& r) {
   nlohmann::json j;
   j["schema_version"] = r.schema_version;
@@ -54,6 +58,7 @@ nlohmann::json ToJson(const TrialRecord& r) {
   j["object"] = r.object;
   j["ps"] = r.ps;
   j["seed"] = r.seed;
+  j["placement"] = {{"yaw_deg", r.placement.yaw * 180.0 / M_PI}, {"offset_m", r.placement.offset}};
   nlohmann::json choices = nlohmann::json::object(), go = nlohmann::json::object();
   nlohmann::json agents = nlohmann::json::array();
   for (std::size_t k = 0; k < r.agents.size(); ++k) {
@@ -68,6 +73,8 @@ nlohmann::json ToJson(const TrialRecord& r) {
                       {"exact", a.decision.exact},
                       {"monte_carlo_samples", a.decision.samples},
                       {"hypotheses", a.hypotheses},
+                      {"force_closure", a.force_closure},
+                      {"force_closure_fraction", ForceClosureFraction(a)},
                       {"candidates", a.candidates},
                       {"preplan_seconds", a.preplan_seconds},
                       {"decide_seconds", a.decide_seconds}});
@@ -103,7 +110,7 @@ namespace {
 
 const std::set<std::string> kRecordKeys = {
     "schema_version", "trial", "attempt", "status", "reason", "method", "metric", "object",
-    "ps", "seed", "choices", "agents", "go", "go_quality", "go_epsilon", "achieved_quality",
+    "ps", "seed", "placement", "choices", "agents", "go", "go_quality", "go_epsilon", "achieved_quality",
     "achieved_status", "achieved_epsilon", "percent_from_go", "pairs_evaluated", "pairs_total",
     "go_detail", "achieved_detail", "task_qualities", "memoized", "seconds"};
 
@@ -133,6 +140,7 @@ AgentRecord AgentRecordFromJson(const nlohmann::json& j) {
   a.decision.exact = j.value("exact", true);
   a.decision.samples = j.value("monte_carlo_samples", 0);
   a.hypotheses = j.value("hypotheses", 0);
+  a.force_closure = j.value("force_closure", 0);
   a.candidates = j.value("candidates", 0);
   a.preplan_seconds = j.value("preplan_seconds", 0.0);
   a.decide_seconds = j.value("decide_seconds", 0.0);
@@ -183,6 +191,11 @@ TrialRecord TrialRecordFromJson(const nlohmann::json& j) {
     r.object = j.value("object", "");
     r.ps = j.value("ps", 0.5);
     r.seed = j.value("seed", std::uint64_t{0});
+    key = "placement";
+    if (j.contains("placement")) {
+      r.placement.yaw = j["placement"].at("yaw_deg").get<double>() * M_PI / 180.0;
+      r.placement.offset = j["placement"].at("offset_m").get<std::array<double, 3>>();
+    }
     key = "agents";
     if (j.contains("agents")) {
       for (const auto& a : j["agents"]) r.agents.push_back(AgentRecordFromJson(a));

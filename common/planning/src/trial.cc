@@ -1,5 +1,7 @@
 #include "cograsp/planning/trial.h"
 
+#include <cmath>
+#include <random>
 #include <set>
 
 #include <yaml-cpp/yaml.h>
@@ -42,7 +44,8 @@ PreplannerSpec ParsePreplanner(const ConfigReader& r, const YAML::Node& node) {
     p.kind = r.Choice(node, key, "pre-planner", kinds);
     return p;
   }
-  r.CheckKeys(node, key, {"kind", "rings", "samples_per_ring", "rolls", "standoffs", "density"});
+  r.CheckKeys(node, key,
+              {"kind", "rings", "samples_per_ring", "rolls", "standoffs", "density", "jitter"});
   p.kind = r.Choice(node["kind"], key, "pre-planner", kinds);
   const Range positive = Range::AtLeast(1);
   p.rings = r.Integer(node["rings"], JoinKey(key, "rings"), p.rings, positive);
@@ -50,6 +53,7 @@ PreplannerSpec ParsePreplanner(const ConfigReader& r, const YAML::Node& node) {
                                  p.samples_per_ring, positive);
   p.rolls = r.Integer(node["rolls"], JoinKey(key, "rolls"), p.rolls, positive);
   p.density = r.Number(node["density"], JoinKey(key, "density"), p.density, Range::Above(0.0));
+  p.jitter = r.Scalar<bool>(node["jitter"], JoinKey(key, "jitter"), p.jitter);
   if (const YAML::Node standoffs = node["standoffs"]) {
     const std::string skey = JoinKey(key, "standoffs");
     p.standoffs.clear();
@@ -59,6 +63,16 @@ PreplannerSpec ParsePreplanner(const ConfigReader& r, const YAML::Node& node) {
           r.Number(items[k], skey + "[" + std::to_string(k) + "]", Range::AtLeast(0.0)));
     }
   }
+  return p;
+}
+
+PlacementSpec ParsePlacement(const ConfigReader& r, const YAML::Node& node) {
+  PlacementSpec p;
+  if (!node) return p;
+  const std::string key = JoinKey(kTrial, "placement");
+  r.CheckKeys(node, key, {"yaw_deg", "offset_m"});
+  p.yaw_deg = r.Number(node["yaw_deg"], JoinKey(key, "yaw_deg"), p.yaw_deg, Range::Closed(0.0, 180.0));
+  p.offset_m = r.Number(node["offset_m"], JoinKey(key, "offset_m"), p.offset_m, Range::Closed(0.0, 1.0));
   return p;
 }
 
@@ -132,6 +146,7 @@ const std::set<std::string> kTrialKeys = {"id",
                                           "hypotheses",
                                           "preplanner",
                                           "observation",
+                                          "placement",
                                           "agents",
                                           "monte_carlo_samples",
                                           "prune",
@@ -165,6 +180,26 @@ const char* ToString(ObservationModel model) {
 
 const char* ToString(PreplanSeed mode) {
   return mode == PreplanSeed::kShared ? "shared" : "per_agent";
+}
+
+ObjectPlacement PlacementOf(const TrialSpec& trial) {
+  ObjectPlacement p;
+  if (!trial.placement.random()) return p;
+  std::mt19937_64 rng(DeriveSeed(trial.seed, kSeedPlacement, 0));
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  // Always three draws, in this order, so that one range being 0 does not shift the others.
+  const double yaw = unit(rng), x = unit(rng), z = unit(rng);
+  p.yaw = yaw * trial.placement.yaw_deg * M_PI / 180.0;
+  p.offset = {x * trial.placement.offset_m, 0.0, z * trial.placement.offset_m};
+  return p;
+}
+
+PreplannerSpec TrialPreplanner(const TrialSpec& trial) {
+  PreplannerSpec spec = trial.preplanner;
+  const ObjectPlacement p = PlacementOf(trial);
+  spec.placement_yaw = p.yaw;
+  spec.placement_offset = p.offset;
+  return spec;
 }
 
 std::uint64_t PreplanSeedOf(const TrialSpec& trial, int agent_index) {
@@ -215,6 +250,7 @@ TrialSpec ParseTrial(const std::string& yaml_text, const std::string& source) {
                                {"per_agent", PreplanSeed::kPerAgent}, {"shared", PreplanSeed::kShared}},
                            PreplanSeed::kPerAgent);
   t.observation = ParseObservation(r, n["observation"]);
+  t.placement = ParsePlacement(r, n["placement"]);
   t.agents = ParseAgents(r, n["agents"]);
   t.timeouts = ParseTimeouts(r, n["timeouts"]);
   CheckMetric(r, t);

@@ -124,7 +124,7 @@ std::size_t TrialCache::hypothesis_sets() const {
 
 HypothesisKey MakeHypothesisKey(const TrialSpec& spec, int k, const Object& object,
                                 const Hand& hand, TrialCache* cache) {
-  const std::unique_ptr<PrePlanner> planner = MakePrePlanner(spec.preplanner);
+  const std::unique_ptr<PrePlanner> planner = MakePrePlanner(TrialPreplanner(spec));
   HypothesisKey key;
   key.object_checksum = object.checksum();
   key.hand_checksum = hand.checksum();

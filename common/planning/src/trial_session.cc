@@ -71,6 +71,7 @@ TrialRecord StartRecord(const TrialSpec& spec, const Object& object,
   record.object = object.name();
   record.ps = spec.ps;
   record.seed = spec.seed;
+  record.placement = PlacementOf(spec);
   for (std::size_t k = 0; k < spec.agents.size(); ++k) {
     AgentRecord a;
     a.id = spec.agents[k].id;
@@ -147,9 +148,11 @@ void TrialSession::Preplan(const LogFn& log) {
     keys_.push_back(MakeHypothesisKey(spec_, k, *object_, *hands_[static_cast<std::size_t>(k)], cache_));
     a.preplan_seconds = SecondsSince(tp);
     a.hypotheses = static_cast<int>(set.items.size());
+    a.force_closure = set.force_closure;
     a.candidates = set.candidates;
     if (log) {
-      log(a.id + ": kept " + std::to_string(a.hypotheses) + " of " + std::to_string(set.closed) +
+      log(a.id + ": kept " + std::to_string(a.hypotheses) + " (" + std::to_string(a.force_closure) +
+          " force closure) of " + std::to_string(set.closed) +
           " closed grasps (" + std::to_string(set.candidates) + " approaches)");
     }
   }

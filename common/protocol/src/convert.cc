@@ -55,7 +55,11 @@ msg::TrialSpec ToTrialSpecMessage(const TrialSpec& spec, std::uint32_t attempt,
   m.object_id(object.name());
   m.object_checksum(object.checksum());
   m.object_path(spec.object_path);
-  m.pose_wo(dds::ToMsg(Eigen::Isometry3d::Identity()));
+  // The placement travels as its ranges (the draw is PlacementOf of the seed);
+  // pose_wo is the drawn pose, for a viewer.
+  m.pose_wo(dds::ToMsg(PlacementPose(TrialPreplanner(spec), object.center())));
+  m.placement_yaw_deg(spec.placement.yaw_deg);
+  m.placement_offset_m(spec.placement.offset_m);
   m.metric(spec.metric);
   m.tasks_path(spec.tasks_path);
   // An epsilon trial needs no task library: without one its checksum is "".
@@ -91,6 +95,7 @@ msg::TrialSpec ToTrialSpecMessage(const TrialSpec& spec, std::uint32_t attempt,
   p.rolls(static_cast<std::uint32_t>(spec.preplanner.rolls));
   p.density(spec.preplanner.density);
   p.standoffs_m(spec.preplanner.standoffs);
+  p.jitter(spec.preplanner.jitter);
   m.preplanner(p);
   m.monte_carlo_samples(static_cast<std::uint32_t>(spec.monte_carlo_samples));
   m.prune(spec.prune);
@@ -181,6 +186,17 @@ TrialSpec FromTrialSpecMessage(const msg::TrialSpec& message,
   }
   for (double d : p.standoffs_m()) non_negative(d, "preplanner.standoffs_m");
   t.preplanner.standoffs = p.standoffs_m();
+  t.preplanner.jitter = p.jitter();
+  if (!std::isfinite(message.placement_yaw_deg()) || message.placement_yaw_deg() < 0.0 ||
+      message.placement_yaw_deg() > 180.0) {
+    fail("placement_yaw_deg", "expected [0, 180]");
+  }
+  if (!std::isfinite(message.placement_offset_m()) || message.placement_offset_m() < 0.0 ||
+      message.placement_offset_m() > 1.0) {
+    fail("placement_offset_m", "expected [0, 1]");
+  }
+  t.placement.yaw_deg = message.placement_yaw_deg();
+  t.placement.offset_m = message.placement_offset_m();
   const msg::ObservationModel& o = message.observation();
   if (o.kind() == "pose") {
     t.observation.model = ObservationModel::kPose;
@@ -311,6 +327,7 @@ HypothesisSet FromHypothesesMessage(const msg::Hypotheses& message, const Hand& 
   } else {
     for (int k = 0; k < static_cast<int>(items.size()); ++k) rebuild(k);
   }
+  for (const Hypothesis& h : set.items) set.force_closure += h.epsilon > 0.0 ? 1 : 0;
   set.candidates = static_cast<int>(items.size());
   set.closed = static_cast<int>(items.size());
   ComputeEnvelope(&set);

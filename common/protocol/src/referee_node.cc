@@ -410,6 +410,7 @@ TrialRecord RefereeNode::RunTrial(const LoadedTrial& trial) {
     const std::string& id = spec.agents[k].id;
     AgentRecord& a = record.agents[k];
     a.hypotheses = static_cast<int>(set_ptrs[k]->items.size());
+    a.force_closure = set_ptrs[k]->force_closure;
     a.preplan_seconds = live.hypotheses[id].preplan_s();
     a.decide_seconds = live.executed[id].postplan_s();
     // An agent whose EXECUTED status did not arrive in time reports nothing.

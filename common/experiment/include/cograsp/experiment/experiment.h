@@ -33,7 +33,22 @@ struct ExperimentGrid {
   std::vector<int> hypotheses = {60};          ///< N per agent.
   std::vector<std::vector<std::string>> teams; ///< hand names per team, in turn order.
   int repetitions = 1;                         ///< independent seeds per case.
-  std::string preplanner = "primitive";        ///< pre-planner kind.
+  std::string preplanner = "primitive";        ///< pre-planner kind (objects not in the map).
+  /// Pre-planner kind per object name (file stem): `preplanner: {box: trajectory,
+  /// aeroplane: primitive}` (a "default" key sets `preplanner`).
+  std::map<std::string, std::string> preplanner_by_object;
+  std::string preplan_seed = "per_agent";      ///< "per_agent" or "shared" (trial.preplan_seed).
+  bool sampling_jitter = false;                ///< trial.preplanner.jitter (seeded grids).
+  double placement_yaw_deg = 0.0;              ///< trial.placement.yaw_deg (half-range).
+  double placement_offset_m = 0.0;             ///< trial.placement.offset_m (half-range).
+
+  /// The pre-planner kind of the object at @p object_path.
+  std::string PreplannerOf(const std::string& object_path) const;
+  /// True when the repetitions of a case on @p object_path are independent scenes:
+  /// the hypotheses depend on the repetition's seed (trajectory pre-planner, seeded
+  /// sampling, or a random placement). False: they are copies of one scene that
+  /// differ only in the observation-noise draws.
+  bool IndependentScenes(const std::string& object_path) const;
   double sigma_contact = 0.003;                ///< sigma_c (contacts model), metres.
   int monte_carlo_samples = 64;                ///< rollouts for 3+ agents.
   bool estimate_correlation = false;           ///< also compute corr(Q_1, Q_T) rows.

@@ -3,6 +3,7 @@
 /// exact binomial sign tests and correlations. The distributions (incomplete beta,
 /// Student's t, the binomial tail for n > 62) come from Boost.Math.
 
+#include <string>
 #include <vector>
 
 namespace cograsp {
@@ -49,6 +50,35 @@ struct SignTest {
 /// @throws std::invalid_argument when the sizes differ.
 SignTest PairedSignTest(const std::vector<double>& a, const std::vector<double>& b,
                         double tolerance = 1e-9);
+
+/// Paired values of one case (object, task) over its repetitions.
+struct CasePairs {
+  std::vector<double> a;  ///< per repetition.
+  std::vector<double> b;  ///< per repetition, same length.
+  /// True when the repetitions are independent scenes (issue 11 item 3); false when
+  /// they are copies of one scene (only the observation noise differs).
+  bool independent_repetitions = false;
+};
+
+/// A sign test over independent units, and what those units are.
+struct UnitSignTest {
+  SignTest test;             ///< over the units.
+  int repetition_units = 0;  ///< repetitions of cases whose repetitions are independent.
+  int case_units = 0;        ///< case means of cases whose repetitions are copies.
+  /// E.g. "120 repetitions (independent scenes)", "12 case means (repetitions
+  /// copy one scene)", or both joined by " + ".
+  std::string unit;
+};
+
+/// Paired sign test over the independent units of @p cases: each repetition of a
+/// case with independent repetitions is a unit; a case whose repetitions are copies
+/// is one unit, its mean. @throws std::invalid_argument when a case's sizes differ.
+UnitSignTest SignTestOverUnits(const std::vector<CasePairs>& cases, double tolerance = 1e-9);
+
+/// Mean and interval of one case's repetitions over its independent units: the
+/// TInterval when they are independent, else one unit (the mean, n = 1, no interval).
+MeanInterval IntervalOverUnits(const std::vector<double>& repetitions, bool independent,
+                               double level = 0.95);
 
 /// Pearson correlation; 0 when either sample is constant or n < 2.
 /// @throws std::invalid_argument when the sizes differ.

@@ -85,6 +85,12 @@ class PreplanCache {
   std::map<std::string, std::shared_ptr<const ClosedGrasps>> entries_;
 };
 
+/// The object's pose X_SO in the frame S the samplers lay their pattern out in
+/// (the object's nominal pose): yaw spec.placement_yaw about +Y through the centroid
+/// @p c, then spec.placement_offset. Identity for the nominal placement. Samplers
+/// move their candidates into the object frame by X_SO^-1.
+Eigen::Isometry3d PlacementPose(const PreplannerSpec& spec, const Eigen::Vector3d& c);
+
 /// The sampler a trial names. @throws std::invalid_argument for an unknown kind.
 std::unique_ptr<PrePlanner> MakePrePlanner(const PreplannerSpec& spec);
 

@@ -14,6 +14,7 @@
 #include "cograsp/planning/hypothesis.h"
 #include "cograsp/planning/referee.h"
 #include "cograsp/planning/strategy.h"
+#include "cograsp/planning/trial.h"
 
 namespace cograsp {
 
@@ -24,6 +25,7 @@ struct AgentRecord {
   int choice = -1;                 ///< chosen hypothesis index.
   PostPlanningDecision decision;   ///< its score and work.
   int hypotheses = 0;              ///< hypotheses kept.
+  int force_closure = 0;           ///< of those, single-hand force closure (epsilon > 0).
   int candidates = 0;              ///< approaches the pre-planner tried.
   double preplan_seconds = 0.0;    ///< pre-planning wall time.
   double decide_seconds = 0.0;     ///< post-planning wall time.
@@ -57,6 +59,7 @@ struct TrialRecord {
   std::string object;           ///< object name.
   double ps = 0.5;              ///< P_S.
   std::uint64_t seed = 0;       ///< trial seed.
+  ObjectPlacement placement;    ///< the object's drawn placement (PlacementOf).
   std::vector<AgentRecord> agents;  ///< in turn order.
   RefereeVerdict verdict;       ///< GO and the score (when ok).
   /// NTS trials: the GO and chosen tuples under every task of the library.
@@ -68,6 +71,9 @@ struct TrialRecord {
 
   bool ok() const { return status == "ok"; }  ///< status is "ok".
 };
+
+/// force_closure / hypotheses of @p a; 0 when it kept none.
+double ForceClosureFraction(const AgentRecord& a);
 
 /// The result.json object (docs/schema/trial_record.schema.json).
 nlohmann::json ToJson(const TrialRecord& record);

@@ -1,6 +1,7 @@
 #pragma once
 /// @file The trial file shared by cograsp-plan, the referee and the agents.
 
+#include <array>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -58,6 +59,34 @@ struct PreplannerSpec {
   /// dimension (primitive: grid points per face axis, radial directions and axis
   /// points of cylinders; trajectory: rings and samples per ring), rounded, >= 1.
   double density = 1.0;
+  /// Seeded sampling (issue 11 item 3): when true, the primitive planner shifts each
+  /// face's grid by a uniform draw within +-1/2 of its spacing along each face axis
+  /// and turns each cylinder's and sphere's directions by a uniform phase, from the
+  /// agent's pre-planning seed. False (default): the fixed grid of DESIGN §5.3. The
+  /// trajectory planner's ring phases are always drawn from the seed.
+  bool jitter = false;
+  /// The object's placement in the frame the sampling pattern is laid out in
+  /// (PlacementOf; set by TrialPreplanner, never read from files): yaw (rad) about
+  /// the object's up axis +Y through its centroid, then an offset (m).
+  double placement_yaw = 0.0;
+  std::array<double, 3> placement_offset = {0.0, 0.0, 0.0};  ///< metres, object frame.
+};
+
+/// Ranges of the object's random placement per trial (issue 11 item 3): yaw about +Y
+/// uniform in [-yaw_deg, yaw_deg], offset uniform in [-offset_m, offset_m] along x and
+/// along z (the horizontal plane; gravity is -Y). 0 and 0 (default): the nominal pose.
+struct PlacementSpec {
+  double yaw_deg = 0.0;   ///< half-range of the yaw, degrees, in [0, 180].
+  double offset_m = 0.0;  ///< half-range of each horizontal offset, metres, >= 0.
+
+  /// True when the trial places the object at a random pose.
+  bool random() const { return yaw_deg > 0.0 || offset_m > 0.0; }
+};
+
+/// A drawn placement.
+struct ObjectPlacement {
+  double yaw = 0.0;                            ///< radians about +Y through the centroid.
+  std::array<double, 3> offset = {0.0, 0.0, 0.0};  ///< metres, (x, 0, z).
 };
 
 /// How agents' pre-planning seeds are chosen (issue 11 item 4).
@@ -87,6 +116,7 @@ struct TrialSpec {
   PreplannerSpec preplanner;        ///< sampler and its parameters.
   PreplanSeed preplan_seed = PreplanSeed::kPerAgent;  ///< "per_agent" or "shared".
   ObservationSpec observation;      ///< noise model.
+  PlacementSpec placement;          ///< ranges of the object's placement (default: none).
   std::vector<AgentSpec> agents;    ///< in turn order; at least two, unique ids.
   int monte_carlo_samples = 64;     ///< rollouts per candidate when 2+ agents remain.
   bool prune = true;                ///< branch and bound (exact either way).
@@ -125,11 +155,22 @@ int PreplanSeedAgent(const TrialSpec& trial, int agent_index);
 /// "per_agent" or "shared".
 const char* ToString(PreplanSeed mode);
 
+/// The object's placement in @p trial: drawn from DeriveSeed(seed, kSeedPlacement, 0)
+/// within trial.placement (the nominal pose when the ranges are 0). Shared by every
+/// agent: it is the scene, not a hand's sampling.
+ObjectPlacement PlacementOf(const TrialSpec& trial);
+
+/// trial.preplanner with the drawn placement (PlacementOf) filled in: the spec every
+/// pre-planner of the trial is made from (MakePrePlanner), so that cache keys
+/// (PrePlanner::signature) carry the placement.
+PreplannerSpec TrialPreplanner(const TrialSpec& trial);
+
 /// Purposes of derived seeds.
 enum SeedPurpose : std::uint64_t {
   kSeedPreplan = 1,      ///< a = agent index.
   kSeedObservation = 2,  ///< a = observed agent index, b = recipient agent index.
   kSeedRollouts = 3,     ///< a = deciding agent index.
+  kSeedPlacement = 4,    ///< a = 0 (one placement per trial).
 };
 
 }  // namespace cograsp
