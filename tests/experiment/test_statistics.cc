@@ -155,6 +155,14 @@ TEST(Statistics, SignTestCountsIndependentUnitsOnly) {
     EXPECT_EQ(u.test.b_better, 0) << c.unit;
     EXPECT_NEAR(u.test.p_value / c.p, 1.0, 1e-9) << c.unit;
   }
+  // One run per case (the paper's study): each case is a unit, whatever its kind.
+  std::vector<CasePairs> single = TwelveCases(true, false);
+  for (CasePairs& c : single) c.a.resize(1), c.b.resize(1);
+  const UnitSignTest once = SignTestOverUnits(single);
+  EXPECT_EQ(once.single_runs, 12);
+  EXPECT_EQ(once.repetition_units + once.case_units, 0);
+  EXPECT_EQ(once.unit, "12 cases (one run each)");
+  EXPECT_NEAR(once.test.p_value, 0.00048828125, 1e-15);
   // A case whose mean ties is one tie, not ten.
   CasePairs tie{{1.0, 2.0, 3.0}, {3.0, 2.0, 1.0}, false};
   const UnitSignTest t = SignTestOverUnits({tie});

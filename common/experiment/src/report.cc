@@ -148,6 +148,7 @@ struct Study {
   }
   // The unit of an object's intervals, for the tables' captions.
   std::string UnitsText() const {
+    if (reps == 1) return "one run per case: each case is one unit, no interval";
     std::string text;
     for (const auto& o : objects) {
       text += (text.empty() ? "" : "; ") + o + ": " +
@@ -208,7 +209,8 @@ void TableI(Study* s, std::ostream& md) {
 // Rows GO, DI, DA, DE for one object and task.
 void TableDetail(const Study& s, const std::string& o, const std::string& t, std::ostream& md) {
   md << "**" << o << " / " << t << "** ("
-     << (s.Independent(o) ? "mean ± 95 % interval over " + std::to_string(s.reps) +
+     << (s.reps == 1 ? std::string("one run")
+         : s.Independent(o) ? "mean ± 95 % interval over " + std::to_string(s.reps) +
                                 " repetitions (independent scenes)"
                           : "mean of " + std::to_string(s.reps) +
                                 " repetitions that copy one scene: one unit, no interval")
@@ -376,7 +378,7 @@ void SignTests(const Study& s, std::ostream& md) {
     }
     const UnitSignTest units = SignTestOverUnits(cases);
     SignRow(c.name, units, md);
-    if (units.repetition_units > 0 && s.reps > 1) SignRow(c.name, SignTestOverUnits(means), md);
+    if (units.repetition_units > 0) SignRow(c.name, SignTestOverUnits(means), md);
   }
   md << "\n";
 }
@@ -607,9 +609,10 @@ void Comparison(const Study& s,
   if (spec.reference_path.empty()) return;
   const YAML::Node ref = YAML::LoadFile(spec.reference_path);
   md << "## Comparison with the paper's Tables I and IV\n\n"
-     << "Paper: one run per case (" << spec.reference_path << "); ours: mean over " << s.reps
-     << (s.reps == 1 ? " run per case" : " repetitions") << " (" << s.UnitsText()
-     << ").\n\n| object | task | Table I paper | Table I ours |";
+     << "Paper: one run per case (" << spec.reference_path << "); ours: "
+     << (s.reps == 1 ? std::string("one run per case")
+                     : "mean over " + std::to_string(s.reps) + " repetitions (" + s.UnitsText() + ")")
+     << ".\n\n| object | task | Table I paper | Table I ours |";
   for (const auto& m : s.methods) md << " IV " << m << " paper | IV " << m << " ours |";
   md << "\n|---|---|---|---|";
   for (std::size_t i = 0; i < s.methods.size(); ++i) md << "---|---|";
@@ -675,9 +678,10 @@ void Comparison(const Study& s,
     md << "- " << o << ": methods by average % from GO, paper " << order(paper) << "; ours "
        << order(ours) << ".\n";
   }
-  md << "\nWhy they differ: see docs/experiments.md (different hand and object models and "
-        "contact model than GraspIt!, our own pre-planner and N, exact arg-max with tie rules, "
-        "and repetitions with noise instead of one run).\n\n";
+  md << "\nWhy they differ: see docs/experiments.md (different hand, object and contact "
+        "models than GraspIt!'s, our own pre-planners and N, exact arg-max with tie rules; and, "
+        "where the experiment has them, noisy observations and repetitions instead of one "
+        "exact run).\n\n";
 }
 
 }  // namespace

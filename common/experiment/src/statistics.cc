@@ -96,7 +96,11 @@ UnitSignTest SignTestOverUnits(const std::vector<CasePairs>& cases, double toler
   for (const CasePairs& c : cases) {
     if (c.a.size() != c.b.size()) throw std::invalid_argument("SignTestOverUnits: sizes differ");
     if (c.a.empty()) continue;
-    if (c.independent_repetitions) {
+    if (c.a.size() == 1) {
+      a.push_back(c.a[0]);
+      b.push_back(c.b[0]);
+      ++r.single_runs;
+    } else if (c.independent_repetitions) {
       a.insert(a.end(), c.a.begin(), c.a.end());
       b.insert(b.end(), c.b.begin(), c.b.end());
       r.repetition_units += static_cast<int>(c.a.size());
@@ -113,6 +117,10 @@ UnitSignTest SignTestOverUnits(const std::vector<CasePairs>& cases, double toler
   if (r.case_units > 0) {
     if (!r.unit.empty()) r.unit += " + ";
     r.unit += std::to_string(r.case_units) + " case means (repetitions copy one scene)";
+  }
+  if (r.single_runs > 0) {
+    if (!r.unit.empty()) r.unit += " + ";
+    r.unit += std::to_string(r.single_runs) + " cases (one run each)";
   }
   if (r.unit.empty()) r.unit = "no units";
   return r;

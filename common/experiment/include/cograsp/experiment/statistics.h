@@ -65,14 +65,15 @@ struct UnitSignTest {
   SignTest test;             ///< over the units.
   int repetition_units = 0;  ///< repetitions of cases whose repetitions are independent.
   int case_units = 0;        ///< case means of cases whose repetitions are copies.
+  int single_runs = 0;       ///< cases run once (their one run is the unit).
   /// E.g. "120 repetitions (independent scenes)", "12 case means (repetitions
-  /// copy one scene)", or both joined by " + ".
+  /// copy one scene)", "12 cases (one run each)", or several joined by " + ".
   std::string unit;
 };
 
 /// Paired sign test over the independent units of @p cases: each repetition of a
 /// case with independent repetitions is a unit; a case whose repetitions are copies
-/// is one unit, its mean. @throws std::invalid_argument when a case's sizes differ.
+/// is one unit, its mean; a case run once is one unit whatever its kind. @throws std::invalid_argument when a case's sizes differ.
 UnitSignTest SignTestOverUnits(const std::vector<CasePairs>& cases, double tolerance = 1e-9);
 
 /// Mean and interval of one case's repetitions over its independent units: the
