@@ -378,7 +378,12 @@ void SignTests(const Study& s, std::ostream& md) {
     }
     const UnitSignTest units = SignTestOverUnits(cases);
     SignRow(c.name, units, md);
-    if (units.repetition_units > 0) SignRow(c.name, SignTestOverUnits(means), md);
+    if (units.repetition_units > 0) {
+      UnitSignTest per_case = SignTestOverUnits(means);
+      per_case.unit = std::to_string(per_case.case_units + per_case.single_runs) +
+                      " case means (one per case, as in the paper)";
+      SignRow(c.name, per_case, md);
+    }
   }
   md << "\n";
 }
@@ -564,7 +569,14 @@ void Sweeps(const ExperimentSpec& spec, const Data& data, const std::string& dir
       p.title = "Sweep " + s.name + ": achieved quality vs GO";
       p.x_label = XLabel(s.parameter);
       p.y_label = "% from GO";
-      p.series = lines;
+      // A method without records yet (a partial run) draws no line.
+      for (const LineSeries& line : lines) {
+        if (!line.x.empty()) p.series.push_back(line);
+      }
+      if (p.series.empty()) {
+        md << "*No records of this sweep yet.*\n\n";
+        continue;
+      }
       WriteLinePlot(dir + "/" + name, p);
     } else {
       BarChartSpec p;
