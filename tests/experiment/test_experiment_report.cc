@@ -21,14 +21,19 @@ namespace {
 
 const std::string kRoot = COGRASP_SOURCE_DIR;
 
-// One object, NTS + two tasks, DI and DE, two repetitions, and a two-value sweep.
-ExperimentSpec Spec() {
+// Keys that make each repetition an independent scene (seeded pre-planner sampling).
+const std::string kIndependent = "  sampling_jitter: true\n";
+
+// One object, NTS + two tasks, DI and DE, two repetitions, and a two-value sweep. The
+// repetitions are independent scenes with @p scene_keys = kIndependent; without, they copy
+// one scene (the primitive pre-planner without jitter or placement).
+ExperimentSpec Spec(const std::string& scene_keys = kIndependent) {
   const std::string yaml =
       "experiment:\n  name: hand\n  base_seed: 3\n  repetitions: 2\n"
       "  hands: {barrett: " + kRoot + "/config/hands/barrett_bh8_280.yaml}\n"
       "  objects: [" + kRoot + "/config/objects/box.yaml]\n"
       "  metrics: [NTS, T3, T5]\n  methods: [DI, DE]\n  hypotheses: 8\n"
-      "  teams: [[barrett, barrett]]\n"
+      "  teams: [[barrett, barrett]]\n" + scene_keys +
       "sweeps:\n  - {name: noise, parameter: sigma_position, values: [0.0, 0.02], metrics: [T3],"
       " methods: [DI]}\n";
   return ParseExperiment(yaml, kRoot + "/tests/experiment/hand.yaml");
@@ -73,6 +78,15 @@ std::string WriteResults(const std::vector<PlannedTrial>& plan, const test::Scra
   return path;
 }
 
+// The tables of @p spec over the made-up records of its plan.
+ReportTables ComputeFor(const ExperimentSpec& spec, const test::ScratchDir& dir) {
+  const std::vector<PlannedTrial> plan = ExpandExperiment(spec);
+  const ResultsJournal journal(WriteResults(plan, dir));
+  return ComputeReportTables(spec, plan, journal);
+}
+
+// The fixture's repetitions are independent scenes, so its intervals are t-intervals over
+// the repetitions.
 class ReportTablesTest : public ::testing::Test {
  protected:
   ReportTablesTest() : spec_(Spec()), plan_(ExpandExperiment(spec_)), results_(WriteResults(plan_, dir_)) {}
@@ -120,19 +134,139 @@ TEST_F(ReportTablesTest, TableIVAndTableIMatchAHandComputation) {
   EXPECT_EQ(s.extremes.at("box").largest, "T3");
   EXPECT_EQ(s.extremes.at("box").smallest, "T5");
   EXPECT_EQ(s.details.at("box").count("T3"), 1u);
-  // Sign tests: Table I's GO comparison, DE vs DI, DE vs GO; each over trials and case means.
+  // Sign tests: Table I's GO comparison, DE vs DI, DE vs GO; each over the independent units
+  // (here the repetitions) and again over the per-case means.
   ASSERT_EQ(s.sign_tests.size(), 6u);
   EXPECT_EQ(s.sign_tests[2].comparison, "DE vs DI");
+  EXPECT_FALSE(s.sign_tests[2].per_case_means);
   EXPECT_EQ(s.sign_tests[2].pairs, 4);
+  EXPECT_EQ(s.sign_tests[2].units.unit, "4 repetitions (independent scenes)");
   // Achieved rho DE against DI: 0.3 > 0.27, 0.38 > 0.28, 0.5 > 0.49, 0.5 > 0.48.
-  EXPECT_EQ(s.sign_tests[2].test.a_better, 4);
-  EXPECT_EQ(s.sign_tests[2].test.ties, 0);
-  EXPECT_NEAR(s.sign_tests[2].test.p_value, 0.125, 1e-12);  // 2 (1/2)^4
+  EXPECT_EQ(s.sign_tests[2].units.test.a_better, 4);
+  EXPECT_EQ(s.sign_tests[2].units.test.ties, 0);
+  EXPECT_NEAR(s.sign_tests[2].units.test.p_value, 0.125, 1e-12);  // 2 (1/2)^4
+  EXPECT_TRUE(s.sign_tests[3].per_case_means);
+  EXPECT_EQ(s.sign_tests[3].pairs, 2);
+  EXPECT_EQ(s.sign_tests[3].units.unit, "2 case means (one per case, as in the paper)");
   // The sweep pools its one object, metric and method: {-10, -30} % at each value.
   ASSERT_EQ(tables.sweeps.size(), 1u);
   ASSERT_EQ(tables.sweeps[0].rows.size(), 2u);
   EXPECT_EQ(tables.sweeps[0].rows[1].trials, 2);
   EXPECT_NEAR(tables.sweeps[0].rows[1].x, 20.0, 1e-12);  // sigma_position in mm
+  EXPECT_EQ(tables.sweeps[0].rows[1].percent_from_go[0].n, 2);
+  EXPECT_NEAR(tables.sweeps[0].rows[1].percent_from_go[0].mean, -20.0, 1e-12);
+  EXPECT_NEAR(tables.sweeps[0].rows[1].percent_from_go[0].half_width, t975 * 10.0, 1e-8);
+}
+
+// Issue 11 item 3: when the repetitions copy one scene (only the observation noise differs)
+// a case is one unit, its mean; when they are independent scenes each repetition is one.
+TEST(ReportUnits, CopiedScenesHaveCaseMeansAsUnitsIndependentScenesRepetitions) {
+  test::ScratchDir copy_dir, independent_dir;
+  const ExperimentSpec copy_spec = Spec("");
+  ASSERT_FALSE(copy_spec.main.IndependentScenes(copy_spec.main.objects[0]));
+  ASSERT_TRUE(Spec().main.IndependentScenes(Spec().main.objects[0]));
+  const ReportTables copies = ComputeFor(copy_spec, copy_dir);
+  const ReportTables independent = ComputeFor(Spec(), independent_dir);
+  ASSERT_TRUE(copies.main && independent.main);
+  const MainStudyTables& c = *copies.main;
+  const MainStudyTables& i = *independent.main;
+  EXPECT_FALSE(c.Independent("box"));
+  EXPECT_TRUE(i.Independent("box"));
+
+  // Sign tests over 2 cases (box T3, T5) x 2 repetitions. Copies: the units are the 2 case
+  // means and there is no second row; independent: the 4 repetitions, then the 2 case means.
+  ASSERT_EQ(c.sign_tests.size(), 3u);  // Table I's GO, DE vs DI, DE vs GO
+  ASSERT_EQ(i.sign_tests.size(), 6u);
+  const SignTestRow& c_de_di = c.sign_tests[1];
+  EXPECT_EQ(c_de_di.comparison, "DE vs DI");
+  EXPECT_FALSE(c_de_di.per_case_means);
+  EXPECT_EQ(c_de_di.pairs, 2);
+  EXPECT_EQ(c_de_di.units.case_units, 2);
+  EXPECT_EQ(c_de_di.units.repetition_units, 0);
+  EXPECT_EQ(c_de_di.units.unit, "2 case means (repetitions copy one scene)");
+  // Case means of achieved rho, DE vs DI: T3 0.34 > 0.275, T5 0.5 > 0.485.
+  EXPECT_EQ(c_de_di.units.test.a_better, 2);
+  EXPECT_NEAR(c_de_di.units.test.p_value, 0.5, 1e-12);  // 2 (1/2)^2
+  const SignTestRow& i_de_di = i.sign_tests[2];
+  EXPECT_EQ(i_de_di.comparison, "DE vs DI");
+  EXPECT_EQ(i_de_di.pairs, 4);
+  EXPECT_EQ(i_de_di.units.repetition_units, 4);
+  EXPECT_EQ(i_de_di.units.case_units, 0);
+  EXPECT_NEAR(i_de_di.units.test.p_value, 0.125, 1e-12);
+  EXPECT_TRUE(i.sign_tests[3].per_case_means);
+  EXPECT_EQ(i.sign_tests[3].pairs, 2);
+  EXPECT_EQ(i.sign_tests[3].units.test.p_value, c_de_di.units.test.p_value);
+
+  // Table IV, DI on T3 (-10 %, -30 %): copies give the case mean as one unit, no interval;
+  // independent scenes the t-interval over both repetitions.
+  const double t975 = 12.7062047362;
+  const MeanInterval& c_di = c.decrease.at("box").at("DI")[0];
+  const MeanInterval& i_di = i.decrease.at("box").at("DI")[0];
+  EXPECT_EQ(c_di.n, 1);
+  EXPECT_NEAR(c_di.mean, -20.0, 1e-12);
+  EXPECT_EQ(c_di.half_width, 0.0);
+  EXPECT_EQ(i_di.n, 2);
+  EXPECT_NEAR(i_di.mean, -20.0, 1e-12);
+  EXPECT_NEAR(i_di.half_width, t975 * 10.0, 1e-8);
+  // Table I (T3: 20 %, 100 %) and its Avg ({10, 50}) likewise.
+  EXPECT_EQ(c.increase.at("box").at("T3").interval.n, 1);
+  EXPECT_NEAR(c.increase.at("box").at("T3").interval.mean, 60.0, 1e-9);
+  EXPECT_EQ(c.increase.at("box").at("T3").samples.size(), 2u);  // the samples stay per repetition
+  EXPECT_EQ(c.increase_average.at("box").n, 1);
+  EXPECT_NEAR(c.increase_average.at("box").mean, 30.0, 1e-9);
+  EXPECT_EQ(i.increase.at("box").at("T3").interval.n, 2);
+  // Tables II and III: one unit per row.
+  for (const DetailRow& row : c.details.at("box").at("T3")) EXPECT_LE(row.task_ts.n, 1) << row.approach;
+  for (const DetailRow& row : i.details.at("box").at("T3")) EXPECT_EQ(row.task_ts.n, 2) << row.approach;
+
+  // The sweep pools its one case (box, T3, DI) per value: copies give one unit, the case mean
+  // of {-10, -30}; independent scenes two, the trials. Both count 2 trials.
+  ASSERT_EQ(copies.sweeps.size(), 1u);
+  EXPECT_FALSE(copies.sweeps[0].independent.at("box"));
+  EXPECT_TRUE(independent.sweeps[0].independent.at("box"));
+  for (std::size_t v = 0; v < 2; ++v) {
+    const SweepRow& cr = copies.sweeps[0].rows[v];
+    const SweepRow& ir = independent.sweeps[0].rows[v];
+    EXPECT_EQ(cr.trials, 2);
+    EXPECT_EQ(ir.trials, 2);
+    EXPECT_EQ(cr.percent_from_go[0].n, 1);
+    EXPECT_NEAR(cr.percent_from_go[0].mean, -20.0, 1e-12);
+    EXPECT_EQ(ir.percent_from_go[0].n, 2);
+    EXPECT_NEAR(ir.percent_from_go[0].mean, -20.0, 1e-12);
+  }
+
+  // The report names the units.
+  const HeatmapFigures none;
+  const std::string c_md = FormatReportMarkdown(copies, none);
+  const std::string i_md = FormatReportMarkdown(independent, none);
+  EXPECT_NE(c_md.find("| DE vs DI | 2 case means (repetitions copy one scene) | 2 | 2 | 0 | 0 | 0.5 |"),
+            std::string::npos) << c_md;
+  EXPECT_NE(c_md.find("Units: box: one unit per case (its 2 repetitions copy one scene: mean only, "
+                      "no interval)."), std::string::npos) << c_md;
+  EXPECT_NE(c_md.find("| T3 | -20.00 | -2.50 |"), std::string::npos) << c_md;
+  EXPECT_NE(i_md.find("| DE vs DI | 4 repetitions (independent scenes) | 4 | 4 | 0 | 0 | 0.125 |"),
+            std::string::npos) << i_md;
+  EXPECT_NE(i_md.find("| DE vs DI | 2 case means (one per case, as in the paper) | 2 |"),
+            std::string::npos) << i_md;
+  EXPECT_NE(i_md.find("Units: box: over 2 repetitions (independent scenes)."), std::string::npos) << i_md;
+}
+
+// A partial run: a numeric sweep without records yet draws no figure and says so.
+TEST(ReportUnits, SweepWithoutRecordsDrawsNothing) {
+  test::ScratchDir dir;
+  const ExperimentSpec spec = Spec();
+  std::vector<PlannedTrial> main_only;
+  for (const PlannedTrial& t : ExpandExperiment(spec)) {
+    if (t.tags["block"] == "main") main_only.push_back(t);
+  }
+  const ResultsJournal journal(WriteResults(main_only, dir));
+  const ReportTables tables = ComputeReportTables(spec, ExpandExperiment(spec), journal);
+  ASSERT_EQ(tables.sweeps.size(), 1u);
+  EXPECT_FALSE(tables.sweeps[0].plotted);
+  EXPECT_EQ(tables.sweeps[0].rows[0].trials, 0);
+  const std::string md = FormatReportMarkdown(tables, HeatmapFigures{});
+  EXPECT_NE(md.find("*No records of this sweep yet.*"), std::string::npos) << md;
+  EXPECT_EQ(md.find("![sweep noise]"), std::string::npos) << md;
 }
 
 TEST_F(ReportTablesTest, FormattingIsAPureFunctionOfTheTables) {

@@ -23,7 +23,9 @@ namespace cograsp {
 /// Table I cell: the increase (%) of one object and task, per repetition, and its interval.
 struct IncreaseCell {
   std::vector<double> samples;  ///< finite per-repetition increases, in repetition order.
-  MeanInterval interval;        ///< TInterval(samples).
+  /// IntervalOverUnits(samples, independent): the t-interval over the repetitions when they
+  /// are independent scenes, else one unit (the case mean, n = 1, no interval).
+  MeanInterval interval;
 };
 
 /// The tasks of one object with the largest and smallest mean Table I increase ("" if none).
@@ -32,7 +34,8 @@ struct ExtremeTasks {
   std::string smallest;
 };
 
-/// A row of Tables II and III (approach GO or a method) for one object and task.
+/// A row of Tables II and III (approach GO or a method) for one object and task; each value
+/// over the object's independent units (IntervalOverUnits, as IncreaseCell::interval).
 struct DetailRow {
   std::string approach;     ///< "GO", "DI", "DA" or "DE".
   MeanInterval task_ts;     ///< rho_T planned with T.
@@ -41,12 +44,18 @@ struct DetailRow {
   MeanInterval epsilon_ts;  ///< epsilon of the T-planned grasp.
 };
 
-/// A paired sign test over trials or over case means.
+/// A paired sign test over independent units (SignTestOverUnits, issue 11 item 3).
 struct SignTestRow {
   std::string comparison;  ///< "DA vs DI", ...
-  std::string unit;        ///< "trials" or "case means".
-  int pairs = 0;           ///< pairs with both values finite.
-  SignTest test;
+  /// false: over the independent units of the cases (each repetition of a case whose
+  /// repetitions are independent scenes; the mean of a case whose repetitions copy one
+  /// scene; the run of a case run once). true: the same comparison over one mean per case
+  /// (as in the paper), a second row present only when some repetitions are units.
+  bool per_case_means = false;
+  /// The test and its units; units.unit names them for the report's unit column, e.g.
+  /// "120 repetitions (independent scenes)" or "12 case means (one per case, as in the paper)".
+  UnitSignTest units;
+  int pairs = 0;  ///< units compared (the n column): A better + B better + ties.
 };
 
 /// The Fig. 5 case of one object and metric: the trial to re-run and the record to compare.
@@ -90,6 +99,14 @@ struct MainStudyTables {
   int repetitions = 0;
   std::uint64_t base_seed = 0;
   bool has_nts = false;  ///< without NTS trials Tables I-III are not available.
+  /// Per object: its repetitions are independent scenes (ExperimentGrid::IndependentScenes),
+  /// so each repetition is a unit of the intervals and sign tests; false: they copy one scene
+  /// (only the observation noise differs) and the case mean is the unit.
+  std::map<std::string, bool> independent;
+  bool Independent(const std::string& object) const {
+    const auto it = independent.find(object);
+    return it != independent.end() && it->second;
+  }
   /// Table I, object -> task (empty without NTS trials).
   std::map<std::string, std::map<std::string, IncreaseCell>> increase;
   /// Table I's Avg column, object -> interval of the per-repetition means over tasks.
@@ -110,7 +127,10 @@ struct MainStudyTables {
 struct SweepRow {
   std::string label;
   double x = 0.0;  ///< the value on the plot's axis (its index for non-numeric parameters).
-  std::vector<MeanInterval> percent_from_go;  ///< per method of the sweep.
+  /// Per method of the sweep: the TInterval pooled over the sweep's objects and metrics; its
+  /// units are the trials of objects whose repetitions are independent scenes and the case
+  /// means (over repetitions) of the others, so n counts units, not trials.
+  std::vector<MeanInterval> percent_from_go;
   MeanInterval correlation;  ///< corr(best row of Q_1, of Q_T), with estimate_correlation.
   int trials = 0;            ///< records counted (over all methods).
   int go_zero = 0;           ///< of them with GO = 0.
@@ -123,7 +143,13 @@ struct SweepTable {
   std::vector<std::string> methods;
   bool estimate_correlation = false;
   bool numeric = true;  ///< a line plot over the value; else a bar chart over the labels.
+  /// Per object of the sweep: its repetitions are independent scenes (trials are units).
+  std::map<std::string, bool> independent;
   std::vector<SweepRow> rows;
+  /// The sweep's figures are drawn: a bar chart always; a line plot only when some method has
+  /// a value (a partial run's sweep without records yet has none, and draws nothing). A line
+  /// plot draws a line only for the methods with values.
+  bool plotted = true;
 };
 
 /// Every table of the report.
