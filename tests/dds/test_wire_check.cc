@@ -214,6 +214,8 @@ TEST(WireCheck, NonFiniteNumbersAreRefusedNamingTheField) {
           {"NaN time-out", [](auto& m) { m.timeouts().turn_s(kNaN); }, "timeouts.turn_s: NaN"},
           {"NaN object position", [](auto& m) { m.pose_wo().position()[2] = kNaN; },
            "pose_wo.position[2]: NaN"},
+          {"NaN placement range", [](auto& m) { m.placement_offset_m(kNaN); },
+           "placement_offset_m: NaN"},
       },
       kCheckSpec);
   ExpectTable<msg::AgentStatus>(

@@ -42,12 +42,29 @@ std::string MI(const MeanInterval& m, int digits) {
   return F(m.mean, digits) + " ± " + F(m.half_width, digits);
 }
 
+// The unit of each object's intervals, for the tables' captions.
+std::string UnitsText(const MainStudyTables& s) {
+  if (s.repetitions == 1) return "one run per case: each case is one unit, no interval";
+  const std::string reps = std::to_string(s.repetitions);
+  std::string text;
+  for (const auto& o : s.objects) {
+    text += (text.empty() ? "" : "; ") + o + ": " +
+            (s.Independent(o) ? "over " + reps + " repetitions (independent scenes)"
+                              : "one unit per case (its " + reps +
+                                    " repetitions copy one scene: mean only, no interval)");
+  }
+  return text;
+}
+
 // Table I, or why it is not available.
 void TableI(const MainStudyTables& s, std::ostream& md) {
   md << "## Table I: increase in TS quality of GO, task metric instead of ε\n\n"
      << "Per object and task: 100 (ρ_T(GO_T) − ρ_T(GO_ε)) / ρ_T(GO_ε), where GO_T is the "
         "global optimum planned with task T's Q-distance and GO_ε the one planned with ε; "
-        "mean ± 95 % t-interval over repetitions (%). Avg: per-repetition mean over tasks.\n\n";
+        "mean ± 95 % t-interval over independent units (%). Avg: per-repetition mean over "
+        "tasks. Units: " << UnitsText(s) << ". GO_T and GO_ε of a case are computed on the "
+        "same hypothesis pairs (one candidate set per case), so every entry is ≥ 0 by "
+        "construction.\n\n";
   if (!s.has_nts) {
     md << "*Not available: the experiment has no NTS trials.*\n\n";
     return;
@@ -68,7 +85,12 @@ void TableI(const MainStudyTables& s, std::ostream& md) {
 // Rows GO, DI, DA, DE for one object and task.
 void TableDetail(const MainStudyTables& s, const std::string& o, const std::string& t,
                  std::ostream& md) {
-  md << "**" << o << " / " << t << "** (mean ± 95 % interval over " << s.repetitions << " repetitions)\n\n"
+  const std::string reps = std::to_string(s.repetitions);
+  md << "**" << o << " / " << t << "** ("
+     << (s.repetitions == 1 ? std::string("one run")
+         : s.Independent(o) ? "mean ± 95 % interval over " + reps + " repetitions (independent scenes)"
+                            : "mean of " + reps + " repetitions that copy one scene: one unit, no interval")
+     << ")\n\n"
      << "| approach | ρ_" << t << " planned with " << t << " (TS) | ρ_" << t
      << " planned with ε (NTS) | ε planned with ε (no task) | ε of the TS-planned grasp |\n"
      << "|---|---|---|---|---|\n";
@@ -104,7 +126,8 @@ void TablesIIandIII(const MainStudyTables& s, std::ostream& md) {
 void TableIV(const MainStudyTables& s, std::ostream& md) {
   md << "## Table IV: decrease of each decentralized method from GO\n\n"
      << "100 (ρ_method − ρ_GO) / ρ_GO with the task metric, mean ± 95 % t-interval over "
-        "repetitions (%). Avg: per-repetition mean over tasks, then the interval.\n\n";
+        "independent units (%). Avg: per-repetition mean over tasks, then the interval. Units: "
+     << UnitsText(s) << ".\n\n";
   for (const auto& o : s.objects) {
     md << "**" << o << "**\n\n| task |";
     for (const auto& m : s.methods) md << " " << m << " |";
@@ -157,16 +180,19 @@ std::vector<std::string> WriteTableIVCharts(const MainStudyTables& s, const std:
 void SignTests(const MainStudyTables& s, std::ostream& md) {
   md << "## Paired sign tests\n\n"
      << "Exact two-sided binomial test at p = ½ over the pairs that differ; ties (equal within "
-        "1e-9 relative) are dropped. Pairs: every (object, task, repetition), and, as in the "
-        "paper (one run per case), the 12 per-case means.\n\n"
-     << "| comparison (A vs B) | pairs | n | A better | B better | ties | p |\n"
+        "1e-9 relative) are dropped. Each test is over independent units only, named in the "
+        "unit column: a repetition is a unit when repetitions are independent scenes (seeded "
+        "sampling or a random placement); when they copy one scene (only the observation noise "
+        "differs) the case mean is the unit. Where repetitions are units, a second row repeats "
+        "the test over the per-case means (as in the paper, one run per case).\n\n"
+     << "| comparison (A vs B) | unit | n | A better | B better | ties | p |\n"
      << "|---|---|---|---|---|---|---|\n";
   for (const SignTestRow& row : s.sign_tests) {
+    const SignTest& test = row.units.test;
     char p[32];
-    std::snprintf(p, sizeof(p), "%.6g", row.test.p_value);
-    md << "| " << row.comparison << " | " << row.unit << " | " << row.pairs << " | "
-       << row.test.a_better << " | " << row.test.b_better << " | " << row.test.ties << " | " << p
-       << " |\n";
+    std::snprintf(p, sizeof(p), "%.6g", test.p_value);
+    md << "| " << row.comparison << " | " << row.units.unit << " | " << row.pairs << " | "
+       << test.a_better << " | " << test.b_better << " | " << test.ties << " | " << p << " |\n";
   }
   md << "\n";
 }
@@ -291,9 +317,16 @@ void Sweeps(const std::vector<SweepTable>& sweeps, std::ostream& md) {
      << "Each sweep varies one parameter of the main grid; the value shown is the % from GO of "
         "the achieved task quality, pooled over the sweep's objects, metrics and repetitions "
         "(mean ± 95 % t-interval). A trial whose GO is 0 (no feasible force-closure joint grasp "
-        "among the hypotheses) counts 0 %; the trials column says how many.\n\n";
+        "among the hypotheses) counts 0 %; the trials column says how many. The interval's "
+        "units are trials where repetitions are independent scenes, else case means; it "
+        "describes the spread of the pool (different objects and metrics), not a repeated "
+        "measurement of one case.\n\n";
   for (const SweepTable& s : sweeps) {
     SweepTableRows(s, md);
+    if (!s.plotted) {
+      md << "*No records of this sweep yet.*\n\n";
+      continue;
+    }
     md << "![sweep " << s.name << "](" << SweepPlotName(s) << ")\n\n";
     if (s.estimate_correlation) {
       md << "corr: Pearson correlation over agent 1's hypotheses i of max_j Q_1(i, j) (its own "
@@ -323,7 +356,8 @@ void WriteSweepPlot(const SweepTable& s, const std::string& path, const std::str
         line.y.push_back(iv.mean);
         line.y_error.push_back(iv.half_width);
       }
-      p.series.push_back(line);
+      // A method without values yet (a partial run) draws no line.
+      if (!line.x.empty()) p.series.push_back(line);
     }
     WriteLinePlot(path, p);
   } else {
@@ -350,6 +384,7 @@ std::vector<std::string> WriteSweepPlots(const std::vector<SweepTable>& sweeps,
                                          const std::string& dir) {
   std::vector<std::string> files;
   for (const SweepTable& s : sweeps) {
+    if (!s.plotted) continue;
     WriteSweepPlot(s, dir + "/" + SweepPlotName(s), "Sweep " + s.name + ": achieved quality vs GO",
                    "% from GO", s.methods,
                    [](const SweepRow& row, std::size_t k) { return row.percent_from_go[k]; });
@@ -376,8 +411,11 @@ void Comparison(const MainStudyTables& s, std::ostream& md) {
   if (!s.comparison) return;
   const ComparisonTable& c = *s.comparison;
   md << "## Comparison with the paper's Tables I and IV\n\n"
-     << "Paper: one run per case (" << c.reference_path << "); ours: mean over " << s.repetitions
-     << " repetitions.\n\n| object | task | Table I paper | Table I ours |";
+     << "Paper: one run per case (" << c.reference_path << "); ours: "
+     << (s.repetitions == 1 ? std::string("one run per case")
+                            : "mean over " + std::to_string(s.repetitions) + " repetitions (" +
+                                  UnitsText(s) + ")")
+     << ".\n\n| object | task | Table I paper | Table I ours |";
   for (const auto& m : s.methods) md << " IV " << m << " paper | IV " << m << " ours |";
   md << "\n|---|---|---|---|";
   for (std::size_t i = 0; i < s.methods.size(); ++i) md << "---|---|";
@@ -401,9 +439,10 @@ void Comparison(const MainStudyTables& s, std::ostream& md) {
     md << "- " << f.object << ": methods by average % from GO, paper " << MethodOrder(f.paper_order)
        << "; ours " << MethodOrder(f.ours_order) << ".\n";
   }
-  md << "\nWhy they differ: see docs/experiments.md (different hand and object models and "
-        "contact model than GraspIt!, our own pre-planner and N, exact arg-max with tie rules, "
-        "and repetitions with noise instead of one run).\n\n";
+  md << "\nWhy they differ: see docs/experiments.md (different hand, object and contact "
+        "models than GraspIt!'s, our own pre-planners and N, exact arg-max with tie rules; and, "
+        "where the experiment has them, noisy observations and repetitions instead of one "
+        "exact run).\n\n";
 }
 
 void MainStudy(const MainStudyTables& s, const HeatmapFigures& heatmaps, std::ostream& md) {

@@ -118,10 +118,12 @@ double Increase(const MainStudyTables& s, const Data& data, const std::string& o
   return 100.0 * (go_t - go_e) / go_e;
 }
 
-// Table I: per object and task the increases; Avg over the repetitions with every task.
+// Table I: per object and task the increases; Avg over the repetitions with every task. The
+// intervals are over the object's independent units.
 void ComputeTableI(const Data& data, MainStudyTables* s) {
   if (!s->has_nts) return;
   for (const auto& o : s->objects) {
+    const bool independent = s->Independent(o);
     std::vector<double> avg;
     for (int r = 0; r < s->repetitions; ++r) {
       std::vector<double> row;
@@ -131,9 +133,9 @@ void ComputeTableI(const Data& data, MainStudyTables* s) {
     for (const auto& t : s->tasks) {
       IncreaseCell& cell = s->increase[o][t];
       for (int r = 0; r < s->repetitions; ++r) Push(&cell.samples, Increase(*s, data, o, t, r));
-      cell.interval = TInterval(cell.samples);
+      cell.interval = IntervalOverUnits(cell.samples, independent);
     }
-    s->increase_average[o] = TInterval(avg);
+    s->increase_average[o] = IntervalOverUnits(avg, independent);
   }
 }
 
@@ -178,7 +180,9 @@ std::vector<DetailRow> Detail(const MainStudyTables& s, const Data& data, const 
         Push(&eps_nts, Num(b, Field::kAchievedQuality));
       }
     }
-    rows.push_back({approach, TInterval(ts), TInterval(nts), TInterval(eps_nts), TInterval(eps_ts)});
+    const bool ind = s.Independent(o);
+    rows.push_back({approach, IntervalOverUnits(ts, ind), IntervalOverUnits(nts, ind),
+                    IntervalOverUnits(eps_nts, ind), IntervalOverUnits(eps_ts, ind)});
   }
   return rows;
 }
@@ -196,9 +200,10 @@ void ComputeTablesIIandIII(const Data& data, MainStudyTables* s) {
 }
 
 // Table IV: percent from GO per object, method and task, then Avg (the per-repetition mean
-// over tasks).
+// over tasks); the intervals are over the object's independent units.
 void ComputeTableIV(const Data& data, MainStudyTables* s) {
   for (const auto& o : s->objects) {
+    const bool independent = s->Independent(o);
     std::vector<std::string> rows = s->tasks;
     rows.push_back("Avg");
     for (const auto& t : rows) {
@@ -213,18 +218,19 @@ void ComputeTableIV(const Data& data, MainStudyTables* s) {
             Push(&v, Num(data.Get("main", "", o, t, m, r), Field::kPercentFromGo));
           }
         }
-        s->decrease[o][m].push_back(TInterval(v));
+        s->decrease[o][m].push_back(IntervalOverUnits(v, independent));
       }
     }
   }
 }
 
-SignTestRow SignRow(const std::string& name, const std::string& unit, const std::vector<double>& a,
-                    const std::vector<double>& b) {
-  return {name, unit, static_cast<int>(a.size()), PairedSignTest(a, b)};
+SignTestRow SignRow(const std::string& name, bool per_case_means, const UnitSignTest& units) {
+  const SignTest& t = units.test;
+  return {name, per_case_means, units, t.a_better + t.b_better + t.ties};
 }
 
-// The paired sign tests, over trials and over per-case means.
+// The paired sign tests over independent units; where some repetitions are units, also over
+// one mean per case (as in the paper).
 void ComputeSignTests(const Data& data, MainStudyTables* s) {
   struct Cmp {
     std::string name;
@@ -249,20 +255,29 @@ void ComputeSignTests(const Data& data, MainStudyTables* s) {
   if (Has(methods, "DE") && Has(methods, "DA")) cmps.push_back({"DE vs DA", achieved("DE"), achieved("DA")});
   if (Has(methods, "DE")) cmps.push_back({"DE vs GO", achieved("DE"), go});
   for (const auto& c : cmps) {
-    std::vector<double> a, b, ma, mb;
+    std::vector<CasePairs> cases, means;
     for (const auto& o : s->objects) {
       for (const auto& t : s->tasks) {
-        std::vector<double> ca, cb;
+        CasePairs pairs;
+        pairs.independent_repetitions = s->Independent(o);
         for (int r = 0; r < s->repetitions; ++r) {
           const double x = c.a(o, t, r), y = c.b(o, t, r);
           if (!std::isfinite(x) || !std::isfinite(y)) continue;
-          a.push_back(x), b.push_back(y), ca.push_back(x), cb.push_back(y);
+          pairs.a.push_back(x), pairs.b.push_back(y);
         }
-        if (!ca.empty()) ma.push_back(Mean(ca)), mb.push_back(Mean(cb));
+        cases.push_back(pairs);
+        pairs.independent_repetitions = false;  // one unit per case: its mean
+        means.push_back(std::move(pairs));
       }
     }
-    s->sign_tests.push_back(SignRow(c.name, "trials", a, b));
-    s->sign_tests.push_back(SignRow(c.name, "case means", ma, mb));
+    const UnitSignTest units = SignTestOverUnits(cases);
+    s->sign_tests.push_back(SignRow(c.name, false, units));
+    if (units.repetition_units > 0) {
+      UnitSignTest per_case = SignTestOverUnits(means);
+      per_case.unit = std::to_string(per_case.case_units + per_case.single_runs) +
+                      " case means (one per case, as in the paper)";
+      s->sign_tests.push_back(SignRow(c.name, true, per_case));
+    }
   }
 }
 
@@ -384,6 +399,7 @@ MainStudyTables ComputeMainStudy(const ExperimentSpec& spec, const std::vector<P
   s.repetitions = spec.main.repetitions;
   s.base_seed = spec.base_seed;
   s.has_nts = Has(spec.main.metrics, "NTS");
+  for (const auto& p : spec.main.objects) s.independent[ObjectNameOf(p)] = spec.main.IndependentScenes(p);
   ComputeTableI(data, &s);
   ComputeTablesIIandIII(data, &s);
   ComputeTableIV(data, &s);
@@ -403,10 +419,17 @@ double XOf(const SweepSpec& s, std::size_t i) {
   return s.values[i].get<double>();
 }
 
-// % from GO per method and value, pooled over the sweep's objects, metrics and repetitions.
+// % from GO per method and value, pooled over the sweep's objects, metrics and repetitions;
+// the units are trials where repetitions are independent scenes, else case means.
 SweepTable ComputeSweep(const SweepSpec& s, const Data& data) {
-  SweepTable table{s.name, s.parameter, s.grid.methods, s.grid.estimate_correlation,
-                   NumericParameter(s.parameter), {}};
+  SweepTable table;
+  table.name = s.name;
+  table.parameter = s.parameter;
+  table.methods = s.grid.methods;
+  table.estimate_correlation = s.grid.estimate_correlation;
+  table.numeric = NumericParameter(s.parameter);
+  for (const auto& p : s.grid.objects) table.independent[ObjectNameOf(p)] = s.grid.IndependentScenes(p);
+  bool any_value = false;
   for (std::size_t v = 0; v < s.values.size(); ++v) {
     SweepRow row;
     row.label = s.labels[v];
@@ -415,22 +438,29 @@ SweepTable ComputeSweep(const SweepSpec& s, const Data& data) {
     for (const std::string& m : s.grid.methods) {
       std::vector<double> x;
       for (const auto& o : ObjectNames(s.grid)) {
+        // Units: each trial when repetitions are independent scenes, else the case mean.
+        const bool independent = table.independent.at(o);
         for (const auto& t : s.grid.metrics) {
+          std::vector<double> case_values;
           for (int r = 0; r < s.grid.repetitions; ++r) {
             const TrialRecord* rec = data.Get(s.name, s.labels[v], o, t, m, r);
             if (!rec) continue;
             ++row.trials;
             if (!(Num(rec, Field::kGoQuality) > 0.0)) ++row.go_zero;
-            Push(&x, Num(rec, Field::kPercentFromGo));
+            Push(independent ? &x : &case_values, Num(rec, Field::kPercentFromGo));
             Push(&corr, RowBestCorrelation(*rec));
           }
+          if (!case_values.empty()) x.push_back(Mean(case_values));
         }
       }
       row.percent_from_go.push_back(TInterval(x));
+      any_value = any_value || !x.empty();
     }
     if (s.grid.estimate_correlation) row.correlation = TInterval(corr);
     table.rows.push_back(std::move(row));
   }
+  // A line plot needs a value; a bar chart draws empty bars.
+  table.plotted = !table.numeric || any_value;
   return table;
 }
 

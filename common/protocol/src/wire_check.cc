@@ -143,6 +143,8 @@ Problem CheckSample(const msg::TrialSpec& m) {
       [&] { return TooLong(m.object_checksum(), "object_checksum"); },
       [&] { return TooLong(m.object_path(), "object_path"); },
       [&] { return BadPose(m.pose_wo(), "pose_wo"); },
+      [&] { return NotFinite(m.placement_yaw_deg(), "placement_yaw_deg"); },
+      [&] { return NotFinite(m.placement_offset_m(), "placement_offset_m"); },
       [&] { return TooLong(m.metric(), "metric"); },
       [&] { return TooLong(m.tasks_path(), "tasks_path"); },
       [&] { return TooLong(m.tasks_checksum(), "tasks_checksum"); },
