@@ -190,17 +190,7 @@ int main(int argc, char** argv) {
                  "$COGRASP_SECURITY_KEYSTORE)");
   std::string log_level;
   cograsp::AddLogLevelOption(app, &log_level);
-  try {
-    app.parse(argc, argv);
-    cograsp::SetLogLevel(log_level);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    spdlog::error("{}", e.what());
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
+  if (const auto code = cograsp::ParseCommandLine(app, argc, argv, log_level)) return *code;
   if (auto problem = cograsp::dds::EnableSecurity(keystore, "watch")) {
     spdlog::error("{}", *problem);
     return 2;

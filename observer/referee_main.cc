@@ -83,17 +83,7 @@ int main(int argc, char** argv) {
   app.get_option("--results")->required(false);
   std::string log_level;
   AddLogLevelOption(app, &log_level);
-  try {
-    app.parse(argc, argv);
-    SetLogLevel(log_level);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    spdlog::error("{}", e.what());
-    return kRefereeBadInput;
-  } catch (const std::invalid_argument& e) {
-    spdlog::error("{}", e.what());
-    return kRefereeBadInput;
-  }
+  if (const auto code = ParseCommandLine(app, argc, argv, log_level)) return *code;
   try {
     options.transport = cograsp::dds::ParseTransport(transport);
   } catch (const std::exception& e) {

@@ -39,17 +39,7 @@ int main(int argc, char** argv) {
   run->add_option("--threads,--jobs", threads, "worker threads (0 = all cores)");
   report->add_option("--threads,--jobs", threads, "worker threads (0 = all cores)");
   report->add_flag("--no-heatmaps", no_heatmaps, "skip the in-process re-runs for heatmaps and scenes");
-  try {
-    app.parse(argc, argv);
-    SetLogLevel(log_level);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    spdlog::error("{}", e.what());
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
+  if (const auto code = ParseCommandLine(app, argc, argv, log_level)) return *code;
   ExperimentSpec spec;
   std::vector<PlannedTrial> trials;
   try {

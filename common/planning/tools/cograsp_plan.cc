@@ -70,17 +70,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "worker threads (0 = all cores)");
   app.add_option("--append", append, "also append the result as one line to this JSONL file");
   AddLogLevelOption(app, &log_level);
-  try {
-    app.parse(argc, argv);
-    SetLogLevel(log_level);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    spdlog::error("{}", e.what());
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
+  if (const auto code = ParseCommandLine(app, argc, argv, log_level)) return *code;
   std::unique_ptr<TrialSession> trial;
   try {
     trial = std::make_unique<TrialSession>(LoadTrial(trial_path), threads);

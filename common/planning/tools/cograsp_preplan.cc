@@ -71,18 +71,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "worker threads (0 = all cores)");
   std::string log_level;
   cograsp::AddLogLevelOption(app, &log_level);
-  try {
-    app.parse(argc, argv);
-    cograsp::SetLogLevel(log_level);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
+  if (const auto code = cograsp::ParseCommandLine(app, argc, argv, log_level)) return *code;
   try {
     const cograsp::Object object = cograsp::LoadObject(object_path);
     const cograsp::Hand hand = cograsp::LoadHand(hand_path);

@@ -49,17 +49,7 @@ int main(int argc, char** argv) {
   std::string out_dir, log_level;
   app.add_option("out", out_dir, "output directory (holds results.jsonl)")->required();
   cograsp::AddLogLevelOption(app, &log_level);
-  try {
-    app.parse(argc, argv);
-    cograsp::SetLogLevel(log_level);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    spdlog::error("{}", e.what());
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
+  if (const auto code = cograsp::ParseCommandLine(app, argc, argv, log_level)) return *code;
   const fs::path out = out_dir;
   std::ifstream jsonl(out / "results.jsonl");
   if (!jsonl) {
