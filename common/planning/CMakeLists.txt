@@ -31,11 +31,6 @@ target_link_libraries(cograsp_planning
   PRIVATE yaml-cpp)
 cograsp_warnings(cograsp_planning)
 
-add_executable(cograsp-plan tools/cograsp_plan.cc tools/plan_exports.cc)
-target_link_libraries(cograsp-plan PRIVATE cograsp_planning cograsp_figures cograsp_plot cograsp_replay
-                      cograsp_logging)
-cograsp_warnings(cograsp-plan)
-
 add_executable(cograsp-preplan tools/cograsp_preplan.cc)
 target_link_libraries(cograsp-preplan PRIVATE cograsp_planning cograsp_logging)
 cograsp_warnings(cograsp-preplan)
