@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
   app.add_option("--idle-timeout", options.idle_timeout_s,
                  "exit with code 4 after this many seconds without a trial (0: never)")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--cache", options.cache_dir,
+                 "keep closed grasps in this directory, for later processes of the run");
   app.add_option("--security", keystore,
                  "DDS Security keystore (enclave = --id; default: $COGRASP_SECURITY_KEYSTORE)");
   std::string log_level;

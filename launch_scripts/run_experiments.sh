@@ -9,7 +9,8 @@
 #
 # Default: every trial over DDS processes (launch_scripts/run_trial.sh, batches of
 # COGRASP_DDS_BATCH=10 trials per call, --jobs N batches at a time, each on the
-# domain run_trial.sh picks). --in-process: one process, shared
+# domain run_trial.sh picks; agents keep their closed grasps in OUT/cache/<agent id>/,
+# so every batch after the first pre-plans nothing it has closed before). --in-process: one process, shared
 # pre-planning, --jobs N worker threads. Environment: COGRASP_BUILD (build tree,
 # default build/; built with setup.sh when the tools are missing),
 # COGRASP_SECURITY_KEYSTORE (= --security: DDS Security for the DDS runs, docs/security.md).
@@ -73,12 +74,12 @@ else
   # different hands in a heterogeneous sweep), its trials run one by one.
   run_batch() {
     local log="$out/trials/dds-$1.log"; shift
-    COGRASP_BUILD="$build" bash "$launcher" --out "$out" "$@" >"$log" 2>&1
+    COGRASP_BUILD="$build" bash "$launcher" --out "$out" --cache "$out/cache" "$@" >"$log" 2>&1
     local code=$?
     if [ $code -eq 2 ] && [ $# -gt 1 ]; then
       code=0
       for t in "$@"; do
-        COGRASP_BUILD="$build" bash "$launcher" --out "$out" "$t" >>"$log" 2>&1 || code=1
+        COGRASP_BUILD="$build" bash "$launcher" --out "$out" --cache "$out/cache" "$t" >>"$log" 2>&1 || code=1
       done
     fi
     return $code

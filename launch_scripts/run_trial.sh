@@ -4,7 +4,11 @@
 #
 #   launch_scripts/run_trial.sh TRIAL.yaml [OUT]
 #   launch_scripts/run_trial.sh [--out OUT] [--transport default|udp] [--domain D]
-#                               [--lease S] [--security KEYSTORE] TRIAL.yaml [TRIAL.yaml ...]
+#                               [--lease S] [--security KEYSTORE] [--cache DIR]
+#                               TRIAL.yaml [TRIAL.yaml ...]
+#
+# --cache DIR: each agent keeps its closed grasps in DIR/<agent id>/ (cograsp-agent
+# --cache), so a later call with the same DIR does not pre-plan them again.
 #
 # --security KEYSTORE: DDS Security (docs/security.md); the keystore, or the
 # enclaves it lacks for the referee and the trials' agents, are made first
@@ -19,7 +23,7 @@ set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${COGRASP_BUILD:-$root/build}"
 out="" transport="default" domain="${COGRASP_DOMAIN:-}" lease="2" trials=()
-keystore="${COGRASP_SECURITY_KEYSTORE:-}"
+keystore="${COGRASP_SECURITY_KEYSTORE:-}" cache=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out="$2"; shift 2 ;;
@@ -27,7 +31,8 @@ while [ $# -gt 0 ]; do
     --domain) domain="$2"; shift 2 ;;
     --lease) lease="$2"; shift 2 ;;
     --security) keystore="$2"; shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    --cache) cache="$2"; shift 2 ;;
+    -h|--help) sed -n '2,21p' "$0"; exit 0 ;;
     -*) echo "run_trial.sh: unknown option $1" >&2; exit 2 ;;
     *) trials+=("$1"); shift ;;
   esac
@@ -68,7 +73,8 @@ cleanup() {
   rm -f "$stamp"
   [ ${#pids[@]} -gt 0 ] || return 0
   for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null; done
-  ( trap 'kill "$nap" 2>/dev/null; exit 0' TERM
+  ( nap=""
+    trap '[ -z "$nap" ] || kill "$nap" 2>/dev/null; exit 0' TERM
     sleep 5 & nap=$!; wait "$nap"
     for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; done ) &
   local timer=$!
@@ -113,8 +119,10 @@ while read -r id hand; do
   ids+=("$id")
 done <<<"$agents"
 for id in "${ids[@]}"; do
+  agent_cache=()
+  [ -z "$cache" ] || agent_cache=(--cache "$cache/$id")
   "$agent_bin" --id "$id" --hand "${hand_of[$id]}" --domain "$domain" --transport "$transport" \
-    --lease "$lease" "${security[@]}" >"$out/logs/agent-$id.log" 2>&1 &
+    --lease "$lease" "${security[@]}" "${agent_cache[@]}" >"$out/logs/agent-$id.log" 2>&1 &
   pids+=($!)
 done
 wait "$referee"

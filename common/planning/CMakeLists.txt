@@ -14,6 +14,7 @@ add_library(cograsp_planning
   src/planner_de.cc
   src/planner_di.cc
   src/post_planner.cc
+  src/preplan_cache.cc
   src/preplanner.cc
   src/preplanner_primitive.cc
   src/preplanner_trajectory.cc

@@ -7,6 +7,7 @@
 
 #include "cograsp/planning/engine.h"
 #include "cograsp/planning/observation.h"
+#include "cograsp/planning/preplan_cache.h"
 #include "cograsp/planning/preplanner.h"
 
 namespace cograsp {

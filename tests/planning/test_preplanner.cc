@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cograsp/planning/preplan_cache.h"
 #include "cograsp/planning/preplanner.h"
 #include "cograsp/planning/trial.h"
 #include "cograsp/quality/task.h"

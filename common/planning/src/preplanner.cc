@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "cograsp/model/grasp.h"
+#include "cograsp/planning/preplan_cache.h"
 #include "preplanners.h"
 
 namespace cograsp {
@@ -122,23 +123,6 @@ std::unique_ptr<PrePlanner> MakePrePlanner(const PreplannerSpec& spec) {
   throw std::invalid_argument("unknown pre-planner '" + spec.kind + "'");
 }
 
-std::shared_ptr<const ClosedGrasps> PreplanCache::Get(
-    const std::string& key, const std::function<ClosedGrasps()>& compute) {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const auto it = entries_.find(key);
-    if (it != entries_.end()) return it->second;
-  }
-  auto value = std::make_shared<const ClosedGrasps>(compute());
-  std::lock_guard<std::mutex> lock(mutex_);
-  return entries_.emplace(key, std::move(value)).first->second;
-}
-
-std::size_t PreplanCache::size() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return entries_.size();
-}
-
 ClosedGrasps CloseCandidates(const PrePlanner& planner, const Hand& hand, const Object& object,
                              std::uint64_t seed, WorkerPool* pool, const ProgressFn& progress) {
   std::mt19937_64 rng(seed);
@@ -203,9 +187,8 @@ ClosedGrasps CloseCandidates(const PrePlanner& planner, const Hand& hand, const 
   return closed;
 }
 
-std::vector<std::pair<int, double>> SelectHypotheses(const ClosedGrasps& closed,
-                                                     const Hand& hand, const Object& object,
-                                                     int keep, WorkerPool* pool) {
+HypothesisSelection SelectHypotheses(const ClosedGrasps& closed, const Hand& hand,
+                                     const Object& object, int keep, WorkerPool* pool) {
   const int n = static_cast<int>(closed.poses.size());
   keep = std::min(std::max(keep, 0), n);
   const GraspMetric nts;
@@ -274,15 +257,14 @@ std::vector<std::pair<int, double>> SelectHypotheses(const ClosedGrasps& closed,
     return a < b;
   });
   if (static_cast<int>(order.size()) > keep) order.resize(static_cast<std::size_t>(keep));
-  std::vector<std::pair<int, double>> out;
+  HypothesisSelection out;
   for (int k : order) out.emplace_back(k, epsilon[static_cast<std::size_t>(k)]);
   return out;
 }
 
-HypothesisSet ScoreAndKeep(const ClosedGrasps& closed, const Hand& hand, const Object& object,
-                           const GraspMetric& metric, int keep, WorkerPool* pool) {
-  const std::vector<std::pair<int, double>> chosen =
-      SelectHypotheses(closed, hand, object, keep, pool);
+HypothesisSet ScoreAndKeep(const ClosedGrasps& closed, const HypothesisSelection& chosen,
+                           const Hand& hand, const Object& object, const GraspMetric& metric,
+                           WorkerPool* pool) {
   HypothesisSet set;
   set.hand = &hand;
   set.candidates = closed.candidates;
@@ -308,11 +290,18 @@ HypothesisSet GenerateHypotheses(const PrePlanner& planner, const Hand& hand,
                                  const Object& object, const GraspMetric& metric, int keep,
                                  std::uint64_t seed, WorkerPool* pool,
                                  const ProgressFn& progress, PreplanCache* cache) {
-  auto compute = [&] { return CloseCandidates(planner, hand, object, seed, pool, progress); };
-  if (!cache) return ScoreAndKeep(compute(), hand, object, metric, keep, pool);
+  auto close = [&] { return CloseCandidates(planner, hand, object, seed, pool, progress); };
+  if (!cache) {
+    const ClosedGrasps closed = close();
+    return ScoreAndKeep(closed, SelectHypotheses(closed, hand, object, keep, pool), hand, object,
+                        metric, pool);
+  }
   std::string key = object.checksum() + "/" + hand.checksum() + "/" + planner.signature();
   if (planner.uses_seed()) key += "/seed=" + std::to_string(seed);
-  return ScoreAndKeep(*cache->Get(key, compute), hand, object, metric, keep, pool);
+  const std::shared_ptr<const ClosedGrasps> closed = cache->Get(key, close);
+  const HypothesisSelection chosen = cache->Selection(
+      key, keep, [&] { return SelectHypotheses(*closed, hand, object, keep, pool); });
+  return ScoreAndKeep(*closed, chosen, hand, object, metric, pool);
 }
 
 Hypothesis GraspAtObservedPose(const Hand& hand, const Object& object,

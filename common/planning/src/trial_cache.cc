@@ -9,19 +9,23 @@
 
 namespace cograsp {
 
-std::string FileChecksum(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot read the file");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
+std::string BytesChecksum(const std::string& bytes) {
   std::uint64_t hash = 14695981039346656037ull;  // FNV-1a 64 offset basis.
-  for (const unsigned char c : bytes.str()) {
+  for (const unsigned char c : bytes) {
     hash ^= c;
     hash *= 1099511628211ull;
   }
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
   return hex;
+}
+
+std::string FileChecksum(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot read the file");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return BytesChecksum(bytes.str());
 }
 
 Object LoadTrialObject(const TrialSpec& spec) {

@@ -45,6 +45,10 @@ AgentNode::AgentNode(AgentOptions options, dds::ShutdownSignal* shutdown)
       started_ms_(std::chrono::duration_cast<std::chrono::milliseconds>(
                       std::chrono::system_clock::now().time_since_epoch())
                       .count()) {
+  if (!options_.cache_dir.empty()) {
+    cache_.closed_grasps()->PersistIn(options_.cache_dir,
+                                      [](const std::string& w) { spdlog::warn("{}", w); });
+  }
   dds::ParticipantOptions p;
   p.domain_id = options_.domain;
   p.transport = options_.transport;

@@ -66,24 +66,11 @@ struct ClosedGrasps {
 /// grasps -d+ to the unit L1 ball: closer to closure first), then (approach,
 /// stand-off) order. Exact; epsilon is computed only where the bounds cannot rule a
 /// grasp out. Returns (index into @p closed, epsilon) pairs, best first.
-std::vector<std::pair<int, double>> SelectHypotheses(const ClosedGrasps& closed,
-                                                     const Hand& hand, const Object& object,
-                                                     int keep, WorkerPool* pool);
+using HypothesisSelection = std::vector<std::pair<int, double>>;
+HypothesisSelection SelectHypotheses(const ClosedGrasps& closed, const Hand& hand,
+                                     const Object& object, int keep, WorkerPool* pool);
 
-/// A thread-safe cache of ClosedGrasps by (object, hand, sampler, seed if used),
-/// so that many trials in one process pre-plan each hand on each object once.
-class PreplanCache {
- public:
-  /// The closed grasps for the key, computing them with @p compute if absent.
-  std::shared_ptr<const ClosedGrasps> Get(const std::string& key,
-                                          const std::function<ClosedGrasps()>& compute);
-  /// Entries held.
-  std::size_t size() const;
-
- private:
-  mutable std::mutex mutex_;
-  std::map<std::string, std::shared_ptr<const ClosedGrasps>> entries_;
-};
+class PreplanCache;  // preplan_cache.h
 
 /// The object's pose X_SO in the frame S the samplers lay their pattern out in
 /// (the object's nominal pose): yaw spec.placement_yaw about +Y through the centroid
@@ -116,13 +103,15 @@ ClosedGrasps CloseCandidates(const PrePlanner& planner, const Hand& hand, const 
                              std::uint64_t seed, WorkerPool* pool,
                              const ProgressFn& progress = {});
 
-/// Keeps the grasps of SelectHypotheses (whatever @p metric)
-/// and scores them with @p metric (contacts rebuilt at each canonical pose). The
-/// set's items are in that order; force_closure counts those with epsilon > 0.
-HypothesisSet ScoreAndKeep(const ClosedGrasps& closed, const Hand& hand, const Object& object,
-                           const GraspMetric& metric, int keep, WorkerPool* pool);
+/// Keeps the grasps @p chosen by SelectHypotheses (whatever @p metric) and scores
+/// them with @p metric (contacts rebuilt at each canonical pose). The set's items
+/// are in that order; force_closure counts those with epsilon > 0.
+HypothesisSet ScoreAndKeep(const ClosedGrasps& closed, const HypothesisSelection& chosen,
+                           const Hand& hand, const Object& object, const GraspMetric& metric,
+                           WorkerPool* pool);
 
-/// CloseCandidates (through @p cache when given) then ScoreAndKeep. Deterministic.
+/// CloseCandidates and SelectHypotheses (each through @p cache when given), then
+/// ScoreAndKeep. Deterministic: a cached step returns what computing it returns.
 HypothesisSet GenerateHypotheses(const PrePlanner& planner, const Hand& hand,
                                  const Object& object, const GraspMetric& metric, int keep,
                                  std::uint64_t seed, WorkerPool* pool,

@@ -18,11 +18,15 @@
 #include "cograsp/planning/engine.h"
 #include "cograsp/planning/hypothesis.h"
 #include "cograsp/planning/metric.h"
+#include "cograsp/planning/preplan_cache.h"
 #include "cograsp/planning/preplanner.h"
 #include "cograsp/planning/strategy.h"
 #include "cograsp/planning/trial.h"
 
 namespace cograsp {
+
+/// FNV-1a 64 of @p bytes, as 16 hex digits.
+std::string BytesChecksum(const std::string& bytes);
 
 /// FNV-1a 64 of a file's bytes, as 16 hex digits.
 /// @throws std::runtime_error "PATH: cannot read the file".

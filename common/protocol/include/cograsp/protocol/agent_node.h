@@ -35,6 +35,7 @@ struct AgentOptions {
   int max_trials = 0;                          ///< serve this many trials, then exit (0: no limit).
   std::chrono::milliseconds lease = dds::kDefaultStatusLease;  ///< liveliness lease.
   double idle_timeout_s = 0.0;                 ///< exit 4 after this long without a spec (0: never).
+  std::string cache_dir;                       ///< keep closed grasps here across processes ("": memory only).
 };
 
 /// Exit codes of cograsp-agent.
