@@ -19,8 +19,16 @@ option(COGRASP_UNIT_TESTS "Build and register the unit tests (label unit) in thi
 option(COGRASP_FUZZ "libFuzzer build (clang): tests/fuzz targets only (target cograsp_fuzz_targets)" OFF)
 
 if(COGRASP_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # UBSan without three checks that cost the most compile time for what they add
+  # here: vptr (dynamic-type checks on every member access of a polymorphic type),
+  # null (ASan already reports a null dereference, with its stack) and alignment
+  # (x86-64 tolerates misaligned loads; Eigen's own alignment assertions stay on in
+  # this Debug tree). Measured on dense_simplex.cc and grasp.cc: 34.3 -> 22.6 and
+  # 26.5 -> 18.5 CPU seconds per file (README, "How long it takes").
+  set(COGRASP_UBSAN_OFF vptr,alignment,null)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=${COGRASP_UBSAN_OFF}
+                      -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=${COGRASP_UBSAN_OFF})
   # GCC 12 reports a false -Wmaybe-uninitialized when copying structs that hold
   # std::optional<Eigen::Vector3d> (cograsp::Contact) at the sanitizer's -O1.
   add_compile_options(-Wno-maybe-uninitialized)
