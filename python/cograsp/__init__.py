@@ -9,6 +9,7 @@ the tools' numbers and, on bad input, raises ValueError with the tools' messages
 - load_object, load_hand, grasp  cograsp-grasp
 - plan(trial_yaml_path)          cograsp-plan's result.json record
 - read_results(path)             a results.jsonl as a pandas DataFrame (needs pandas)
+- reload_tasks()                 read the tasks files afresh on the next call
 """
 
 import json as _json
@@ -25,11 +26,12 @@ from ._core import (  # noqa: F401  (re-exported)
     plan,
     primitive_wrenches,
     q_distance,
+    reload_tasks,
 )
 
 __all__ = [
     "Hand", "Object", "epsilon", "evaluate", "grasp", "load_hand", "load_object", "plan",
-    "primitive_wrenches", "q_distance", "read_records", "read_results",
+    "primitive_wrenches", "q_distance", "read_records", "read_results", "reload_tasks",
 ]
 
 

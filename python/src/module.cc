@@ -4,7 +4,7 @@
 
 #include <chrono>
 #include <cstdlib>
-#include <filesystem>
+#include <ctime>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -15,11 +15,11 @@
 #include <utility>
 #include <vector>
 
+#include <sys/stat.h>
+
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "convert.h"
-#include "quality_spec.h"
 #include "cograsp/model/grasp.h"
 #include "cograsp/model/hand.h"
 #include "cograsp/model/object.h"
@@ -29,7 +29,9 @@
 #include "cograsp/quality/quality.h"
 #include "cograsp/quality/report.h"
 #include "cograsp/quality/task.h"
+#include "convert.h"
 #include "grasp_report.h"
+#include "quality_spec.h"
 #include "trial_runner.h"
 
 namespace py = pybind11;
@@ -38,30 +40,89 @@ namespace cograsp {
 
 namespace {
 
-// Task libraries by path, reloaded when the file's modification time changes, so that
-// evaluate() does not parse config/tasks.yaml on every call.
+// Seconds on CLOCK_MONOTONIC_COARSE: a clock read of a few nanoseconds (the tick is a few
+// milliseconds, fine for checks once a second).
+double CoarseSeconds() {
+  timespec now{};
+  clock_gettime(CLOCK_MONOTONIC_COARSE, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+// How often the tasks files in use and the default path's environment are checked again.
+constexpr double kTasksCheckSeconds = 1.0;
+
+// What tells a changed tasks file: its stat's identity, size and times.
+struct FileStamp {
+  dev_t device = 0;
+  ino_t inode = 0;
+  off_t size = 0;
+  timespec modified{};
+  timespec changed{};
+
+  bool operator==(const FileStamp& other) const {
+    return device == other.device && inode == other.inode && size == other.size &&
+           modified.tv_sec == other.modified.tv_sec && modified.tv_nsec == other.modified.tv_nsec &&
+           changed.tv_sec == other.changed.tv_sec && changed.tv_nsec == other.changed.tv_nsec;
+  }
+};
+
+std::optional<FileStamp> StampOf(const std::string& path) {
+  struct stat status {};
+  if (::stat(path.c_str(), &status) != 0) return std::nullopt;
+  return FileStamp{status.st_dev, status.st_ino, status.st_size, status.st_mtim, status.st_ctim};
+}
+
+// Task libraries by path, so that evaluate() does not parse config/tasks.yaml on every call.
+// The rule (python/README.md, *Tasks*): a file is read on first use; the first call at
+// least kTasksCheckSeconds after its last check stats it again and re-reads it if its stat
+// changed (inode, size, modification or change time); Clear() (reload_tasks()) forgets
+// every file. A file that cannot be read is not kept: each call tries it again.
 class TaskLibraryCache {
  public:
+  // The library of @p path if it is kept and was checked less than kTasksCheckSeconds
+  // ago, else null: then Get() checks it. Cheap (no system call), for the GIL-held path.
+  std::shared_ptr<const TaskLibrary> Fresh(const std::string& path) {
+    const double now = CoarseSeconds();
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = entries_.find(path);
+    if (it == entries_.end() || now - it->second.checked >= kTasksCheckSeconds) return nullptr;
+    return it->second.library;
+  }
+
+  // The library of @p path by the rule above. Throws the library's error for a bad file.
   std::shared_ptr<const TaskLibrary> Get(const std::string& path) {
-    std::error_code error;
-    const auto stamp = std::filesystem::last_write_time(path, error);
-    {
+    if (auto library = Fresh(path)) return library;
+    const double now = CoarseSeconds();
+    const std::optional<FileStamp> stamp = StampOf(path);
+    if (stamp) {
       std::lock_guard<std::mutex> lock(mutex_);
       const auto it = entries_.find(path);
-      if (!error && it != entries_.end() && it->second.first == stamp) return it->second.second;
+      if (it != entries_.end() && it->second.stamp == *stamp) {
+        it->second.checked = now;
+        return it->second.library;
+      }
     }
     auto library = std::make_shared<const TaskLibrary>(LoadTaskLibrary(path));  // may throw
-    if (!error) {
+    if (stamp) {
       std::lock_guard<std::mutex> lock(mutex_);
-      entries_[path] = {stamp, library};
+      entries_[path] = Entry{library, *stamp, now};
     }
     return library;
   }
 
+  void Clear() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    entries_.clear();
+  }
+
  private:
+  struct Entry {
+    std::shared_ptr<const TaskLibrary> library;
+    FileStamp stamp;
+    double checked = 0.0;  // CoarseSeconds() of the last stat
+  };
   std::mutex mutex_;
-  std::map<std::string, std::pair<std::filesystem::file_time_type,
-                                  std::shared_ptr<const TaskLibrary>>> entries_;
+  std::map<std::string, Entry> entries_;
 };
 
 TaskLibraryCache& TaskLibraries() {
@@ -71,29 +132,48 @@ TaskLibraryCache& TaskLibraries() {
 
 // DefaultTaskLibraryPath() searches the config path (a readlink of /proc/self/exe and a
 // stat per ancestor of the interpreter's folder): tens of microseconds, more than the rest
-// of a small evaluate(). It is searched once per process, as a tool does once per run, and
-// again when $COGRASP_TASKS or $COGRASP_CONFIG_PATH changes.
-std::string DefaultTasksPath() {
-  const char* tasks = std::getenv("COGRASP_TASKS");
-  if (tasks != nullptr && tasks[0] != '\0') return tasks;  // as DefaultTaskLibraryPath()
-  const char* config = std::getenv("COGRASP_CONFIG_PATH");
-  const std::string key = config == nullptr ? std::string("unset") : std::string("=") + config;
-  static std::mutex mutex;
-  static std::string cached_key;
-  static std::string cached_path;
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (!cached_path.empty() && cached_key == key) return cached_path;
+// of a small evaluate(). It is searched on first use, as a tool does once per run; the
+// first call at least kTasksCheckSeconds after the last check reads $COGRASP_TASKS and
+// $COGRASP_CONFIG_PATH again and searches again if either changed; Clear() forgets it.
+class DefaultTasksPath {
+ public:
+  std::shared_ptr<const std::string> Get() {
+    const double now = CoarseSeconds();
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (path_ && now - checked_ < kTasksCheckSeconds) return path_;
+    std::string environment = "T";  // both variables, told apart when unset or empty
+    for (const char* name : {"COGRASP_TASKS", "COGRASP_CONFIG_PATH"}) {
+      const char* value = std::getenv(name);
+      environment += value == nullptr ? std::string("\n-") : std::string("\n=") + value;
+    }
+    if (!path_ || environment != environment_) {
+      path_ = std::make_shared<const std::string>(DefaultTaskLibraryPath());
+      environment_ = std::move(environment);
+    }
+    checked_ = now;
+    return path_;
   }
-  const std::string path = DefaultTaskLibraryPath();
-  std::lock_guard<std::mutex> lock(mutex);
-  cached_key = key;
-  cached_path = path;
+
+  void Clear() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    path_.reset();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::shared_ptr<const std::string> path_;
+  std::string environment_;
+  double checked_ = 0.0;
+};
+
+DefaultTasksPath& DefaultTasks() {
+  static DefaultTasksPath path;
   return path;
 }
 
-std::string TasksPath(const std::optional<std::string>& tasks_file) {
-  return tasks_file ? *tasks_file : DefaultTasksPath();
+// The tasks file of a call: tasks_file= or the default.
+std::shared_ptr<const std::string> TasksPath(const std::optional<std::string>& tasks_file) {
+  return tasks_file ? std::make_shared<const std::string>(*tasks_file) : DefaultTasks().Get();
 }
 
 // The library's tasks file errors ("FILE: field: problem") are bad input too.
@@ -103,6 +183,11 @@ std::shared_ptr<const TaskLibrary> LoadTasks(const std::string& path) {
   } catch (const std::exception& e) {
     throw py::value_error(e.what());
   }
+}
+
+void ReloadTasks() {
+  TaskLibraries().Clear();
+  DefaultTasks().Clear();
 }
 
 // cograsp-quality's work on a parsed JSON input: the C++ call that evaluate() wraps.
@@ -132,42 +217,104 @@ py::object EvaluateJsonRoute(py::handle spec, const std::string& tasks_path) {
   return PythonFromJson(output);
 }
 
-// The spec converted straight into a QualityInput (with the GIL; tasks by name are looked
-// up without it), or nullopt when the JSON route must take it.
+// The library of @p tasks_path: from the cache with the GIL held when it is fresh, else
+// checked or read with the GIL released. ValueError with the library's message.
+std::shared_ptr<const TaskLibrary> LibraryOf(const std::string& tasks_path) {
+  if (auto library = TaskLibraries().Fresh(tasks_path)) return library;
+  py::gil_scoped_release release;
+  return LoadTasks(tasks_path);
+}
+
+// The spec converted straight into a QualityInput with its tasks, or nullopt when the
+// JSON route must take it.
 std::optional<QualityInput> DirectInput(py::handle spec, const std::string& tasks_path) {
   std::optional<DirectSpec> direct = DirectSpecFromPython(spec);
   if (!direct) return std::nullopt;
-  if (direct->library_tasks) {
-    const auto library = LoadTasks(tasks_path);  // ValueError with the library's message
-    if (!ResolveLibraryTasks(*direct, *library)) return std::nullopt;
+  if (direct->library_tasks && !ResolveLibraryTasks(*direct, *LibraryOf(tasks_path))) {
+    return std::nullopt;
   }
   return std::move(direct->input);
 }
 
 py::object Evaluate(py::handle spec, const std::optional<std::string>& tasks_file) {
-  const std::string tasks_path = TasksPath(tasks_file);
+  const auto tasks_path = TasksPath(tasks_file);
   std::optional<DirectSpec> direct = DirectSpecFromPython(spec);
-  if (!direct) return EvaluateJsonRoute(spec, tasks_path);
+  if (!direct) return EvaluateJsonRoute(spec, *tasks_path);
+  std::shared_ptr<const TaskLibrary> library;
+  const std::vector<Task>* tasks = &direct->input.tasks;
+  if (direct->library_tasks) {
+    library = LibraryOf(*tasks_path);
+    if (direct->all_library_tasks) {
+      tasks = library.get();  // no copy of the library ("tasks" absent: all of them)
+    } else if (!ResolveLibraryTasks(*direct, *library)) {
+      return EvaluateJsonRoute(spec, *tasks_path);  // an unknown task: its route words it
+    }
+  }
   QualityReport report;
   {
     py::gil_scoped_release release;
-    std::shared_ptr<const TaskLibrary> library;
-    const std::vector<Task>* tasks = &direct->input.tasks;
-    if (direct->library_tasks) {
-      library = LoadTasks(tasks_path);  // ValueError with the library's message
-      if (direct->all_library_tasks) {
-        tasks = library.get();  // no copy of the library ("tasks" absent: all of them)
-      } else if (!ResolveLibraryTasks(*direct, *library)) {
-        direct.reset();  // an unknown task: the JSON route words it
-      }
-    }
-    if (direct) {
-      const QualityInput& input = direct->input;
-      report = EvaluateGrasp(PrimitiveWrenches(input.contacts, input.frame), *tasks);
-    }
+    const QualityInput& input = direct->input;
+    report = EvaluateGrasp(PrimitiveWrenches(input.contacts, input.frame), *tasks);
   }
-  if (!direct) return EvaluateJsonRoute(spec, tasks_path);
   return PythonFromReport(report);
+}
+
+// A C++ exception as the Python error pybind11's dispatcher would raise for it (its
+// registered translators: ValueError for py::value_error, RuntimeError for other
+// std::exceptions, ...). Call inside a catch block.
+void SetPythonError() {
+  if (py::detail::apply_exception_translators(
+          py::detail::get_local_internals().registered_exception_translators) ||
+      py::detail::apply_exception_translators(
+          py::detail::get_internals().registered_exception_translators)) {
+    return;
+  }
+  PyErr_SetString(PyExc_SystemError, "evaluate: an exception escaped the translators");
+}
+
+// evaluate(spec, *, tasks_file=None) as a plain METH_FASTCALL | METH_KEYWORDS function:
+// pybind11's dispatcher (argument records, casters, the keyword pass) would add about a
+// microsecond to every call (docs/python.md, *Overhead of evaluate*).
+PyObject* EvaluateFunction(PyObject* /*module*/, PyObject* const* args, Py_ssize_t nargs,
+                           PyObject* kwnames) {
+  try {
+    if (nargs > 1) {
+      throw py::type_error("evaluate() takes 1 positional argument but " + std::to_string(nargs) +
+                           " were given");
+    }
+    PyObject* spec = nargs == 1 ? args[0] : nullptr;
+    PyObject* tasks_file = nullptr;
+    const Py_ssize_t keywords = kwnames == nullptr ? 0 : PyTuple_GET_SIZE(kwnames);
+    for (Py_ssize_t k = 0; k < keywords; ++k) {
+      PyObject* name = PyTuple_GET_ITEM(kwnames, k);
+      PyObject** slot = nullptr;
+      if (PyUnicode_CompareWithASCIIString(name, "tasks_file") == 0) {
+        slot = &tasks_file;
+      } else if (PyUnicode_CompareWithASCIIString(name, "spec") == 0) {
+        slot = &spec;
+      } else {
+        throw py::type_error("evaluate() got an unexpected keyword argument '" +
+                             py::str(name).cast<std::string>() + "'");
+      }
+      if (*slot != nullptr) {
+        throw py::type_error("evaluate() got multiple values for argument '" +
+                             py::str(name).cast<std::string>() + "'");
+      }
+      *slot = args[nargs + k];
+    }
+    if (spec == nullptr) throw py::type_error("evaluate() missing required argument 'spec'");
+    std::optional<std::string> file;
+    if (tasks_file != nullptr && tasks_file != Py_None) {
+      if (!PyUnicode_Check(tasks_file)) {
+        throw py::type_error("evaluate(): tasks_file: expected a str or None");
+      }
+      file = py::reinterpret_borrow<py::str>(tasks_file).cast<std::string>();
+    }
+    return Evaluate(spec, file).release().ptr();
+  } catch (...) {
+    SetPythonError();
+    return nullptr;
+  }
 }
 
 // The benchmark's C++ side (python/bench/bench_evaluate.py): seconds of each of @p repeats
@@ -178,20 +325,20 @@ py::object Evaluate(py::handle spec, const std::optional<std::string>& tasks_fil
 std::vector<double> EvaluateSeconds(py::handle spec, int repeats, const std::string& route,
                                     const std::optional<std::string>& tasks_file) {
   using Clock = std::chrono::steady_clock;
-  const std::string tasks_path = TasksPath(tasks_file);
+  const auto tasks_path = TasksPath(tasks_file);
   std::vector<double> seconds;
   if (route == "json") {
     const nlohmann::json input = JsonFromPython(spec, "spec");
     py::gil_scoped_release release;
     for (int r = 0; r < repeats; ++r) {
       const auto start = Clock::now();
-      const nlohmann::json output = EvaluateSpec(input, tasks_path);
+      const nlohmann::json output = EvaluateSpec(input, *tasks_path);
       seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
     }
     return seconds;
   }
   if (route != "direct") throw py::value_error("route: expected 'direct' or 'json'");
-  const std::optional<QualityInput> input = DirectInput(spec, tasks_path);
+  const std::optional<QualityInput> input = DirectInput(spec, *tasks_path);
   if (!input) throw py::value_error("spec: declined by the direct converter");
   py::gil_scoped_release release;
   for (int r = 0; r < repeats; ++r) {
@@ -225,8 +372,7 @@ int ConeEdgesArgument(py::handle value) {
 }
 
 py::object PrimitiveWrenchesRows(py::handle positions, py::handle normals, py::handle friction,
-                                 py::handle cone_edges, py::handle center,
-                                 py::handle max_radius) {
+                                 py::handle cone_edges, py::handle center, py::handle max_radius) {
   const RowMatrix p = RowsArgument(positions, "positions", 3);
   const RowMatrix n = RowsArgument(normals, "normals", 3);
   const Eigen::Index count = p.rows();
@@ -266,9 +412,7 @@ py::object PrimitiveWrenchesRows(py::handle positions, py::handle normals, py::h
   return WrenchRows(PrimitiveWrenches(contacts, frame));
 }
 
-WrenchMatrix WrenchArgument(py::handle W) {
-  return RowsArgument(W, "W", 6).transpose();
-}
+WrenchMatrix WrenchArgument(py::handle W) { return RowsArgument(W, "W", 6).transpose(); }
 
 py::dict Epsilon(py::handle W) {
   const WrenchMatrix wrenches = WrenchArgument(W);
@@ -287,7 +431,7 @@ py::dict Epsilon(py::handle W) {
 Task TaskArgument(py::handle task, const std::optional<std::string>& tasks_file) {
   if (py::isinstance<py::str>(task)) {
     const std::string name = task.cast<std::string>();
-    const auto library = LoadTasks(TasksPath(tasks_file));
+    const auto library = LoadTasks(*TasksPath(tasks_file));
     try {
       return FindTask(*library, name);
     } catch (const std::out_of_range&) {
@@ -353,21 +497,21 @@ Eigen::Isometry3d PoseArgument(py::handle pose) {
   }
 }
 
-py::object Grasp(const std::shared_ptr<const Object>& object, const std::shared_ptr<const Hand>& hand,
-                 py::handle pose, bool approach, const std::string& preshape,
-                 const std::optional<std::string>& task,
+py::object Grasp(const std::shared_ptr<const Object>& object,
+                 const std::shared_ptr<const Hand>& hand, py::handle pose, bool approach,
+                 const std::string& preshape, const std::optional<std::string>& task,
                  const std::optional<std::string>& tasks_file) {
   if (!object) throw py::value_error("obj: expected an object from load_object()");
   if (!hand) throw py::value_error("hand: expected a hand from load_hand()");
   const Eigen::Isometry3d X_OP = PoseArgument(pose);
-  const std::string tasks_path = TasksPath(tasks_file);
+  const auto tasks_path = TasksPath(tasks_file);
   nlohmann::json json;
   {
     py::gil_scoped_release release;
     std::vector<Task> tasks;
     try {
       hand->PreshapeDofs(preshape);  // throws for an unknown preshape
-      const auto library = TaskLibraries().Get(tasks_path);
+      const auto library = TaskLibraries().Get(*tasks_path);
       if (task) {
         tasks.push_back(FindTask(*library, *task));
       } else {
@@ -416,10 +560,11 @@ PYBIND11_MODULE(_core, m) {
   py::class_<Object, std::shared_ptr<Object>>(m, "Object",
                                               "An object loaded by load_object (immutable).")
       .def_property_readonly("name", &Object::name)
-      .def_property_readonly("center", [](const Object& o) { return Vector3(o.frame().center); },
-                             "volume centroid c, object frame (m)")
-      .def_property_readonly("max_radius", [](const Object& o) { return o.frame().max_radius; },
-                             "R_max (m)")
+      .def_property_readonly(
+          "center", [](const Object& o) { return Vector3(o.frame().center); },
+          "volume centroid c, object frame (m)")
+      .def_property_readonly(
+          "max_radius", [](const Object& o) { return o.frame().max_radius; }, "R_max (m)")
       .def_property_readonly("friction", &Object::friction,
                              "friction coefficient overriding the hand's, or None")
       .def("__repr__", [](const Object& o) { return "<cograsp.Object '" + o.name() + "'>"; });
@@ -430,7 +575,8 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("joints",
                              [](const Hand& h) {
                                std::vector<std::string> names;
-                               for (const HandJoint& joint : h.joints()) names.push_back(joint.name);
+                               for (const HandJoint& joint : h.joints())
+                                 names.push_back(joint.name);
                                return names;
                              })
       .def_property_readonly("preshapes",
@@ -441,8 +587,14 @@ PYBIND11_MODULE(_core, m) {
                              })
       .def("__repr__", [](const Hand& h) { return "<cograsp.Hand '" + h.name() + "'>"; });
 
-  m.def("evaluate", &Evaluate, py::arg("spec"), py::kw_only(), py::arg("tasks_file") = py::none(),
-        "cograsp-quality on a dict of its input schema; returns its output as a dict.");
+  static PyMethodDef evaluate_method = {
+      "evaluate", reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(&EvaluateFunction)),
+      METH_FASTCALL | METH_KEYWORDS,
+      "evaluate(spec, *, tasks_file=None)\n--\n\n"
+      "cograsp-quality on a dict of its input schema; returns its output as a dict."};
+  PyObject* evaluate = PyCFunction_NewEx(&evaluate_method, nullptr, m.attr("__name__").ptr());
+  if (evaluate == nullptr) throw py::error_already_set();
+  m.add_object("evaluate", py::reinterpret_steal<py::object>(evaluate));
   m.def("_evaluate_seconds", &EvaluateSeconds, py::arg("spec"), py::arg("repeats"),
         py::arg("route") = "direct", py::kw_only(), py::arg("tasks_file") = py::none(),
         "Seconds of each of `repeats` C++ evaluations of `spec` (benchmark helper); route "
@@ -450,25 +602,26 @@ PYBIND11_MODULE(_core, m) {
   m.def(
       "_evaluate_json",
       [](py::handle spec, const std::optional<std::string>& tasks_file) {
-        return EvaluateJsonRoute(spec, TasksPath(tasks_file));
+        return EvaluateJsonRoute(spec, *TasksPath(tasks_file));
       },
       py::arg("spec"), py::kw_only(), py::arg("tasks_file") = py::none(),
       "evaluate() through nlohmann::json (the reference of the direct route; tests, bench).");
-  m.def("_noop", [] {}, "Does nothing: the cost of an empty binding call (benchmark).");
+  m.def("reload_tasks", &ReloadTasks,
+        "Forgets every tasks file read and the default path searched: the next call that "
+        "uses tasks reads them afresh (otherwise they are checked about once a second).");
   m.def(
-      "_direct_accepts",
-      [](py::handle spec) { return DirectSpecFromPython(spec).has_value(); },
+      "_noop", [] {}, "Does nothing: the cost of an empty binding call (benchmark).");
+  m.def(
+      "_direct_accepts", [](py::handle spec) { return DirectSpecFromPython(spec).has_value(); },
       py::arg("spec"), "Whether evaluate() converts `spec` directly (tests).");
   m.def(
       "primitive_wrenches",
       [](py::handle positions, py::handle normals, py::handle friction, py::handle cone_edges,
          py::handle center, py::handle max_radius) {
-        return PrimitiveWrenchesRows(positions, normals, friction, cone_edges, center,
-                                     max_radius);
+        return PrimitiveWrenchesRows(positions, normals, friction, cone_edges, center, max_radius);
       },
       py::arg("positions"), py::arg("normals"), py::arg("friction") = 0.5,
-      py::arg("cone_edges") = 8, py::arg("center") = py::none(),
-      py::arg("max_radius") = py::none(),
+      py::arg("cone_edges") = 8, py::arg("center") = py::none(), py::arg("max_radius") = py::none(),
       "(n*cone_edges, 6) primitive wrenches [f; tau/R_max] of n contacts (rows, contact order).");
   m.def("epsilon", &Epsilon, py::arg("W"),
         "{'force_closure', 'epsilon'} of the wrench set W, one wrench per row.");
@@ -476,12 +629,10 @@ PYBIND11_MODULE(_core, m) {
         py::arg("tasks_file") = py::none(),
         "{'rho', 'signed'} of W for a task name or {'wrenches', 'background'}.");
   m.def(
-      "load_object",
-      [](const std::string& path) { return LoadModel<Object>(path, LoadObject); },
+      "load_object", [](const std::string& path) { return LoadModel<Object>(path, LoadObject); },
       py::arg("path"), "Loads an object YAML or a bare mesh file.");
   m.def(
-      "load_hand",
-      [](const std::string& path) { return LoadModel<Hand>(path, LoadHand); },
+      "load_hand", [](const std::string& path) { return LoadModel<Hand>(path, LoadHand); },
       py::arg("path"), "Loads a hand YAML.");
   m.def(
       "grasp",

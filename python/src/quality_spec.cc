@@ -1,12 +1,13 @@
 #include "quality_spec.h"
 
 #include <algorithm>
+#include <array>
 #include <climits>
 #include <cmath>
 #include <cstring>
-#include <initializer_list>
 #include <stdexcept>
 #include <string_view>
+#include <unordered_map>
 #include <utility>
 
 #include "convert.h"
@@ -30,19 +31,9 @@ PyObject* Key(const char* text) {
 }
 
 struct Keys {
-  PyObject* friction = Key("friction");
-  PyObject* cone_edges = Key("cone_edges");
-  PyObject* max_radius = Key("max_radius");
-  PyObject* center = Key("center");
-  PyObject* contacts = Key("contacts");
-  PyObject* tasks = Key("tasks");
-  PyObject* position = Key("position");
-  PyObject* normal = Key("normal");
-  PyObject* tangent = Key("tangent");
-  PyObject* background = Key("background");
-  PyObject* wrenches = Key("wrenches");
   PyObject* epsilon = Key("epsilon");
   PyObject* force_closure = Key("force_closure");
+  PyObject* tasks = Key("tasks");
   PyObject* rho = Key("rho");
   PyObject* signed_ = Key("signed");
 };
@@ -53,6 +44,24 @@ const Keys* keys = nullptr;
 PyTypeObject* ndarray_type = nullptr;
 
 const Keys& K() { return *keys; }
+
+// Task names as Python str, kept (with their hash) for the names reports repeat: T1..T6 on
+// every call. Used with the GIL held, which guards it; at most kMaxNames are kept.
+constexpr std::size_t kMaxNames = 256;
+std::unordered_map<std::string, PyObject*>* names = nullptr;
+
+py::object NameObject(const std::string& name) {
+  if (const auto it = names->find(name); it != names->end()) {
+    return py::reinterpret_borrow<py::object>(it->second);
+  }
+  PyObject* text = PyUnicode_DecodeUTF8(name.data(), static_cast<Py_ssize_t>(name.size()), nullptr);
+  if (text == nullptr) throw py::error_already_set();
+  if (names->size() < kMaxNames) {
+    Py_INCREF(text);  // the map's reference, never released
+    names->emplace(name, text);
+  }
+  return py::reinterpret_steal<py::object>(text);
+}
 
 // The value as the JSON route's converter (ToJson in convert.cc) sees it: one of the
 // built-in JSON types, or a numpy array or scalar replaced by its tolist(). The order of
@@ -71,6 +80,30 @@ py::object Plain(PyObject* value) {
     return Plain(plain.ptr());
   }
   Refuse();  // the JSON route raises "cannot be converted to JSON"
+}
+
+// The items of a JSON array: a list or a tuple, or what Plain() makes of the value (a
+// numpy array's tolist()). Declines anything else.
+class Sequence {
+ public:
+  explicit Sequence(PyObject* raw) : value_(Plain(raw)) {
+    if (!PyList_Check(value_.ptr()) && !PyTuple_Check(value_.ptr())) Refuse();
+  }
+  Py_ssize_t size() const { return PySequence_Fast_GET_SIZE(value_.ptr()); }
+  PyObject* operator[](Py_ssize_t i) const { return PySequence_Fast_GET_ITEM(value_.ptr(), i); }
+
+ private:
+  py::object value_;
+};
+
+// Every item of the JSON array @p raw, each read by @p read, in array order.
+template <typename Read>
+auto ReadArray(PyObject* raw, Read read) {
+  const Sequence items(raw);
+  std::vector<decltype(read(raw))> values;
+  values.reserve(static_cast<std::size_t>(items.size()));
+  for (Py_ssize_t i = 0; i < items.size(); ++i) values.push_back(read(items[i]));
+  return values;
 }
 
 // A JSON number (ReadNumber): finite, from an int or a float (bool is not a number).
@@ -132,19 +165,57 @@ bool IsPlainNdarray(PyObject* value) {
 }
 
 template <typename T>
-double Item(const char* base, Py_ssize_t offset) {
+double Item(const char* address) {
   T item;
-  std::memcpy(&item, base + offset, sizeof(T));
+  std::memcpy(&item, address, sizeof(T));
   return static_cast<double>(item);
 }
 
-// Reads a buffer of @p ndim dimensions with shape[ndim - 1] == cols into @p out (row-major)
-// Returns false (nothing read) when the format is not one handled here.
+// The reader of one item of a buffer of struct-module format @p format, or nullptr for a
+// format the converter would not map to a double the same way (64-bit unsigned, bool,
+// complex, half, byte-swapped, ...).
+using ItemReader = double (*)(const char*);
+
+ItemReader ReaderOf(const char* format) {
+  if (format == nullptr || format[0] == '\0' || format[1] != '\0') return nullptr;
+  switch (format[0]) {
+    case 'd':
+      return &Item<double>;
+    case 'f':
+      return &Item<float>;
+    case 'b':
+      return &Item<signed char>;
+    case 'B':
+      return &Item<unsigned char>;
+    case 'h':
+      return &Item<short>;
+    case 'H':
+      return &Item<unsigned short>;
+    case 'i':
+      return &Item<int>;
+    case 'I':
+      return &Item<unsigned int>;
+    case 'l':
+      return &Item<long>;
+    case 'q':
+      return &Item<long long>;
+    default:
+      return nullptr;
+  }
+}
+
+// A numpy array's buffer, read in place (no copy): its shape and strides, and each item
+// as a finite double. Declines a format ReaderOf does not read.
 class NumberBuffer {
  public:
   explicit NumberBuffer(PyObject* array) {
     if (PyObject_GetBuffer(array, &view_, PyBUF_STRIDES | PyBUF_FORMAT) != 0) {
       PyErr_Clear();
+      Refuse();
+    }
+    read_ = ReaderOf(view_.format);
+    if (read_ == nullptr) {
+      PyBuffer_Release(&view_);
       Refuse();
     }
   }
@@ -154,32 +225,16 @@ class NumberBuffer {
 
   const Py_buffer& view() const { return view_; }
 
-  // Element at byte offset, or Decline for a format the converter would not map to a
-  // finite double the same way (big unsigned, bool, complex, half, byte-swapped, ...).
+  // The item at byte offset @p offset; declines a NaN or an infinity.
   double At(Py_ssize_t offset) const {
-    const char* base = static_cast<const char*>(view_.buf);
-    const char* format = view_.format;
-    if (format == nullptr || format[0] == '\0' || format[1] != '\0') Refuse();
-    double number = 0.0;
-    switch (format[0]) {
-      case 'd': number = Item<double>(base, offset); break;
-      case 'f': number = Item<float>(base, offset); break;
-      case 'b': number = Item<signed char>(base, offset); break;
-      case 'B': number = Item<unsigned char>(base, offset); break;
-      case 'h': number = Item<short>(base, offset); break;
-      case 'H': number = Item<unsigned short>(base, offset); break;
-      case 'i': number = Item<int>(base, offset); break;
-      case 'I': number = Item<unsigned int>(base, offset); break;
-      case 'l': number = Item<long>(base, offset); break;
-      case 'q': number = Item<long long>(base, offset); break;
-      default: Refuse();
-    }
+    const double number = read_(static_cast<const char*>(view_.buf) + offset);
     if (!std::isfinite(number)) Refuse();
     return number;
   }
 
  private:
   Py_buffer view_{};
+  ItemReader read_ = nullptr;
 };
 
 // A list of @p size numbers (ReadVector) into out[0..size).
@@ -195,15 +250,9 @@ void Vector(PyObject* raw, int size, double* out) {
     for (int i = 0; i < size; ++i) out[i] = Number(PyList_GET_ITEM(raw, i));
     return;
   }
-  const py::object value = Plain(raw);
-  PyObject* v = value.ptr();
-  const bool list = PyList_Check(v);
-  if (!list && !PyTuple_Check(v)) Refuse();
-  const Py_ssize_t length = list ? PyList_GET_SIZE(v) : PyTuple_GET_SIZE(v);
-  if (length != size) Refuse();
-  for (int i = 0; i < size; ++i) {
-    out[i] = Number(list ? PyList_GET_ITEM(v, i) : PyTuple_GET_ITEM(v, i));
-  }
+  const Sequence items(raw);
+  if (items.size() != size) Refuse();
+  for (int i = 0; i < size; ++i) out[i] = Number(items[i]);
 }
 
 Eigen::Vector3d Vector3(PyObject* raw) {
@@ -212,8 +261,8 @@ Eigen::Vector3d Vector3(PyObject* raw) {
   return vector;
 }
 
-// A str key without NUL (the converter cuts keys at NUL), as UTF-8.
-std::string_view KeyView(PyObject* key) {  // valid while the key lives
+// A str key as UTF-8 (valid while the key lives); declines any other key.
+std::string_view Utf8(PyObject* key) {
   if (!PyUnicode_Check(key)) Refuse();
   Py_ssize_t size = 0;
   const char* text = PyUnicode_AsUTF8AndSize(key, &size);
@@ -221,21 +270,17 @@ std::string_view KeyView(PyObject* key) {  // valid while the key lives
     PyErr_Clear();
     Refuse();
   }
-  if (std::memchr(text, '\0', static_cast<std::size_t>(size)) != nullptr) Refuse();
   return std::string_view(text, static_cast<std::size_t>(size));
 }
 
-std::string KeyText(PyObject* key) { return std::string(KeyView(key)); }
-
-PyObject* Get(PyObject* dict, PyObject* key, int& found) {
-  PyObject* item = PyDict_GetItemWithError(dict, key);  // borrowed
-  if (item == nullptr && PyErr_Occurred()) {
-    PyErr_Clear();
-    Refuse();
-  }
-  if (item != nullptr) ++found;
-  return item;
+// A str key without NUL (the converter cuts keys at NUL), as UTF-8.
+std::string_view KeyView(PyObject* key) {
+  const std::string_view text = Utf8(key);
+  if (text.find('\0') != std::string_view::npos) Refuse();
+  return text;
 }
+
+std::string KeyText(PyObject* key) { return std::string(KeyView(key)); }
 
 // Whether the JSON route's converter takes @p value: scalars and strings here, anything
 // else by converting it (a comment string or a number costs no nlohmann::json).
@@ -264,32 +309,39 @@ bool Convertible(PyObject* value) {
   }
 }
 
-// Keys the parser does not read (@p known, found @p found of them) must still convert to
-// JSON, since the JSON route converts the whole document first.
-void CheckOtherKeys(PyObject* dict, int found, std::initializer_list<const char*> known) {
-  if (PyDict_GET_SIZE(dict) == found) return;
+// The values of the fields @p names of the JSON object @p dict (nullptr where absent),
+// found in one pass over its items. Every other key must still convert to JSON, since the
+// JSON route converts the whole document before its parser ignores them.
+template <std::size_t N>
+std::array<PyObject*, N> Fields(PyObject* dict, const std::array<std::string_view, N>& names) {
+  std::array<PyObject*, N> values{};
   PyObject* key = nullptr;
   PyObject* item = nullptr;
   Py_ssize_t position = 0;
   while (PyDict_Next(dict, &position, &key, &item)) {
-    const std::string_view text = KeyView(key);
-    bool read = false;
-    for (const char* name : known) read = read || text == name;
-    if (!read && !Convertible(item)) Refuse();
+    const std::string_view text = Utf8(key);
+    std::size_t i = 0;
+    while (i < N && text != names[i]) ++i;
+    if (i < N) {
+      values[i] = item;  // (a name has no NUL, so neither has this key)
+    } else if (text.find('\0') != std::string_view::npos || !Convertible(item)) {
+      Refuse();
+    }
   }
+  return values;
 }
+
+constexpr std::array<std::string_view, 6> kSpecFields = {"friction", "cone_edges", "max_radius",
+                                                         "center",   "contacts",   "tasks"};
+constexpr std::array<std::string_view, 5> kContactFields = {"position", "normal", "friction",
+                                                            "cone_edges", "tangent"};
+constexpr std::array<std::string_view, 2> kCustomTaskFields = {"background", "wrenches"};
 
 Contact ReadContact(PyObject* raw, const Contact& defaults) {
   const py::object value = Plain(raw);
   PyObject* dict = value.ptr();
   if (!PyDict_Check(dict)) Refuse();
-  const Keys& k = K();
-  int found = 0;
-  PyObject* position = Get(dict, k.position, found);
-  PyObject* normal = Get(dict, k.normal, found);
-  PyObject* friction = Get(dict, k.friction, found);
-  PyObject* cone_edges = Get(dict, k.cone_edges, found);
-  PyObject* tangent = Get(dict, k.tangent, found);
+  const auto [position, normal, friction, cone_edges, tangent] = Fields(dict, kContactFields);
   if (position == nullptr || normal == nullptr) Refuse();
   Contact contact = defaults;
   contact.position = Vector3(position);
@@ -306,7 +358,6 @@ Contact ReadContact(PyObject* raw, const Contact& defaults) {
     if (!((t - t.dot(contact.normal) * contact.normal).norm() > 1e-9)) Refuse();
     contact.tangent = t;
   }
-  CheckOtherKeys(dict, found, {"position", "normal", "friction", "cone_edges", "tangent"});
   return contact;
 }
 
@@ -317,19 +368,14 @@ WrenchMatrix Wrenches(PyObject* raw) {
     if (view.ndim != 2 || view.shape[1] != 6) Refuse();
     WrenchMatrix wrenches(6, view.shape[0]);
     for (Py_ssize_t r = 0; r < view.shape[0]; ++r) {
-      for (int j = 0; j < 6; ++j) wrenches(j, r) = buffer.At(r * view.strides[0] + j * view.strides[1]);
+      for (int j = 0; j < 6; ++j)
+        wrenches(j, r) = buffer.At(r * view.strides[0] + j * view.strides[1]);
     }
     return wrenches;
   }
-  const py::object value = Plain(raw);
-  PyObject* v = value.ptr();
-  const bool list = PyList_Check(v);
-  if (!list && !PyTuple_Check(v)) Refuse();
-  const Py_ssize_t count = list ? PyList_GET_SIZE(v) : PyTuple_GET_SIZE(v);
-  WrenchMatrix wrenches(6, count);
-  for (Py_ssize_t r = 0; r < count; ++r) {
-    Vector(list ? PyList_GET_ITEM(v, r) : PyTuple_GET_ITEM(v, r), 6, wrenches.col(r).data());
-  }
+  const Sequence rows(raw);
+  WrenchMatrix wrenches(6, rows.size());
+  for (Py_ssize_t r = 0; r < rows.size(); ++r) Vector(rows[r], 6, wrenches.col(r).data());
   return wrenches;
 }
 
@@ -337,16 +383,25 @@ Task ReadCustomTask(const std::string& name, PyObject* raw) {
   const py::object value = Plain(raw);
   PyObject* dict = value.ptr();
   if (!PyDict_Check(dict)) Refuse();
-  const Keys& k = K();
-  int found = 0;
-  PyObject* background = Get(dict, k.background, found);
-  PyObject* wrenches = Get(dict, k.wrenches, found);
+  const auto [background, wrenches] = Fields(dict, kCustomTaskFields);
   if (background == nullptr || wrenches == nullptr) Refuse();
   const double delta = Number(background);
   if (delta <= 0.0) Refuse();
   const WrenchMatrix matrix = Wrenches(wrenches);
-  CheckOtherKeys(dict, found, {"background", "wrenches"});
   return MakeCustomTask(name, matrix, delta);
+}
+
+// A task name: a str (or what Plain() makes a str of), as UTF-8.
+std::string TaskName(PyObject* raw) {
+  const py::object value = Plain(raw);
+  if (!PyUnicode_Check(value.ptr())) Refuse();
+  Py_ssize_t size = 0;
+  const char* text = PyUnicode_AsUTF8AndSize(value.ptr(), &size);
+  if (text == nullptr) {
+    PyErr_Clear();
+    Refuse();
+  }
+  return std::string(text, static_cast<std::size_t>(size));
 }
 
 void ReadTasks(PyObject* raw, DirectSpec& spec) {
@@ -356,24 +411,7 @@ void ReadTasks(PyObject* raw, DirectSpec& spec) {
   }
   const py::object value = Plain(raw);
   PyObject* v = value.ptr();
-  if (PyList_Check(v) || PyTuple_Check(v)) {
-    const bool list = PyList_Check(v);
-    const Py_ssize_t count = list ? PyList_GET_SIZE(v) : PyTuple_GET_SIZE(v);
-    if (count == 0) Refuse();
-    spec.library_tasks = true;
-    spec.task_names.reserve(static_cast<std::size_t>(count));
-    for (Py_ssize_t i = 0; i < count; ++i) {
-      const py::object name = Plain(list ? PyList_GET_ITEM(v, i) : PyTuple_GET_ITEM(v, i));
-      if (!PyUnicode_Check(name.ptr())) Refuse();
-      Py_ssize_t size = 0;
-      const char* text = PyUnicode_AsUTF8AndSize(name.ptr(), &size);
-      if (text == nullptr) {
-        PyErr_Clear();
-        Refuse();
-      }
-      spec.task_names.emplace_back(text, static_cast<std::size_t>(size));
-    }
-  } else if (PyDict_Check(v)) {
+  if (PyDict_Check(v)) {
     if (PyDict_GET_SIZE(v) == 0) Refuse();
     // nlohmann::json objects are std::maps: the parser meets custom tasks by name order.
     std::vector<std::pair<std::string, PyObject*>> tasks;
@@ -384,21 +422,17 @@ void ReadTasks(PyObject* raw, DirectSpec& spec) {
     std::sort(tasks.begin(), tasks.end(),
               [](const auto& a, const auto& b) { return a.first < b.first; });
     for (const auto& [name, task] : tasks) spec.input.tasks.push_back(ReadCustomTask(name, task));
-  } else {
-    Refuse();
+    return;
   }
+  spec.task_names = ReadArray(v, TaskName);  // declines what is not an array
+  if (spec.task_names.empty()) Refuse();
+  spec.library_tasks = true;
 }
 
 DirectSpec Read(PyObject* dict) {
   if (!PyDict_Check(dict)) Refuse();
-  const Keys& k = K();
-  int found = 0;
-  PyObject* friction = Get(dict, k.friction, found);
-  PyObject* cone_edges = Get(dict, k.cone_edges, found);
-  PyObject* max_radius = Get(dict, k.max_radius, found);
-  PyObject* center = Get(dict, k.center, found);
-  PyObject* contacts = Get(dict, k.contacts, found);
-  PyObject* tasks = Get(dict, k.tasks, found);
+  const auto [friction, cone_edges, max_radius, center, contacts, tasks] =
+      Fields(dict, kSpecFields);
   if (friction == nullptr || cone_edges == nullptr || max_radius == nullptr ||
       contacts == nullptr) {
     Refuse();
@@ -411,20 +445,10 @@ DirectSpec Read(PyObject* dict) {
   spec.input.frame.max_radius = Number(max_radius);
   if (spec.input.frame.max_radius <= 0.0) Refuse();
   if (center != nullptr) spec.input.frame.center = Vector3(center);
-  const py::object list = Plain(contacts);
-  PyObject* c = list.ptr();
-  const bool is_list = PyList_Check(c);
-  if (!is_list && !PyTuple_Check(c)) Refuse();
-  const Py_ssize_t count = is_list ? PyList_GET_SIZE(c) : PyTuple_GET_SIZE(c);
-  if (count == 0) Refuse();
-  spec.input.contacts.reserve(static_cast<std::size_t>(count));
-  for (Py_ssize_t i = 0; i < count; ++i) {
-    spec.input.contacts.push_back(
-        ReadContact(is_list ? PyList_GET_ITEM(c, i) : PyTuple_GET_ITEM(c, i), defaults));
-  }
+  spec.input.contacts = ReadArray(
+      contacts, [&defaults](PyObject* contact) { return ReadContact(contact, defaults); });
+  if (spec.input.contacts.empty()) Refuse();
   ReadTasks(tasks, spec);
-  CheckOtherKeys(dict, found,
-                 {"friction", "cone_edges", "max_radius", "center", "contacts", "tasks"});
   return spec;
 }
 
@@ -432,6 +456,7 @@ DirectSpec Read(PyObject* dict) {
 
 void InitDirectSpec() {
   if (keys == nullptr) keys = new Keys();  // never freed: the module is never unloaded
+  if (names == nullptr) names = new std::unordered_map<std::string, PyObject*>();
   if (ndarray_type == nullptr) {
     try {  // without numpy there are no arrays to read
       py::object type = py::module_::import("numpy").attr("ndarray");
@@ -477,11 +502,13 @@ py::object PythonFromReport(const QualityReport& report) {
   auto set = [](const py::object& dict, PyObject* key, const py::object& value) {
     if (PyDict_SetItem(dict.ptr(), key, value.ptr()) != 0) throw py::error_already_set();
   };
-  // ToJson writes into nlohmann::json objects, whose keys iterate in name order.
+  // ToJson writes into nlohmann::json objects, whose keys iterate in name order; equal
+  // names stay in request order (a sort by name and position: no buffer, unlike stable_sort).
   std::vector<std::size_t> order(report.tasks.size());
   for (std::size_t t = 0; t < order.size(); ++t) order[t] = t;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return report.tasks[a].first < report.tasks[b].first;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const int compared = report.tasks[a].first.compare(report.tasks[b].first);
+    return compared < 0 || (compared == 0 && a < b);
   });
   const py::object tasks = check(PyDict_New());
   for (std::size_t t : order) {
@@ -489,10 +516,9 @@ py::object PythonFromReport(const QualityReport& report) {
     const py::object entry = check(PyDict_New());
     set(entry, k.rho, check(PyFloat_FromDouble(quality.rho)));
     set(entry, k.signed_, check(PyFloat_FromDouble(quality.signed_quality)));
-    const py::object key =
-        check(PyUnicode_DecodeUTF8(name.data(), static_cast<Py_ssize_t>(name.size()), nullptr));
+    const py::object key = NameObject(name);
     // The last of equal names wins, as in ToJson (the first keeps its place, as there).
-    if (PyDict_SetItem(tasks.ptr(), key.ptr(), entry.ptr()) != 0) throw py::error_already_set();
+    set(tasks, key.ptr(), entry);
   }
   const py::object result = check(PyDict_New());
   set(result, k.epsilon, check(PyFloat_FromDouble(report.epsilon.epsilon)));

@@ -1,9 +1,11 @@
 """evaluate, primitive_wrenches, epsilon and q_distance against cograsp-quality."""
 
 import copy
+import inspect
 import json
 import math
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -259,6 +261,138 @@ def test_bad_tasks_file_raises_the_tools_message(box_grasp_spec, tmp_path):
     with pytest.raises(ValueError) as raised:
         cograsp.evaluate(box_grasp_spec, tasks_file=str(tasks))
     assert str(raised.value) == message
+
+
+def shipped_specs():
+    """cograsp-quality inputs from shipped files: config/examples/quality_box_grasp.json (as
+    shipped and in the other forms of its schema) and the contacts of cograsp-grasp on
+    shipped objects and hands (each contact with its extra "link" key)."""
+    with open(BOX_GRASP, encoding="utf-8") as f:
+        box = json.load(f)
+    specs = {
+        "box grasp file": box,
+        "box grasp file, cone_edges 1": dict(box, cone_edges=1),
+        "box grasp file, tasks by name": dict(box, tasks=["T6", "T2"]),
+        "box grasp file, custom task": dict(box, tasks={"lift": LIFT}),
+        "box grasp file, per-contact values": contact0(box, friction=0.7, cone_edges=5,
+                                                       tangent=[1, 0, 0]),
+    }
+    for obj, hand, approach in [("box", "barrett_bh8_280", False),
+                                ("box", "parallel_jaw", True),
+                                ("beam", "barrett_bh8_280", False),
+                                ("beam", "parallel_jaw", True)]:
+        loaded_obj = cograsp.load_object(str(ROOT / "config" / "objects" / f"{obj}.yaml"))
+        loaded_hand = cograsp.load_hand(str(ROOT / "config" / "hands" / f"{hand}.yaml"))
+        grasp = cograsp.grasp(loaded_obj, loaded_hand, "0 0 0.15 0 1 0 0", approach=approach)
+        assert grasp["status"] == "ok" and grasp["contacts"], (obj, hand, grasp["status"])
+        specs[f"{obj} in {hand}"] = {"friction": loaded_hand.friction, "cone_edges": 8,
+                                     "max_radius": loaded_obj.max_radius,
+                                     "center": list(loaded_obj.center),
+                                     "contacts": grasp["contacts"]}
+    return specs
+
+
+SHIPPED_SPECS = shipped_specs()
+
+
+@pytest.mark.parametrize("case", sorted(SHIPPED_SPECS))
+def test_evaluate_equals_the_json_route_and_the_tool_on_shipped_inputs(case):
+    spec = SHIPPED_SPECS[case]
+    assert cograsp._core._direct_accepts(spec)
+    result = cograsp.evaluate(spec)
+    assert result == tool_json("cograsp-quality", "-", stdin=json.dumps(spec))
+    reference = cograsp._core._evaluate_json(spec)
+    assert result == reference
+    assert list(result) == list(reference) and list(result["tasks"]) == list(reference["tasks"])
+    assert cograsp.evaluate(json.loads(json.dumps(spec))) == result  # fresh objects, same result
+
+
+TASK_T1 = "tasks:\n  - {{name: T1, force: [0, 1, 0, 0, 0, 0], torque_axes: [{axes}], " \
+          "torque: {torque}, background: 0.2}}\n"
+
+
+def the_tools_tasks(spec, tasks):
+    return tool_json("cograsp-quality", "--tasks", tasks, "-", stdin=json.dumps(spec))
+
+
+@pytest.fixture
+def fresh_tasks():
+    """reload_tasks() before and after: no tasks file or default path cached across tests."""
+    cograsp.reload_tasks()
+    yield
+    cograsp.reload_tasks()
+
+
+def test_a_changed_tasks_file_is_read_again(box_grasp_spec, tmp_path, fresh_tasks):
+    # The rule (python/README.md, Tasks): a tasks file is read on first use and checked
+    # again (one stat) by the first call at least a second after its last check;
+    # reload_tasks() makes the next call read it at once.
+    spec = dict(box_grasp_spec, tasks=["T1"])
+    tasks = tmp_path / "tasks.yaml"
+    versions = [TASK_T1.format(axes="tau_x", torque=1.0), TASK_T1.format(axes="tau_z", torque=0.5),
+                TASK_T1.format(axes="tau_y", torque=2.0)]
+    expected = []
+    for text in versions:
+        tasks.write_text(text)
+        expected.append(the_tools_tasks(spec, tasks))
+    assert len({json.dumps(e, sort_keys=True) for e in expected}) == 3  # three different rho
+
+    tasks.write_text(versions[0])
+    assert cograsp.evaluate(spec, tasks_file=str(tasks)) == expected[0]
+    tasks.write_text(versions[1])
+    time.sleep(1.1)  # past the check interval: the next call stats the file, sees the change
+    assert cograsp.evaluate(spec, tasks_file=str(tasks)) == expected[1]
+    assert cograsp.q_distance(wrenches_of(spec), "T1", tasks_file=str(tasks)) == \
+        expected[1]["tasks"]["T1"]
+    tasks.write_text(versions[2])
+    cograsp.reload_tasks()  # at once, whatever the time since the last check
+    assert cograsp.evaluate(spec, tasks_file=str(tasks)) == expected[2]
+    assert cograsp._core._evaluate_json(spec, tasks_file=str(tasks)) == expected[2]
+
+
+def test_a_changed_default_tasks_path_is_searched_again(box_grasp_spec, tmp_path, monkeypatch,
+                                                        fresh_tasks):
+    # $COGRASP_TASKS is read with the default path: on first use, again at least a second
+    # after the last check, and after reload_tasks().
+    spec = dict(box_grasp_spec, tasks=["T1"])
+    shipped = cograsp.evaluate(spec)
+    assert shipped == tool_json("cograsp-quality", "-", stdin=json.dumps(spec))
+    tasks = tmp_path / "tasks.yaml"
+    tasks.write_text(TASK_T1.format(axes="tau_z", torque=0.5))
+    expected = the_tools_tasks(spec, tasks)
+    assert expected != shipped
+    monkeypatch.setenv("COGRASP_TASKS", str(tasks))
+    time.sleep(1.1)
+    assert cograsp.evaluate(spec) == expected
+    monkeypatch.delenv("COGRASP_TASKS")
+    cograsp.reload_tasks()
+    assert cograsp.evaluate(spec) == shipped
+
+
+def test_a_missing_tasks_file_is_tried_on_every_call(box_grasp_spec, tmp_path, fresh_tasks):
+    spec = dict(box_grasp_spec, tasks=["T1"])
+    tasks = tmp_path / "later.yaml"
+    message = tool_error("cograsp-quality", "--tasks", tasks, BOX_GRASP)
+    with pytest.raises(ValueError) as raised:
+        cograsp.evaluate(spec, tasks_file=str(tasks))
+    assert str(raised.value) == message
+    tasks.write_text(TASK_T1.format(axes="tau_x", torque=1.0))
+    assert cograsp.evaluate(spec, tasks_file=str(tasks)) == the_tools_tasks(spec, tasks)
+
+
+def test_evaluate_arguments(box_grasp_spec):
+    spec = dict(box_grasp_spec, cone_edges=2)
+    expected = cograsp.evaluate(spec)
+    assert cograsp.evaluate(spec=spec) == expected
+    assert cograsp.evaluate(spec, tasks_file=None) == expected
+    assert cograsp.evaluate(spec, tasks_file=str(ROOT / "config" / "tasks.yaml")) == expected
+    assert str(inspect.signature(cograsp.evaluate)) == "(spec, *, tasks_file=None)"
+    for call in (lambda: cograsp.evaluate(), lambda: cograsp.evaluate(spec, None),
+                 lambda: cograsp.evaluate(spec, tasks=["T1"]),
+                 lambda: cograsp.evaluate(spec, spec=spec),
+                 lambda: cograsp.evaluate(spec, tasks_file=3)):
+        with pytest.raises(TypeError):
+            call()
 
 
 def test_evaluate_from_several_threads(box_grasp_spec):
