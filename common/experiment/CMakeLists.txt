@@ -2,6 +2,7 @@
 # report (tables and figures). See README.md.
 add_library(cograsp_experiment
   src/experiment.cc
+  src/paper_reference.cc
   src/report.cc
   src/report_tables.cc
   src/runner.cc

@@ -15,7 +15,8 @@ COGRASP_BUILD="$build" bash "$root/launch_scripts/run_experiments.sh" "$config" 
 report="$out/report.md"
 [ -f "$report" ] || fail "no report"
 for heading in "## Table I" "### Table II" "### Table III" "## Table IV" "## Paired sign tests" \
-               "## Fig. 5" "## Comparison with the paper" "## Sweeps"; do
+               "## Fig. 5" "## Comparison with the paper" "### Tables II and III" \
+               "**Table II: box / T3**" "**Table III: box / T5**" "## Sweeps"; do
   grep -qF "$heading" "$report" || fail "report lacks '$heading'"
 done
 for f in figures/table4_box.png figures/heatmap_box_T3.png scenes/box_T3.glb figures/sweep_noise.png; do
@@ -62,4 +63,16 @@ code=$?
 set -e
 [ $code -eq 2 ] || fail "bad YAML exit code $code"
 grep -q "bad.yaml: experiment.colour: unknown key" "$out.err" || fail "bad YAML message: $(cat "$out.err")"
+# A bad reference file: the report stops before drawing anything, exit 2, one line naming
+# the file and the field.
+printf 'table1: {box: {T3: many}}\n' > "$out/badref_reference.yaml"
+sed "s|^  reference: .*|  reference: $out/badref_reference.yaml|" "$config" > "$out/badref.yaml"
+set +e
+"$build/common/experiment/cograsp-experiment" report "$out/badref.yaml" "$out" --no-heatmaps 2> "$out.err2"
+code=$?
+set -e
+[ $code -eq 2 ] || fail "bad reference exit code $code: $(cat "$out.err2")"
+[ "$(grep -c . "$out.err2")" -eq 1 ] || fail "bad reference message is not one line: $(cat "$out.err2")"
+grep -qF "badref_reference.yaml: table1.box.T3: cannot read 'many': not a number" "$out.err2" \
+  || fail "bad reference message: $(cat "$out.err2")"
 echo "end_to_end: ok" >&2

@@ -1,6 +1,7 @@
 // The experiment report: its tables are computed from the typed records before any is
 // formatted, so formatting is a pure function of them (same bytes however often and in
-// whatever combination the sections are formatted), and one table checked by hand.
+// whatever combination the sections are formatted), and tables checked by hand; the
+// paper's reference file (its Tables I-IV) and the comparison with it.
 #include "cograsp/experiment/report.h"
 
 #include <cmath>
@@ -11,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cograsp/experiment/paper_reference.h"
 #include "cograsp/experiment/report_tables.h"
 #include "cograsp/experiment/statistics.h"
 #include "cograsp/planning/result.h"
@@ -301,6 +303,196 @@ TEST_F(ReportTablesTest, FormattingIsAPureFunctionOfTheTables) {
   EXPECT_EQ(summary.files.size(), 3u);  // report.md, figures/table4_box.png, figures/sweep_noise.png
   // The formatted tables are the computed ones.
   EXPECT_NE(first.find("| T3 | -20.00 ± 127.06 | -2.50 ± 31.77 |"), std::string::npos) << first;
+}
+
+// The shipped reference file parses, and its Tables II and III agree with its Tables I and
+// IV: the transcription's layout (which column is which approach, which row TS or NTS).
+TEST(PaperReference, ShippedTablesIIAndIIIAgreeWithTablesIAndIV) {
+  const PaperReference ref = LoadPaperReference(kRoot + "/config/experiments/paper_reference.yaml");
+  ASSERT_EQ(ref.table2.size(), 2u);
+  ASSERT_EQ(ref.table3.size(), 2u);
+  EXPECT_EQ(ref.table2.at("box").task, "T3");
+  EXPECT_EQ(ref.table2.at("aeroplane").task, "T1");
+  EXPECT_EQ(ref.table3.at("box").task, "T5");
+  EXPECT_EQ(ref.table3.at("aeroplane").task, "T6");
+  EXPECT_EQ(ref.table1.at("box").at("avg"), 25.0);
+  EXPECT_EQ(*ref.TableIV("aeroplane", "DE", "T6"), -23.61);
+  for (const auto* table : {&ref.table2, &ref.table3}) {
+    for (const auto& [object, c] : *table) {
+      ASSERT_EQ(c.approaches.size(), 4u) << object;
+      const PaperDetailRow& go = c.approaches.at("GO");
+      // Table I: 100 (rho_TS - rho_NTS) / rho_NTS of GO; within the printed rounding.
+      EXPECT_NEAR(100.0 * (go.rho_ts - go.rho_nts) / go.rho_nts, *ref.TableI(object, c.task), 0.01)
+          << object << " " << c.task;
+      for (const char* m : {"DI", "DA", "DE"}) {
+        const double decrease = 100.0 * (c.approaches.at(m).rho_ts - go.rho_ts) / go.rho_ts;
+        EXPECT_NEAR(decrease, *ref.TableIV(object, m, c.task), 0.01) << object << " " << c.task << " " << m;
+      }
+      // The "No task" row does not depend on the task: Tables II and III print the same.
+      for (const auto& [approach, row] : c.approaches) {
+        EXPECT_EQ(row.epsilon, ref.table2.at(object).approaches.at(approach).epsilon) << object << approach;
+      }
+    }
+  }
+  // The text: "The null hypothesis of no difference between GO and DE could not be rejected
+  // (p = 0.125)": DE differs from GO in 4 of the 12 Table IV cases, always below.
+  std::vector<double> de, go;
+  for (const char* o : {"box", "aeroplane"}) {
+    for (const char* t : {"T1", "T2", "T3", "T4", "T5", "T6"}) {
+      de.push_back(*ref.TableIV(o, "DE", t));
+      go.push_back(0.0);
+    }
+  }
+  const SignTest test = PairedSignTest(de, go);
+  EXPECT_EQ(test.ties, 8);
+  EXPECT_EQ(test.b_better, 4);
+  EXPECT_NEAR(test.p_value, 0.125, 1e-12);
+}
+
+const std::string kReference =
+    "table1:\n  box: {T3: 50.0, T5: 1.0, avg: 25.5}\n"
+    "table4:\n  box:\n    DI: {T3: -30.0, avg: -15.0}\n    DE: {T3: 0.0}\n"
+    "table2:\n"
+    "  box:\n    task: T3\n"
+    "    GO: {epsilon: 0.2, rho_ts: 0.3, rho_nts: 0.25}\n"
+    "    DI: {epsilon: 0.15, rho_ts: 0.2, rho_nts: 0.1}\n"
+    "    DA: {epsilon: 0.18, rho_ts: 0.25, rho_nts: 0.2}\n"
+    "  aeroplane:\n    task: T1\n    GO: {epsilon: 0.1, rho_ts: 0.03, rho_nts: 0.02}\n"
+    "table3:\n  box:\n    task: T1\n    GO: {epsilon: 0.2, rho_ts: 0.4, rho_nts: 0.45}\n";
+
+// Bad reference files: one line "FILE: key: problem".
+TEST(PaperReference, BadFileIsOneLineNamingFileAndField) {
+  const auto message = [](const std::string& text) {
+    try {
+      ParsePaperReference(text, "ref.yaml");
+    } catch (const ExperimentError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  auto replaced = [](std::string text, const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return text.replace(at, from.size(), to);
+  };
+  EXPECT_EQ(message(kReference), "no error");
+  EXPECT_EQ(message(replaced(kReference, "rho_ts: 0.2,", "rho_ts: high,")),
+            "ref.yaml: table2.box.DI.rho_ts: cannot read 'high': not a number");
+  EXPECT_EQ(message(replaced(kReference, "rho_nts: 0.1}", "rho: 0.1}")), "ref.yaml: table2.box.DI.rho: unknown key");
+  EXPECT_EQ(message(replaced(kReference, "{epsilon: 0.15, ", "{")), "ref.yaml: table2.box.DI.epsilon: missing");
+  EXPECT_EQ(message(replaced(kReference, "task: T3", "task: T9")),
+            "ref.yaml: table2.box.task: unknown task 'T9' (expected T1, T2, T3, T4, T5 or T6)");
+  EXPECT_EQ(message(replaced(kReference, "T5: 1.0", "T5: [1]")), "ref.yaml: table1.box.T5: expected a number");
+  EXPECT_EQ(message(replaced(kReference, "    DE: {T3: 0.0}", "    GO: {T3: 0.0}")),
+            "ref.yaml: table4.box.GO: unknown key");
+  EXPECT_EQ(message(kReference.substr(0, kReference.find("table3:"))), "ref.yaml: table3: missing");
+  EXPECT_EQ(message("table5: {}\n" + kReference), "ref.yaml: table5: unknown key");
+  EXPECT_EQ(message("[1, 2]"), "ref.yaml: expected a map");
+  try {
+    LoadPaperReference("/nonexistent/ref.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const ExperimentError& e) {
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/ref.yaml: file: cannot be read");
+  }
+}
+
+// The report reads the experiment's reference file: a bad one stops it with the one-line
+// error (the tool's exit code 2: tests/experiment/end_to_end.sh).
+TEST(PaperReference, WriteReportStopsAtABadReferenceFile) {
+  test::ScratchDir dir;
+  const std::string bad = dir.Write("ref.yaml", "table1: {box: {T3: many}}\n");
+  const ExperimentSpec spec = ParseExperiment(
+      "experiment:\n  name: hand\n  hands: {barrett: " + kRoot + "/config/hands/barrett_bh8_280.yaml}\n"
+      "  objects: [" + kRoot + "/config/objects/box.yaml]\n  metrics: [T3]\n  methods: [DI]\n"
+      "  hypotheses: 8\n  teams: [[barrett, barrett]]\nreport:\n  reference: " + bad + "\n",
+      dir.path() + "/hand.yaml");
+  try {
+    WriteReport(spec, dir.path());
+    ADD_FAILURE() << "no error";
+  } catch (const ExperimentError& e) {
+    EXPECT_EQ(std::string(e.what()), bad + ": table1.box.T3: cannot read 'many': not a number");
+  }
+}
+
+// Tables II and III beside the paper's, on the made-up records (by hand):
+//   GO:  eps (NTS GO rho) {0.1, 0.1}; rho_T3 TS {0.3, 0.4}; rho_T3 NTS (task_qualities go)
+//        {0.25, 0.2}.
+//   DI:  eps {0.1, 0.1}; rho_T3 TS 0.3 (1 - 0.1), 0.4 (1 - 0.3) = {0.27, 0.28}; NTS {0.2, 0.2}.
+//   DE:  rho_T3 TS 0.3, 0.4 (1 - 0.05) = {0.3, 0.38}.
+// Units: the 2 repetitions (independent scenes): t-intervals, t(0.975, 1) s / sqrt(2).
+TEST_F(ReportTablesTest, TablesIIAndIIIBesideThePaperMatchAHandComputation) {
+  const ResultsJournal journal(results_);
+  const ReportTables tables =
+      ComputeReportTables(spec_, plan_, journal, ParsePaperReference(kReference, "ref.yaml"));
+  ASSERT_TRUE(tables.main && tables.main->comparison);
+  const ComparisonTable& c = *tables.main->comparison;
+  EXPECT_EQ(c.reference_path, "ref.yaml");
+  // The experiment has the box only: the paper's aeroplane case is left out.
+  ASSERT_EQ(c.details.size(), 2u);
+  const DetailComparison& ii = c.details[0];
+  EXPECT_EQ(ii.table, "II");
+  EXPECT_EQ(ii.object, "box");
+  EXPECT_EQ(ii.task, "T3");
+  EXPECT_EQ(ii.ours_task, "T3");  // our Table I: T3 60 %, T5 0 %
+  ASSERT_EQ(ii.rows.size(), 3u);  // GO and the experiment's methods DI, DE (not the paper's DA)
+  const double t975 = 12.7062047362;
+  const DetailComparisonRow& go = ii.rows[0];
+  EXPECT_EQ(go.approach, "GO");
+  EXPECT_EQ(*go.epsilon.paper, 0.2);
+  EXPECT_EQ(go.epsilon.ours.n, 2);
+  EXPECT_NEAR(go.epsilon.ours.mean, 0.1, 1e-12);
+  EXPECT_NEAR(go.epsilon.difference, -0.1, 1e-12);
+  EXPECT_NEAR(go.task_ts.ours.mean, 0.35, 1e-12);
+  EXPECT_NEAR(go.task_ts.ours.half_width, t975 * 0.05, 1e-9);
+  EXPECT_NEAR(go.task_ts.difference, 0.05, 1e-12);
+  EXPECT_NEAR(go.task_nts.ours.mean, 0.225, 1e-12);
+  EXPECT_NEAR(go.task_nts.ours.half_width, t975 * 0.025, 1e-9);
+  EXPECT_NEAR(go.task_nts.difference, -0.025, 1e-12);
+  const DetailComparisonRow& di = ii.rows[1];
+  EXPECT_EQ(di.approach, "DI");
+  EXPECT_NEAR(di.task_ts.ours.mean, 0.275, 1e-12);
+  EXPECT_NEAR(di.task_ts.ours.half_width, t975 * 0.005, 1e-9);
+  EXPECT_NEAR(di.task_ts.difference, 0.075, 1e-12);
+  EXPECT_NEAR(di.task_nts.difference, 0.1, 1e-12);  // 0.2 - 0.1
+  EXPECT_NEAR(di.epsilon.difference, -0.05, 1e-12);
+  const DetailComparisonRow& de = ii.rows[2];
+  EXPECT_EQ(de.approach, "DE");
+  EXPECT_FALSE(de.task_ts.paper.has_value());  // the paper's rows here lack DE
+  EXPECT_NEAR(de.task_ts.ours.mean, 0.34, 1e-12);
+  EXPECT_TRUE(std::isnan(de.task_ts.difference));
+  // Table III's case is a task the experiment does not plan: ours are missing.
+  const DetailComparison& iii = c.details[1];
+  EXPECT_EQ(iii.table, "III");
+  EXPECT_EQ(iii.task, "T1");
+  EXPECT_EQ(iii.ours_task, "T5");
+  EXPECT_EQ(iii.rows[0].task_ts.ours.n, 0);
+  EXPECT_EQ(*iii.rows[0].task_ts.paper, 0.4);
+  EXPECT_TRUE(std::isnan(iii.rows[0].task_ts.difference));
+  // Tables I and IV beside the paper's, from the same file.
+  ASSERT_FALSE(c.rows.empty());
+  EXPECT_EQ(c.rows[0].task, "T3");
+  EXPECT_EQ(*c.rows[0].paper_increase, 50.0);
+  EXPECT_NEAR(c.rows[0].ours_increase, 60.0, 1e-9);
+  EXPECT_EQ(*c.rows[0].paper_decrease[0], -30.0);
+
+  // Formatted: the paper's value, ours with its interval, the difference; units named.
+  const std::string md = FormatReportMarkdown(tables, HeatmapFigures{});
+  EXPECT_NE(md.find("### Tables II and III"), std::string::npos) << md;
+  EXPECT_NE(md.find("**Table II: box / T3** (our largest increase: T3; units: box: over 2 "
+                    "repetitions (independent scenes))"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| GO | 0.20000 | 0.10000 ± 0.00000 | -0.10000 | 0.30000 | 0.35000 ± 0.63531 | "
+                    "+0.05000 | 0.25000 | 0.22500 ± 0.31766 | -0.02500 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| DE | – | 0.10000 ± 0.00000 | – | – | 0.34000 ± 0.50825 | – |"), std::string::npos)
+      << md;
+  // ε planned with ε does not depend on the task: ours is there for the unplanned T1.
+  EXPECT_NE(md.find("| GO | 0.20000 | 0.10000 ± 0.00000 | -0.10000 | 0.40000 | n/a | – | 0.45000 | "
+                    "n/a | – |"),
+            std::string::npos)
+      << md;
 }
 
 }  // namespace

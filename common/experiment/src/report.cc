@@ -42,12 +42,15 @@ std::string MI(const MeanInterval& m, int digits) {
   return F(m.mean, digits) + " ± " + F(m.half_width, digits);
 }
 
-// The unit of each object's intervals, for the tables' captions.
-std::string UnitsText(const MainStudyTables& s) {
+// The units of the intervals of @p object ("" = every object), for the tables' captions:
+// the runs of cases run once, the repetitions of an object whose repetitions are
+// independent scenes, else the case mean.
+std::string UnitsText(const MainStudyTables& s, const std::string& object = "") {
   if (s.repetitions == 1) return "one run per case: each case is one unit, no interval";
   const std::string reps = std::to_string(s.repetitions);
   std::string text;
   for (const auto& o : s.objects) {
+    if (!object.empty() && o != object) continue;
     text += (text.empty() ? "" : "; ") + o + ": " +
             (s.Independent(o) ? "over " + reps + " repetitions (independent scenes)"
                               : "one unit per case (its " + reps +
@@ -85,12 +88,8 @@ void TableI(const MainStudyTables& s, std::ostream& md) {
 // Rows GO, DI, DA, DE for one object and task.
 void TableDetail(const MainStudyTables& s, const std::string& o, const std::string& t,
                  std::ostream& md) {
-  const std::string reps = std::to_string(s.repetitions);
-  md << "**" << o << " / " << t << "** ("
-     << (s.repetitions == 1 ? std::string("one run")
-         : s.Independent(o) ? "mean ± 95 % interval over " + reps + " repetitions (independent scenes)"
-                            : "mean of " + reps + " repetitions that copy one scene: one unit, no interval")
-     << ")\n\n"
+  md << "**" << o << " / " << t << "** (mean ± 95 % t-interval over independent units; units: "
+     << UnitsText(s, o) << ")\n\n"
      << "| approach | ρ_" << t << " planned with " << t << " (TS) | ρ_" << t
      << " planned with ε (NTS) | ε planned with ε (no task) | ε of the TS-planned grasp |\n"
      << "|---|---|---|---|---|\n";
@@ -407,10 +406,43 @@ std::string MethodOrder(const std::vector<std::pair<double, std::string>>& order
   return s;
 }
 
+// "paper | ours | Δ" cells of one value.
+std::string BesideCells(const PaperValue& v, int digits) {
+  return (v.paper ? F(*v.paper, digits) : "–") + " | " + MI(v.ours, digits) + " | " +
+         (std::isfinite(v.difference) ? (v.difference > 0 ? "+" : "") + F(v.difference, digits) : "–");
+}
+
+// The paper's Tables II and III beside ours, one table per case.
+void ComparisonDetails(const MainStudyTables& s, const ComparisonTable& c, std::ostream& md) {
+  if (c.details.empty()) return;
+  md << "### Tables II and III\n\n"
+     << "The paper's cases (its largest, II, and smallest, III, Table I increase per object), "
+        "with ours for the same object and task. ε: the ε of the grasp the approach planned "
+        "with ε (the paper's \"No task\" row); ρ/TS: ρ_T of the grasp it planned with the "
+        "task metric; ρ/NTS: ρ_T of the grasp it planned with ε. Paper: one run per case; "
+        "ours: mean ± 95 % t-interval over independent units, units named per case; "
+        "Δ = ours (mean) − paper. Absolute ρ and ε depend on the hand, object and contact "
+        "models and the torque scale, so compare ratios within a column (Tables I and IV) "
+        "rather than Δ across implementations.\n\n";
+  for (const DetailComparison& d : c.details) {
+    md << "**Table " << d.table << ": " << d.object << " / " << d.task << "** (our "
+       << (d.table == "II" ? "largest" : "smallest") << " increase: "
+       << (d.ours_task.empty() ? std::string("n/a") : d.ours_task) << "; units: "
+       << UnitsText(s, d.object) << ")\n\n"
+       << "| approach | ε paper | ε ours | Δ | ρ/TS paper | ρ/TS ours | Δ | ρ/NTS paper | ρ/NTS ours | Δ |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const DetailComparisonRow& row : d.rows) {
+      md << "| " << row.approach << " | " << BesideCells(row.epsilon, 5) << " | "
+         << BesideCells(row.task_ts, 5) << " | " << BesideCells(row.task_nts, 5) << " |\n";
+    }
+    md << "\n";
+  }
+}
+
 void Comparison(const MainStudyTables& s, std::ostream& md) {
   if (!s.comparison) return;
   const ComparisonTable& c = *s.comparison;
-  md << "## Comparison with the paper's Tables I and IV\n\n"
+  md << "## Comparison with the paper's Tables I–IV\n\n### Tables I and IV\n\n"
      << "Paper: one run per case (" << c.reference_path << "); ours: "
      << (s.repetitions == 1 ? std::string("one run per case")
                             : "mean over " + std::to_string(s.repetitions) + " repetitions (" +
@@ -439,7 +471,9 @@ void Comparison(const MainStudyTables& s, std::ostream& md) {
     md << "- " << f.object << ": methods by average % from GO, paper " << MethodOrder(f.paper_order)
        << "; ours " << MethodOrder(f.ours_order) << ".\n";
   }
-  md << "\nWhy they differ: see docs/experiments.md (different hand, object and contact "
+  md << "\n";
+  ComparisonDetails(s, c, md);
+  md << "Why they differ: see docs/experiments.md (different hand, object and contact "
         "models than GraspIt!'s, our own pre-planners and N, exact arg-max with tie rules; and, "
         "where the experiment has them, noisy observations and repetitions instead of one "
         "exact run).\n\n";
@@ -476,7 +510,9 @@ ReportSummary WriteReport(const ExperimentSpec& spec, const std::string& out_dir
                           const ReportOptions& options) {
   const std::vector<PlannedTrial> plan = ExpandExperiment(spec);
   const ResultsJournal results(out_dir + "/results.jsonl", options.log);
-  const ReportTables tables = ComputeReportTables(spec, plan, results);
+  std::optional<PaperReference> reference = options.reference;
+  if (!reference && !spec.reference_path.empty()) reference = LoadPaperReference(spec.reference_path);
+  const ReportTables tables = ComputeReportTables(spec, plan, results, reference);
   fs::create_directories(out_dir + "/figures");
   std::vector<std::string> files;
   HeatmapFigures heatmaps;

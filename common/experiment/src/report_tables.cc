@@ -5,8 +5,6 @@
 #include <functional>
 #include <utility>
 
-#include <yaml-cpp/yaml.h>
-
 namespace cograsp {
 namespace {
 
@@ -301,23 +299,6 @@ void ComputeHeatmapCases(const ExperimentSpec& spec, const std::vector<PlannedTr
   }
 }
 
-// The node at @p keys (from the @p i-th on) below @p node, if every key is there.
-std::optional<YAML::Node> ReferenceNode(const YAML::Node& node, const std::vector<std::string>& keys,
-                                        std::size_t i = 0) {
-  if (i == keys.size()) return node;
-  if (!node.IsMap()) return std::nullopt;
-  const YAML::Node child = node[keys[i]];
-  if (!child) return std::nullopt;
-  return ReferenceNode(child, keys, i + 1);
-}
-
-// The number at @p keys of the reference file, if every key is there.
-std::optional<double> ReferenceNumber(const YAML::Node& ref, const std::vector<std::string>& keys) {
-  const std::optional<YAML::Node> node = ReferenceNode(ref, keys);
-  if (!node) return std::nullopt;
-  return node->as<double>();
-}
-
 double MeanIncrease(const MainStudyTables& s, const std::string& o, const std::string& t) {
   if (s.increase.count(o) && s.increase.at(o).count(t) && !s.increase.at(o).at(t).samples.empty()) {
     return Mean(s.increase.at(o).at(t).samples);
@@ -331,12 +312,12 @@ std::vector<std::pair<double, std::string>> ByDecrease(std::vector<std::pair<dou
 }
 
 // What the comparison finds for object @p o, which the paper's Table I lists.
-ComparisonFinding Finding(const MainStudyTables& s, const YAML::Node& ref, const std::string& o) {
+ComparisonFinding Finding(const MainStudyTables& s, const PaperReference& ref, const std::string& o) {
   ComparisonFinding f;
   f.object = o;
   double hi = -INFINITY, lo = INFINITY;
   for (const auto& t : s.tasks) {
-    const std::optional<double> v = ReferenceNumber(ref, {"table1", o, t});
+    const std::optional<double> v = ref.TableI(o, t);
     if (!v) continue;
     if (*v > hi) hi = *v, f.paper.largest = t;
     if (*v < lo) lo = *v, f.paper.smallest = t;
@@ -346,18 +327,47 @@ ComparisonFinding Finding(const MainStudyTables& s, const YAML::Node& ref, const
   for (const auto& m : s.methods) {
     const auto& col = s.decrease.at(o).at(m);
     if (!col.empty() && col.back().n) ours.push_back({col.back().mean, m});
-    if (const auto p = ReferenceNumber(ref, {"table4", o, m, "avg"})) paper.push_back({*p, m});
+    if (const auto p = ref.TableIV(o, m, "avg")) paper.push_back({*p, m});
   }
   f.ours_order = ByDecrease(ours);
   f.paper_order = ByDecrease(paper);
   return f;
 }
 
-// The comparison with the paper's Tables I and IV.
-ComparisonTable ComputeComparison(const MainStudyTables& s, const std::string& reference_path) {
-  const YAML::Node ref = YAML::LoadFile(reference_path);
+PaperValue Beside(std::optional<double> paper, const MeanInterval& ours) {
+  PaperValue v{paper, ours, NAN};
+  if (paper && ours.n > 0) v.difference = ours.mean - *paper;
+  return v;
+}
+
+// The paper's case of @p table ("II" or "III") for object @p o beside our rows of that task.
+DetailComparison CompareDetail(const MainStudyTables& s, const Data& data, const std::string& table,
+                               const std::map<std::string, PaperDetailCase>& cases,
+                               const std::string& o) {
+  DetailComparison c;
+  c.table = table;
+  c.object = o;
+  c.task = cases.at(o).task;
+  const auto e = s.extremes.find(o);
+  if (e != s.extremes.end()) c.ours_task = table == "II" ? e->second.largest : e->second.smallest;
+  // A task the experiment does not plan has no records: our columns are n/a.
+  for (const DetailRow& ours : Detail(s, data, o, c.task)) {
+    const std::optional<PaperDetailRow> p = PaperReference::Row(cases, o, ours.approach);
+    DetailComparisonRow row;
+    row.approach = ours.approach;
+    row.epsilon = Beside(p ? std::optional<double>(p->epsilon) : std::nullopt, ours.epsilon_nts);
+    row.task_ts = Beside(p ? std::optional<double>(p->rho_ts) : std::nullopt, ours.task_ts);
+    row.task_nts = Beside(p ? std::optional<double>(p->rho_nts) : std::nullopt, ours.task_nts);
+    c.rows.push_back(std::move(row));
+  }
+  return c;
+}
+
+// The comparison with the paper's Tables I-IV.
+ComparisonTable ComputeComparison(const MainStudyTables& s, const Data& data,
+                                  const PaperReference& ref) {
   ComparisonTable c;
-  c.reference_path = reference_path;
+  c.reference_path = ref.source;
   for (const auto& o : s.objects) {
     std::vector<std::string> rows = s.tasks;
     rows.push_back("avg");
@@ -366,7 +376,7 @@ ComparisonTable ComputeComparison(const MainStudyTables& s, const std::string& r
       ComparisonRow row;
       row.object = o;
       row.task = t;
-      row.paper_increase = ReferenceNumber(ref, {"table1", o, t});
+      row.paper_increase = ref.TableI(o, t);
       if (t == "avg") {
         std::vector<double> means;
         for (const auto& tt : s.tasks) Push(&means, MeanIncrease(s, o, tt));
@@ -375,7 +385,7 @@ ComparisonTable ComputeComparison(const MainStudyTables& s, const std::string& r
         row.ours_increase = MeanIncrease(s, o, t);
       }
       for (const auto& m : s.methods) {
-        row.paper_decrease.push_back(ReferenceNumber(ref, {"table4", o, m, t}));
+        row.paper_decrease.push_back(ref.TableIV(o, m, t));
         const auto& col = s.decrease.at(o).at(m);
         row.ours_decrease.push_back(ti < col.size() && col[ti].n ? col[ti].mean : NAN);
       }
@@ -383,15 +393,20 @@ ComparisonTable ComputeComparison(const MainStudyTables& s, const std::string& r
     }
   }
   for (const auto& o : s.objects) {
-    if (ReferenceNode(ref, {"table1", o})) {
-      c.findings.push_back(Finding(s, ref, o));
+    if (ref.table1.count(o)) c.findings.push_back(Finding(s, ref, o));
+  }
+  if (s.has_nts) {
+    for (const auto& [table, cases] : {std::make_pair("II", &ref.table2), std::make_pair("III", &ref.table3)}) {
+      for (const auto& o : s.objects) {
+        if (cases->count(o)) c.details.push_back(CompareDetail(s, data, table, *cases, o));
+      }
     }
   }
   return c;
 }
 
 MainStudyTables ComputeMainStudy(const ExperimentSpec& spec, const std::vector<PlannedTrial>& plan,
-                                 const Data& data) {
+                                 const Data& data, const std::optional<PaperReference>& reference) {
   MainStudyTables s;
   s.objects = ObjectNames(spec.main);
   s.tasks = Tasks(spec.main);
@@ -405,7 +420,7 @@ MainStudyTables ComputeMainStudy(const ExperimentSpec& spec, const std::vector<P
   ComputeTableIV(data, &s);
   ComputeSignTests(data, &s);
   ComputeHeatmapCases(spec, plan, data, &s);
-  if (!spec.reference_path.empty()) s.comparison = ComputeComparison(s, spec.reference_path);
+  if (reference) s.comparison = ComputeComparison(s, data, *reference);
   return s;
 }
 
@@ -467,7 +482,8 @@ SweepTable ComputeSweep(const SweepSpec& s, const Data& data) {
 }  // namespace
 
 ReportTables ComputeReportTables(const ExperimentSpec& spec, const std::vector<PlannedTrial>& plan,
-                                 const ResultsJournal& results) {
+                                 const ResultsJournal& results,
+                                 const std::optional<PaperReference>& reference) {
   const Data data(plan, results);
   ReportTables tables;
   tables.name = spec.name;
@@ -476,7 +492,7 @@ ReportTables ComputeReportTables(const ExperimentSpec& spec, const std::vector<P
   tables.found = data.found;
   tables.missing = data.missing;
   tables.bad_lines = results.bad_lines();
-  if (spec.run_main) tables.main = ComputeMainStudy(spec, plan, data);
+  if (spec.run_main) tables.main = ComputeMainStudy(spec, plan, data, reference);
   for (const auto& s : spec.sweeps) tables.sweeps.push_back(ComputeSweep(s, data));
   return tables;
 }

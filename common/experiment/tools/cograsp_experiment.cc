@@ -2,11 +2,13 @@
 // one process (resumable), list the pending ones, and write the report.
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
 #include "cograsp/experiment/experiment.h"
+#include "cograsp/experiment/paper_reference.h"
 #include "cograsp/experiment/report.h"
 #include "cograsp/experiment/runner.h"
 #include "cograsp/logging/cli.h"
@@ -42,9 +44,14 @@ int main(int argc, char** argv) {
   if (const auto code = ParseCommandLine(app, argc, argv, log_level)) return *code;
   ExperimentSpec spec;
   std::vector<PlannedTrial> trials;
+  std::optional<PaperReference> reference;
   try {
     spec = LoadExperiment(config);
     trials = ExpandExperiment(spec);
+    // The report's bad input is found before any figure is drawn: exit code 2.
+    if (report->parsed() && !spec.reference_path.empty()) {
+      reference = LoadPaperReference(spec.reference_path);
+    }
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;
@@ -72,6 +79,7 @@ int main(int argc, char** argv) {
       options.heatmaps = !no_heatmaps;
       options.threads = threads;
       options.log = Log;
+      options.reference = reference;
       const ReportSummary s = WriteReport(spec, out, options);
       Log("report: " + out + "/report.md (" + std::to_string(s.records) + " records, " +
           std::to_string(s.missing) + " of " + std::to_string(s.expected) + " planned trials missing)");

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cograsp/experiment/experiment.h"
+#include "cograsp/experiment/paper_reference.h"
 #include "cograsp/experiment/report_tables.h"
 #include "cograsp/experiment/runner.h"
 
@@ -20,6 +21,9 @@ struct ReportOptions {
   bool heatmaps = true;  ///< re-run the Fig. 5 cases in-process for heatmaps and scenes.
   int threads = 0;       ///< worker threads for those re-runs.
   ExperimentLog log;     ///< progress and warnings.
+  /// The paper's tables to compare with. Unset: WriteReport reads the experiment's
+  /// report.reference (LoadPaperReference), if it names one.
+  std::optional<PaperReference> reference;
 };
 
 /// What the report found (for tests and the tool's summary).
@@ -56,6 +60,7 @@ std::string FormatReportMarkdown(const ReportTables& tables, const HeatmapFigure
 /// Writes OUT/report.md and its figures from OUT/results.jsonl and @p spec: computes every
 /// table (ComputeReportTables), re-runs the Fig. 5 cases, draws the figures, then formats.
 /// Records are matched to the plan by trial id (the last ok record of an id wins).
+/// @throws ExperimentError for a bad reference file (when @p options has none).
 ReportSummary WriteReport(const ExperimentSpec& spec, const std::string& out_dir,
                           const ReportOptions& options = {});
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "cograsp/experiment/experiment.h"
+#include "cograsp/experiment/paper_reference.h"
 #include "cograsp/experiment/statistics.h"
 #include "cograsp/planning/result.h"
 
@@ -86,11 +87,38 @@ struct ComparisonFinding {
   std::vector<std::pair<double, std::string>> paper_order, ours_order;
 };
 
-/// The comparison with the paper's Tables I and IV (config/experiments/paper_reference.yaml).
+/// One number of the paper's Table II or III beside ours.
+struct PaperValue {
+  std::optional<double> paper;  ///< as printed.
+  MeanInterval ours;            ///< over the object's independent units (as DetailRow).
+  double difference = NAN;      ///< ours.mean - paper; NaN when either is missing.
+};
+
+/// One approach's row of the comparison with the paper's Table II or III.
+struct DetailComparisonRow {
+  std::string approach;  ///< "GO", "DI", "DA" or "DE".
+  PaperValue epsilon;    ///< ε planned with ε (the paper's "No task" row).
+  PaperValue task_ts;    ///< ρ_T planned with T ("ρ / TS").
+  PaperValue task_nts;   ///< ρ_T planned with ε ("ρ / NTS").
+};
+
+/// One case of the paper's Table II or III (its object and task) beside ours.
+struct DetailComparison {
+  std::string table;   ///< "II" (the paper's largest Table I increase) or "III" (smallest).
+  std::string object;
+  std::string task;    ///< the paper's task for this object.
+  /// Our own task for the same table (our largest or smallest Table I increase; "" if none).
+  std::string ours_task;
+  std::vector<DetailComparisonRow> rows;  ///< GO, then each method of the experiment.
+};
+
+/// The comparison with the paper's Tables I-IV (config/experiments/paper_reference.yaml).
 struct ComparisonTable {
   std::string reference_path;
-  std::vector<ComparisonRow> rows;
+  std::vector<ComparisonRow> rows;  ///< Tables I and IV.
   std::vector<ComparisonFinding> findings;
+  /// Tables II and III: the paper's cases of the objects both have, Table II first.
+  std::vector<DetailComparison> details;
 };
 
 /// Tables I-IV, the sign tests, the Fig. 5 cases and the comparison of the main study.
@@ -120,7 +148,7 @@ struct MainStudyTables {
   std::vector<SignTestRow> sign_tests;
   std::string heatmap_method;
   std::vector<HeatmapCase> heatmaps;
-  std::optional<ComparisonTable> comparison;  ///< when the experiment names a reference.
+  std::optional<ComparisonTable> comparison;  ///< when a reference is given.
 };
 
 /// One value of a sweep.
@@ -165,9 +193,10 @@ struct ReportTables {
 };
 
 /// Computes every table from @p results, matched to @p plan by trial id (the last ok record
-/// of an id wins). Reads the reference file of @p spec, writes nothing.
-/// @throws YAML::Exception for an unreadable reference file.
+/// of an id wins), and the comparison with @p reference when given (the experiment's
+/// report.reference, read by LoadPaperReference). Reads its arguments only.
 ReportTables ComputeReportTables(const ExperimentSpec& spec, const std::vector<PlannedTrial>& plan,
-                                 const ResultsJournal& results);
+                                 const ResultsJournal& results,
+                                 const std::optional<PaperReference>& reference = std::nullopt);
 
 }  // namespace cograsp
