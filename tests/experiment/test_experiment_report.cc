@@ -482,15 +482,14 @@ TEST_F(ReportTablesTest, TablesIIAndIIIBesideThePaperMatchAHandComputation) {
                     "repetitions (independent scenes))"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| GO | 0.20000 | 0.10000 ± 0.00000 | -0.10000 | 0.30000 | 0.35000 ± 0.63531 | "
-                    "+0.05000 | 0.25000 | 0.22500 ± 0.31766 | -0.02500 |"),
+  EXPECT_NE(md.find("| GO | 0.2 | 0.10000 ± 0.00000 | -0.10000 | 0.3 | 0.35000 ± 0.63531 | +0.05000 | "
+                    "0.25 | 0.22500 ± 0.31766 | -0.02500 |"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("| DE | – | 0.10000 ± 0.00000 | – | – | 0.34000 ± 0.50825 | – |"), std::string::npos)
       << md;
   // ε planned with ε does not depend on the task: ours is there for the unplanned T1.
-  EXPECT_NE(md.find("| GO | 0.20000 | 0.10000 ± 0.00000 | -0.10000 | 0.40000 | n/a | – | 0.45000 | "
-                    "n/a | – |"),
+  EXPECT_NE(md.find("| GO | 0.2 | 0.10000 ± 0.00000 | -0.10000 | 0.4 | n/a | – | 0.45 | n/a | – |"),
             std::string::npos)
       << md;
 }

@@ -36,6 +36,12 @@ std::string G(double v) {
   return buf;
 }
 
+std::string G5(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.5g", v);
+  return buf;
+}
+
 std::string MI(const MeanInterval& m, int digits) {
   if (m.n == 0) return "n/a";
   if (m.n < 2) return F(m.mean, digits);
@@ -88,8 +94,7 @@ void TableI(const MainStudyTables& s, std::ostream& md) {
 // Rows GO, DI, DA, DE for one object and task.
 void TableDetail(const MainStudyTables& s, const std::string& o, const std::string& t,
                  std::ostream& md) {
-  md << "**" << o << " / " << t << "** (mean ± 95 % t-interval over independent units; units: "
-     << UnitsText(s, o) << ")\n\n"
+  md << "**" << o << " / " << t << "** (units: " << UnitsText(s, o) << ")\n\n"
      << "| approach | ρ_" << t << " planned with " << t << " (TS) | ρ_" << t
      << " planned with ε (NTS) | ε planned with ε (no task) | ε of the TS-planned grasp |\n"
      << "|---|---|---|---|---|\n";
@@ -104,7 +109,8 @@ void TablesIIandIII(const MainStudyTables& s, std::ostream& md) {
   md << "## Tables II and III: the tasks with the largest and smallest increase\n\n"
      << "TS: ρ of the task of the grasp each approach chose when planning with the task metric; "
         "NTS: ρ of the same task of the grasp it chose when planning with ε (the paper's "
-        "columns); also ε of both.\n\n";
+        "columns); also ε of both. Mean ± 95 % t-interval over independent units, named "
+        "per table.\n\n";
   if (!s.has_nts) {
     md << "*Not available: the experiment has no NTS trials.*\n\n";
     return;
@@ -406,9 +412,9 @@ std::string MethodOrder(const std::vector<std::pair<double, std::string>>& order
   return s;
 }
 
-// "paper | ours | Δ" cells of one value.
+// "paper | ours | Δ" cells of one value; the paper's as printed (up to 5 significant digits).
 std::string BesideCells(const PaperValue& v, int digits) {
-  return (v.paper ? F(*v.paper, digits) : "–") + " | " + MI(v.ours, digits) + " | " +
+  return (v.paper ? G5(*v.paper) : "–") + " | " + MI(v.ours, digits) + " | " +
          (std::isfinite(v.difference) ? (v.difference > 0 ? "+" : "") + F(v.difference, digits) : "–");
 }
 
@@ -443,11 +449,8 @@ void Comparison(const MainStudyTables& s, std::ostream& md) {
   if (!s.comparison) return;
   const ComparisonTable& c = *s.comparison;
   md << "## Comparison with the paper's Tables I–IV\n\n### Tables I and IV\n\n"
-     << "Paper: one run per case (" << c.reference_path << "); ours: "
-     << (s.repetitions == 1 ? std::string("one run per case")
-                            : "mean over " + std::to_string(s.repetitions) + " repetitions (" +
-                                  UnitsText(s) + ")")
-     << ".\n\n| object | task | Table I paper | Table I ours |";
+     << "Paper: one run per case (" << c.reference_path << "); ours: the mean over each "
+        "case's units (units: " << UnitsText(s) << ").\n\n| object | task | Table I paper | Table I ours |";
   for (const auto& m : s.methods) md << " IV " << m << " paper | IV " << m << " ours |";
   md << "\n|---|---|---|---|";
   for (std::size_t i = 0; i < s.methods.size(); ++i) md << "---|---|";
