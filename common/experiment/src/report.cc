@@ -415,7 +415,8 @@ std::string MethodOrder(const std::vector<std::pair<double, std::string>>& order
 // "paper | ours | Δ" cells of one value; the paper's as printed (up to 5 significant digits).
 std::string BesideCells(const PaperValue& v, int digits) {
   return (v.paper ? G5(*v.paper) : "–") + " | " + MI(v.ours, digits) + " | " +
-         (std::isfinite(v.difference) ? (v.difference > 0 ? "+" : "") + F(v.difference, digits) : "–");
+         (std::isfinite(v.difference) ? (v.difference > 0 ? "+" : "") + F(v.difference, digits)
+                                      : "–");
 }
 
 // The paper's Tables II and III beside ours, one table per case.
@@ -435,7 +436,8 @@ void ComparisonDetails(const MainStudyTables& s, const ComparisonTable& c, std::
        << (d.table == "II" ? "largest" : "smallest") << " increase: "
        << (d.ours_task.empty() ? std::string("n/a") : d.ours_task) << "; units: "
        << UnitsText(s, d.object) << ")\n\n"
-       << "| approach | ε paper | ε ours | Δ | ρ/TS paper | ρ/TS ours | Δ | ρ/NTS paper | ρ/NTS ours | Δ |\n"
+       << "| approach | ε paper | ε ours | Δ | ρ/TS paper | ρ/TS ours | Δ | ρ/NTS paper | "
+          "ρ/NTS ours | Δ |\n"
        << "|---|---|---|---|---|---|---|---|---|---|\n";
     for (const DetailComparisonRow& row : d.rows) {
       md << "| " << row.approach << " | " << BesideCells(row.epsilon, 5) << " | "
@@ -450,7 +452,8 @@ void Comparison(const MainStudyTables& s, std::ostream& md) {
   const ComparisonTable& c = *s.comparison;
   md << "## Comparison with the paper's Tables I–IV\n\n### Tables I and IV\n\n"
      << "Paper: one run per case (" << c.reference_path << "); ours: the mean over each "
-        "case's units (units: " << UnitsText(s) << ").\n\n| object | task | Table I paper | Table I ours |";
+        "case's units (units: "
+     << UnitsText(s) << ").\n\n| object | task | Table I paper | Table I ours |";
   for (const auto& m : s.methods) md << " IV " << m << " paper | IV " << m << " ours |";
   md << "\n|---|---|---|---|";
   for (std::size_t i = 0; i < s.methods.size(); ++i) md << "---|---|";

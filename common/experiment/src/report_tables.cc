@@ -396,7 +396,8 @@ ComparisonTable ComputeComparison(const MainStudyTables& s, const Data& data,
     if (ref.table1.count(o)) c.findings.push_back(Finding(s, ref, o));
   }
   if (s.has_nts) {
-    for (const auto& [table, cases] : {std::make_pair("II", &ref.table2), std::make_pair("III", &ref.table3)}) {
+    for (const auto& [table, cases] :
+         {std::make_pair("II", &ref.table2), std::make_pair("III", &ref.table3)}) {
       for (const auto& o : s.objects) {
         if (cases->count(o)) c.details.push_back(CompareDetail(s, data, table, *cases, o));
       }
