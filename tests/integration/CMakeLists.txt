@@ -21,6 +21,12 @@ if(COGRASP_BUILD_DDS)
     COGRASP_PLAN="$<TARGET_FILE:cograsp-plan>"
     HOSTILE_PEER="$<TARGET_FILE:hostile_peer>")
   add_dependencies(test_hostile_input hostile_peer cograsp-agent cograsp-referee cograsp-plan)
+
+  # Agents' pre-planning cache across processes (run_trial.sh --cache, domain 97).
+  add_test(NAME agent_cache
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/agent_cache.sh ${PROJECT_BINARY_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/agent_cache_out)
+  set_tests_properties(agent_cache PROPERTIES LABELS integration TIMEOUT 700)
 endif()
 
 # Interop with another vendor: a Cyclone DDS reader, compiled by Cyclone's idlc

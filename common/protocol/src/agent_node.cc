@@ -307,12 +307,16 @@ void AgentNode::Serve(const msg::TrialSpec& message) {
   Log("trial " + trial_id + ": pre-planning as agent " + std::to_string(t.index + 1) + " of " +
       std::to_string(t.spec.agents.size()));
   const Clock::time_point tp = Clock::now();
+  const int read_before = cache_.closed_grasps()->loaded();
   try {
     t.planner->Preplan({}, &cache_);
   } catch (const std::exception& e) {
     return PublishFailure(trial_id, t.attempt, e.what());
   }
   const double preplan_s = Seconds(Clock::now() - tp);
+  if (cache_.closed_grasps()->loaded() > read_before) {
+    Log("trial " + trial_id + ": closed grasps read from " + options_.cache_dir);
+  }
   if (!AwaitDuplicateWindow()) return;  // a duplicate or a signal: Run decides.
   if (Abandoned(t)) return Log("trial " + trial_id + " abandoned (ended or superseded)");
   if (!hypotheses_writer_->Write(ToHypothesesMessage(trial_id, t.attempt, options_.id,
