@@ -156,7 +156,7 @@ trap 'say "interrupted"; exit 130' INT TERM
 # the run prints its own KILL line, so those reports are filtered out.
 exec 2> >(grep --line-buffered -v '^.*line [0-9]*: *[0-9]* Killed ' >&2)
 hosts=(referee "${agent_ids[@]}")
-say "run $CG_PREFIX: ${#trials[@]} trial(s), hosts: ${hosts[*]}, lease $lease s, profile $(basename "$profile")"
+say "run $CG_PREFIX: ${#trials[@]} trial(s), hosts: ${hosts[*]}, lease $lease s, profile $(basename "$profile")${keystore:+, DDS Security with keystore $keystore}"
 cg_net_create "${hosts[@]}" || die "cannot create the namespaces"
 if [ -n "$loss" ]; then for h in "${hosts[@]}"; do cg_loss "$h" out "$loss"; done; fi
 for spec in "${loss_out[@]}"; do cg_loss "${spec%%:*}" out "${spec#*:}"; done

@@ -30,6 +30,7 @@ namespace fs = std::filesystem;
 const std::string kSource = COGRASP_SOURCE_DIR;
 const std::string kBarrett = kSource + "/config/hands/barrett_bh8_280.yaml";
 const std::string kHarness = kSource + "/launch_scripts/fault_trial.sh";
+const std::string kMakeKeystore = kSource + "/launch_scripts/make_keystore.sh";
 
 // The build tree holding cograsp-agent (…/agent/cograsp-agent).
 std::string BuildDir() { return fs::path(COGRASP_AGENT).parent_path().parent_path().string(); }
@@ -38,7 +39,8 @@ std::string BuildDir() { return fs::path(COGRASP_AGENT).parent_path().parent_pat
 // stderr in @p log; after @p timeout SIGTERM to the whole group (as timeout(1)
 // does: the harness then removes its namespaces), SIGKILL 30 s later. Its exit
 // code (128+N for signal N), 124 on time-out.
-int RunLogged(const std::vector<std::string>& argv, const std::string& log, std::chrono::seconds timeout,
+int RunLogged(const std::vector<std::string>& argv, const std::string& log,
+              std::chrono::seconds timeout,
               const std::vector<std::pair<std::string, std::string>>& env = {}) {
   test::ChildOptions options;
   options.log_path = log;
@@ -67,7 +69,8 @@ std::string ReadText(const std::string& path) {
 std::string Unavailable() {
   if (geteuid() != 0) return "not root (network namespaces need root)";
   const std::string probe =
-      (fs::temp_directory_path() / ("cograsp-faults-probe-" + std::to_string(getpid()) + ".txt")).string();
+      (fs::temp_directory_path() / ("cograsp-faults-probe-" + std::to_string(getpid()) + ".txt"))
+          .string();
   const int code = RunLogged({"bash", "-c", "source \"$1\" && cg_available", "probe",
                               kSource + "/launch_scripts/lib/netns.sh"},
                              probe, std::chrono::seconds(60));
@@ -77,9 +80,9 @@ std::string Unavailable() {
   return "";
 }
 
-#define SKIP_UNLESS_NETNS()                                         \
-  do {                                                              \
-    const std::string why = Unavailable();                          \
+#define SKIP_UNLESS_NETNS()                                            \
+  do {                                                                 \
+    const std::string why = Unavailable();                             \
     if (!why.empty()) GTEST_SKIP() << "faults suite skipped: " << why; \
   } while (0)
 
@@ -96,6 +99,9 @@ struct TrialOptions {
   std::string method = "DE";
   std::vector<std::pair<std::string, std::string>> agents = {{"a1", kBarrett}, {"a2", kBarrett}};
   int rings = 2;  // more rings: a longer pre-planning, for faults timed into it.
+  // Under DDS Security and loss, endpoint matching takes longer still (see
+  // SecureLoss30PercentSameAnswers): such trials get longer time-outs.
+  std::string timeouts = "{discovery: 40, preplan: 30, turn: 40}";
 };
 
 // Rings that make pre-planning last seconds, so that a partition started 0.3 s
@@ -108,12 +114,13 @@ std::string TrialText(const TrialOptions& o) {
   return "trial:\n  id: " + o.id + "\n  object: " + kSource + "/config/objects/box.yaml\n" +
          "  metric: T3\n  method: " + o.method + "\n  ps: 0.5\n  seed: " + std::to_string(o.seed) +
          "\n  hypotheses: 10\n"
-         "  preplanner: {kind: trajectory, rings: " + std::to_string(o.rings) +
-         ", samples_per_ring: " +
-         std::to_string(6 + o.seed % 3) + ", rolls: 2, standoffs: [0]}\n"
+         "  preplanner: {kind: trajectory, rings: " +
+         std::to_string(o.rings) + ", samples_per_ring: " + std::to_string(6 + o.seed % 3) +
+         ", rolls: 2, standoffs: [0]}\n"
          "  monte_carlo_samples: 8\n"
          "  observation: {model: pose, sigma_position: 0.005, sigma_rotation_deg: 2.0}\n"
-         "  timeouts: {discovery: 40, preplan: 30, turn: 40}\n  agents:\n" + agents;
+         "  timeouts: " +
+         o.timeouts + "\n  agents:\n" + agents;
 }
 
 std::vector<nlohmann::json> ReadLines(const std::string& path) {
@@ -146,17 +153,31 @@ class FaultScenario {
     return path;
   }
 
+  /// From now on the harness runs with DDS Security (`--security`): a keystore
+  /// with the referee and @p agents is made here, by make_keystore.sh.
+  void Secure(const std::vector<std::string>& agents) {
+    keystore_ = dir_ + "/keystore";
+    std::vector<std::string> argv{"bash", kMakeKeystore, keystore_, "referee"};
+    argv.insert(argv.end(), agents.begin(), agents.end());
+    const std::string log = dir_ + "/keystore.log";
+    ASSERT_EQ(RunLogged(argv, log, std::chrono::seconds(120)), 0) << ReadText(log);
+  }
+
   /// Runs the harness over every trial with @p faults; prints its report; the exit code.
   int Run(const std::string& faults, const std::string& out = "run") {
     std::vector<std::string> argv{"bash", kHarness, "--out", dir_ + "/" + out, "--timeout", "240"};
     for (const std::string& t : trials_) argv.insert(argv.end(), {"--trial", t});
     for (const std::string& word : Words(faults)) argv.push_back(word);
+    if (!keystore_.empty()) argv.insert(argv.end(), {"--security", keystore_});
     std::cout << "[scenario] fault_trial.sh ... " << faults << std::endl;
     const int code = RunLogged(argv, dir_ + "/" + out + ".log", std::chrono::seconds(300),
                                {{"COGRASP_BUILD", BuildDir()}});
     log_ = ReadText(dir_ + "/" + out + ".log");
     std::cout << log_ << "[scenario] exit code " << code << std::endl;
     ExpectNothingLeft();
+    if (!keystore_.empty()) {
+      EXPECT_NE(log_.find("DDS Security with keystore " + keystore_), std::string::npos);
+    }
     return code;
   }
 
@@ -189,8 +210,9 @@ class FaultScenario {
     auto it = reference_.find(trial);
     if (it != reference_.end()) return it->second;
     const std::string out = dir_ + "/plan-" + trial;
-    const int code = RunLogged({COGRASP_PLAN, "--trial", dir_ + "/" + trial + ".yaml", "--out", out},
-                               out + ".log", std::chrono::seconds(300));
+    const int code =
+        RunLogged({COGRASP_PLAN, "--trial", dir_ + "/" + trial + ".yaml", "--out", out},
+                  out + ".log", std::chrono::seconds(300));
     EXPECT_EQ(code, 0) << ReadText(out + ".log");
     return reference_[trial] = nlohmann::json::parse(ReadText(out + "/result.json"));
   }
@@ -219,20 +241,29 @@ class FaultScenario {
     const std::string listing = dir_ + "/netns.txt";
     RunLogged({"ip", "netns", "list"}, listing, std::chrono::seconds(30));
     const std::string namespaces = ReadText(listing);
-    EXPECT_EQ(namespaces.find(m[1].str() + "-"), std::string::npos)
-        << "namespaces left behind:\n" << namespaces;
+    EXPECT_EQ(namespaces.find(m[1].str() + "-"), std::string::npos) << "namespaces left behind:\n"
+                                                                    << namespaces;
   }
 
-  std::string dir_, log_;
+  std::string dir_, log_, keystore_;
   std::vector<std::string> trials_, ids_;
   std::map<std::string, nlohmann::json> reference_;
 };
 
-// Every trial ends ok with the loss-free in-process answer at this loss rate.
-void ExpectLossTolerated(const std::string& name, const std::string& rate) {
+// Time-outs of the trials run under DDS Security and loss.
+const char* const kSecureLossTimeouts = "{discovery: 90, preplan: 90, turn: 90}";
+
+// Every trial ends ok with the loss-free in-process answer at this loss rate
+// (with DDS Security when @p secure).
+void ExpectLossTolerated(const std::string& name, const std::string& rate, bool secure = false) {
   FaultScenario s(name);
-  s.AddTrial({"loss-a", 11});
-  s.AddTrial({"loss-b", 12, "DA"});
+  TrialOptions a{"loss-a", 11}, b{"loss-b", 12, "DA"};
+  if (secure) {
+    s.Secure({"a1", "a2"});
+    a.timeouts = b.timeouts = kSecureLossTimeouts;
+  }
+  s.AddTrial(a);
+  s.AddTrial(b);
   EXPECT_EQ(s.Run("--loss " + rate), 0);
   const auto lines = s.Results();
   ASSERT_EQ(lines.size(), 2u);
@@ -255,6 +286,16 @@ TEST(Faults, Loss30PercentSameAnswers) {
 TEST(Faults, Loss50PercentSameAnswers) {
   SKIP_UNLESS_NETNS();
   ExpectLossTolerated("loss50", "0.5");
+}
+
+// Under DDS Security (authentication handshakes, encrypted and signed
+// messages, all through the same lossy links) the answers stay the same. The
+// first trial is slow: at 30 % loss a2's executed grasp reached the referee
+// 36 s after it was written (its secure endpoints were matched that late), so
+// these trials have time-outs of 90 s.
+TEST(Faults, SecureLoss30PercentSameAnswers) {
+  SKIP_UNLESS_NETNS();
+  ExpectLossTolerated("secure-loss30", "0.3", true);
 }
 
 TEST(Faults, PartitionShorterThanLeaseCompletes) {
@@ -286,12 +327,18 @@ TEST(Faults, PartitionLongerThanLeaseAbortsThenNextTrialRuns) {
   s.ExpectSameAsInProcess(FaultScenario::Line(lines, "long-b"));
 }
 
-// Three trials; @p kill in the second; the first ok before the fault, the third after.
-// Returns the scenario for further checks.
-std::unique_ptr<FaultScenario> ExpectKillSurvived(const std::string& name, const std::string& kill, bool second_ok,
-                                  const std::vector<std::pair<std::string, std::string>>& agents) {
+// Three trials; @p kill in the second; the first ok before the fault, the third after
+// (with DDS Security when @p secure). Returns the scenario for further checks.
+std::unique_ptr<FaultScenario> ExpectKillSurvived(
+    const std::string& name, const std::string& kill, bool second_ok,
+    const std::vector<std::pair<std::string, std::string>>& agents, bool secure = false) {
   auto scenario = std::make_unique<FaultScenario>(name);
   FaultScenario& s = *scenario;
+  if (secure) {
+    std::vector<std::string> ids;
+    for (const auto& agent : agents) ids.push_back(agent.first);
+    s.Secure(ids);
+  }
   s.AddTrial({"k1", 21, "DE", agents});
   // k2 pre-plans for seconds: the harness arms its hold (for a kill in a turn)
   // when k1 ends, and the agents' turns come right after their pre-planning.
@@ -331,8 +378,8 @@ TEST(Faults, AgentKilledInItsTurnAbortsThenRestartedAgentServes) {
   SKIP_UNLESS_NETNS();
   // The harness kills a2 once a1 has executed, while a2 waits for a1's
   // observation (which it is made to drop until the kill).
-  const auto s = ExpectKillSurvived("kill-turn", "a2@turn", false,
-                                    {{"a1", kBarrett}, {"a2", kBarrett}});
+  const auto s =
+      ExpectKillSurvived("kill-turn", "a2@turn", false, {{"a1", kBarrett}, {"a2", kBarrett}});
   EXPECT_NE(s->log().find("at the kill, agents that had executed in trial k2: a1\n"),
             std::string::npos);
   // a1 only decides once the whole team is READY: a2 had finished pre-planning.
@@ -340,10 +387,26 @@ TEST(Faults, AgentKilledInItsTurnAbortsThenRestartedAgentServes) {
   EXPECT_EQ(s->ProcessLog("agent-a2.log").find("trial k2: executed hypothesis"), std::string::npos);
 }
 
+// The same kill under DDS Security: the referee sees the lost liveliness of
+// the authenticated a2, names it and aborts; the restarted a2 authenticates
+// again (a new participant with the same enclave) and serves the third trial.
+// (A kill in a2's turn is not used here: under security, a2's HOLD on a1's
+// datagrams also kept a2's READY from reaching a1, so a1 never executed; see
+// docs/faults.md.)
+TEST(Faults, SecureAgentKilledWhilePreplanningAbortsThenRestartedAgentServes) {
+  SKIP_UNLESS_NETNS();
+  const auto s = ExpectKillSurvived("secure-kill-plan", "a2@plan", false,
+                                    {{"a1", kBarrett}, {"a2", kBarrett}}, true);
+  EXPECT_NE(s->log().find("at the kill, agents that had executed in trial k2: none\n"),
+            std::string::npos);
+  EXPECT_NE(s->log().find("trial k2: aborted: agent a2 lost (liveliness lease of 2000 ms expired)"),
+            std::string::npos);
+}
+
 TEST(Faults, RefereeKilledAndRestartedResumes) {
   SKIP_UNLESS_NETNS();
   const auto s = ExpectKillSurvived("kill-referee", "referee@turn", true,
-                                        {{"a1", kBarrett}, {"a2", kBarrett}});
+                                    {{"a1", kBarrett}, {"a2", kBarrett}});
   // Killed in the turns: the first agent had executed, the second not yet.
   EXPECT_NE(s->log().find("at the kill, agents that had executed in trial k2: a1\n"),
             std::string::npos);

@@ -23,9 +23,10 @@ if(COGRASP_BUILD_DDS)
   add_dependencies(test_hostile_input hostile_peer cograsp-agent cograsp-referee cograsp-plan)
 endif()
 
-# Interop with another vendor: a Cyclone DDS reader, compiled by Cyclone's idlc
-# from idl/TrialResult.idl and idl/Common.idl and linked only to libddsc, reads
-# the referee's TrialResult of a run_trial.sh trial. Skipped (not built) when
+# Interop with another vendor: a Cyclone DDS program, compiled by Cyclone's
+# idlc from idl/*.idl and linked only to libddsc, reads the referee's
+# TrialResult of a run_trial.sh trial (and, in its "spy" mode, is the
+# unauthenticated outsider of tests/security). Skipped (not built) when
 # Cyclone DDS (Debian cyclonedds-dev) is not installed.
 find_program(CYCLONE_IDLC idlc)
 find_library(CYCLONE_DDSC ddsc)
@@ -34,14 +35,25 @@ if(COGRASP_BUILD_DDS AND CYCLONE_IDLC AND CYCLONE_DDSC AND CYCLONE_INCLUDE_DIR)
   set(cyclone_gen ${CMAKE_CURRENT_BINARY_DIR}/cyclone)
   set(idl_dir ${PROJECT_SOURCE_DIR}/idl)
   file(MAKE_DIRECTORY ${cyclone_gen})
-  set(cyclone_sources ${cyclone_gen}/Common.c ${cyclone_gen}/TrialResult.c)
+  set(cyclone_sources "")
+  set(cyclone_outputs "")
+  set(cyclone_commands "")
+  set(cyclone_idls "")
+  foreach(type Common TrialSpec AgentStatus Hypotheses ExecutedGrasp Observation TrialResult)
+    list(APPEND cyclone_sources ${cyclone_gen}/${type}.c)
+    list(APPEND cyclone_outputs ${cyclone_gen}/${type}.c ${cyclone_gen}/${type}.h)
+    list(APPEND cyclone_idls ${idl_dir}/${type}.idl)
+    # Case-sensitive: Hypotheses has a field "hypotheses", which IDL's
+    # case-insensitive rule would refuse.
+    list(APPEND cyclone_commands COMMAND ${CYCLONE_IDLC} -f case-sensitive -I ${idl_dir}
+         ${idl_dir}/${type}.idl)
+  endforeach()
   add_custom_command(
-    OUTPUT ${cyclone_sources} ${cyclone_gen}/Common.h ${cyclone_gen}/TrialResult.h
-    COMMAND ${CYCLONE_IDLC} -I ${idl_dir} ${idl_dir}/Common.idl
-    COMMAND ${CYCLONE_IDLC} -I ${idl_dir} ${idl_dir}/TrialResult.idl
-    DEPENDS ${idl_dir}/Common.idl ${idl_dir}/TrialResult.idl
+    OUTPUT ${cyclone_outputs}
+    ${cyclone_commands}
+    DEPENDS ${cyclone_idls}
     WORKING_DIRECTORY ${cyclone_gen}
-    COMMENT "Cyclone idlc: Common.idl TrialResult.idl"
+    COMMENT "Cyclone idlc: idl/*.idl"
     VERBATIM)
   # Generated code: built without warnings as errors (not ours to fix).
   set_source_files_properties(${cyclone_sources} PROPERTIES COMPILE_OPTIONS "-w")

@@ -6,14 +6,18 @@
 // 200..215 belong to these tests.
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
-#include <sstream>
+#include <memory>
+#include <optional>
 #include <set>
-#include <thread>
+#include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -45,7 +49,8 @@ std::string TrialText(const std::string& id) {
          "  monte_carlo_samples: 8\n"
          "  observation: {model: pose, sigma_position: 0.005, sigma_rotation_deg: 2.0}\n"
          "  timeouts: {discovery: 20, preplan: 60, turn: 30}\n  agents:\n"
-         "    - {id: a1, hand: " + kBarrett + "}\n    - {id: a2, hand: " + kBarrett + "}\n";
+         "    - {id: a1, hand: " +
+         kBarrett + "}\n    - {id: a2, hand: " + kBarrett + "}\n";
 }
 
 std::string ReadFile(const std::string& path) {
@@ -77,7 +82,7 @@ void MakeKeystore(const std::string& keystore, const std::vector<std::string>& n
 // cograsp-plan's result.json for `trial`.
 nlohmann::json InProcess(const std::string& dir, const std::string& trial) {
   EXPECT_EQ(RunLogged({COGRASP_PLAN, "--trial", trial, "--out", dir + "/plan"}, dir + "/plan.log",
-                seconds(300)),
+                      seconds(300)),
             0)
       << ReadFile(dir + "/plan.log");
   return ReadJson(dir + "/plan/result.json");
@@ -160,8 +165,9 @@ CapturedRun RunCaptured(const std::string& dir, const std::string& trial, int do
   // and announce trials, were it in the team.
   Spy foreign({SECURITY_PEER, "spy", std::to_string(domain), foreign_keystore, "referee"},
               dir + "/spy-foreign.log");
-  std::vector<std::string> argv{"bash",         kRunTrial,   "--out", dir + "/out",
-                                "--domain",     std::to_string(domain), "--transport", "udp"};
+  std::vector<std::string> argv{"bash",        kRunTrial,  "--out",
+                                dir + "/out",  "--domain", std::to_string(domain),
+                                "--transport", "udp"};
   if (!keystore.empty()) {
     argv.push_back("--security");
     argv.push_back(keystore);
@@ -228,6 +234,73 @@ TEST(Security, DISABLED_PlainTrialShowsWhatTheCaptureWouldFind) {
   EXPECT_EQ(run.foreign_spy, "read 0 matched 0");  // secure alone: plain peers do not match it
 }
 
+#ifdef CYCLONE_PEER
+// A trial through run_trial.sh (plain when `keystore` is empty) while the
+// Cyclone DDS spy (tests/integration/cyclone, not linked to cograsp) listens
+// and forges a TrialSpec and an Observation for `forged_trial`; the spy's
+// "read N matched M" and the trial's result.json.
+struct CycloneRun {
+  std::optional<int> code;
+  nlohmann::json result;
+  std::string spy;
+};
+
+CycloneRun RunWithCycloneSpy(const std::string& dir, const std::string& trial, int domain,
+                             const std::string& keystore, const std::string& forged_trial,
+                             const std::string& trial_id) {
+  CycloneRun run;
+  ChildOptions spy_options;
+  spy_options.log_path = dir + "/cyclone.log";
+  ChildProcess spy({CYCLONE_PEER, "spy", std::to_string(domain), forged_trial}, spy_options);
+  EXPECT_TRUE(spy.WaitForLog("ready", seconds(30))) << spy.Log();
+  std::vector<std::string> argv{"bash",        kRunTrial,  "--out",
+                                dir + "/out",  "--domain", std::to_string(domain),
+                                "--transport", "udp"};
+  if (!keystore.empty()) argv.insert(argv.end(), {"--security", keystore});
+  argv.push_back(trial);
+  ChildOptions options;
+  options.log_path = dir + "/run_trial.log";
+  options.own_group = true;
+  options.env = {{"COGRASP_BUILD", COGRASP_BUILD_DIR}};
+  run.code = RunToEnd(argv, options, seconds(240), SIGTERM, seconds(5));
+  spy.Signal(SIGTERM);
+  EXPECT_EQ(spy.Wait(seconds(30)), 0) << spy.Log();
+  const std::string log = spy.Log();
+  const std::size_t at = log.find("read ");
+  run.spy = at == std::string::npos ? log : log.substr(at, log.find('\n', at) - at);
+  const std::string result = dir + "/out/" + trial_id + "/result.json";
+  if (std::filesystem::exists(result)) run.result = ReadJson(result);
+  return run;
+}
+
+// Another vendor's unauthenticated participant: a Cyclone DDS spy on the
+// domain of a secure trial matches nothing, reads no sample of any topic, and
+// what it publishes (a TrialSpec and an observation of the trial's own id)
+// changes nothing: the answer is cograsp-plan's. The control first: on a
+// plain trial the same spy matches and reads the trial's topics.
+TEST(Security, ACycloneOutsiderReadsAndInjectsNothing) {
+  const test::ScratchDir scratch("cograsp_security_cyclone");
+  const std::string dir = scratch.path();
+  {
+    const std::string plain_dir = dir + "/plain";
+    std::filesystem::create_directories(plain_dir);
+    const std::string trial = scratch.Write("plain.yaml", TrialText("cyclone-plain"));
+    const CycloneRun plain =
+        RunWithCycloneSpy(plain_dir, trial, 206, "", "intruder-trial", "cyclone-plain");
+    EXPECT_NE(plain.spy.rfind("read 0 ", 0), 0u) << plain.spy;
+    EXPECT_EQ(plain.spy.find(" matched 0"), std::string::npos) << plain.spy;
+  }
+  const std::string keystore = dir + "/keystore";
+  MakeKeystore(keystore, {"referee", "a1", "a2"}, dir + "/keystore.log");
+  const std::string trial_id = "cyclone-secure";
+  const std::string trial = scratch.Write("secure.yaml", TrialText(trial_id));
+  const CycloneRun secure = RunWithCycloneSpy(dir, trial, 207, keystore, trial_id, trial_id);
+  ASSERT_EQ(secure.code, 0) << ReadFile(dir + "/run_trial.log");
+  EXPECT_EQ(secure.spy, "read 0 matched 0");
+  ExpectSameAnswer(secure.result, InProcess(dir, trial));
+}
+#endif
+
 TEST(Security, AnAgentCannotSpeakAsAnother) {
   const test::ScratchDir scratch("cograsp_security_forge");
   const std::string dir = scratch.path();
@@ -256,8 +329,8 @@ std::pair<std::optional<int>, std::string> RunAgent(const std::string& dir,
                                                     const std::string& tag) {
   const std::string log = dir + "/agent-" + tag + ".log";
   const auto code = RunLogged({COGRASP_AGENT, "--id", "a1", "--hand", kBarrett, "--domain", "204",
-                         "--security", keystore, "--idle-timeout", "1"},
-                        log, seconds(60));
+                               "--security", keystore, "--idle-timeout", "1"},
+                              log, seconds(60));
   return {code, ReadFile(log)};
 }
 
@@ -282,94 +355,103 @@ TEST(Security, BadCredentialsEndTheAgentWithExit2AndOneLine) {
     return copy;
   };
 
-  {  // Tampered permissions: a1 grants itself every partition.
-    const std::string ks = copy_of("tampered");
-    const std::string p7s = ks + "/enclaves/a1/permissions.p7s";
-    std::string text = ReadFile(p7s);
-    const std::string own = "<partition>a1</partition>";
-    ASSERT_TRUE(Contains(text, own));
-    text.replace(text.find(own), own.size(), "<partition>*</partition>");
-    WriteText(p7s, text);
-    const auto [code, log] = RunAgent(dir, ks, "tampered");
+  // Replaces `from` by `to` in `path`, which must hold it.
+  auto replace_in = [](const std::string& path, const std::string& from, const std::string& to) {
+    std::string text = ReadFile(path);
+    const std::size_t at = text.find(from);
+    if (at == std::string::npos) return false;
+    text.replace(at, from.size(), to);
+    WriteText(path, text);
+    return true;
+  };
+  auto copy_file = [](const std::string& from, const std::string& to) {
+    fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+  };
+  // Each case breaks one thing in a copy of the good keystore (`make` gets the
+  // copy, or "" to make its own, and returns the keystore the agent is given);
+  // the agent must exit 2 with one line naming `file` and `reason`.
+  struct BadCase {
+    std::string tag;
+    std::function<std::string(const std::string& ks)> make;
+    std::string file, reason;
+  };
+  const std::vector<BadCase> cases = {
+      {"tampered",  // a1 grants itself every partition
+       [&](const std::string& ks) {
+         EXPECT_TRUE(replace_in(ks + "/enclaves/a1/permissions.p7s", "<partition>a1</partition>",
+                                "<partition>*</partition>"));
+         return ks;
+       },
+       "enclaves/a1/permissions.p7s", "signature does not verify"},
+      {"governance",  // unauthenticated participants allowed
+       [&](const std::string& ks) {
+         EXPECT_TRUE(replace_in(ks + "/enclaves/a1/governance.p7s",
+                                "<allow_unauthenticated_participants>false",
+                                "<allow_unauthenticated_participants>true "));
+         return ks;
+       },
+       "enclaves/a1/governance.p7s", "signature does not verify"},
+      {"missing",
+       [&](const std::string& ks) {
+         fs::remove(ks + "/enclaves/a1/key.pem");
+         return ks;
+       },
+       "enclaves/a1/key.pem", "missing"},
+      {"nowhere", [&](const std::string&) { return dir + "/nowhere"; }, "nowhere",
+       "keystore directory missing"},
+      {"foreign-ca",  // identity from a foreign CA
+       [&](const std::string& ks) {
+         for (const char* file : {"cert.pem", "key.pem"}) {
+           copy_file(foreign + "/enclaves/a1/" + file, ks + "/enclaves/a1/" + file);
+         }
+         return ks;
+       },
+       "enclaves/a1/cert.pem", "not accepted by"},
+      {"foreign-permissions",  // permissions signed by a foreign permissions CA
+       [&](const std::string& ks) {
+         copy_file(foreign + "/enclaves/a1/permissions.p7s", ks + "/enclaves/a1/permissions.p7s");
+         return ks;
+       },
+       "enclaves/a1/permissions.p7s", "signature does not verify"},
+      {"wrong-subject",  // another enclave's permissions (validly signed, for the referee)
+       [&](const std::string& ks) {
+         copy_file(good + "/enclaves/referee/permissions.p7s", ks + "/enclaves/a1/permissions.p7s");
+         return ks;
+       },
+       "enclaves/a1/permissions.p7s", "not the certificate's subject"},
+      {"expired",  // identity certificate signed by our own CA with past dates (openssl ca)
+       [&](const std::string& ks) {
+         const std::string ca_dir = dir + "/expired-ca";
+         fs::create_directories(ca_dir);
+         WriteText(ca_dir + "/index.txt", "");
+         WriteText(ca_dir + "/serial", "1000\n");
+         WriteText(ca_dir + "/ca.cnf", "[ca]\ndefault_ca = own\n[own]\ndatabase = " + ca_dir +
+                                           "/index.txt\nnew_certs_dir = " + ca_dir +
+                                           "\nserial = " + ca_dir +
+                                           "/serial\ndefault_md = sha256\n"
+                                           "policy = any\n[any]\ncommonName = supplied\n");
+         const std::string enclave = ks + "/enclaves/a1";
+         EXPECT_EQ(RunLogged({"openssl", "req", "-new", "-key", enclave + "/key.pem", "-subj",
+                              "/CN=a1", "-out", ca_dir + "/a1.csr"},
+                             ca_dir + "/req.log"),
+                   0);
+         EXPECT_EQ(RunLogged({"openssl", "ca", "-batch", "-config", ca_dir + "/ca.cnf", "-cert",
+                              ks + "/public/identity_ca.cert.pem", "-keyfile",
+                              ks + "/private/identity_ca.key.pem", "-in", ca_dir + "/a1.csr",
+                              "-out", enclave + "/cert.pem", "-startdate", "20200101000000Z",
+                              "-enddate", "20200201000000Z", "-notext"},
+                             ca_dir + "/ca.log"),
+                   0)
+             << ReadFile(ca_dir + "/ca.log");
+         return ks;
+       },
+       "enclaves/a1/cert.pem", "expired"},
+  };
+  for (const BadCase& c : cases) {
+    SCOPED_TRACE(c.tag);
+    const auto [code, log] = RunAgent(dir, c.make(copy_of(c.tag)), c.tag);
     EXPECT_EQ(code, 2);
-    ExpectOneLine(log, "enclaves/a1/permissions.p7s", "signature does not verify");
-  }
-  {  // Tampered governance: unauthenticated participants allowed.
-    const std::string ks = copy_of("governance");
-    const std::string p7s = ks + "/enclaves/a1/governance.p7s";
-    std::string text = ReadFile(p7s);
-    const std::string rule = "<allow_unauthenticated_participants>false";
-    ASSERT_TRUE(Contains(text, rule));
-    text.replace(text.find(rule), rule.size(), "<allow_unauthenticated_participants>true ");
-    WriteText(p7s, text);
-    const auto [code, log] = RunAgent(dir, ks, "governance");
-    EXPECT_EQ(code, 2);
-    ExpectOneLine(log, "enclaves/a1/governance.p7s", "signature does not verify");
-  }
-  {  // Missing key.
-    const std::string ks = copy_of("missing");
-    fs::remove(ks + "/enclaves/a1/key.pem");
-    const auto [code, log] = RunAgent(dir, ks, "missing");
-    EXPECT_EQ(code, 2);
-    ExpectOneLine(log, "enclaves/a1/key.pem", "missing");
-  }
-  {  // Missing enclave.
-    const auto [code, log] = RunAgent(dir, dir + "/nowhere", "nowhere");
-    EXPECT_EQ(code, 2);
-    ExpectOneLine(log, "nowhere", "keystore directory missing");
-  }
-  {  // Identity from a foreign CA.
-    const std::string ks = copy_of("foreign-ca");
-    for (const char* file : {"cert.pem", "key.pem"}) {
-      fs::copy_file(foreign + "/enclaves/a1/" + file, ks + "/enclaves/a1/" + file,
-                    fs::copy_options::overwrite_existing);
-    }
-    const auto [code, log] = RunAgent(dir, ks, "foreign-ca");
-    EXPECT_EQ(code, 2);
-    ExpectOneLine(log, "enclaves/a1/cert.pem", "not accepted by");
-  }
-  {  // Permissions signed by a foreign permissions CA.
-    const std::string ks = copy_of("foreign-permissions");
-    fs::copy_file(foreign + "/enclaves/a1/permissions.p7s", ks + "/enclaves/a1/permissions.p7s",
-                  fs::copy_options::overwrite_existing);
-    const auto [code, log] = RunAgent(dir, ks, "foreign-permissions");
-    EXPECT_EQ(code, 2);
-    ExpectOneLine(log, "enclaves/a1/permissions.p7s", "signature does not verify");
-  }
-  {  // Another enclave's permissions (validly signed, for the referee).
-    const std::string ks = copy_of("wrong-subject");
-    fs::copy_file(good + "/enclaves/referee/permissions.p7s", ks + "/enclaves/a1/permissions.p7s",
-                  fs::copy_options::overwrite_existing);
-    const auto [code, log] = RunAgent(dir, ks, "wrong-subject");
-    EXPECT_EQ(code, 2);
-    ExpectOneLine(log, "enclaves/a1/permissions.p7s", "not the certificate's subject");
-  }
-  {  // Expired identity certificate, signed by our own CA (openssl ca with past dates).
-    const std::string ks = copy_of("expired");
-    const std::string ca_dir = dir + "/expired-ca";
-    fs::create_directories(ca_dir);
-    WriteText(ca_dir + "/index.txt", "");
-    WriteText(ca_dir + "/serial", "1000\n");
-    WriteText(ca_dir + "/ca.cnf",
-              "[ca]\ndefault_ca = own\n[own]\ndatabase = " + ca_dir + "/index.txt\nnew_certs_dir = " +
-                  ca_dir + "\nserial = " + ca_dir + "/serial\ndefault_md = sha256\n"
-                  "policy = any\n[any]\ncommonName = supplied\n");
-    const std::string enclave = ks + "/enclaves/a1";
-    ASSERT_EQ(RunLogged({"openssl", "req", "-new", "-key", enclave + "/key.pem", "-subj", "/CN=a1",
-                   "-out", ca_dir + "/a1.csr"},
-                  ca_dir + "/req.log"),
-              0);
-    ASSERT_EQ(RunLogged({"openssl", "ca", "-batch", "-config", ca_dir + "/ca.cnf", "-cert",
-                   ks + "/public/identity_ca.cert.pem", "-keyfile",
-                   ks + "/private/identity_ca.key.pem", "-in", ca_dir + "/a1.csr", "-out",
-                   enclave + "/cert.pem", "-startdate", "20200101000000Z", "-enddate",
-                   "20200201000000Z", "-notext"},
-                  ca_dir + "/ca.log"),
-              0)
-        << ReadFile(ca_dir + "/ca.log");
-    const auto [code, log] = RunAgent(dir, ks, "expired");
-    EXPECT_EQ(code, 2);
-    ExpectOneLine(log, "enclaves/a1/cert.pem", "expired");
+    ExpectOneLine(log, c.file, c.reason);
   }
   {  // The good keystore passes the check (the agent then idles out: exit 4).
     const auto [code, log] = RunAgent(dir, good, "good");
@@ -387,8 +469,8 @@ TEST(Security, TheRefereeChecksItsEnclaveToo) {
   ChildOptions options;
   options.log_path = log;
   options.env = {{"COGRASP_SECURITY_KEYSTORE", keystore}};  // the environment variable form
-  EXPECT_EQ(RunToEnd({COGRASP_REFEREE, "--trial", trial, "--results", dir + "/results",
-                      "--domain", "205"},
+  EXPECT_EQ(RunToEnd({COGRASP_REFEREE, "--trial", trial, "--results", dir + "/results", "--domain",
+                      "205"},
                      options, seconds(60), SIGTERM, seconds(5)),
             2);
   ExpectOneLine(ReadFile(log), keystore + "/enclaves/referee", "enclave missing");
@@ -419,7 +501,6 @@ TEST(Security, MakeKeystoreIsIdempotentAndExtends) {
   EXPECT_EQ(RunLogged({"bash", kMakeKeystore, ks, "../escape"}, scratch.path() + "/3.log"), 2);
 }
 
-
 // The live view under DDS Security: its own read-only enclave "watch" sees the
 // agents, their hypotheses and the result of a secure trial, and publishes nothing.
 TEST(Security, TheWatchSeesASecureTrialWithItsReadOnlyEnclave) {
@@ -434,9 +515,9 @@ TEST(Security, TheWatchSeesASecureTrialWithItsReadOnlyEnclave) {
   const int domain = 213;
   ChildOptions watch_options;
   watch_options.log_path = dir + "/watch.log";
-  ChildProcess watch({COGRASP_WATCH, "--security", keystore, "--domain", std::to_string(domain),
-                      "--port", "0"},
-                     watch_options);
+  ChildProcess watch(
+      {COGRASP_WATCH, "--security", keystore, "--domain", std::to_string(domain), "--port", "0"},
+      watch_options);
   ASSERT_TRUE(watch.WaitForLog("http://127.0.0.1:", seconds(30))) << watch.Log();
   const std::string log = watch.Log();
   const std::size_t at = log.find("http://127.0.0.1:");
@@ -449,8 +530,8 @@ TEST(Security, TheWatchSeesASecureTrialWithItsReadOnlyEnclave) {
   // The result is published last; give the watch's reader a moment to take it.
   std::string state;
   for (int attempt = 0; attempt < 50 && !Contains(state, "\"result\""); ++attempt) {
-    ASSERT_EQ(RunLogged({"curl", "-s", "-o", dir + "/state.json", url + "state"},
-                        dir + "/curl.log", seconds(10)),
+    ASSERT_EQ(RunLogged({"curl", "-s", "-o", dir + "/state.json", url + "state"}, dir + "/curl.log",
+                        seconds(10)),
               0);
     state = ReadFile(dir + "/state.json");
     if (!Contains(state, "\"result\"")) std::this_thread::sleep_for(std::chrono::milliseconds(200));
