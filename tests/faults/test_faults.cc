@@ -390,9 +390,10 @@ TEST(Faults, AgentKilledInItsTurnAbortsThenRestartedAgentServes) {
 // The same kill under DDS Security: the referee sees the lost liveliness of
 // the authenticated a2, names it and aborts; the restarted a2 authenticates
 // again (a new participant with the same enclave) and serves the third trial.
-// (A kill in a2's turn is not used here: under security, a2's HOLD on a1's
-// datagrams also kept a2's READY from reaching a1, so a1 never executed; see
-// docs/faults.md.)
+// (The kill in a2's turn is not repeated here: it holds a1's datagrams from a2
+// through the whole long pre-planning of k2, and at load 12 on this machine
+// that outlasted the 20 s participant lease, after which a2's READY no longer
+// reached a1 and the plain test failed as well; see docs/faults.md.)
 TEST(Faults, SecureAgentKilledWhilePreplanningAbortsThenRestartedAgentServes) {
   SKIP_UNLESS_NETNS();
   const auto s = ExpectKillSurvived("secure-kill-plan", "a2@plan", false,

@@ -216,19 +216,26 @@ TEST(Security, SecureTrialGivesThePlanAnswerAndOutsidersSeeNothing) {
   // (Topic names are not checked here: the plain spy announces the same names in clear.)
 }
 
-// Disabled: after the typed-IDL and pre-planner merges it failed once in 1.4 s without
-// finding the trial id in the capture; the cause is not yet known (closing note).
-TEST(Security, DISABLED_PlainTrialShowsWhatTheCaptureWouldFind) {
-  // The control for the test above: without security the same capture finds
-  // the trial id and the hand id, and the plain spy reads the trial (what it
-  // injects may well abort it: its status says a1 failed).
+// The control for the test above: without security the same capture finds
+// the trial id and the hand id, and the plain spy reads the trial. It needs
+// the trial announced: the spy's injected status ("a1 failed", hand "") once
+// aborted the trial in its discovery phase, before any TrialSpec was on the
+// wire, whenever it reached the referee first. The wire checks now drop that
+// status (empty hand_id), so the announcement is checked first, and only it:
+// what the plain spy injects may still end the trial (on 2026-12-16 both
+// agents ended with an uncaught eprosima::fastcdr BadParamException,
+// "Unexpected byte value in Cdr::deserialize(bool)", after the announcement).
+TEST(Security, PlainTrialShowsWhatTheCaptureWouldFind) {
   const test::ScratchDir scratch("cograsp_security_plain");
   const std::string dir = scratch.path();
   MakeKeystore(dir + "/foreign", {"referee"}, dir + "/foreign.log");
   const std::string trial_id = "plaintrial-51be07";
   const std::string trial = scratch.Write("trial.yaml", TrialText(trial_id));
   const CapturedRun run = RunCaptured(dir, trial, 202, "", dir + "/foreign");
-  EXPECT_TRUE(Contains(run.pcap, trial_id));
+  const std::string log = ReadFile(dir + "/run_trial.log");
+  ASSERT_TRUE(Contains(log, "trial " + trial_id + ": announced to 2 agents")) << log;
+  EXPECT_TRUE(Contains(run.pcap, "RTPS"));
+  EXPECT_TRUE(Contains(run.pcap, trial_id)) << run.pcap.size() << " bytes captured";
   EXPECT_TRUE(Contains(run.pcap, "barrett_bh8_280"));
   EXPECT_NE(run.plain_spy.rfind("read 0 ", 0), 0u) << run.plain_spy;
   EXPECT_EQ(run.foreign_spy, "read 0 matched 0");  // secure alone: plain peers do not match it
@@ -397,7 +404,8 @@ TEST(Security, BadCredentialsEndTheAgentWithExit2AndOneLine) {
          return ks;
        },
        "enclaves/a1/key.pem", "missing"},
-      {"nowhere", [&](const std::string&) { return dir + "/nowhere"; }, "nowhere",
+      {"nowhere",  // a keystore that does not exist (the copy is not used)
+       [&](const std::string&) { return dir + "/absent-keystore"; }, "absent-keystore",
        "keystore directory missing"},
       {"foreign-ca",  // identity from a foreign CA
        [&](const std::string& ks) {
