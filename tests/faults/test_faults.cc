@@ -390,10 +390,9 @@ TEST(Faults, AgentKilledInItsTurnAbortsThenRestartedAgentServes) {
 // The same kill under DDS Security: the referee sees the lost liveliness of
 // the authenticated a2, names it and aborts; the restarted a2 authenticates
 // again (a new participant with the same enclave) and serves the third trial.
-// (The kill in a2's turn is not repeated here: it holds a1's datagrams from a2
-// through the whole long pre-planning of k2, and at load 12 on this machine
-// that outlasted the 20 s participant lease, after which a2's READY no longer
-// reached a1 and the plain test failed as well; see docs/faults.md.)
+// (The kill in a2's turn is not repeated here: on 2026-12-16 at load 12 the
+// plain AgentKilledInItsTurn... failed as well, a2's READY never reaching the
+// held a1; see docs/faults.md, "HOST@turn and long pre-planning".)
 TEST(Faults, SecureAgentKilledWhilePreplanningAbortsThenRestartedAgentServes) {
   SKIP_UNLESS_NETNS();
   const auto s = ExpectKillSurvived("secure-kill-plan", "a2@plan", false,
