@@ -64,11 +64,14 @@ void WriteText(const std::string& path, const std::string& text) {
 
 nlohmann::json ReadJson(const std::string& path) { return nlohmann::json::parse(ReadFile(path)); }
 
+// Runs `argv` to its end, output in `log`. Scripts find the programs of this
+// build (run_trial.sh would otherwise use, or first build, the tree build/).
 std::optional<int> RunLogged(const std::vector<std::string>& argv, const std::string& log,
                              seconds timeout = seconds(120)) {
   ChildOptions options;
   options.log_path = log;
   options.own_group = true;
+  options.env = {{"COGRASP_BUILD", COGRASP_BUILD_DIR}};
   return RunToEnd(argv, options, timeout, SIGTERM, seconds(5));
 }
 
