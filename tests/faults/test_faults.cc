@@ -390,9 +390,10 @@ TEST(Faults, AgentKilledInItsTurnAbortsThenRestartedAgentServes) {
 // The same kill under DDS Security: the referee sees the lost liveliness of
 // the authenticated a2, names it and aborts; the restarted a2 authenticates
 // again (a new participant with the same enclave) and serves the third trial.
-// (The kill in a2's turn is not repeated here: on 2026-12-16 at load 12 the
-// plain AgentKilledInItsTurn... failed as well, a2's READY never reaching the
-// held a1; see docs/faults.md, "HOST@turn and long pre-planning".)
+// (Not the kill in a2's turn: with --security its hold kept a2's READY from the
+// held a1 in both runs tried, so a1 never executed and the kill never came;
+// see docs/faults.md, "HOST@turn and long pre-planning; HOST@turn under
+// security".)
 TEST(Faults, SecureAgentKilledWhilePreplanningAbortsThenRestartedAgentServes) {
   SKIP_UNLESS_NETNS();
   const auto s = ExpectKillSurvived("secure-kill-plan", "a2@plan", false,
