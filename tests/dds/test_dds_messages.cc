@@ -2,7 +2,10 @@
 // PubSubType with every field intact, and carries ROS 2 style names.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "cograsp/dds/cdr.h"
 #include "cograsp/dds/topics.h"
@@ -201,6 +204,55 @@ TEST(DdsMessages, CorruptBytesDoNotParse) {
   auto bytes = ToCdr(grasp);
   bytes.resize(bytes.size() / 2);  // truncated payload
   EXPECT_FALSE(FromCdr<msg::ExecutedGrasp>(bytes).has_value());
+}
+
+// A payload whose boolean byte is neither 0 nor 1, made by serialising the message
+// with the flag true and false and setting the one byte that differs to 2.
+template <class T>
+std::vector<std::uint8_t> BadBool(T message, void (T::*set)(bool)) {
+  (message.*set)(true);
+  auto bytes = ToCdr(message);
+  (message.*set)(false);
+  const auto other = ToCdr(message);
+  EXPECT_EQ(bytes.size(), other.size());
+  int differing = 0;
+  for (std::size_t k = 0; k < bytes.size() && k < other.size(); ++k) {
+    if (bytes[k] != other[k]) {
+      bytes[k] = 2;
+      ++differing;
+    }
+  }
+  EXPECT_EQ(differing, 1);
+  return bytes;
+}
+
+// The generated PubSubType throws on such a byte (fastcdr's BadParamException),
+// which on Fast DDS's receive thread would end the process; ours refuses it.
+template <class T, class Generated>
+void ExpectBadBoolRefused(const T& message, void (T::*set)(bool)) {
+  const auto bytes = BadBool(message, set);
+  EXPECT_FALSE(FromCdr<T>(bytes).has_value());
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(bytes.size()));
+  std::copy(bytes.begin(), bytes.end(), payload.data);
+  payload.length = static_cast<std::uint32_t>(bytes.size());
+  Generated generated;
+  T out;
+  EXPECT_ANY_THROW(generated.deserialize(&payload, &out));
+}
+
+TEST(DdsMessages, ABooleanByteOtherThanZeroOrOneIsRefusedNotThrown) {
+  msg::Observation observation;
+  observation.trial_id("t1");
+  observation.contacts({MakeContact(0.01, "palm")});
+  ExpectBadBoolRefused<msg::Observation, msg::ObservationPubSubType>(
+      observation, &msg::Observation::has_contacts);
+  msg::TrialSpec spec;
+  spec.trial_id("t1");
+  ExpectBadBoolRefused<msg::TrialSpec, msg::TrialSpecPubSubType>(spec, &msg::TrialSpec::prune);
+  msg::TrialResult result;
+  result.trial_id("t1");
+  ExpectBadBoolRefused<msg::TrialResult, msg::TrialResultPubSubType>(
+      result, &msg::TrialResult::go_is_bound);
 }
 
 TEST(DdsMessages, Ros2TypeAndTopicNames) {

@@ -3,6 +3,7 @@
 /// Topic names (ROS 2 convention: "rt/" prefix) and the type traits that tie
 /// each generated message type to its PubSubType and default topic.
 
+#include <exception>
 #include <string>
 
 #include <cograsp/msg/AgentStatusPubSubTypes.h>
@@ -28,6 +29,25 @@ inline constexpr const char* kObservationTopic = "rt/cograsp/observation";
 /// Referee -> all: scored trial.
 inline constexpr const char* kTrialResultTopic = "rt/cograsp/trial_result";
 
+/// A generated PubSubType whose deserialize refuses a malformed payload instead of
+/// throwing: the generated code catches only fastcdr's NotEnoughMemoryException,
+/// so a hostile sample with, e.g., a boolean byte other than 0 or 1 (fastcdr's
+/// BadParamException) or a sequence length that cannot be allocated would escape
+/// into Fast DDS's receive thread and end the process. Fast DDS drops a sample
+/// whose deserialize returns false.
+template <class Generated>
+class GuardedPubSubType : public Generated {
+ public:
+  /// Generated::deserialize; false on any exception.
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
+    try {
+      return Generated::deserialize(payload, data);
+    } catch (const std::exception&) {  // fastcdr's exceptions derive from it
+      return false;
+    }
+  }
+};
+
 /// Maps a generated message type to its PubSubType and default topic name.
 template <class T>
 struct MessageTraits;
@@ -36,7 +56,7 @@ struct MessageTraits;
 template <>
 struct MessageTraits<msg::TrialSpec> {
   /// Generated (de)serialiser.
-  using PubSubType = msg::TrialSpecPubSubType;
+  using PubSubType = GuardedPubSubType<msg::TrialSpecPubSubType>;
   /// Default topic.
   static constexpr const char* kTopic = kTrialSpecTopic;
   /// Identity the sample claims to come from: with DDS Security its writer
@@ -48,7 +68,7 @@ struct MessageTraits<msg::TrialSpec> {
 template <>
 struct MessageTraits<msg::AgentStatus> {
   /// Generated (de)serialiser.
-  using PubSubType = msg::AgentStatusPubSubType;
+  using PubSubType = GuardedPubSubType<msg::AgentStatusPubSubType>;
   /// Default topic.
   static constexpr const char* kTopic = kAgentStatusTopic;
   /// Identity the sample claims to come from: with DDS Security its writer
@@ -60,7 +80,7 @@ struct MessageTraits<msg::AgentStatus> {
 template <>
 struct MessageTraits<msg::Hypotheses> {
   /// Generated (de)serialiser.
-  using PubSubType = msg::HypothesesPubSubType;
+  using PubSubType = GuardedPubSubType<msg::HypothesesPubSubType>;
   /// Default topic.
   static constexpr const char* kTopic = kHypothesesTopic;
   /// Identity the sample claims to come from: with DDS Security its writer
@@ -72,7 +92,7 @@ struct MessageTraits<msg::Hypotheses> {
 template <>
 struct MessageTraits<msg::ExecutedGrasp> {
   /// Generated (de)serialiser.
-  using PubSubType = msg::ExecutedGraspPubSubType;
+  using PubSubType = GuardedPubSubType<msg::ExecutedGraspPubSubType>;
   /// Default topic.
   static constexpr const char* kTopic = kExecutedGraspTopic;
   /// Identity the sample claims to come from: with DDS Security its writer
@@ -84,7 +104,7 @@ struct MessageTraits<msg::ExecutedGrasp> {
 template <>
 struct MessageTraits<msg::Observation> {
   /// Generated (de)serialiser.
-  using PubSubType = msg::ObservationPubSubType;
+  using PubSubType = GuardedPubSubType<msg::ObservationPubSubType>;
   /// Default topic.
   static constexpr const char* kTopic = kObservationTopic;
   /// Identity the sample claims to come from: with DDS Security its writer
@@ -96,7 +116,7 @@ struct MessageTraits<msg::Observation> {
 template <>
 struct MessageTraits<msg::TrialResult> {
   /// Generated (de)serialiser.
-  using PubSubType = msg::TrialResultPubSubType;
+  using PubSubType = GuardedPubSubType<msg::TrialResultPubSubType>;
   /// Default topic.
   static constexpr const char* kTopic = kTrialResultTopic;
   /// Identity the sample claims to come from: with DDS Security its writer
