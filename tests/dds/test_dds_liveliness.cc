@@ -8,10 +8,10 @@
 
 #include <chrono>
 #include <functional>
-#include <memory>
-#include <optional>
 #include <iostream>
+#include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 #include <thread>
@@ -44,8 +44,7 @@ ParticipantOptions Referee(int domain_id) {
 }
 
 std::vector<std::string> StatusPeer(int domain_id, const std::string& agent_id) {
-  return {"status", std::to_string(domain_id), "default", agent_id,
-          std::to_string(kLease.count())};
+  return {"status", std::to_string(domain_id), "default", agent_id, std::to_string(kLease.count())};
 }
 
 // Another run of these tests (another worktree, another engineer) may have
@@ -79,8 +78,8 @@ std::vector<Sample<msg::AgentStatus>> FirstFrom(WaitSet& waits, Reader<msg::Agen
       if (f) all.push_back(*f);
     }
     if (all.size() == peers.size()) return all;
-    const auto left = std::chrono::ceil<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) return {};
     waits.Wait(left);
   }
@@ -89,8 +88,7 @@ std::vector<Sample<msg::AgentStatus>> FirstFrom(WaitSet& waits, Reader<msg::Agen
 // The first loss of @p writer within @p timeout; other writers' losses are
 // skipped. Samples are taken meanwhile (so that a loss names its writer's
 // last sample, and the wait does not return at once for them).
-std::optional<WriterLost<msg::AgentStatus>> LossOf(WaitSet& waits,
-                                                   Reader<msg::AgentStatus>& reader,
+std::optional<WriterLost<msg::AgentStatus>> LossOf(WaitSet& waits, Reader<msg::AgentStatus>& reader,
                                                    const WriterHandle& writer,
                                                    std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
@@ -99,8 +97,8 @@ std::optional<WriterLost<msg::AgentStatus>> LossOf(WaitSet& waits,
     while (auto lost = reader.TakeWriterLost()) {
       if (lost->writer == writer) return lost;
     }
-    const auto left = std::chrono::ceil<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) return std::nullopt;
     waits.Wait(left);
   }
@@ -152,7 +150,8 @@ TEST(DdsLiveliness, CallbackNamesTheKilledAgentAmongLiveOnes) {
   reader.OnWriterLost([&](const WriterLost<msg::AgentStatus>& loss) {
     if (loss.kind != WriterLossKind::kLivelinessLost || !loss.last_sample) return;
     std::lock_guard<std::mutex> lock(mutex);
-    if (ours.count(loss.last_sample->message())) lost_agents.push_back(loss.last_sample->agent_id());
+    if (ours.count(loss.last_sample->message()))
+      lost_agents.push_back(loss.last_sample->agent_id());
   });
   PeerProcess survivor(StatusPeer(161, "a1"), kStartWait);
   PeerProcess victim(StatusPeer(161, "a2"), kStartWait);

@@ -45,8 +45,8 @@ std::optional<WriterLost<T>> LossWithin(const Participant& participant, Reader<T
   for (;;) {
     reader.TakeAll();
     if (auto lost = reader.TakeWriterLost()) return lost;
-    const auto left = std::chrono::ceil<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) return std::nullopt;
     waits.Wait(left);
   }

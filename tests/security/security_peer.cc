@@ -23,9 +23,9 @@
 #include "cograsp/dds/participant.h"
 #include "cograsp/dds/qos.h"
 #include "cograsp/dds/reader.h"
-#include "cograsp/dds/waitset.h"
 #include "cograsp/dds/security.h"
 #include "cograsp/dds/shutdown.h"
+#include "cograsp/dds/waitset.h"
 #include "cograsp/dds/writer.h"
 
 namespace cograsp {

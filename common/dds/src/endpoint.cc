@@ -77,8 +77,8 @@ bool MatchWait::WaitFor(std::size_t wanted, std::chrono::milliseconds timeout) c
     changed_.set_trigger_value(false);
     if (count() >= wanted) return true;
     if (core_.interrupted()) return false;
-    const auto left = std::chrono::ceil<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0 || !WaitOn(waits_, left)) return count() >= wanted;
   }
 }
@@ -138,9 +138,10 @@ void WriterEndpoint::on_publication_matched(fdds::DataWriter* /*writer*/,
   matched_readers_.Set(static_cast<std::size_t>(info.current_count));
 }
 
-ReaderEndpoint::ReaderEndpoint(std::shared_ptr<ParticipantCore> core, const std::string& topic_name,
-                               const fdds::TypeSupport& type, const TopicQos& qos,
-                               std::function<void(WriterLossKind, const WriterHandle&)> on_writer_lost)
+ReaderEndpoint::ReaderEndpoint(
+    std::shared_ptr<ParticipantCore> core, const std::string& topic_name,
+    const fdds::TypeSupport& type, const TopicQos& qos,
+    std::function<void(WriterLossKind, const WriterHandle&)> on_writer_lost)
     : core_(std::move(core)),
       topic_name_(topic_name),
       on_writer_lost_(std::move(on_writer_lost)),

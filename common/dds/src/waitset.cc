@@ -19,7 +19,8 @@ WaitSet::~WaitSet() {
 }
 
 void WaitSet::Attach(const fdds::Condition& condition) {
-  if (wait_set_.attach_condition(condition) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+  if (wait_set_.attach_condition(condition) !=
+      eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("dds: cannot attach a condition to a WaitSet");
   }
 }

@@ -124,8 +124,9 @@ class WriterEndpoint : private eprosima::fastdds::dds::DataWriterListener {
   eprosima::fastdds::dds::DataWriter& native() const { return *writer_; }
 
  private:
-  void on_publication_matched(eprosima::fastdds::dds::DataWriter* writer,
-                              const eprosima::fastdds::dds::PublicationMatchedStatus& info) override;
+  void on_publication_matched(
+      eprosima::fastdds::dds::DataWriter* writer,
+      const eprosima::fastdds::dds::PublicationMatchedStatus& info) override;
   // Asserts liveliness every `period` until stop_asserting_.
   void AssertLiveliness(std::chrono::milliseconds period);
 
@@ -177,10 +178,12 @@ class ReaderEndpoint : private eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::DataReader& native() const { return *reader_; }
 
  private:
-  void on_subscription_matched(eprosima::fastdds::dds::DataReader* reader,
-                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
-  void on_liveliness_changed(eprosima::fastdds::dds::DataReader* reader,
-                             const eprosima::fastdds::dds::LivelinessChangedStatus& status) override;
+  void on_subscription_matched(
+      eprosima::fastdds::dds::DataReader* reader,
+      const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
+  void on_liveliness_changed(
+      eprosima::fastdds::dds::DataReader* reader,
+      const eprosima::fastdds::dds::LivelinessChangedStatus& status) override;
   void on_requested_incompatible_qos(
       eprosima::fastdds::dds::DataReader* reader,
       const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& status) override;

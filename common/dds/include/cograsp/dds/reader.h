@@ -59,11 +59,11 @@ class Reader {
  public:
   /// Reader of `topic_name` with QoS `qos` (e.g. StatusQos(lease)).
   Reader(Participant& participant, const std::string& topic_name, const TopicQos& qos)
-      : endpoint_(participant.core(), topic_name,
-                  eprosima::fastdds::dds::TypeSupport(new typename MessageTraits<T>::PubSubType()),
-                  qos, [this](WriterLossKind kind, const WriterHandle& writer) {
-                    RecordLoss(kind, writer);
-                  }) {}
+      : endpoint_(
+            participant.core(), topic_name,
+            eprosima::fastdds::dds::TypeSupport(new typename MessageTraits<T>::PubSubType()), qos,
+            [this](WriterLossKind kind, const WriterHandle& writer) { RecordLoss(kind, writer); }) {
+  }
   /// Reader of T's default topic (MessageTraits<T>::kTopic).
   Reader(Participant& participant, const TopicQos& qos)
       : Reader(participant, MessageTraits<T>::kTopic, qos) {}

@@ -75,8 +75,8 @@ std::optional<Sample<T>> TakeSampleWithin(WaitSet& waits, Reader<T>& reader,
   for (;;) {
     if (auto sample = reader.TakeSample()) return sample;
     if (waits.interrupted()) return std::nullopt;
-    const auto left = std::chrono::ceil<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0 || !waits.Wait(left)) return reader.TakeSample();
   }
 }
