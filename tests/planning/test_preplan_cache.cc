@@ -63,8 +63,14 @@ std::string OnlyFile(const std::string& dir) {
 TEST(PreplanCache, InMemoryComputesEachKeyAndSelectionOnce) {
   PreplanCache cache;
   int closes = 0, selections = 0;
-  auto close = [&] { ++closes; return Awkward(); };
-  auto select = [&] { ++selections; return kChosen; };
+  auto close = [&] {
+    ++closes;
+    return Awkward();
+  };
+  auto select = [&] {
+    ++selections;
+    return kChosen;
+  };
   const auto a = cache.Get(kKey, close);
   const auto b = cache.Get(kKey, close);
   EXPECT_EQ(a.get(), b.get());
@@ -95,11 +101,18 @@ TEST(PreplanCache, ALaterCacheReadsTheDirectoryBitForBit) {
   std::vector<std::string> warnings;
   second.PersistIn(dir.path(), [&](const std::string& w) { warnings.push_back(w); });
   bool computed = false;
-  const auto got = second.Get(kKey, [&] { computed = true; return ClosedGrasps(); });
+  const auto got = second.Get(kKey, [&] {
+    computed = true;
+    return ClosedGrasps();
+  });
   EXPECT_FALSE(computed);
   EXPECT_EQ(second.loaded(), 1);
   ExpectSame(*got, Awkward());
-  EXPECT_EQ(second.Selection(kKey, 2, [&] { computed = true; return HypothesisSelection(); }),
+  EXPECT_EQ(second.Selection(kKey, 2,
+                             [&] {
+                               computed = true;
+                               return HypothesisSelection();
+                             }),
             kChosen);
   EXPECT_FALSE(computed);
   // A selection the file lacks is computed and added to it.
@@ -107,8 +120,16 @@ TEST(PreplanCache, ALaterCacheReadsTheDirectoryBitForBit) {
   EXPECT_EQ(second.Selection(kKey, 1, [&] { return one; }), one);
   PreplanCache third;
   third.PersistIn(dir.path());
-  third.Get(kKey, [&] { computed = true; return ClosedGrasps(); });
-  EXPECT_EQ(third.Selection(kKey, 1, [&] { computed = true; return HypothesisSelection(); }), one);
+  third.Get(kKey, [&] {
+    computed = true;
+    return ClosedGrasps();
+  });
+  EXPECT_EQ(third.Selection(kKey, 1,
+                            [&] {
+                              computed = true;
+                              return HypothesisSelection();
+                            }),
+            one);
   EXPECT_FALSE(computed);
   EXPECT_TRUE(warnings.empty());
 }
@@ -159,7 +180,12 @@ TEST(PreplanCache, ABadFileIsRecomputedAndRewritten) {
     std::vector<std::string> warnings;
     reader.PersistIn(dir.path(), [&](const std::string& w) { warnings.push_back(w); });
     int computed = 0;
-    ExpectSame(*reader.Get(kKey, [&] { ++computed; return Awkward(); }), Awkward());
+    ExpectSame(*reader.Get(kKey,
+                           [&] {
+                             ++computed;
+                             return Awkward();
+                           }),
+               Awkward());
     EXPECT_EQ(computed, 1);
     EXPECT_EQ(reader.loaded(), 0);
     ASSERT_EQ(warnings.size(), 1u);
@@ -167,7 +193,10 @@ TEST(PreplanCache, ABadFileIsRecomputedAndRewritten) {
 
     PreplanCache again;  // the rewritten file reads back
     again.PersistIn(dir.path());
-    again.Get(kKey, [&] { ++computed; return ClosedGrasps(); });
+    again.Get(kKey, [&] {
+      ++computed;
+      return ClosedGrasps();
+    });
     EXPECT_EQ(computed, 1);
   }
 }
@@ -179,8 +208,14 @@ TEST(PreplanCache, AnUnwritableDirectoryLeavesTheCacheInMemory) {
   std::vector<std::string> warnings;
   cache.PersistIn(not_a_dir + "/cache", [&](const std::string& w) { warnings.push_back(w); });
   int computed = 0;
-  cache.Get(kKey, [&] { ++computed; return Awkward(); });
-  cache.Get(kKey, [&] { ++computed; return Awkward(); });
+  cache.Get(kKey, [&] {
+    ++computed;
+    return Awkward();
+  });
+  cache.Get(kKey, [&] {
+    ++computed;
+    return Awkward();
+  });
   EXPECT_EQ(computed, 1);
   EXPECT_GE(warnings.size(), 1u);
 }

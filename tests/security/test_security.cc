@@ -146,6 +146,23 @@ class Spy {
   std::unique_ptr<ChildProcess> process_;
 };
 
+// run_trial.sh on @p trial over UDP (the capture sees every byte), with
+// @p keystore when given; results in DIR/out, log DIR/run_trial.log; its exit code
+// (empty on time-out).
+std::optional<int> RunTrialScript(const std::string& dir, int domain, const std::string& keystore,
+                   const std::string& trial) {
+  std::vector<std::string> argv{"bash",        kRunTrial,  "--out",
+                                dir + "/out",  "--domain", std::to_string(domain),
+                                "--transport", "udp"};
+  if (!keystore.empty()) argv.insert(argv.end(), {"--security", keystore});
+  argv.push_back(trial);
+  ChildOptions options;
+  options.log_path = dir + "/run_trial.log";
+  options.own_group = true;
+  options.env = {{"COGRASP_BUILD", COGRASP_BUILD_DIR}};
+  return RunToEnd(argv, options, seconds(240), SIGTERM, seconds(5));
+}
+
 bool Contains(const std::string& haystack, const std::string& needle) {
   return haystack.find(needle) != std::string::npos;
 }
@@ -168,19 +185,7 @@ CapturedRun RunCaptured(const std::string& dir, const std::string& trial, int do
   // and announce trials, were it in the team.
   Spy foreign({SECURITY_PEER, "spy", std::to_string(domain), foreign_keystore, "referee"},
               dir + "/spy-foreign.log");
-  std::vector<std::string> argv{"bash",        kRunTrial,  "--out",
-                                dir + "/out",  "--domain", std::to_string(domain),
-                                "--transport", "udp"};
-  if (!keystore.empty()) {
-    argv.push_back("--security");
-    argv.push_back(keystore);
-  }
-  argv.push_back(trial);
-  ChildOptions options;
-  options.log_path = dir + "/run_trial.log";
-  options.own_group = true;
-  options.env = {{"COGRASP_BUILD", COGRASP_BUILD_DIR}};
-  run.code = RunToEnd(argv, options, seconds(240), SIGTERM, seconds(5));
+  run.code = RunTrialScript(dir, domain, keystore, trial);
   run.plain_spy = plain.Stop();
   run.foreign_spy = foreign.Stop();
   run.pcap = capture.Stop();
@@ -263,16 +268,7 @@ CycloneRun RunWithCycloneSpy(const std::string& dir, const std::string& trial, i
   spy_options.log_path = dir + "/cyclone.log";
   ChildProcess spy({CYCLONE_PEER, "spy", std::to_string(domain), forged_trial}, spy_options);
   EXPECT_TRUE(spy.WaitForLog("ready", seconds(30))) << spy.Log();
-  std::vector<std::string> argv{"bash",        kRunTrial,  "--out",
-                                dir + "/out",  "--domain", std::to_string(domain),
-                                "--transport", "udp"};
-  if (!keystore.empty()) argv.insert(argv.end(), {"--security", keystore});
-  argv.push_back(trial);
-  ChildOptions options;
-  options.log_path = dir + "/run_trial.log";
-  options.own_group = true;
-  options.env = {{"COGRASP_BUILD", COGRASP_BUILD_DIR}};
-  run.code = RunToEnd(argv, options, seconds(240), SIGTERM, seconds(5));
+  run.code = RunTrialScript(dir, domain, keystore, trial);
   spy.Signal(SIGTERM);
   EXPECT_EQ(spy.Wait(seconds(30)), 0) << spy.Log();
   const std::string log = spy.Log();

@@ -20,16 +20,21 @@ constexpr int kVersion = 1;
 nlohmann::json ToJson(const std::string& key, const ClosedGrasps& closed,
                       const std::map<int, HypothesisSelection>& selections) {
   nlohmann::json poses = nlohmann::json::array(), joints = nlohmann::json::array();
-  for (const PoseVector& p : closed.poses) poses.push_back(std::vector<double>(p.data(), p.data() + 7));
+  for (const PoseVector& p : closed.poses)
+    poses.push_back(std::vector<double>(p.data(), p.data() + 7));
   for (const Eigen::VectorXd& q : closed.joints) {
     joints.push_back(std::vector<double>(q.data(), q.data() + q.size()));
   }
   nlohmann::json chosen = nlohmann::json::object();
   for (const auto& [keep, selection] : selections) chosen[std::to_string(keep)] = selection;
-  return {{"format", kFormat},          {"version", kVersion},
-          {"key", key},                 {"candidates", closed.candidates},
-          {"closes", closed.closes},    {"poses", poses},
-          {"joints", joints},           {"epsilon_bound", closed.epsilon_bound},
+  return {{"format", kFormat},
+          {"version", kVersion},
+          {"key", key},
+          {"candidates", closed.candidates},
+          {"closes", closed.closes},
+          {"poses", poses},
+          {"joints", joints},
+          {"epsilon_bound", closed.epsilon_bound},
           {"selections", chosen}};
 }
 
@@ -48,7 +53,8 @@ void FromJson(const nlohmann::json& j, ClosedGrasps* closed,
   }
   for (const auto& q : j.at("joints")) {
     const auto v = q.get<std::vector<double>>();
-    closed->joints.push_back(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<long>(v.size())));
+    closed->joints.push_back(
+        Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<long>(v.size())));
   }
   closed->epsilon_bound = j.at("epsilon_bound").get<std::vector<double>>();
   const std::size_t n = closed->poses.size();
