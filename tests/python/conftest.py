@@ -13,7 +13,7 @@ BUILD = pathlib.Path(os.environ.get("COGRASP_BUILD_DIR", ROOT / "build"))
 TOOLS = {
     "cograsp-quality": BUILD / "quality" / "cograsp-quality",
     "cograsp-grasp": BUILD / "common" / "model" / "cograsp-grasp",
-    "cograsp-plan": BUILD / "common" / "planning" / "cograsp-plan",
+    "cograsp-plan": BUILD / "plan" / "cograsp-plan",
 }
 
 
