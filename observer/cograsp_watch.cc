@@ -25,7 +25,6 @@
 #include "cograsp/dds/qos.h"
 #include "cograsp/dds/reader.h"
 #include "cograsp/dds/shutdown.h"
-#include "cograsp/dds/waitset.h"
 #include "cograsp/logging/cli.h"
 #include "cograsp_watch_page.h"
 
@@ -105,19 +104,16 @@ class Watcher {
                                               participant_, dds::ReliableQos())),
         observations_(participant_, dds::ReliableQos()),
         results_(participant_, dds::ResultQos()),
-        news_(participant_, status_, spec_, hypotheses_, observations_, results_),
-        log_(log) {
-    news_.AttachLosses(status_);
-    if (executed_) news_.Attach(*executed_);
-  }
+        log_(log) {}
 
   void Interrupt() { participant_.Interrupt(); }
 
-  // Until interrupted: take everything, wait for news (at most a second).
+  // Until interrupted: wait for activity (at most a second), take everything.
   void Run() {
     while (!participant_.interrupted()) {
+      const std::uint64_t seen = participant_.activity();
       Drain();
-      news_.Wait(std::chrono::milliseconds(1000));
+      participant_.WaitForActivity(seen, std::chrono::milliseconds(1000));
     }
   }
 
@@ -128,7 +124,7 @@ class Watcher {
       log_->Add({{"type", "status"}, {"agent_id", m.agent_id()}, {"hand", m.hand_id()},
                  {"state", StateName(static_cast<int>(m.state()))}, {"trial_id", m.trial_id()}});
     }
-    while (auto lost = status_.TakeWriterLost()) {
+    while (auto lost = status_.TakeWriterLost(std::chrono::milliseconds(0))) {
       if (lost->last_sample) {
         log_->Add({{"type", "lost"}, {"agent_id", lost->last_sample->agent_id()},
                    {"trial_id", lost->last_sample->trial_id()}});
@@ -170,7 +166,6 @@ class Watcher {
   std::unique_ptr<dds::Reader<msg::ExecutedGrasp>> executed_;  // null under security
   dds::Reader<msg::Observation> observations_;
   dds::Reader<msg::TrialResult> results_;
-  dds::WaitSet news_;  // after the readers: destroyed before them
   EventLog* log_;
 };
 

@@ -19,7 +19,6 @@
 #include "cograsp/dds/participant.h"
 #include "cograsp/dds/qos.h"
 #include "cograsp/dds/reader.h"
-#include "cograsp/dds/waitset.h"
 #include "cograsp/dds/writer.h"
 
 namespace cograsp {
@@ -66,8 +65,7 @@ TEST_F(DdsProfiles, UdpOnlyProfileAppliesToDefaultTransport) {
   result.status("ok");
   result.choices({1, 2});
   ASSERT_TRUE(writer.Write(result));
-  WaitSet waits(participant, reader);
-  auto received = TakeWithin(waits, reader, 20s);
+  auto received = reader.Take(20s);
   ASSERT_TRUE(received.has_value());
   EXPECT_EQ(*received, result);
 }
