@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <utility>
 
@@ -367,7 +368,11 @@ DetailComparison CompareDetail(const MainStudyTables& s, const Data& data, const
 ComparisonTable ComputeComparison(const MainStudyTables& s, const Data& data,
                                   const PaperReference& ref) {
   ComparisonTable c;
-  c.reference_path = ref.source;
+  // Shown relative to the working directory when inside it, so that a report
+  // made in a checkout names the file as the experiment YAML does.
+  std::error_code ec;
+  const std::filesystem::path shown = std::filesystem::proximate(ref.source, ec);
+  c.reference_path = ec || shown.empty() || *shown.begin() == ".." ? ref.source : shown.string();
   for (const auto& o : s.objects) {
     std::vector<std::string> rows = s.tasks;
     rows.push_back("avg");
