@@ -63,6 +63,54 @@ py::object NameObject(const std::string& name) {
   return py::reinterpret_steal<py::object>(text);
 }
 
+// A report's tasks in the key order of ToJson's object (by name; equal names in report
+// order) with their names' str. The last report's is kept: a report with the same names
+// in the same order (every call with the same tasks) needs no sort and no lookup.
+struct TaskOrder {
+  std::vector<std::string> names;   // the report's task names, in report order
+  std::vector<std::size_t> order;   // indices of report.tasks, in key order
+  std::vector<py::object> objects;  // the str of each name, in key order
+};
+TaskOrder* last_order = nullptr;
+
+const TaskOrder& SortedTasks(const QualityReport& report) {
+  TaskOrder& kept = *last_order;
+  const std::size_t count = report.tasks.size();
+  bool same = kept.names.size() == count;
+  for (std::size_t t = 0; same && t < count; ++t) same = kept.names[t] == report.tasks[t].first;
+  if (same) return kept;
+  kept.names.resize(count);
+  kept.order.resize(count);
+  for (std::size_t t = 0; t < count; ++t) {
+    kept.names[t] = report.tasks[t].first;
+    kept.order[t] = t;
+  }
+  std::sort(kept.order.begin(), kept.order.end(), [&](std::size_t a, std::size_t b) {
+    const int compared = kept.names[a].compare(kept.names[b]);
+    return compared < 0 || (compared == 0 && a < b);
+  });
+  kept.objects.resize(count);
+  try {
+    for (std::size_t i = 0; i < count; ++i) {
+      kept.objects[i] = NameObject(kept.names[kept.order[i]]);
+    }
+  } catch (...) {
+    kept.names.clear();  // not kept half-made
+    throw;
+  }
+  return kept;
+}
+
+// A dict for @p count items, made large enough at once (PyDict_New's table holds five).
+PyObject* NewDict(std::size_t count) {
+#if PY_VERSION_HEX < 0x030D0000
+  return _PyDict_NewPresized(static_cast<Py_ssize_t>(count));
+#else
+  (void)count;
+  return PyDict_New();
+#endif
+}
+
 // The value as the JSON route's converter (ToJson in convert.cc) sees it: one of the
 // built-in JSON types, or a numpy array or scalar replaced by its tolist(). The order of
 // the checks is the converter's, so both routes classify every value alike.
@@ -114,6 +162,11 @@ double Number(PyObject* raw) {
     return number;
   }
   if (PyLong_CheckExact(raw)) {  // (not a bool: bool is a subclass)
+    // Below 2^53 in magnitude the double is the integer itself, so it equals the
+    // long long conversion below; PyLong_AsDouble reads a small int without a loop.
+    const double number = PyLong_AsDouble(raw);
+    if (std::fabs(number) < 9007199254740992.0) return number;
+    PyErr_Clear();  // (an OverflowError beyond the doubles; the conversion below refuses it)
     int overflow = 0;
     const long long integer = PyLong_AsLongLongAndOverflow(raw, &overflow);
     if (overflow != 0 || (integer == -1 && PyErr_Occurred())) {
@@ -309,39 +362,76 @@ bool Convertible(PyObject* value) {
   }
 }
 
+// The names of a JSON object's fields, as interned str with their hashes (InitDirectSpec).
+template <std::size_t N>
+struct FieldNames {
+  std::array<std::string_view, N> text;
+  std::array<PyObject*, N> object{};
+  std::array<Py_hash_t, N> hash{};
+
+  void Intern() {
+    for (std::size_t i = 0; i < N; ++i) {
+      object[i] = Key(std::string(text[i]).c_str());
+      hash[i] = PyObject_Hash(object[i]);
+      if (hash[i] == -1) throw py::error_already_set();
+    }
+  }
+
+  // The index of @p key's name, N when it names no field. An ASCII str (every field
+  // name is one) is matched by identity (a key written in Python source is interned) or
+  // by the hash its dict keeps in it and its characters; any other key by its UTF-8.
+  std::size_t IndexOf(PyObject* key) const {
+    if (PyUnicode_CheckExact(key) && PyUnicode_IS_COMPACT_ASCII(key)) {
+      const Py_hash_t key_hash = reinterpret_cast<PyASCIIObject*>(key)->hash;
+      if (key_hash != -1) {
+        const auto length = static_cast<std::size_t>(PyUnicode_GET_LENGTH(key));
+        const void* characters = PyUnicode_DATA(key);
+        for (std::size_t i = 0; i < N; ++i) {
+          if (key == object[i] || (key_hash == hash[i] && length == text[i].size() &&
+                                   std::memcmp(characters, text[i].data(), length) == 0)) {
+            return i;
+          }
+        }
+        return N;
+      }
+    }
+    const std::string_view key_text = Utf8(key);
+    std::size_t i = 0;
+    while (i < N && key_text != text[i]) ++i;
+    return i;
+  }
+};
+
+FieldNames<6> spec_fields{{"friction", "cone_edges", "max_radius", "center", "contacts", "tasks"}};
+FieldNames<5> contact_fields{{"position", "normal", "friction", "cone_edges", "tangent"}};
+FieldNames<2> custom_task_fields{{"background", "wrenches"}};
+
 // The values of the fields @p names of the JSON object @p dict (nullptr where absent),
 // found in one pass over its items. Every other key must still convert to JSON, since the
 // JSON route converts the whole document before its parser ignores them.
 template <std::size_t N>
-std::array<PyObject*, N> Fields(PyObject* dict, const std::array<std::string_view, N>& names) {
+std::array<PyObject*, N> Fields(PyObject* dict, const FieldNames<N>& names) {
   std::array<PyObject*, N> values{};
   PyObject* key = nullptr;
   PyObject* item = nullptr;
   Py_ssize_t position = 0;
   while (PyDict_Next(dict, &position, &key, &item)) {
-    const std::string_view text = Utf8(key);
-    std::size_t i = 0;
-    while (i < N && text != names[i]) ++i;
+    const std::size_t i = names.IndexOf(key);
     if (i < N) {
       values[i] = item;  // (a name has no NUL, so neither has this key)
-    } else if (text.find('\0') != std::string_view::npos || !Convertible(item)) {
-      Refuse();
+    } else {
+      (void)KeyView(key);  // declines a key that is not a str, or has a NUL
+      if (!Convertible(item)) Refuse();
     }
   }
   return values;
 }
 
-constexpr std::array<std::string_view, 6> kSpecFields = {"friction", "cone_edges", "max_radius",
-                                                         "center",   "contacts",   "tasks"};
-constexpr std::array<std::string_view, 5> kContactFields = {"position", "normal", "friction",
-                                                            "cone_edges", "tangent"};
-constexpr std::array<std::string_view, 2> kCustomTaskFields = {"background", "wrenches"};
-
 Contact ReadContact(PyObject* raw, const Contact& defaults) {
   const py::object value = Plain(raw);
   PyObject* dict = value.ptr();
   if (!PyDict_Check(dict)) Refuse();
-  const auto [position, normal, friction, cone_edges, tangent] = Fields(dict, kContactFields);
+  const auto [position, normal, friction, cone_edges, tangent] = Fields(dict, contact_fields);
   if (position == nullptr || normal == nullptr) Refuse();
   Contact contact = defaults;
   contact.position = Vector3(position);
@@ -383,7 +473,7 @@ Task ReadCustomTask(const std::string& name, PyObject* raw) {
   const py::object value = Plain(raw);
   PyObject* dict = value.ptr();
   if (!PyDict_Check(dict)) Refuse();
-  const auto [background, wrenches] = Fields(dict, kCustomTaskFields);
+  const auto [background, wrenches] = Fields(dict, custom_task_fields);
   if (background == nullptr || wrenches == nullptr) Refuse();
   const double delta = Number(background);
   if (delta <= 0.0) Refuse();
@@ -432,7 +522,7 @@ void ReadTasks(PyObject* raw, DirectSpec& spec) {
 DirectSpec Read(PyObject* dict) {
   if (!PyDict_Check(dict)) Refuse();
   const auto [friction, cone_edges, max_radius, center, contacts, tasks] =
-      Fields(dict, kSpecFields);
+      Fields(dict, spec_fields);
   if (friction == nullptr || cone_edges == nullptr || max_radius == nullptr ||
       contacts == nullptr) {
     Refuse();
@@ -455,8 +545,14 @@ DirectSpec Read(PyObject* dict) {
 }  // namespace
 
 void InitDirectSpec() {
-  if (keys == nullptr) keys = new Keys();  // never freed: the module is never unloaded
+  if (keys == nullptr) {
+    keys = new Keys();  // never freed: the module is never unloaded
+    spec_fields.Intern();
+    contact_fields.Intern();
+    custom_task_fields.Intern();
+  }
   if (names == nullptr) names = new std::unordered_map<std::string, PyObject*>();
+  if (last_order == nullptr) last_order = new TaskOrder();
   if (ndarray_type == nullptr) {
     try {  // without numpy there are no arrays to read
       py::object type = py::module_::import("numpy").attr("ndarray");
@@ -499,31 +595,53 @@ py::object PythonFromReport(const QualityReport& report) {
     if (object == nullptr) throw py::error_already_set();
     return py::reinterpret_steal<py::object>(object);
   };
-  auto set = [](const py::object& dict, PyObject* key, const py::object& value) {
-    if (PyDict_SetItem(dict.ptr(), key, value.ptr()) != 0) throw py::error_already_set();
+  auto set = [](PyObject* dict, PyObject* key, PyObject* value) {
+    if (PyDict_SetItem(dict, key, value) != 0) throw py::error_already_set();
   };
-  // ToJson writes into nlohmann::json objects, whose keys iterate in name order; equal
-  // names stay in request order (a sort by name and position: no buffer, unlike stable_sort).
-  std::vector<std::size_t> order(report.tasks.size());
-  for (std::size_t t = 0; t < order.size(); ++t) order[t] = t;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    const int compared = report.tasks[a].first.compare(report.tasks[b].first);
-    return compared < 0 || (compared == 0 && a < b);
-  });
-  const py::object tasks = check(PyDict_New());
-  for (std::size_t t : order) {
-    const auto& [name, quality] = report.tasks[t];
+  // The tasks in key order with their names' str, copied from the kept order before any
+  // dict is made: SortedTasks makes and frees only str objects (no garbage collection, no
+  // Python code, so no other thread can run and change the kept order meanwhile).
+  const std::size_t count = report.tasks.size();
+  constexpr std::size_t kLocal = 16;
+  std::array<std::size_t, kLocal> local_order;
+  std::array<PyObject*, kLocal> local_names;
+  std::vector<std::size_t> heap_order;
+  std::vector<PyObject*> heap_names;
+  std::size_t* order = local_order.data();
+  PyObject** name_objects = local_names.data();
+  if (count > kLocal) {
+    heap_order.resize(count);
+    heap_names.resize(count);
+    order = heap_order.data();
+    name_objects = heap_names.data();
+  }
+  const TaskOrder& sorted = SortedTasks(report);
+  for (std::size_t i = 0; i < count; ++i) {
+    order[i] = sorted.order[i];
+    name_objects[i] = sorted.objects[i].ptr();
+    Py_INCREF(name_objects[i]);
+  }
+  struct Release {  // the references taken above
+    PyObject** objects;
+    std::size_t count;
+    ~Release() {
+      for (std::size_t i = 0; i < count; ++i) Py_DECREF(objects[i]);
+    }
+  } release{name_objects, count};
+
+  const py::object tasks = check(NewDict(count));
+  for (std::size_t i = 0; i < count; ++i) {
+    const TaskQuality& quality = report.tasks[order[i]].second;
     const py::object entry = check(PyDict_New());
-    set(entry, k.rho, check(PyFloat_FromDouble(quality.rho)));
-    set(entry, k.signed_, check(PyFloat_FromDouble(quality.signed_quality)));
-    const py::object key = NameObject(name);
+    set(entry.ptr(), k.rho, check(PyFloat_FromDouble(quality.rho)).ptr());
+    set(entry.ptr(), k.signed_, check(PyFloat_FromDouble(quality.signed_quality)).ptr());
     // The last of equal names wins, as in ToJson (the first keeps its place, as there).
-    set(tasks, key.ptr(), entry);
+    set(tasks.ptr(), name_objects[i], entry.ptr());
   }
   const py::object result = check(PyDict_New());
-  set(result, k.epsilon, check(PyFloat_FromDouble(report.epsilon.epsilon)));
-  set(result, k.force_closure, py::bool_(report.epsilon.force_closure));
-  set(result, k.tasks, tasks);
+  set(result.ptr(), k.epsilon, check(PyFloat_FromDouble(report.epsilon.epsilon)).ptr());
+  set(result.ptr(), k.force_closure, report.epsilon.force_closure ? Py_True : Py_False);
+  set(result.ptr(), k.tasks, tasks.ptr());
   return result;
 }
 

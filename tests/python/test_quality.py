@@ -4,6 +4,7 @@ import copy
 import inspect
 import json
 import math
+import sys
 import threading
 import time
 
@@ -204,6 +205,43 @@ def test_direct_conversion_equals_the_json_route(box_grasp_spec, case):
     assert result == reference
     assert list(result) == list(reference)
     assert list(result["tasks"]) == list(reference["tasks"])
+
+
+class Text(str):
+    """A str subclass: a key the direct converter matches by its text, not its hash."""
+
+
+@pytest.mark.parametrize("make_key", [
+    lambda name: "".join(list(name)),  # an exact str that is not the interned one
+    sys.intern,
+    Text,
+])
+def test_keys_are_matched_by_their_text(box_grasp_spec, make_key):
+    def rekey(value):
+        if isinstance(value, dict):
+            return {make_key(key): rekey(item) for key, item in value.items()}
+        if isinstance(value, list):
+            return [rekey(item) for item in value]
+        return value
+
+    spec = rekey(dict(contact0(box_grasp_spec, friction=0.9, cone_edges=3, tangent=[1, 0, 1]),
+                      cone_edges=2, tasks={"z": LIFT, "a": LIFT}))
+    assert cograsp._core._direct_accepts(spec)
+    result, reference = both_routes(spec)
+    assert result == reference
+    assert list(result["tasks"]) == list(reference["tasks"]) == ["a", "z"]
+
+
+def test_key_order_follows_each_calls_tasks(box_grasp_spec):
+    # The report's key order is kept from call to call; a change of tasks must change it.
+    base = dict(box_grasp_spec, cone_edges=2)
+    for tasks in [["T3", "T1"], None, ["T3", "T1", "T3"], ["T2"], ["T3", "T1"],
+                  {"b": LIFT, "a": LIFT}, None]:
+        spec = base if tasks is None else dict(base, tasks=tasks)
+        result, reference = both_routes(spec)
+        assert result == reference
+        assert list(result["tasks"]) == list(reference["tasks"])
+        assert list(result["tasks"]) == sorted(set(tasks or [f"T{i}" for i in range(1, 7)]))
 
 
 def test_direct_conversion_matches_the_tool(box_grasp_spec):
