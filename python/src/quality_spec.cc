@@ -362,43 +362,22 @@ bool Convertible(PyObject* value) {
   }
 }
 
-// The names of a JSON object's fields, as interned str with their hashes (InitDirectSpec).
+// The names of a JSON object's fields.
 template <std::size_t N>
 struct FieldNames {
   std::array<std::string_view, N> text;
-  std::array<PyObject*, N> object{};
-  std::array<Py_hash_t, N> hash{};
 
-  void Intern() {
-    for (std::size_t i = 0; i < N; ++i) {
-      object[i] = Key(std::string(text[i]).c_str());
-      hash[i] = PyObject_Hash(object[i]);
-      if (hash[i] == -1) throw py::error_already_set();
-    }
-  }
-
-  // The index of @p key's name, N when it names no field. An ASCII str (every field
-  // name is one) is matched by identity (a key written in Python source is interned) or
-  // by the hash its dict keeps in it and its characters; any other key by its UTF-8.
+  // The index of @p key's name, N when it names no field; declines a key that is not a
+  // str. (The first character is compared before the rest: most keys differ there.)
   std::size_t IndexOf(PyObject* key) const {
-    if (PyUnicode_CheckExact(key) && PyUnicode_IS_COMPACT_ASCII(key)) {
-      const Py_hash_t key_hash = reinterpret_cast<PyASCIIObject*>(key)->hash;
-      if (key_hash != -1) {
-        const auto length = static_cast<std::size_t>(PyUnicode_GET_LENGTH(key));
-        const void* characters = PyUnicode_DATA(key);
-        for (std::size_t i = 0; i < N; ++i) {
-          if (key == object[i] || (key_hash == hash[i] && length == text[i].size() &&
-                                   std::memcmp(characters, text[i].data(), length) == 0)) {
-            return i;
-          }
-        }
-        return N;
+    const std::string_view key_text = Utf8(key);
+    for (std::size_t i = 0; i < N; ++i) {
+      if (key_text.size() == text[i].size() && !key_text.empty() && key_text[0] == text[i][0] &&
+          key_text == text[i]) {
+        return i;
       }
     }
-    const std::string_view key_text = Utf8(key);
-    std::size_t i = 0;
-    while (i < N && key_text != text[i]) ++i;
-    return i;
+    return N;
   }
 };
 
@@ -420,7 +399,7 @@ std::array<PyObject*, N> Fields(PyObject* dict, const FieldNames<N>& names) {
     if (i < N) {
       values[i] = item;  // (a name has no NUL, so neither has this key)
     } else {
-      (void)KeyView(key);  // declines a key that is not a str, or has a NUL
+      (void)KeyView(key);  // declines a key with a NUL
       if (!Convertible(item)) Refuse();
     }
   }
@@ -547,9 +526,6 @@ DirectSpec Read(PyObject* dict) {
 void InitDirectSpec() {
   if (keys == nullptr) {
     keys = new Keys();  // never freed: the module is never unloaded
-    spec_fields.Intern();
-    contact_fields.Intern();
-    custom_task_fields.Intern();
   }
   if (names == nullptr) names = new std::unordered_map<std::string, PyObject*>();
   if (last_order == nullptr) last_order = new TaskOrder();
