@@ -1,8 +1,12 @@
 """Runs one call N times, for an instruction count under callgrind (load-independent).
 
-    PYTHONHASHSEED=0 valgrind --tool=callgrind --callgrind-out-file=cg.out \
-        /usr/bin/python3 python/bench/calls.py evaluate 2000
-    callgrind_annotate --inclusive=yes --tree=calling cg.out | less   # find EvaluateGrasp
+    PYTHONHASHSEED=0 valgrind --tool=callgrind --toggle-collect='*EvaluateFunction*' \
+        --callgrind-out-file=cg.N.out /usr/bin/python3 python/bench/calls.py evaluate N
+    callgrind_annotate --inclusive=yes --threshold=100 cg.N.out   # for N = 50 and 250
+
+Per call: the difference of the two runs' inclusive counts over 200 (the first call's
+reading of the tasks file drops out); over the C++ call: EvaluateFunction less
+EvaluateGrasp and PrimitiveWrenches (docs/python.md, *Overhead of evaluate*).
 
 CALL is evaluate (cograsp.evaluate of quality_box_grasp.json with cone_edges = 1, as
 bench_evaluate.py's first input), json (_core._evaluate_json) or cpp (_core._evaluate_seconds,

@@ -208,7 +208,7 @@ def test_direct_conversion_equals_the_json_route(box_grasp_spec, case):
 
 
 class Text(str):
-    """A str subclass: a key the direct converter matches by its text, not its hash."""
+    """A str subclass, as a key: both routes read it by its text."""
 
 
 @pytest.mark.parametrize("make_key", [
