@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -27,10 +28,12 @@ constexpr Eigen::Index kMaxWrenches = 65535;
 
 // A simplicial facet: six vertices (columns of W), the hyperplane n^T x = b with unit n
 // pointing away from the interior point, and the neighbour across each ridge:
-// neighbour[s] shares every vertex but vertex[s].
+// neighbour[s] shares every vertex but vertex[s], and back[s] is the slot of that
+// neighbour that points back here (neighbour[s].neighbour[back[s]] is this facet).
 struct Facet {
   std::array<int, 6> vertex;
   std::array<int, 6> neighbour;
+  std::array<std::int8_t, 6> back;
   Vector6 normal;
   double offset = 0.0;
   bool alive = true;
@@ -62,18 +65,6 @@ struct Workspace {
 Workspace& ThreadWorkspace() {
   static thread_local Workspace workspace;
   return workspace;
-}
-
-// Sorts four indices (a sorting network).
-void Sort4(std::array<int, 4>* a) {
-  auto order = [a](int i, int j) {
-    if ((*a)[j] < (*a)[i]) std::swap((*a)[i], (*a)[j]);
-  };
-  order(0, 1);
-  order(2, 3);
-  order(0, 2);
-  order(1, 3);
-  order(1, 2);
 }
 
 class ExpandingPolytope {
@@ -128,6 +119,8 @@ class ExpandingPolytope {
         if (k == omit) continue;
         f.vertex[slot] = simplex[k];
         f.neighbour[slot] = k;  // the facet that omits vertex k shares all but simplex[k]
+        // ... and its slot of simplex[omit] points back here.
+        f.back[slot] = static_cast<std::int8_t>(omit < k ? omit : omit - 1);
         ++slot;
       }
       if (!Hyperplane(&f)) return false;
@@ -149,8 +142,15 @@ class ExpandingPolytope {
       queue_.pop_back();
       if (!facets_[nearest].alive) continue;
       const Facet& f = facets_[nearest];
-      Eigen::Index support = 0;
-      const double reach = (f.normal.transpose() * w_).maxCoeff(&support);
+      int support = 0;
+      double reach = -std::numeric_limits<double>::infinity();
+      for (int i = 0; i < w_.cols(); ++i) {
+        const double h = f.normal.dot(w_.col(i));
+        if (h > reach) {
+          reach = h;
+          support = i;
+        }
+      }
       if (reach <= f.offset + certificate_tol) {
         // Certificate: no wrench beyond the nearest facet, so epsilon(W) <= h_W(n) ~ b; and
         // b <= epsilon(P) <= epsilon(W) once P is checked convex.
@@ -167,7 +167,7 @@ class ExpandingPolytope {
         return true;
       }
       if (in_polytope_[support]) return Fail(stats, "support point is a vertex");
-      if (!AddPoint(nearest, static_cast<int>(support), iteration, stats)) return false;
+      if (!AddPoint(nearest, support, iteration, stats)) return false;
     }
   }
 
@@ -297,36 +297,49 @@ class ExpandingPolytope {
     open_.clear();
     const int first_new = static_cast<int>(facets_.size());
     for (const auto& [g, s] : horizon_) {
-      Facet f;
-      f.vertex = facets_[g].vertex;
+      const int id = static_cast<int>(facets_.size());
+      facets_.emplace_back();
+      Facet& f = facets_.back();
+      const Facet& old = facets_[g];
+      f.vertex = old.vertex;
       f.vertex[s] = p;
-      const int outside = facets_[g].neighbour[s];
+      const int outside = old.neighbour[s];
+      const int outside_slot = old.back[s];
       f.neighbour.fill(-1);
       f.neighbour[s] = outside;
-      if (!HyperplaneThroughRidge(facets_[g], facets_[outside], point, &f)) {
+      f.back[s] = static_cast<std::int8_t>(outside_slot);
+      if (!HyperplaneThroughRidge(old, facets_[outside], point, &f)) {
         ++stats->normals_orthogonalised;
         if (!Hyperplane(&f)) return Fail(stats, "degenerate facet");
       }
-      const int id = static_cast<int>(facets_.size());
       Facet& o = facets_[outside];
-      for (int t = 0; t < 6; ++t) {
-        if (o.neighbour[t] == g) o.neighbour[t] = id;
-      }
-      facets_.push_back(f);
-      for (int t = 0; t < 6; ++t) {
-        if (t == s) continue;
-        std::array<int, 4> others;
-        int m = 0;
-        for (int u = 0; u < 6; ++u) {
-          if (u != s && u != t) others[m++] = f.vertex[u];
+      o.neighbour[outside_slot] = id;
+      o.back[outside_slot] = static_cast<std::int8_t>(s);
+      // The ridge of f without slot t (t != s) contains p; it is named by the other four
+      // vertices: the horizon ridge (f's vertices but p), sorted once, without vertex t.
+      std::array<int, 5> ridge;
+      std::array<int, 5> slot;
+      int m = 0;
+      for (int u = 0; u < 6; ++u) {
+        if (u == s) continue;
+        int k = m++;
+        while (k > 0 && ridge[k - 1] > f.vertex[u]) {
+          ridge[k] = ridge[k - 1];
+          slot[k] = slot[k - 1];
+          --k;
         }
-        Sort4(&others);
-        OpenRidge ridge;
-        ridge.key = 0;
-        for (int v : others) ridge.key = (ridge.key << 16) | static_cast<std::uint64_t>(v);
-        ridge.facet = id;
-        ridge.slot = t;
-        open_.push_back(ridge);
+        ridge[k] = f.vertex[u];
+        slot[k] = u;
+      }
+      for (int drop = 0; drop < 5; ++drop) {
+        OpenRidge open;
+        open.key = 0;
+        for (int k = 0; k < 5; ++k) {
+          if (k != drop) open.key = (open.key << 16) | static_cast<std::uint64_t>(ridge[k]);
+        }
+        open.facet = id;
+        open.slot = slot[drop];
+        open_.push_back(open);
       }
     }
     // The ridges through p pair up exactly (the horizon is a closed 4-manifold): matched
@@ -348,8 +361,12 @@ class ExpandingPolytope {
         }
         if (open_[e].key == key) {
           if (open_[e].facet < 0) return Fail(stats, "ridge in three facets");
-          facets_[open_[e].facet].neighbour[open_[e].slot] = open_[k].facet;
-          facets_[open_[k].facet].neighbour[open_[k].slot] = open_[e].facet;
+          Facet& a = facets_[open_[e].facet];
+          Facet& b = facets_[open_[k].facet];
+          a.neighbour[open_[e].slot] = open_[k].facet;
+          a.back[open_[e].slot] = static_cast<std::int8_t>(open_[k].slot);
+          b.neighbour[open_[k].slot] = open_[e].facet;
+          b.back[open_[k].slot] = static_cast<std::int8_t>(open_[e].slot);
           open_[e].facet = -1;
           ++pairs;
           break;
@@ -375,11 +392,8 @@ class ExpandingPolytope {
       for (int s = 0; s < 6; ++s) {
         const Facet& g = facets_[f.neighbour[s]];
         if (!g.alive) return false;
-        int back = -1;
-        for (int t = 0; t < 6; ++t) {
-          if (g.neighbour[t] == id) back = t;
-        }
-        if (back < 0) return false;
+        const int back = f.back[s];
+        if (back < 0 || back >= 6 || g.neighbour[back] != id) return false;
         if (f.normal.dot(w_.col(g.vertex[back])) > f.offset + tol) return false;
       }
     }
