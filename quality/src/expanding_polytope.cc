@@ -24,7 +24,7 @@ namespace {
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 
 // Ridge keys pack four column indices into 16 bits each.
-constexpr Eigen::Index kMaxWrenches = 65535;
+constexpr Eigen::Index kMaxWrenches = 65535;  // also: vertex * 8 + slot fits an int
 
 // A simplicial facet: six vertices (columns of W), the hyperplane n^T x = b with unit n
 // pointing away from the interior point, and the neighbour across each ridge:
@@ -316,31 +316,34 @@ class ExpandingPolytope {
       o.neighbour[outside_slot] = id;
       o.back[outside_slot] = static_cast<std::int8_t>(s);
       // The ridge of f without slot t (t != s) contains p; it is named by the other four
-      // vertices: the horizon ridge (f's vertices but p), sorted once, without vertex t.
-      std::array<int, 5> ridge;
-      std::array<int, 5> slot;
+      // vertices: the horizon ridge (f's vertices but p), sorted once (each entry packs
+      // vertex * 8 + slot, a sorting network), without vertex t.
+      std::array<int, 5> r;
       int m = 0;
       for (int u = 0; u < 6; ++u) {
-        if (u == s) continue;
-        int k = m++;
-        while (k > 0 && ridge[k - 1] > f.vertex[u]) {
-          ridge[k] = ridge[k - 1];
-          slot[k] = slot[k - 1];
-          --k;
-        }
-        ridge[k] = f.vertex[u];
-        slot[k] = u;
+        if (u != s) r[m++] = f.vertex[u] * 8 + u;
       }
-      for (int drop = 0; drop < 5; ++drop) {
-        OpenRidge open;
-        open.key = 0;
-        for (int k = 0; k < 5; ++k) {
-          if (k != drop) open.key = (open.key << 16) | static_cast<std::uint64_t>(ridge[k]);
-        }
-        open.facet = id;
-        open.slot = slot[drop];
-        open_.push_back(open);
-      }
+      auto order = [&r](int i, int j) {
+        const int lo = std::min(r[i], r[j]);
+        r[j] = std::max(r[i], r[j]);
+        r[i] = lo;
+      };
+      order(0, 1);
+      order(3, 4);
+      order(2, 4);
+      order(2, 3);
+      order(0, 3);
+      order(0, 2);
+      order(1, 4);
+      order(1, 3);
+      order(1, 2);
+      std::array<std::uint64_t, 5> v;
+      for (int k = 0; k < 5; ++k) v[k] = static_cast<std::uint64_t>(r[k] >> 3);
+      const std::array<std::uint64_t, 5> keys = {
+          v[1] << 48 | v[2] << 32 | v[3] << 16 | v[4], v[0] << 48 | v[2] << 32 | v[3] << 16 | v[4],
+          v[0] << 48 | v[1] << 32 | v[3] << 16 | v[4], v[0] << 48 | v[1] << 32 | v[2] << 16 | v[4],
+          v[0] << 48 | v[1] << 32 | v[2] << 16 | v[3]};
+      for (int drop = 0; drop < 5; ++drop) open_.push_back({keys[drop], id, r[drop] & 7});
     }
     // The ridges through p pair up exactly (the horizon is a closed 4-manifold): matched
     // by their keys in an open-addressing table (a paired entry gets facet -1, so a third
