@@ -36,6 +36,9 @@ struct Facet {
   std::array<std::int8_t, 6> back;
   Vector6 normal;
   double offset = 0.0;
+  double height = 0.0;    // offset - normal.interior > 0
+  double error = 0.0;     // bound on |normal.v - offset| over the six vertices v
+  double distance = 0.0;  // normal.p - offset for the point p of iteration `visit`
   bool alive = true;
   int visit = -1;  // iteration that last tested this facet for visibility
   bool visible = false;
@@ -185,6 +188,8 @@ class ExpandingPolytope {
   static constexpr double kMinFacetHeight = 1e-9;
   // A facet's vertices lie on its hyperplane to this (relative) accuracy.
   static constexpr double kOnHyperplaneTolerance = 1e-12;
+  // Rounding allowance (relative) of one hyperplane computation.
+  static constexpr double kRounding = 1e-15;
 
   void Push(int facet) {
     queue_.push_back({facets_[facet].offset, facet});
@@ -226,9 +231,17 @@ class ExpandingPolytope {
       for (int k = 0; k < 5; ++k) normal -= q[k].dot(normal) * q[k];
     }
     normal.normalize();
+    std::array<double, 6> on;
     double offset = 0.0;
-    for (int k = 0; k < 6; ++k) offset += normal.dot(w_.col(f->vertex[k]));
-    return Orient(normal, offset / 6.0, f);
+    for (int k = 0; k < 6; ++k) {
+      on[k] = normal.dot(w_.col(f->vertex[k]));
+      offset += on[k];
+    }
+    offset /= 6.0;
+    double error = 0.0;
+    for (int k = 0; k < 6; ++k) error = std::max(error, std::abs(on[k] - offset));
+    f->error = error + kRounding * scale_;
+    return Orient(normal, offset, f);
   }
 
   // Stores the hyperplane normal.x = offset in @p f with its normal pointing away from the
@@ -243,32 +256,35 @@ class ExpandingPolytope {
     if (!(height > kMinFacetHeight * scale_)) return false;
     f->normal = normal;
     f->offset = offset;
+    f->height = height;
     return true;
   }
 
   // The hyperplane through the ridge of g (visible from p) and h (not visible) and p: its
-  // normal lies in the span of n_g and n_h, n ~ d_h n_g - d_g n_h with d = n.p - b. Six
-  // multiply-adds instead of an orthogonalisation; accepted only if every vertex lies on
-  // it to 1e-12 s, else false (then Hyperplane computes it from the vertices).
-  bool HyperplaneThroughRidge(const Facet& g, const Facet& h, const Vector6& p,
-                              Facet* f) const {
-    const double d_g = g.normal.dot(p) - g.offset;
-    const double d_h = h.normal.dot(p) - h.offset;
-    Vector6 normal = d_h * g.normal - d_g * h.normal;
+  // normal lies in the span of n_g and n_h, n ~ d_g n_h - d_h n_g with d = n.p - b (the
+  // distances found by the visibility walk), and so do its offset and its height over the
+  // interior point. Its vertices' residuals are bounded by those of g and h,
+  // (|d_g| e_h + |d_h| e_g) / |n| plus rounding; accepted only if that bound is within
+  // 1e-12 s and the height clear, else false (then Hyperplane computes it from the
+  // vertices). The residuals of the final facets are measured again by the certificate.
+  bool HyperplaneThroughRidge(const Facet& g, const Facet& h, Facet* f) const {
+    const double d_g = g.distance;
+    const double d_h = h.distance;
+    Vector6 normal = d_g * h.normal - d_h * g.normal;
     const double length = normal.norm();
     if (!(length > 0.0)) return false;
-    normal /= length;
-    std::array<double, 6> on;
-    double offset = 0.0;
-    for (int k = 0; k < 6; ++k) {
-      on[k] = normal.dot(w_.col(f->vertex[k]));
-      offset += on[k];
-    }
-    offset /= 6.0;
-    for (int k = 0; k < 6; ++k) {
-      if (std::abs(on[k] - offset) > kOnHyperplaneTolerance * scale_) return false;
-    }
-    return Orient(normal, offset, f);
+    const double inverse = 1.0 / length;
+    const double rounding = kRounding * scale_;
+    const double error =
+        (std::abs(d_g) * (h.error + rounding) + std::abs(d_h) * (g.error + rounding)) * inverse;
+    if (!(error <= kOnHyperplaneTolerance * scale_)) return false;
+    const double height = (d_g * h.height - d_h * g.height) * inverse;
+    if (!(height > kMinFacetHeight * scale_)) return false;
+    f->normal = normal * inverse;
+    f->offset = (d_g * h.offset - d_h * g.offset) * inverse;
+    f->height = height;
+    f->error = error;
+    return true;
   }
 
   // Adds wrench p beyond facet `seed`: removes the facets that see p (connected, found by a
@@ -279,6 +295,7 @@ class ExpandingPolytope {
     horizon_.clear();
     facets_[seed].visit = iteration;
     facets_[seed].visible = true;
+    facets_[seed].distance = facets_[seed].normal.dot(point) - facets_[seed].offset;
     visible_.push_back(seed);
     for (std::size_t k = 0; k < visible_.size(); ++k) {
       const int g = visible_[k];
@@ -287,7 +304,8 @@ class ExpandingPolytope {
         Facet& other = facets_[h];
         if (other.visit != iteration) {
           other.visit = iteration;
-          other.visible = other.normal.dot(point) - other.offset > visible_tol_;
+          other.distance = other.normal.dot(point) - other.offset;
+          other.visible = other.distance > visible_tol_;
           if (other.visible) visible_.push_back(h);
         }
         if (!other.visible) horizon_.push_back({g, s});
@@ -308,7 +326,7 @@ class ExpandingPolytope {
       f.neighbour.fill(-1);
       f.neighbour[s] = outside;
       f.back[s] = static_cast<std::int8_t>(outside_slot);
-      if (!HyperplaneThroughRidge(old, facets_[outside], point, &f)) {
+      if (!HyperplaneThroughRidge(old, facets_[outside], &f)) {
         ++stats->normals_orthogonalised;
         if (!Hyperplane(&f)) return Fail(stats, "degenerate facet");
       }
@@ -385,13 +403,18 @@ class ExpandingPolytope {
     return true;
   }
 
-  // Local convexity at every ridge: each neighbour's opposite vertex lies beneath the
-  // facet's hyperplane. With the closed surface built above this makes the facets the
-  // boundary of the convex polytope they bound, so its epsilon is the least offset.
+  // Every facet's vertices lie on its hyperplane to 1e-12 s (measured), and local
+  // convexity at every ridge: each neighbour's opposite vertex lies beneath the facet's
+  // hyperplane. With the closed surface built above this makes the facets the boundary of
+  // the convex polytope they bound, so its epsilon is the least offset.
   bool Convex(double tol) const {
+    const double on_tol = kOnHyperplaneTolerance * scale_;
     for (int id = 0; id < static_cast<int>(facets_.size()); ++id) {
       const Facet& f = facets_[id];
       if (!f.alive) continue;
+      for (int s = 0; s < 6; ++s) {
+        if (std::abs(f.normal.dot(w_.col(f.vertex[s])) - f.offset) > on_tol) return false;
+      }
       for (int s = 0; s < 6; ++s) {
         const Facet& g = facets_[f.neighbour[s]];
         if (!g.alive) return false;
