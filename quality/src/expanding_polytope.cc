@@ -32,8 +32,8 @@ constexpr Eigen::Index kMaxWrenches = 65535;  // also: vertex * 8 + slot fits an
 // neighbour that points back here (neighbour[s].neighbour[back[s]] is this facet).
 struct Facet {
   std::array<int, 6> vertex;
-  std::array<int, 6> neighbour;
-  std::array<std::int8_t, 6> back;
+  std::array<int, 6> neighbour = {-1, -1, -1, -1, -1, -1};
+  std::array<std::int8_t, 6> back = {-1, -1, -1, -1, -1, -1};
   Vector6 normal;
   double offset = 0.0;
   double height = 0.0;    // offset - normal.interior > 0
@@ -45,11 +45,14 @@ struct Facet {
 };
 
 // A ridge of a new facet that contains the added point, named by its other four vertices
-// (sorted, 16 bits each: W has at most kMaxWrenches columns).
+// (sorted, 16 bits each: W has at most kMaxWrenches columns), as an entry of the
+// open-addressing table that pairs them; entries of other insertions (another `stamp`)
+// count as empty, so the table is never cleared.
 struct OpenRidge {
-  std::uint64_t key;
-  int facet;
-  int slot;
+  std::uint64_t key = 0;
+  int facet = 0;
+  int slot = 0;
+  std::uint64_t stamp = 0;
 };
 
 using QueueEntry = std::pair<double, int>;  // (offset, facet), least offset on top
@@ -60,8 +63,8 @@ struct Workspace {
   std::vector<Facet> facets;
   std::vector<int> visible;
   std::vector<std::pair<int, int>> horizon;
-  std::vector<OpenRidge> open;
-  std::vector<int> table;
+  std::vector<OpenRidge> table;
+  std::uint64_t stamp = 0;
   std::vector<QueueEntry> queue;
 };
 
@@ -80,8 +83,8 @@ class ExpandingPolytope {
         in_polytope_(wrenches.cols(), false),
         visible_(workspace->visible),
         horizon_(workspace->horizon),
-        open_(workspace->open),
         table_(workspace->table),
+        stamp_(workspace->stamp),
         queue_(workspace->queue) {
     facets_.clear();
     queue_.clear();
@@ -312,25 +315,40 @@ class ExpandingPolytope {
       }
     }
     Mark(p);
-    open_.clear();
+    // The ridges through p pair up exactly (the horizon is a closed 4-manifold): matched
+    // by their keys in an open-addressing table of load at most 1/4 (a paired entry gets
+    // facet -1, so a third ridge with the same key is caught).
+    const std::size_t ridges = 5 * horizon_.size();
+    if (table_.size() < 4 * ridges) {
+      std::size_t size = 16;
+      while (size < 4 * ridges) size *= 2;
+      table_.assign(size, OpenRidge{});
+      stamp_ = 0;
+    }
+    const std::uint64_t stamp = ++stamp_;
+    int bits = 0;
+    while ((std::size_t{1} << bits) < table_.size()) ++bits;
+    const std::size_t mask = table_.size() - 1;
+    OpenRidge* table = table_.data();
+    std::size_t pairs = 0;
     const int first_new = static_cast<int>(facets_.size());
+    facets_.resize(facets_.size() + horizon_.size());
+    Facet* facets = facets_.data();
+    int id = first_new;
     for (const auto& [g, s] : horizon_) {
-      const int id = static_cast<int>(facets_.size());
-      facets_.emplace_back();
-      Facet& f = facets_.back();
-      const Facet& old = facets_[g];
+      Facet& f = facets[id];
+      const Facet& old = facets[g];
       f.vertex = old.vertex;
       f.vertex[s] = p;
       const int outside = old.neighbour[s];
       const int outside_slot = old.back[s];
-      f.neighbour.fill(-1);
       f.neighbour[s] = outside;
       f.back[s] = static_cast<std::int8_t>(outside_slot);
-      if (!HyperplaneThroughRidge(old, facets_[outside], &f)) {
+      if (!HyperplaneThroughRidge(old, facets[outside], &f)) {
         ++stats->normals_orthogonalised;
         if (!Hyperplane(&f)) return Fail(stats, "degenerate facet");
       }
-      Facet& o = facets_[outside];
+      Facet& o = facets[outside];
       o.neighbour[outside_slot] = id;
       o.back[outside_slot] = static_cast<std::int8_t>(s);
       // The ridge of f without slot t (t != s) contains p; it is named by the other four
@@ -361,41 +379,33 @@ class ExpandingPolytope {
           v[1] << 48 | v[2] << 32 | v[3] << 16 | v[4], v[0] << 48 | v[2] << 32 | v[3] << 16 | v[4],
           v[0] << 48 | v[1] << 32 | v[3] << 16 | v[4], v[0] << 48 | v[1] << 32 | v[2] << 16 | v[4],
           v[0] << 48 | v[1] << 32 | v[2] << 16 | v[3]};
-      for (int drop = 0; drop < 5; ++drop) open_.push_back({keys[drop], id, r[drop] & 7});
-    }
-    // The ridges through p pair up exactly (the horizon is a closed 4-manifold): matched
-    // by their keys in an open-addressing table (a paired entry gets facet -1, so a third
-    // ridge with the same key is caught).
-    int bits = 4;
-    while ((std::size_t{1} << bits) < 2 * open_.size()) ++bits;
-    const std::size_t mask = (std::size_t{1} << bits) - 1;
-    table_.assign(mask + 1, -1);
-    std::size_t pairs = 0;
-    for (int k = 0; k < static_cast<int>(open_.size()); ++k) {
-      const std::uint64_t key = open_[k].key;
-      std::size_t h = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> (64 - bits));
-      while (true) {
-        const int e = table_[h];
-        if (e < 0) {
-          table_[h] = k;
-          break;
+      for (int drop = 0; drop < 5; ++drop) {
+        const std::uint64_t key = keys[drop];
+        const int slot = r[drop] & 7;
+        std::size_t h = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> (64 - bits));
+        while (true) {
+          OpenRidge& e = table[h];
+          if (e.stamp != stamp) {
+            e = OpenRidge{key, id, slot, stamp};
+            break;
+          }
+          if (e.key == key) {
+            if (e.facet < 0) return Fail(stats, "ridge in three facets");
+            Facet& a = facets[e.facet];
+            a.neighbour[e.slot] = id;
+            a.back[e.slot] = static_cast<std::int8_t>(slot);
+            f.neighbour[slot] = e.facet;
+            f.back[slot] = static_cast<std::int8_t>(e.slot);
+            e.facet = -1;
+            ++pairs;
+            break;
+          }
+          h = (h + 1) & mask;
         }
-        if (open_[e].key == key) {
-          if (open_[e].facet < 0) return Fail(stats, "ridge in three facets");
-          Facet& a = facets_[open_[e].facet];
-          Facet& b = facets_[open_[k].facet];
-          a.neighbour[open_[e].slot] = open_[k].facet;
-          a.back[open_[e].slot] = static_cast<std::int8_t>(open_[k].slot);
-          b.neighbour[open_[k].slot] = open_[e].facet;
-          b.back[open_[k].slot] = static_cast<std::int8_t>(open_[e].slot);
-          open_[e].facet = -1;
-          ++pairs;
-          break;
-        }
-        h = (h + 1) & mask;
       }
+      ++id;
     }
-    if (2 * pairs != open_.size()) return Fail(stats, "unpaired ridge");
+    if (2 * pairs != ridges) return Fail(stats, "unpaired ridge");
     for (int g : visible_) facets_[g].alive = false;
     for (int id = first_new; id < static_cast<int>(facets_.size()); ++id) {
       Push(id);
@@ -435,8 +445,8 @@ class ExpandingPolytope {
   std::vector<int> vertices_;
   std::vector<int>& visible_;
   std::vector<std::pair<int, int>>& horizon_;
-  std::vector<OpenRidge>& open_;
-  std::vector<int>& table_;
+  std::vector<OpenRidge>& table_;
+  std::uint64_t& stamp_;
   std::vector<QueueEntry>& queue_;
 };
 
