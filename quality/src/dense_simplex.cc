@@ -19,7 +19,7 @@ constexpr double kTie = 1e-12;
 
 DenseSimplex::DenseSimplex(const Eigen::MatrixXd& A, const Eigen::VectorXd& c,
                            SimplexTolerances tolerances)
-    : A_(A), c_(c), tol_(tolerances), m_(static_cast<int>(A.rows())),
+    : A_(A), At_(A.transpose()), c_(c), tol_(tolerances), m_(static_cast<int>(A.rows())),
       n_(static_cast<int>(A.cols())) {
   Binv_.resize(m_, m_);
   art_sign_ = SmallVector::Ones(m_);
@@ -28,6 +28,7 @@ DenseSimplex::DenseSimplex(const Eigen::MatrixXd& A, const Eigen::VectorXd& c,
   row_.resize(n_ + m_);
   column_.resize(m_);
   basis_.assign(m_, 0);
+  zero_ = Eigen::VectorXd::Zero(m_);
 }
 
 Eigen::VectorXd DenseSimplex::solution() const {
@@ -41,6 +42,59 @@ Eigen::VectorXd DenseSimplex::solution() const {
 void DenseSimplex::SuggestBasis(const std::vector<int>& basis) {
   suggested_ = basis;
   warm_ = false;
+}
+
+bool DenseSimplex::TryWarmBasis(const std::vector<int>& basis) {
+  return AcceptIfDualFeasible(basis, nullptr);
+}
+
+bool DenseSimplex::TryWarmBasis(const std::vector<int>& basis, const SmallMatrix& inverse) {
+  if (inverse.rows() != m_ || inverse.cols() != m_) return false;
+  return AcceptIfDualFeasible(basis, &inverse);
+}
+
+// Takes @p basis (refactored, or with the given inverse) as the warm basis if it is dual
+// feasible; else restores the previous state.
+bool DenseSimplex::AcceptIfDualFeasible(const std::vector<int>& basis,
+                                        const SmallMatrix* inverse) {
+  if (static_cast<int>(basis.size()) != m_) return false;
+  for (std::size_t r = 0; r < basis.size(); ++r) {
+    if (basis[r] < 0 || basis[r] >= n_) return false;
+    for (std::size_t u = 0; u < r; ++u) {
+      if (basis[u] == basis[r]) return false;
+    }
+  }
+  const std::vector<int> old_basis = basis_;
+  const SmallMatrix old_binv = Binv_;
+  const bool old_warm = warm_;
+  const int old_since = pivots_since_refactor_;
+  basis_ = basis;
+  bool feasible = true;
+  if (inverse != nullptr) {
+    Binv_ = *inverse;
+    ComputeReducedCosts(false);
+    pivots_since_refactor_ = 0;
+  } else {
+    feasible = Refactor(zero_);
+  }
+  for (int j = 0; j < n_ && feasible; ++j) feasible = d_(j) >= -tol_.optimality;
+  if (!feasible) {
+    basis_ = old_basis;
+    Binv_ = old_binv;
+    warm_ = old_warm;
+    pivots_since_refactor_ = old_since;
+    if (warm_) ComputeReducedCosts(false);
+    return false;
+  }
+  suggested_.clear();
+  warm_ = true;
+  return true;
+}
+
+Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 8, 1> DenseSimplex::duals() const {
+  SmallVector cost_basic(m_);
+  for (int r = 0; r < m_; ++r) cost_basic(r) = IsArtificial(basis_[r]) ? 0.0 : c_(basis_[r]);
+  return Binv_.transpose() * cost_basic;
 }
 
 SimplexStatus DenseSimplex::Solve(const Eigen::VectorXd& b) {
@@ -61,9 +115,33 @@ SimplexStatus DenseSimplex::Solve(const Eigen::VectorXd& b) {
   return ColdSolve(b);
 }
 
+namespace {
+
+// out_j = sum_i at(j, i) r_i for j < n, at column-major n x M: one pass over the columns of
+// A^T, vectorised over j.
+template <int M>
+void RowTimesA(const double* at, const double* r, int n, double* out) {
+  double rr[M];
+  for (int i = 0; i < M; ++i) rr[i] = r[i];
+  for (int j = 0; j < n; ++j) {
+    double sum = at[j] * rr[0];
+    for (int i = 1; i < M; ++i) sum += at[i * n + j] * rr[i];
+    out[j] = sum;
+  }
+}
+
+}  // namespace
+
 // row_ = e_r^T B^-1 [A | D].
 void DenseSimplex::ComputeRow(int row) {
-  row_.head(n_).noalias() = A_.transpose() * Binv_.row(row).transpose();
+  SmallVector r = Binv_.row(row).transpose();
+  if (m_ == 6) {
+    RowTimesA<6>(At_.data(), r.data(), n_, row_.data());
+  } else if (m_ == 7) {
+    RowTimesA<7>(At_.data(), r.data(), n_, row_.data());
+  } else {
+    row_.head(n_).noalias() = At_ * r;
+  }
   for (int i = 0; i < m_; ++i) row_(n_ + i) = Binv_(row, i) * art_sign_(i);
 }
 
@@ -104,10 +182,10 @@ void DenseSimplex::ComputeReducedCosts(bool phase_one) {
   }
   const SmallVector y = Binv_.transpose() * cost_basic;
   if (phase_one) {
-    d_.head(n_).noalias() = -(A_.transpose() * y);
+    d_.head(n_).noalias() = -(At_ * y);
   } else {
     d_.head(n_) = c_;
-    d_.head(n_).noalias() -= A_.transpose() * y;
+    d_.head(n_).noalias() -= At_ * y;
   }
   for (int i = 0; i < m_; ++i) d_(n_ + i) = (phase_one ? 1.0 : 0.0) - art_sign_(i) * y(i);
   for (int r = 0; r < m_; ++r) d_(basis_[r]) = 0.0;

@@ -50,6 +50,27 @@ class DenseSimplex {
   /// falls back to the cold start.
   void SuggestBasis(const std::vector<int>& basis);
 
+  /// Makes @p basis (size A.rows(), structural columns) the warm basis of the next Solve if
+  /// it is nonsingular and dual feasible (every reduced cost >= -optimality tolerance): the
+  /// next Solve then runs the dual simplex from it. Returns false, the solver unchanged,
+  /// otherwise. Any dual feasible basis is a valid start, since only b changes between
+  /// solves; one whose duals y give a large b^T y (a lower bound on the optimum) is close.
+  bool TryWarmBasis(const std::vector<int>& basis);
+
+  /// As TryWarmBasis, with the basis inverse known (basis_inverse() of an earlier optimal
+  /// solve on the same basis columns): no refactorisation.
+  bool TryWarmBasis(const std::vector<int>& basis,
+                    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 8>& inverse);
+
+  /// B^-1 of the warm basis; meaningful only while has_basis().
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 8>& basis_inverse() const {
+    return Binv_;
+  }
+
+  /// Duals y = B^-T c_B of the warm basis (size A.rows()); meaningful only while
+  /// has_basis(). For every dual feasible basis, b^T y <= the optimum for b.
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 8, 1> duals() const;
+
   /// The basis of the last optimal solve (row r's basic column); meaningful only while
   /// has_basis().
   const std::vector<int>& basis() const { return basis_; }
@@ -82,9 +103,11 @@ class DenseSimplex {
   void Pivot(int row, int col);
   bool IsArtificial(int col) const { return col >= n_; }
   bool ResidualOk(const Eigen::VectorXd& b) const;
+  bool AcceptIfDualFeasible(const std::vector<int>& basis, const SmallMatrix* inverse);
   void Finish();
 
   Eigen::MatrixXd A_;
+  Eigen::MatrixXd At_;        // A^T (n x m, column-major): rows of B^-1 A as m axpys.
   Eigen::VectorXd c_;
   SimplexTolerances tol_;
   int m_ = 0;
@@ -96,6 +119,7 @@ class DenseSimplex {
   Eigen::VectorXd row_;       // row r of B^-1 [A | D], size n + m.
   SmallVector column_;        // B^-1 a_j.
   std::vector<int> basis_;
+  Eigen::VectorXd zero_;      // m zeros (the right-hand side of a refactor without b).
   bool warm_ = false;         // basis_ is an optimal, all-structural, refactored basis.
   std::vector<int> suggested_;  // basis to try first in the next Solve; empty: none.
   double objective_ = 0.0;

@@ -51,6 +51,18 @@ using Vertex = Eigen::Matrix<double, 6, 1>;
 
 namespace internal {
 
+// An optimal (hence dual feasible) basis of a vertex LP and its duals y = B^-T 1: for any
+// right-hand side q, q^T y is a lower bound on gauge(q), the larger the closer the basis.
+struct BasisEntry {
+  std::vector<int> basis;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 8> inverse;
+  Vertex duals;
+};
+
+}  // namespace internal
+
+namespace internal {
+
 // The solver's memory: the wrench set of the last call, its simplex (warm), the gauges of
 // the vertices solved for it, and the optimal basis of its first LP.
 struct QDistanceState {
@@ -60,6 +72,7 @@ struct QDistanceState {
   std::vector<double> gauges;       // ...and their gauges.
   bool not_closure = false;         // some vertex LP of `wrenches` was infeasible.
   std::vector<int> first_basis;     // optimal basis of the first LP of the last set.
+  std::vector<BasisEntry> pool;     // optimal bases of the LPs solved for `wrenches`.
   long pivots_before = 0;           // pivots of the simplex objects already discarded...
   long accepted_before = 0;         // ...and their accepted suggested bases.
   QDistanceSolver::Stats stats;
@@ -69,7 +82,31 @@ struct QDistanceState {
 
 namespace {
 
+using internal::BasisEntry;
 using internal::QDistanceState;
+
+// Bases kept per wrench set: one per distinct vertex of the standard tasks and more.
+constexpr std::size_t kPoolSize = 64;
+
+// Before the LP for q: among the current warm basis, the optimal bases of the LPs solved
+// for this wrench set (`pool`) and the dual feasible `extra` ones, start from the one with
+// the largest lower bound q^T y, the nearest to q's optimum.
+void ChooseStart(const Vertex& q, const std::vector<BasisEntry>& pool,
+                 const std::vector<const BasisEntry*>& extra, DenseSimplex* simplex) {
+  double best_value = -std::numeric_limits<double>::infinity();
+  if (simplex->has_basis()) best_value = q.dot(simplex->duals().head<6>());
+  const BasisEntry* best = nullptr;
+  auto consider = [&](const BasisEntry& entry) {
+    const double value = q.dot(entry.duals);
+    if (value > best_value + 1e-12 * (1.0 + std::abs(value))) {
+      best_value = value;
+      best = &entry;
+    }
+  };
+  for (const BasisEntry& entry : pool) consider(entry);
+  for (const BasisEntry* entry : extra) consider(*entry);
+  if (best != nullptr) simplex->TryWarmBasis(best->basis, best->inverse);
+}
 
 // t_k = max{t : t q_k in co(W)} = 1 / gauge_{co W}(q_k) when 0 is inside co(W), and
 // gauge(q) = min{1^T lambda : W lambda = q, lambda >= 0}. All these LPs share W and the
@@ -79,7 +116,8 @@ using internal::QDistanceState;
 // once across calls on the same wrench set (they stay in @p state).
 std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
                                const std::vector<const WrenchMatrix*>& task_vertices,
-                               QDistanceState* state) {
+                               QDistanceState* state,
+                               const std::vector<const BasisEntry*>& extra = {}) {
   std::vector<double> rho(task_vertices.size(), 0.0);
   if (wrenches.cols() < 7) return rho;
   const bool same_set = state->simplex != nullptr &&
@@ -94,6 +132,7 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
     state->wrenches = wrenches;
     state->solved.clear();
     state->gauges.clear();
+    state->pool.clear();
     state->not_closure = false;
   }
   if (state->not_closure) return rho;
@@ -130,12 +169,22 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
     }
     for (const Eigen::Index k : WarmStartOrder(fresh)) {
       ++state->stats.lps;
-      if (state->simplex->Solve(fresh.col(k)) != SimplexStatus::kOptimal) {
+      const Vertex q = fresh.col(k);
+      if (!(first_lp && !state->first_basis.empty() && !same_set)) {
+        ChooseStart(q, state->pool, extra, state->simplex.get());
+      }
+      if (state->simplex->Solve(q) != SimplexStatus::kOptimal) {
         state->not_closure = true;
         return rho;
       }
       state->gauges[first_new + k] = state->simplex->objective();
-      if (first_lp && state->simplex->has_basis()) state->first_basis = state->simplex->basis();
+      if (state->simplex->has_basis()) {
+        if (first_lp) state->first_basis = state->simplex->basis();
+        if (state->pool.size() < kPoolSize) {
+          state->pool.push_back({state->simplex->basis(), state->simplex->basis_inverse(),
+                                 state->simplex->duals().head<6>()});
+        }
+      }
       first_lp = false;
     }
   }
