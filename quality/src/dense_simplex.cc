@@ -19,7 +19,11 @@ constexpr double kTie = 1e-12;
 
 DenseSimplex::DenseSimplex(const Eigen::MatrixXd& A, const Eigen::VectorXd& c,
                            SimplexTolerances tolerances)
-    : A_(A), At_(A.transpose()), c_(c), tol_(tolerances), m_(static_cast<int>(A.rows())),
+    : A_(A),
+      At_(A.transpose()),
+      c_(c),
+      tol_(tolerances),
+      m_(static_cast<int>(A.rows())),
       n_(static_cast<int>(A.cols())) {
   Binv_.resize(m_, m_);
   art_sign_ = SmallVector::Ones(m_);
@@ -55,8 +59,7 @@ bool DenseSimplex::TryWarmBasis(const std::vector<int>& basis, const SmallMatrix
 
 // Takes @p basis (refactored, or with the given inverse) as the warm basis if it is dual
 // feasible; else restores the previous state.
-bool DenseSimplex::AcceptIfDualFeasible(const std::vector<int>& basis,
-                                        const SmallMatrix* inverse) {
+bool DenseSimplex::AcceptIfDualFeasible(const std::vector<int>& basis, const SmallMatrix* inverse) {
   if (static_cast<int>(basis.size()) != m_) return false;
   for (std::size_t r = 0; r < basis.size(); ++r) {
     if (basis[r] < 0 || basis[r] >= n_) return false;

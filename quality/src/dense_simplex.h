@@ -107,25 +107,25 @@ class DenseSimplex {
   void Finish();
 
   Eigen::MatrixXd A_;
-  Eigen::MatrixXd At_;        // A^T (n x m, column-major): rows of B^-1 A as m axpys.
+  Eigen::MatrixXd At_;  // A^T (n x m, column-major): rows of B^-1 A as m axpys.
   Eigen::VectorXd c_;
   SimplexTolerances tol_;
   int m_ = 0;
   int n_ = 0;
-  SmallMatrix Binv_;          // B^-1; artificial column i is art_sign_(i) e_i.
+  SmallMatrix Binv_;  // B^-1; artificial column i is art_sign_(i) e_i.
   SmallVector art_sign_;
-  SmallVector x_;             // basic values B^-1 b.
-  Eigen::VectorXd d_;         // reduced costs, size n + m.
-  Eigen::VectorXd row_;       // row r of B^-1 [A | D], size n + m.
-  SmallVector column_;        // B^-1 a_j.
+  SmallVector x_;        // basic values B^-1 b.
+  Eigen::VectorXd d_;    // reduced costs, size n + m.
+  Eigen::VectorXd row_;  // row r of B^-1 [A | D], size n + m.
+  SmallVector column_;   // B^-1 a_j.
   std::vector<int> basis_;
-  Eigen::VectorXd zero_;      // m zeros (the right-hand side of a refactor without b).
-  bool warm_ = false;         // basis_ is an optimal, all-structural, refactored basis.
+  Eigen::VectorXd zero_;        // m zeros (the right-hand side of a refactor without b).
+  bool warm_ = false;           // basis_ is an optimal, all-structural, refactored basis.
   std::vector<int> suggested_;  // basis to try first in the next Solve; empty: none.
   double objective_ = 0.0;
   int pivots_ = 0;
   int suggestions_accepted_ = 0;
-  int iterations_ = 0;        // in the current solve.
+  int iterations_ = 0;  // in the current solve.
   int pivots_since_refactor_ = 0;
 };
 

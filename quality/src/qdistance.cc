@@ -57,6 +57,7 @@ struct BasisEntry {
   std::vector<int> basis;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 8> inverse;
   Vertex duals;
+  bool from_hand = false;  // a basis of the shared hand alone (RhoPair)
 };
 
 }  // namespace internal
@@ -68,13 +69,18 @@ namespace internal {
 struct QDistanceState {
   WrenchMatrix wrenches;
   std::unique_ptr<DenseSimplex> simplex;
-  std::vector<Vertex> solved;       // distinct vertices solved for `wrenches`...
-  std::vector<double> gauges;       // ...and their gauges.
-  bool not_closure = false;         // some vertex LP of `wrenches` was infeasible.
-  std::vector<int> first_basis;     // optimal basis of the first LP of the last set.
-  std::vector<BasisEntry> pool;     // optimal bases of the LPs solved for `wrenches`.
-  long pivots_before = 0;           // pivots of the simplex objects already discarded...
-  long accepted_before = 0;         // ...and their accepted suggested bases.
+  std::vector<Vertex> solved;    // distinct vertices solved for `wrenches`...
+  std::vector<double> gauges;    // ...and their gauges.
+  bool not_closure = false;      // some vertex LP of `wrenches` was infeasible.
+  std::vector<int> first_basis;  // optimal basis of the first LP of the last set.
+  std::vector<BasisEntry> pool;  // optimal bases of the LPs solved for `wrenches`.
+  // RhoPair: the shared hand, its own simplex, the vertices solved for it and their bases.
+  WrenchMatrix hand;
+  std::unique_ptr<DenseSimplex> hand_simplex;
+  std::vector<Vertex> hand_solved;
+  std::vector<BasisEntry> hand_pool;
+  long pivots_before = 0;    // pivots of the simplex objects already discarded...
+  long accepted_before = 0;  // ...and their accepted suggested bases.
   QDistanceSolver::Stats stats;
 };
 
@@ -91,8 +97,8 @@ constexpr std::size_t kPoolSize = 64;
 // Before the LP for q: among the current warm basis, the optimal bases of the LPs solved
 // for this wrench set (`pool`) and the dual feasible `extra` ones, start from the one with
 // the largest lower bound q^T y, the nearest to q's optimum.
-void ChooseStart(const Vertex& q, const std::vector<BasisEntry>& pool,
-                 const std::vector<const BasisEntry*>& extra, DenseSimplex* simplex) {
+const BasisEntry* ChooseStart(const Vertex& q, const std::vector<BasisEntry>& pool,
+                              const std::vector<const BasisEntry*>& extra, DenseSimplex* simplex) {
   double best_value = -std::numeric_limits<double>::infinity();
   if (simplex->has_basis()) best_value = q.dot(simplex->duals().head<6>());
   const BasisEntry* best = nullptr;
@@ -105,7 +111,8 @@ void ChooseStart(const Vertex& q, const std::vector<BasisEntry>& pool,
   };
   for (const BasisEntry& entry : pool) consider(entry);
   for (const BasisEntry* entry : extra) consider(*entry);
-  if (best != nullptr) simplex->TryWarmBasis(best->basis, best->inverse);
+  if (best != nullptr && simplex->TryWarmBasis(best->basis, best->inverse)) return best;
+  return nullptr;
 }
 
 // t_k = max{t : t q_k in co(W)} = 1 / gauge_{co W}(q_k) when 0 is inside co(W), and
@@ -120,15 +127,15 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
                                const std::vector<const BasisEntry*>& extra = {}) {
   std::vector<double> rho(task_vertices.size(), 0.0);
   if (wrenches.cols() < 7) return rho;
-  const bool same_set = state->simplex != nullptr &&
-                        state->wrenches.cols() == wrenches.cols() && state->wrenches == wrenches;
+  const bool same_set = state->simplex != nullptr && state->wrenches.cols() == wrenches.cols() &&
+                        state->wrenches == wrenches;
   if (!same_set) {
     if (state->simplex != nullptr) {
       state->pivots_before += state->simplex->pivots();
       state->accepted_before += state->simplex->suggestions_accepted();
     }
-    state->simplex = std::make_unique<DenseSimplex>(wrenches,
-                                                    Eigen::VectorXd::Ones(wrenches.cols()));
+    state->simplex =
+        std::make_unique<DenseSimplex>(wrenches, Eigen::VectorXd::Ones(wrenches.cols()));
     state->wrenches = wrenches;
     state->solved.clear();
     state->gauges.clear();
@@ -163,15 +170,17 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
     WrenchMatrix fresh(6, static_cast<Eigen::Index>(num_new));
     for (std::size_t u = 0; u < num_new; ++u) fresh.col(u) = state->solved[first_new + u];
     bool first_lp = first_new == 0;
-    if (first_lp && !same_set && !state->first_basis.empty()) {
+    const bool suggest = first_lp && !same_set && !state->first_basis.empty() && extra.empty();
+    if (suggest) {
       state->simplex->SuggestBasis(state->first_basis);
       ++state->stats.suggested_bases;
     }
     for (const Eigen::Index k : WarmStartOrder(fresh)) {
       ++state->stats.lps;
       const Vertex q = fresh.col(k);
-      if (!(first_lp && !state->first_basis.empty() && !same_set)) {
-        ChooseStart(q, state->pool, extra, state->simplex.get());
+      if (!(first_lp && suggest)) {
+        const BasisEntry* start = ChooseStart(q, state->pool, extra, state->simplex.get());
+        if (start != nullptr && start->from_hand) ++state->stats.hand_starts;
       }
       if (state->simplex->Solve(q) != SimplexStatus::kOptimal) {
         state->not_closure = true;
@@ -182,7 +191,7 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
         if (first_lp) state->first_basis = state->simplex->basis();
         if (state->pool.size() < kPoolSize) {
           state->pool.push_back({state->simplex->basis(), state->simplex->basis_inverse(),
-                                 state->simplex->duals().head<6>()});
+                                 state->simplex->duals().head<6>(), false});
         }
       }
       first_lp = false;
@@ -202,6 +211,51 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
     if (value * max_length > kClosureTolerance * scale) rho[t] = value;
   }
   return rho;
+}
+
+// The optimal bases of the shared hand's own vertex LPs (solved once per vertex and shared
+// hand), and of them those dual feasible for the pair: no wrench of `other` beyond the facet.
+std::vector<const BasisEntry*> HandStarts(const WrenchMatrix& shared, const WrenchMatrix& other,
+                                          const std::vector<const WrenchMatrix*>& task_vertices,
+                                          QDistanceState* state) {
+  std::vector<const BasisEntry*> starts;
+  if (shared.cols() < 6) return starts;
+  const bool same_hand = state->hand_simplex != nullptr && state->hand.cols() == shared.cols() &&
+                         state->hand == shared;
+  if (!same_hand) {
+    state->hand = shared;
+    state->hand_simplex =
+        std::make_unique<DenseSimplex>(shared, Eigen::VectorXd::Ones(shared.cols()));
+    state->hand_solved.clear();
+    state->hand_pool.clear();
+  }
+  for (const WrenchMatrix* vertices : task_vertices) {
+    for (Eigen::Index k = 0; k < vertices->cols(); ++k) {
+      const Vertex q = vertices->col(k);
+      if (q.isZero(0.0)) continue;
+      if (std::find(state->hand_solved.begin(), state->hand_solved.end(), q) !=
+          state->hand_solved.end()) {
+        continue;
+      }
+      state->hand_solved.push_back(q);
+      ChooseStart(q, state->hand_pool, {}, state->hand_simplex.get());
+      if (state->hand_simplex->Solve(q) == SimplexStatus::kOptimal &&
+          state->hand_simplex->has_basis() && state->hand_pool.size() < kPoolSize) {
+        state->hand_pool.push_back({state->hand_simplex->basis(),
+                                    state->hand_simplex->basis_inverse(),
+                                    state->hand_simplex->duals().head<6>(), true});
+      }
+    }
+  }
+  const double tol = 1e-9;
+  for (const BasisEntry& entry : state->hand_pool) {
+    bool feasible = true;
+    for (Eigen::Index j = 0; j < other.cols() && feasible; ++j) {
+      feasible = other.col(j).dot(entry.duals) <= 1.0 + tol;
+    }
+    if (feasible) starts.push_back(&entry);
+  }
+  return starts;
 }
 
 std::vector<const WrenchMatrix*> VerticesOf(const std::vector<Task>& tasks) {
@@ -239,11 +293,26 @@ std::vector<double> QDistanceSolver::Rho(const WrenchMatrix& wrenches,
   return RhoOfTasks(wrenches, VerticesOf(tasks), state_.get());
 }
 
+double QDistanceSolver::RhoPair(const WrenchMatrix& shared, const WrenchMatrix& other,
+                                const Task& task) {
+  if (state_ == nullptr) Reset();
+  const std::vector<const WrenchMatrix*> vertices = {&task.vertices};
+  const std::vector<const BasisEntry*> starts = HandStarts(shared, other, vertices, state_.get());
+  return RhoOfTasks(UniteWrenches(shared, other), vertices, state_.get(), starts)[0];
+}
+
+std::vector<double> QDistanceSolver::RhoPair(const WrenchMatrix& shared, const WrenchMatrix& other,
+                                             const std::vector<Task>& tasks) {
+  if (state_ == nullptr) Reset();
+  const std::vector<const WrenchMatrix*> vertices = VerticesOf(tasks);
+  const std::vector<const BasisEntry*> starts = HandStarts(shared, other, vertices, state_.get());
+  return RhoOfTasks(UniteWrenches(shared, other), vertices, state_.get(), starts);
+}
+
 TaskQuality QDistanceSolver::Evaluate(const WrenchMatrix& wrenches, const Task& task) {
   TaskQuality quality;
   quality.rho = Rho(wrenches, task);
-  quality.signed_quality =
-      quality.rho > 0.0 ? quality.rho : -TaskDistancePlus(wrenches, task);
+  quality.signed_quality = quality.rho > 0.0 ? quality.rho : -TaskDistancePlus(wrenches, task);
   return quality;
 }
 
@@ -282,8 +351,7 @@ double TaskDistancePlus(const WrenchMatrix& wrenches, const Task& task) {
 TaskQuality EvaluateTask(const WrenchMatrix& wrenches, const Task& task) {
   TaskQuality quality;
   quality.rho = TaskRhoLp(wrenches, task);
-  quality.signed_quality =
-      quality.rho > 0.0 ? quality.rho : -TaskDistancePlus(wrenches, task);
+  quality.signed_quality = quality.rho > 0.0 ? quality.rho : -TaskDistancePlus(wrenches, task);
   return quality;
 }
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include <ClpSimplex.hpp>
 #include <benchmark/benchmark.h>
+#include <ClpSimplex.hpp>
 
 #include "cograsp/quality/quality.h"
 #include "cograsp/quality/report.h"
@@ -244,8 +244,8 @@ class ClpGauge {
     const std::vector<double> zero(6, 0.0);
     model_.setLogLevel(0);
     model_.scaling(0);
-    model_.loadProblem(n, 6, starts.data(), rows.data(), values.data(), lower.data(),
-                       upper.data(), cost.data(), zero.data(), zero.data());
+    model_.loadProblem(n, 6, starts.data(), rows.data(), values.data(), lower.data(), upper.data(),
+                       cost.data(), zero.data(), zero.data());
   }
 
   // Replaces columns first..end of W (the other hand), keeping the basis.
@@ -315,6 +315,47 @@ void BM_RhoPairRowWarm(benchmark::State& state) {
       static_cast<double>(stats.accepted_bases) / std::max(1L, stats.suggested_bases);
 }
 
+// Row of pairs, task T4, RhoPair: the shared hand's bases offered to every pair. Hand 1 is
+// solved alone once (the first pass, outside the timing loop, as a planner evaluating many
+// rows of one hand would); the counter says how many LPs started from a hand basis.
+std::vector<WrenchMatrix> PairRowOthers(WrenchMatrix* shared) {
+  std::mt19937_64 rng(7000);
+  WrenchFrame frame;
+  frame.max_radius = 0.1;
+  auto hand = [&]() { return PrimitiveWrenches(test::RandomSphereContacts(7, &rng), frame); };
+  *shared = hand();
+  std::vector<WrenchMatrix> others;
+  for (int k = 0; k < kRowLength; ++k) others.push_back(hand());
+  return others;
+}
+
+void BM_RhoPairRowShared(benchmark::State& state) {
+  WrenchMatrix shared;
+  const std::vector<WrenchMatrix> others = PairRowOthers(&shared);
+  const Task& task = Tasks()[3];
+  QDistanceSolver solver;
+  double max_difference = 0.0;
+  for (const WrenchMatrix& other : others) {
+    max_difference =
+        std::max(max_difference, std::abs(solver.RhoPair(shared, other, task) -
+                                          TaskRhoLp(UniteWrenches(shared, other), task)));
+  }
+  const QDistanceSolver::Stats before = solver.stats();
+  for (auto _ : state) {
+    for (const WrenchMatrix& other : others) {
+      benchmark::DoNotOptimize(solver.RhoPair(shared, other, task));
+    }
+  }
+  PerPair(state, others);
+  const QDistanceSolver::Stats after = solver.stats();
+  state.counters["max_diff_vs_cold"] = max_difference;
+  state.counters["pivots_per_lp"] =
+      static_cast<double>(after.pivots - before.pivots) / std::max(1L, after.lps - before.lps);
+  state.counters["hand_starts_per_pair"] =
+      static_cast<double>(after.hand_starts - before.hand_starts) /
+      std::max(1.0, static_cast<double>(state.iterations()) * others.size());
+}
+
 // Row of pairs, all six tasks per pair: cold (one TaskRhoLp call per pair) and warm.
 void BM_RhoPairRowAllTasksCold(benchmark::State& state) {
   const std::vector<WrenchMatrix> row = PairRow();
@@ -377,8 +418,8 @@ void BM_ClpPairRowWarm(benchmark::State& state) {
     ClpGauge clp(row[0]);
     for (const WrenchMatrix& w : row) {
       clp.ReplaceColumns(w, 56);
-      max_difference = std::max(
-          max_difference, std::abs(ClpRhoFromGauges(&clp, task) - TaskRhoLp(w, task)));
+      max_difference =
+          std::max(max_difference, std::abs(ClpRhoFromGauges(&clp, task) - TaskRhoLp(w, task)));
     }
   }
   ClpGauge clp(row[0]);
@@ -459,7 +500,11 @@ BENCHMARK(BM_EpsilonFullHull)->Apply(Sizes);
 BENCHMARK(BM_EpsilonActiveSet)->Apply(Sizes);
 BENCHMARK(BM_EpsilonExpanding)->Apply(Sizes);
 BENCHMARK(BM_QhullOfSupportSet)->Apply(Sizes);
-BENCHMARK(BM_EpsilonRandomSets)->Arg(6)->Arg(10)->Arg(14)->ArgName("contacts")
+BENCHMARK(BM_EpsilonRandomSets)
+    ->Arg(6)
+    ->Arg(10)
+    ->Arg(14)
+    ->ArgName("contacts")
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RhoOneTask)->Apply(Sizes);
 BENCHMARK(BM_RhoAllTasks)->Apply(Sizes);
@@ -470,6 +515,7 @@ BENCHMARK(BM_ClpRhoOneTaskWarm)->Apply(Sizes);
 BENCHMARK(BM_RhoPairRowCold)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RhoPairRowColdPivots)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RhoPairRowWarm)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RhoPairRowShared)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RhoPairRowAllTasksCold)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RhoPairRowAllTasksWarm)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ClpPairRowCold)->Unit(benchmark::kMicrosecond);

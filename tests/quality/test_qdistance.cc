@@ -107,7 +107,7 @@ TEST(TaskRhoLp, MatchesClpAndHullOnRandomGrasps) {
       }
     }
   }
-  EXPECT_GT(closures, 24);       // both closure and non-closure sets occur
+  EXPECT_GT(closures, 24);  // both closure and non-closure sets occur
   EXPECT_LT(closures, 24 * 6);
 }
 
@@ -249,8 +249,8 @@ void ExpectSameRho(double warm, double cold, const WrenchMatrix& w, const std::s
 
 TEST(QDistanceSolver, TasksOfOneGraspEqualTheColdSolveAndClp) {
   const TaskLibrary tasks = Standard();
-  QDistanceSolver one_by_one;   // every task separately, the sets one after the other
-  QDistanceSolver together;     // all tasks in one call
+  QDistanceSolver one_by_one;  // every task separately, the sets one after the other
+  QDistanceSolver together;    // all tasks in one call
   int closures = 0;
   int non_closures = 0;
   for (const WrenchCase& c : WarmStartCases()) {
@@ -265,10 +265,12 @@ TEST(QDistanceSolver, TasksOfOneGraspEqualTheColdSolveAndClp) {
       const TaskQuality expected = EvaluateTask(c.wrenches, tasks[t]);
       EXPECT_EQ(quality.signed_quality > 0.0, expected.signed_quality > 0.0) << what;
       EXPECT_NEAR(quality.signed_quality, expected.signed_quality,
-                  1e-9 * std::max(1.0, std::abs(expected.signed_quality))) << what;
+                  1e-9 * std::max(1.0, std::abs(expected.signed_quality)))
+          << what;
       if (c.wrenches.cols() >= 7) {
         EXPECT_LE(std::abs(quality.rho - ClpRho(c.wrenches, tasks[t])),
-                  1e-9 * std::max(1.0, quality.rho)) << what;
+                  1e-9 * std::max(1.0, quality.rho))
+            << what;
       }
       // Asking again for the same task is answered from the cache.
       EXPECT_EQ(one_by_one.Rho(c.wrenches, tasks[t]), quality.rho) << what;
@@ -319,6 +321,40 @@ TEST(QDistanceSolver, PairsSharingOneHandEqualTheColdSolve) {
   }
   EXPECT_GT(closures, pairs / 4);
   EXPECT_LT(closures, pairs);
+}
+
+// RhoPair (warm start from the shared hand's bases) equals the cold solve of the united set
+// and Clp, along rows of pairs with the other hand's size varying, closure or not.
+TEST(QDistanceSolver, RhoPairEqualsTheColdSolveAndClp) {
+  const TaskLibrary tasks = Standard();
+  std::mt19937_64 rng(47);
+  int closures = 0;
+  int pairs = 0;
+  long hand_starts = 0;
+  for (int row = 0; row < 4; ++row) {
+    const WrenchMatrix shared = RandomGraspWrenches(3 + row, &rng);
+    QDistanceSolver all_tasks;
+    QDistanceSolver one_task;
+    for (int column = 0; column < 10; ++column) {
+      const WrenchMatrix other = RandomGraspWrenches(column % 4 == 3 ? 1 + column % 3 : 4, &rng);
+      const WrenchMatrix w = UniteWrenches(shared, other);
+      const std::vector<double> cold = TaskRhoLp(w, tasks);
+      const std::vector<double> warm = all_tasks.RhoPair(shared, other, tasks);
+      ASSERT_EQ(warm.size(), cold.size());
+      for (std::size_t t = 0; t < tasks.size(); ++t) {
+        ExpectSameRho(warm[t], cold[t], w, std::to_string(row) + "/" + std::to_string(column));
+      }
+      const double warm_t4 = one_task.RhoPair(shared, other, tasks[3]);
+      ExpectSameRho(warm_t4, TaskRhoLp(w, tasks[3]), w, "T4");
+      EXPECT_LE(std::abs(warm_t4 - ClpRho(w, tasks[3])), 1e-9 * std::max(1.0, warm_t4));
+      closures += warm_t4 > 0.0;
+      ++pairs;
+    }
+    hand_starts += all_tasks.stats().hand_starts + one_task.stats().hand_starts;
+  }
+  EXPECT_GT(closures, pairs / 4);
+  EXPECT_LT(closures, pairs);
+  EXPECT_GT(hand_starts, 0);  // the shared hand's bases were used
 }
 
 TEST(QDistanceSolver, ResetAndMoveKeepResults) {

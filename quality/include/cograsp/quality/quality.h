@@ -28,8 +28,8 @@ struct EpsilonResult {
 
 /// Task quality of a wrench set for one task.
 struct TaskQuality {
-  double rho = 0.0;            ///< d_Q^-(0, co W); 0 when not force closure.
-  double signed_quality = 0.0; ///< rho - d_Q^+ : positive iff force closure.
+  double rho = 0.0;             ///< d_Q^-(0, co W); 0 when not force closure.
+  double signed_quality = 0.0;  ///< rho - d_Q^+ : positive iff force closure.
 };
 
 /// Epsilon, exact without the hull of all of W: an expanding polytope co(S), S a subset
@@ -65,11 +65,12 @@ class QDistanceSolver {
  public:
   /// What the solver did so far, for tests and benchmarks.
   struct Stats {
-    long lps = 0;               ///< vertex LPs solved.
-    long cached = 0;            ///< vertex gauges taken from the previous calls' results.
-    long suggested_bases = 0;   ///< new wrench sets offered the previous set's basis...
-    long accepted_bases = 0;    ///< ...and those where it was feasible (no cold start).
-    long pivots = 0;            ///< simplex pivots, all LPs.
+    long lps = 0;              ///< vertex LPs solved.
+    long cached = 0;           ///< vertex gauges taken from the previous calls' results.
+    long suggested_bases = 0;  ///< new wrench sets offered the previous set's basis...
+    long accepted_bases = 0;   ///< ...and those where it was feasible (no cold start).
+    long pivots = 0;           ///< simplex pivots, all LPs.
+    long hand_starts = 0;      ///< RhoPair LPs started from a basis of the shared hand.
   };
 
   QDistanceSolver();
@@ -82,6 +83,20 @@ class QDistanceSolver {
 
   /// rho_Q(W) for several tasks (each distinct vertex solved once).
   std::vector<double> Rho(const WrenchMatrix& wrenches, const std::vector<Task>& tasks);
+
+  /// rho_Q of the pair W = UniteWrenches(shared, other) (the shared hand's wrenches first),
+  /// warm-started across the pairs that share @p shared: the vertex LPs of the shared hand
+  /// alone are solved once per shared hand (kept until another shared hand comes) and their
+  /// optimal bases kept. A basis of the shared hand is a facet y^T w = 1 of co(shared); when
+  /// no wrench of @p other lies beyond it (w^T y <= 1), it is dual feasible for the pair, and
+  /// the pair's LPs start from the one with the largest lower bound q^T y (no pivot at all
+  /// where the vertex's ray hits that facet). Results equal TaskRhoLp(UniteWrenches(shared,
+  /// other), task) to 1e-9 relative to the wrench scale.
+  double RhoPair(const WrenchMatrix& shared, const WrenchMatrix& other, const Task& task);
+
+  /// As RhoPair for several tasks (each distinct vertex solved once).
+  std::vector<double> RhoPair(const WrenchMatrix& shared, const WrenchMatrix& other,
+                              const std::vector<Task>& tasks);
 
   /// rho and the signed quality for one task: as EvaluateTask, with rho warm-started
   /// (d_Q^+, needed only when rho = 0, is a cold LP).
