@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -23,27 +24,35 @@ namespace {
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 
 // Ridge keys pack four column indices into 16 bits each.
-constexpr Eigen::Index kMaxWrenches = 65535;
+constexpr Eigen::Index kMaxWrenches = 65535;  // also: vertex * 8 + slot fits an int
 
 // A simplicial facet: six vertices (columns of W), the hyperplane n^T x = b with unit n
 // pointing away from the interior point, and the neighbour across each ridge:
-// neighbour[s] shares every vertex but vertex[s].
+// neighbour[s] shares every vertex but vertex[s], and back[s] is the slot of that
+// neighbour that points back here (neighbour[s].neighbour[back[s]] is this facet).
 struct Facet {
   std::array<int, 6> vertex;
-  std::array<int, 6> neighbour;
+  std::array<int, 6> neighbour = {-1, -1, -1, -1, -1, -1};
+  std::array<std::int8_t, 6> back = {-1, -1, -1, -1, -1, -1};
   Vector6 normal;
   double offset = 0.0;
+  double height = 0.0;    // offset - normal.interior > 0
+  double error = 0.0;     // bound on |normal.v - offset| over the six vertices v
+  double distance = 0.0;  // normal.p - offset for the point p of iteration `visit`
   bool alive = true;
   int visit = -1;  // iteration that last tested this facet for visibility
   bool visible = false;
 };
 
 // A ridge of a new facet that contains the added point, named by its other four vertices
-// (sorted, 16 bits each: W has at most kMaxWrenches columns).
+// (sorted, 16 bits each: W has at most kMaxWrenches columns), as an entry of the
+// open-addressing table that pairs them; entries of other insertions (another `stamp`)
+// count as empty, so the table is never cleared.
 struct OpenRidge {
-  std::uint64_t key;
-  int facet;
-  int slot;
+  std::uint64_t key = 0;
+  int facet = 0;
+  int slot = 0;
+  std::uint64_t stamp = 0;
 };
 
 using QueueEntry = std::pair<double, int>;  // (offset, facet), least offset on top
@@ -54,26 +63,14 @@ struct Workspace {
   std::vector<Facet> facets;
   std::vector<int> visible;
   std::vector<std::pair<int, int>> horizon;
-  std::vector<OpenRidge> open;
-  std::vector<int> table;
+  std::vector<OpenRidge> table;
+  std::uint64_t stamp = 0;
   std::vector<QueueEntry> queue;
 };
 
 Workspace& ThreadWorkspace() {
   static thread_local Workspace workspace;
   return workspace;
-}
-
-// Sorts four indices (a sorting network).
-void Sort4(std::array<int, 4>* a) {
-  auto order = [a](int i, int j) {
-    if ((*a)[j] < (*a)[i]) std::swap((*a)[i], (*a)[j]);
-  };
-  order(0, 1);
-  order(2, 3);
-  order(0, 2);
-  order(1, 3);
-  order(1, 2);
 }
 
 class ExpandingPolytope {
@@ -86,8 +83,8 @@ class ExpandingPolytope {
         in_polytope_(wrenches.cols(), false),
         visible_(workspace->visible),
         horizon_(workspace->horizon),
-        open_(workspace->open),
         table_(workspace->table),
+        stamp_(workspace->stamp),
         queue_(workspace->queue) {
     facets_.clear();
     queue_.clear();
@@ -128,6 +125,8 @@ class ExpandingPolytope {
         if (k == omit) continue;
         f.vertex[slot] = simplex[k];
         f.neighbour[slot] = k;  // the facet that omits vertex k shares all but simplex[k]
+        // ... and its slot of simplex[omit] points back here.
+        f.back[slot] = static_cast<std::int8_t>(omit < k ? omit : omit - 1);
         ++slot;
       }
       if (!Hyperplane(&f)) return false;
@@ -149,8 +148,15 @@ class ExpandingPolytope {
       queue_.pop_back();
       if (!facets_[nearest].alive) continue;
       const Facet& f = facets_[nearest];
-      Eigen::Index support = 0;
-      const double reach = (f.normal.transpose() * w_).maxCoeff(&support);
+      int support = 0;
+      double reach = -std::numeric_limits<double>::infinity();
+      for (int i = 0; i < w_.cols(); ++i) {
+        const double h = f.normal.dot(w_.col(i));
+        if (h > reach) {
+          reach = h;
+          support = i;
+        }
+      }
       if (reach <= f.offset + certificate_tol) {
         // Certificate: no wrench beyond the nearest facet, so epsilon(W) <= h_W(n) ~ b; and
         // b <= epsilon(P) <= epsilon(W) once P is checked convex.
@@ -167,7 +173,7 @@ class ExpandingPolytope {
         return true;
       }
       if (in_polytope_[support]) return Fail(stats, "support point is a vertex");
-      if (!AddPoint(nearest, static_cast<int>(support), iteration, stats)) return false;
+      if (!AddPoint(nearest, support, iteration, stats)) return false;
     }
   }
 
@@ -185,6 +191,8 @@ class ExpandingPolytope {
   static constexpr double kMinFacetHeight = 1e-9;
   // A facet's vertices lie on its hyperplane to this (relative) accuracy.
   static constexpr double kOnHyperplaneTolerance = 1e-12;
+  // Rounding allowance (relative) of one hyperplane computation.
+  static constexpr double kRounding = 1e-15;
 
   void Push(int facet) {
     queue_.push_back({facets_[facet].offset, facet});
@@ -226,9 +234,17 @@ class ExpandingPolytope {
       for (int k = 0; k < 5; ++k) normal -= q[k].dot(normal) * q[k];
     }
     normal.normalize();
+    std::array<double, 6> on;
     double offset = 0.0;
-    for (int k = 0; k < 6; ++k) offset += normal.dot(w_.col(f->vertex[k]));
-    return Orient(normal, offset / 6.0, f);
+    for (int k = 0; k < 6; ++k) {
+      on[k] = normal.dot(w_.col(f->vertex[k]));
+      offset += on[k];
+    }
+    offset /= 6.0;
+    double error = 0.0;
+    for (int k = 0; k < 6; ++k) error = std::max(error, std::abs(on[k] - offset));
+    f->error = error + kRounding * scale_;
+    return Orient(normal, offset, f);
   }
 
   // Stores the hyperplane normal.x = offset in @p f with its normal pointing away from the
@@ -243,32 +259,35 @@ class ExpandingPolytope {
     if (!(height > kMinFacetHeight * scale_)) return false;
     f->normal = normal;
     f->offset = offset;
+    f->height = height;
     return true;
   }
 
   // The hyperplane through the ridge of g (visible from p) and h (not visible) and p: its
-  // normal lies in the span of n_g and n_h, n ~ d_h n_g - d_g n_h with d = n.p - b. Six
-  // multiply-adds instead of an orthogonalisation; accepted only if every vertex lies on
-  // it to 1e-12 s, else false (then Hyperplane computes it from the vertices).
-  bool HyperplaneThroughRidge(const Facet& g, const Facet& h, const Vector6& p,
-                              Facet* f) const {
-    const double d_g = g.normal.dot(p) - g.offset;
-    const double d_h = h.normal.dot(p) - h.offset;
-    Vector6 normal = d_h * g.normal - d_g * h.normal;
+  // normal lies in the span of n_g and n_h, n ~ d_g n_h - d_h n_g with d = n.p - b (the
+  // distances found by the visibility walk), and so do its offset and its height over the
+  // interior point. Its vertices' residuals are bounded by those of g and h,
+  // (|d_g| e_h + |d_h| e_g) / |n| plus rounding; accepted only if that bound is within
+  // 1e-12 s and the height clear, else false (then Hyperplane computes it from the
+  // vertices). The residuals of the final facets are measured again by the certificate.
+  bool HyperplaneThroughRidge(const Facet& g, const Facet& h, Facet* f) const {
+    const double d_g = g.distance;
+    const double d_h = h.distance;
+    Vector6 normal = d_g * h.normal - d_h * g.normal;
     const double length = normal.norm();
     if (!(length > 0.0)) return false;
-    normal /= length;
-    std::array<double, 6> on;
-    double offset = 0.0;
-    for (int k = 0; k < 6; ++k) {
-      on[k] = normal.dot(w_.col(f->vertex[k]));
-      offset += on[k];
-    }
-    offset /= 6.0;
-    for (int k = 0; k < 6; ++k) {
-      if (std::abs(on[k] - offset) > kOnHyperplaneTolerance * scale_) return false;
-    }
-    return Orient(normal, offset, f);
+    const double inverse = 1.0 / length;
+    const double rounding = kRounding * scale_;
+    const double error =
+        (std::abs(d_g) * (h.error + rounding) + std::abs(d_h) * (g.error + rounding)) * inverse;
+    if (!(error <= kOnHyperplaneTolerance * scale_)) return false;
+    const double height = (d_g * h.height - d_h * g.height) * inverse;
+    if (!(height > kMinFacetHeight * scale_)) return false;
+    f->normal = normal * inverse;
+    f->offset = (d_g * h.offset - d_h * g.offset) * inverse;
+    f->height = height;
+    f->error = error;
+    return true;
   }
 
   // Adds wrench p beyond facet `seed`: removes the facets that see p (connected, found by a
@@ -279,6 +298,7 @@ class ExpandingPolytope {
     horizon_.clear();
     facets_[seed].visit = iteration;
     facets_[seed].visible = true;
+    facets_[seed].distance = facets_[seed].normal.dot(point) - facets_[seed].offset;
     visible_.push_back(seed);
     for (std::size_t k = 0; k < visible_.size(); ++k) {
       const int g = visible_[k];
@@ -287,77 +307,105 @@ class ExpandingPolytope {
         Facet& other = facets_[h];
         if (other.visit != iteration) {
           other.visit = iteration;
-          other.visible = other.normal.dot(point) - other.offset > visible_tol_;
+          other.distance = other.normal.dot(point) - other.offset;
+          other.visible = other.distance > visible_tol_;
           if (other.visible) visible_.push_back(h);
         }
         if (!other.visible) horizon_.push_back({g, s});
       }
     }
     Mark(p);
-    open_.clear();
+    // The ridges through p pair up exactly (the horizon is a closed 4-manifold): matched
+    // by their keys in an open-addressing table of load at most 1/4 (a paired entry gets
+    // facet -1, so a third ridge with the same key is caught).
+    const std::size_t ridges = 5 * horizon_.size();
+    if (table_.size() < 4 * ridges) {
+      std::size_t size = 16;
+      while (size < 4 * ridges) size *= 2;
+      table_.assign(size, OpenRidge{});
+      stamp_ = 0;
+    }
+    const std::uint64_t stamp = ++stamp_;
+    int bits = 0;
+    while ((std::size_t{1} << bits) < table_.size()) ++bits;
+    const std::size_t mask = table_.size() - 1;
+    OpenRidge* table = table_.data();
+    std::size_t pairs = 0;
     const int first_new = static_cast<int>(facets_.size());
+    facets_.resize(facets_.size() + horizon_.size());
+    Facet* facets = facets_.data();
+    int id = first_new;
     for (const auto& [g, s] : horizon_) {
-      Facet f;
-      f.vertex = facets_[g].vertex;
+      Facet& f = facets[id];
+      const Facet& old = facets[g];
+      f.vertex = old.vertex;
       f.vertex[s] = p;
-      const int outside = facets_[g].neighbour[s];
-      f.neighbour.fill(-1);
+      const int outside = old.neighbour[s];
+      const int outside_slot = old.back[s];
       f.neighbour[s] = outside;
-      if (!HyperplaneThroughRidge(facets_[g], facets_[outside], point, &f)) {
+      f.back[s] = static_cast<std::int8_t>(outside_slot);
+      if (!HyperplaneThroughRidge(old, facets[outside], &f)) {
         ++stats->normals_orthogonalised;
         if (!Hyperplane(&f)) return Fail(stats, "degenerate facet");
       }
-      const int id = static_cast<int>(facets_.size());
-      Facet& o = facets_[outside];
-      for (int t = 0; t < 6; ++t) {
-        if (o.neighbour[t] == g) o.neighbour[t] = id;
+      Facet& o = facets[outside];
+      o.neighbour[outside_slot] = id;
+      o.back[outside_slot] = static_cast<std::int8_t>(s);
+      // The ridge of f without slot t (t != s) contains p; it is named by the other four
+      // vertices: the horizon ridge (f's vertices but p), sorted once (each entry packs
+      // vertex * 8 + slot, a sorting network), without vertex t.
+      std::array<int, 5> r;
+      int m = 0;
+      for (int u = 0; u < 6; ++u) {
+        if (u != s) r[m++] = f.vertex[u] * 8 + u;
       }
-      facets_.push_back(f);
-      for (int t = 0; t < 6; ++t) {
-        if (t == s) continue;
-        std::array<int, 4> others;
-        int m = 0;
-        for (int u = 0; u < 6; ++u) {
-          if (u != s && u != t) others[m++] = f.vertex[u];
+      auto order = [&r](int i, int j) {
+        const int lo = std::min(r[i], r[j]);
+        r[j] = std::max(r[i], r[j]);
+        r[i] = lo;
+      };
+      order(0, 1);
+      order(3, 4);
+      order(2, 4);
+      order(2, 3);
+      order(0, 3);
+      order(0, 2);
+      order(1, 4);
+      order(1, 3);
+      order(1, 2);
+      std::array<std::uint64_t, 5> v;
+      for (int k = 0; k < 5; ++k) v[k] = static_cast<std::uint64_t>(r[k] >> 3);
+      const std::array<std::uint64_t, 5> keys = {
+          v[1] << 48 | v[2] << 32 | v[3] << 16 | v[4], v[0] << 48 | v[2] << 32 | v[3] << 16 | v[4],
+          v[0] << 48 | v[1] << 32 | v[3] << 16 | v[4], v[0] << 48 | v[1] << 32 | v[2] << 16 | v[4],
+          v[0] << 48 | v[1] << 32 | v[2] << 16 | v[3]};
+      for (int drop = 0; drop < 5; ++drop) {
+        const std::uint64_t key = keys[drop];
+        const int slot = r[drop] & 7;
+        std::size_t h = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> (64 - bits));
+        while (true) {
+          OpenRidge& e = table[h];
+          if (e.stamp != stamp) {
+            e = OpenRidge{key, id, slot, stamp};
+            break;
+          }
+          if (e.key == key) {
+            if (e.facet < 0) return Fail(stats, "ridge in three facets");
+            Facet& a = facets[e.facet];
+            a.neighbour[e.slot] = id;
+            a.back[e.slot] = static_cast<std::int8_t>(slot);
+            f.neighbour[slot] = e.facet;
+            f.back[slot] = static_cast<std::int8_t>(e.slot);
+            e.facet = -1;
+            ++pairs;
+            break;
+          }
+          h = (h + 1) & mask;
         }
-        Sort4(&others);
-        OpenRidge ridge;
-        ridge.key = 0;
-        for (int v : others) ridge.key = (ridge.key << 16) | static_cast<std::uint64_t>(v);
-        ridge.facet = id;
-        ridge.slot = t;
-        open_.push_back(ridge);
       }
+      ++id;
     }
-    // The ridges through p pair up exactly (the horizon is a closed 4-manifold): matched
-    // by their keys in an open-addressing table (a paired entry gets facet -1, so a third
-    // ridge with the same key is caught).
-    int bits = 4;
-    while ((std::size_t{1} << bits) < 2 * open_.size()) ++bits;
-    const std::size_t mask = (std::size_t{1} << bits) - 1;
-    table_.assign(mask + 1, -1);
-    std::size_t pairs = 0;
-    for (int k = 0; k < static_cast<int>(open_.size()); ++k) {
-      const std::uint64_t key = open_[k].key;
-      std::size_t h = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> (64 - bits));
-      while (true) {
-        const int e = table_[h];
-        if (e < 0) {
-          table_[h] = k;
-          break;
-        }
-        if (open_[e].key == key) {
-          if (open_[e].facet < 0) return Fail(stats, "ridge in three facets");
-          facets_[open_[e].facet].neighbour[open_[e].slot] = open_[k].facet;
-          facets_[open_[k].facet].neighbour[open_[k].slot] = open_[e].facet;
-          open_[e].facet = -1;
-          ++pairs;
-          break;
-        }
-        h = (h + 1) & mask;
-      }
-    }
-    if (2 * pairs != open_.size()) return Fail(stats, "unpaired ridge");
+    if (2 * pairs != ridges) return Fail(stats, "unpaired ridge");
     for (int g : visible_) facets_[g].alive = false;
     for (int id = first_new; id < static_cast<int>(facets_.size()); ++id) {
       Push(id);
@@ -365,21 +413,23 @@ class ExpandingPolytope {
     return true;
   }
 
-  // Local convexity at every ridge: each neighbour's opposite vertex lies beneath the
-  // facet's hyperplane. With the closed surface built above this makes the facets the
-  // boundary of the convex polytope they bound, so its epsilon is the least offset.
+  // Every facet's vertices lie on its hyperplane to 1e-12 s (measured), and local
+  // convexity at every ridge: each neighbour's opposite vertex lies beneath the facet's
+  // hyperplane. With the closed surface built above this makes the facets the boundary of
+  // the convex polytope they bound, so its epsilon is the least offset.
   bool Convex(double tol) const {
+    const double on_tol = kOnHyperplaneTolerance * scale_;
     for (int id = 0; id < static_cast<int>(facets_.size()); ++id) {
       const Facet& f = facets_[id];
       if (!f.alive) continue;
       for (int s = 0; s < 6; ++s) {
+        if (std::abs(f.normal.dot(w_.col(f.vertex[s])) - f.offset) > on_tol) return false;
+      }
+      for (int s = 0; s < 6; ++s) {
         const Facet& g = facets_[f.neighbour[s]];
         if (!g.alive) return false;
-        int back = -1;
-        for (int t = 0; t < 6; ++t) {
-          if (g.neighbour[t] == id) back = t;
-        }
-        if (back < 0) return false;
+        const int back = f.back[s];
+        if (back < 0 || back >= 6 || g.neighbour[back] != id) return false;
         if (f.normal.dot(w_.col(g.vertex[back])) > f.offset + tol) return false;
       }
     }
@@ -395,8 +445,8 @@ class ExpandingPolytope {
   std::vector<int> vertices_;
   std::vector<int>& visible_;
   std::vector<std::pair<int, int>>& horizon_;
-  std::vector<OpenRidge>& open_;
-  std::vector<int>& table_;
+  std::vector<OpenRidge>& table_;
+  std::uint64_t& stamp_;
   std::vector<QueueEntry>& queue_;
 };
 
