@@ -1,7 +1,11 @@
 #include "cograsp/planning/metric.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <random>
+#include <utility>
+#include <vector>
 
 namespace cograsp {
 namespace {
@@ -59,6 +63,7 @@ GraspMetric::GraspMetric(Task task)
     : name_(task.name), is_epsilon_(false), task_(std::move(task)) {
   const Eigen::VectorXd h_q = SupportFunction(task_.vertices, Directions());
   inverse_h_q_ = h_q.cwiseInverse();  // h_Q(u) > 0 since 0 is interior to Q.
+  directions_dot_q_ = Directions().transpose() * task_.vertices;
 }
 
 JointQuality GraspMetric::Evaluate(const WrenchMatrix& wrenches) const {
@@ -88,6 +93,85 @@ SupportTable GraspMetric::Support(const WrenchMatrix& wrenches) const {
 double GraspMetric::UpperBound(const SupportTable& h_w) const {
   const double b = is_epsilon_ ? h_w.minCoeff() : h_w.cwiseProduct(inverse_h_q_).minCoeff();
   return std::max(0.0, b);
+}
+
+double GraspMetric::UpperBoundOfMax(const SupportTable& a, const SupportTable& b) const {
+  const double bound = is_epsilon_ ? a.cwiseMax(b).minCoeff()
+                                   : a.cwiseMax(b).cwiseProduct(inverse_h_q_).minCoeff();
+  return std::max(0.0, bound);
+}
+
+namespace {
+
+// Descent budget of RefinedUpperBound: iterations per start, and starts (vertices).
+constexpr int kRefineIterations = 60;
+constexpr int kRefineStarts = 3;
+// First step, relative to |u|; step k is that over sqrt(k + 1).
+constexpr double kRefineStep = 0.25;
+
+}  // namespace
+
+double GraspMetric::RefinedUpperBound(const WrenchMatrix& w, const SupportTable& support,
+                                      double target) const {
+  const double table_bound = UpperBound(support);
+  if (w.cols() == 0 || !(table_bound > 0.0)) return table_bound;
+  const auto& dirs = Directions();
+  const double stop = target * (1.0 - 1e-6) / (1.0 + kRefinedSlack);
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd s(w.cols());
+  if (is_epsilon_) {
+    Eigen::Index d = 0;
+    support.minCoeff(&d);
+    Eigen::Matrix<double, 6, 1> u = dirs.col(d);
+    for (int it = 0; it < kRefineIterations && best >= stop; ++it) {
+      u.normalize();
+      s.noalias() = w.transpose() * u;
+      Eigen::Index i = 0;
+      best = std::min(best, s.maxCoeff(&i));
+      Eigen::Matrix<double, 6, 1> g = w.col(i) - s[i] * u;
+      const double norm = g.norm();
+      if (!(norm > 1e-12)) break;
+      u -= (kRefineStep / std::sqrt(it + 1.0) / norm) * g;
+    }
+  } else {
+    // Table bound of each vertex k: min over directions with u^T q_k > 0 of h / u^T q_k.
+    const int vertices = static_cast<int>(task_.vertices.cols());
+    std::vector<std::pair<double, int>> order;  // (bound of vertex, vertex)
+    std::vector<Eigen::Index> start(static_cast<std::size_t>(vertices), -1);
+    for (int k = 0; k < vertices; ++k) {
+      double b = std::numeric_limits<double>::infinity();
+      for (Eigen::Index d = 0; d < dirs.cols(); ++d) {
+        const double dot = directions_dot_q_(d, k);
+        if (dot > 0.0 && support[d] / dot < b) {
+          b = support[d] / dot;
+          start[static_cast<std::size_t>(k)] = d;
+        }
+      }
+      if (start[static_cast<std::size_t>(k)] >= 0) order.emplace_back(b, k);
+    }
+    std::sort(order.begin(), order.end());
+    for (std::size_t o = 0; o < order.size() && o < kRefineStarts && best >= stop; ++o) {
+      const int k = order[o].second;
+      const Eigen::Matrix<double, 6, 1> q = task_.vertices.col(k);
+      const Eigen::Index d = start[static_cast<std::size_t>(k)];
+      Eigen::Matrix<double, 6, 1> u = dirs.col(d) / directions_dot_q_(d, k);
+      const double step = kRefineStep * u.norm();
+      const double qq = q.squaredNorm();
+      for (int it = 0; it < kRefineIterations && best >= stop; ++it) {
+        const double dot = u.dot(q);
+        if (!(dot > 0.0)) break;
+        s.noalias() = w.transpose() * u;
+        Eigen::Index i = 0;
+        best = std::min(best, s.maxCoeff(&i) / dot);
+        Eigen::Matrix<double, 6, 1> g = w.col(i) - (w.col(i).dot(q) / qq) * q;
+        const double norm = g.norm();
+        if (!(norm > 1e-12)) break;
+        u -= (step / std::sqrt(it + 1.0) / norm) * g;
+      }
+    }
+  }
+  if (!std::isfinite(best)) return table_bound;
+  return std::min(table_bound, std::max(0.0, best) * (1.0 + kRefinedSlack));
 }
 
 GraspMetric MakeMetric(const std::string& metric, const std::string& tasks_path) {

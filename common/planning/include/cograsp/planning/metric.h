@@ -40,6 +40,26 @@ class GraspMetric {
   /// min_u h_W(u) for epsilon, min_u h_W(u) / h_Q(u) for a task; never below 0.
   double UpperBound(const SupportTable& support_of_w) const;
 
+  /// UpperBound(a.cwiseMax(b)) without building the united table.
+  double UpperBoundOfMax(const SupportTable& a, const SupportTable& b) const;
+
+  /// An exact upper bound on Evaluate(W).rho that is usually much tighter than
+  /// UpperBound(Support(W)), for about a hundred products W^T u (tens of
+  /// microseconds, against a millisecond for Evaluate). Every direction u gives a
+  /// bound: h_W(u) / (u^T q_k) for a vertex q_k of Q with u^T q_k > 0 (since rho q_k
+  /// is in co W), or h_W(u) for a unit u (epsilon). Starting from the table's best
+  /// direction for each vertex (the vertices with the lowest table bounds first), a
+  /// projected subgradient descent on h_W(u) over {u : u^T q_k = 1} (for epsilon:
+  /// the unit sphere) lowers it; the least value found, raised by kRefinedSlack
+  /// relative (round-off in the LP), never above UpperBound(support_of_w). It stops early
+  /// once below @p target. @p support_of_w is Support(W) (or an upper bound of it
+  /// element-wise, such as the max of the hypotheses' tables).
+  double RefinedUpperBound(const WrenchMatrix& wrenches, const SupportTable& support_of_w,
+                           double target) const;
+
+  /// Relative slack added to RefinedUpperBound's value.
+  static constexpr double kRefinedSlack = 1e-7;
+
   /// The fixed unit directions u (6 x D), the same for every metric.
   static const Eigen::Matrix<double, 6, Eigen::Dynamic>& Directions();
 
@@ -48,6 +68,7 @@ class GraspMetric {
   bool is_epsilon_ = true;
   Task task_;          // the task, or the L1 ball for epsilon's signed value.
   Eigen::VectorXd inverse_h_q_;  // 1 / h_Q(u) (tasks only).
+  Eigen::MatrixXd directions_dot_q_;  // u_d^T q_k (directions x vertices; tasks only).
 };
 
 /// The metric a trial names ("NTS" or a task of the library at @p tasks_path).
