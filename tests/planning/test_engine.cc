@@ -93,9 +93,17 @@ TEST_F(EngineTest, SupportBoundsAreUpperBounds) {
       for (int j = 0; j < q.SlotSize(1); ++j) all.push_back({i, j});
     }
     const auto values = q.EvaluateBatch(all);
-    int closure = 0;
+    // Target 0: the descent runs its whole budget (the tightest bound it finds).
+    const std::vector<double> tighter = q.TighterUpperBounds(all, 0.0);
+    std::vector<double> next;
+    int closure = 0, tightened = 0;
     for (std::size_t k = 0; k < all.size(); ++k) {
       EXPECT_GE(q.UpperBound(all[k]), values[k].rho - 1e-12) << metric->name();
+      EXPECT_GE(tighter[k], values[k].rho) << metric->name() << " " << k;
+      EXPECT_LE(tighter[k], q.UpperBound(all[k])) << metric->name();
+      tightened += tighter[k] < q.UpperBound(all[k]);
+      q.UpperBoundsOfNext({all[k][0]}, &next);
+      EXPECT_EQ(next.at(static_cast<std::size_t>(all[k][1])), q.UpperBound(all[k])) << metric->name();
       // The completion bound covers the compatible completions (the others collide: rho 0).
       if (values[k].status != JointStatus::kCollision) {
         EXPECT_GE(q.UpperBoundOfCompletions({all[k][0]}, 2), q.UpperBound(all[k]) - 1e-15);
@@ -104,6 +112,7 @@ TEST_F(EngineTest, SupportBoundsAreUpperBounds) {
       closure += values[k].status == JointStatus::kOk;
     }
     EXPECT_GT(closure, 0) << metric->name();
+    EXPECT_GT(tightened, 0) << metric->name();
   }
 }
 
@@ -140,10 +149,41 @@ TEST_F(EngineTest, PrunedTeamGoEqualsBruteForce) {
     const int m = static_cast<int>(sets.size());
     const TupleChoice a = ArgMaxTuple(brute, m, off);
     const TupleChoice b = ArgMaxTuple(pruned, m);
+    EXPECT_GE(pruned.TighterUpperBounds({a.tuple}, 0.0).front(), a.quality.rho) << m;
+    EXPECT_GE(pruned.TighterUpperBounds({a.tuple}, a.quality.rho).front(), a.quality.rho) << m;
+    EXPECT_GE(pruned.UpperBound(a.tuple), a.quality.rho) << m;
+    EXPECT_GE(pruned.UpperBoundOfCompletions({a.tuple[0]}, m), a.quality.rho) << m;
+    EXPECT_GE(pruned.UpperBoundOfCompletions({a.tuple[0], a.tuple[1]}, m), a.quality.rho) << m;
     EXPECT_EQ(a.tuple, b.tuple) << m;
     EXPECT_EQ(a.quality.rho, b.quality.rho) << m;
     EXPECT_EQ(a.quality.status, b.quality.status) << m;
-    EXPECT_EQ(brute.evaluated(), a.candidates) << m;
+    // Brute force visits every tuple; the oracle computes one value per class of
+    // tuples equal up to a permutation of interchangeable slots (same set).
+    EXPECT_EQ(a.evaluations, a.candidates) << m;
+    EXPECT_TRUE(brute.Interchangeable(0, 2)) << m;
+    EXPECT_FALSE(brute.Interchangeable(0, 1)) << m;
+    long ascending = 0;
+    Tuple t(static_cast<std::size_t>(m), 0);
+    for (long k = 0; k < a.candidates; ++k) {
+      long rest = k;
+      for (int s = m - 1; s >= 0; --s) {
+        t[static_cast<std::size_t>(s)] = static_cast<int>(rest % brute.SlotSize(s));
+        rest /= brute.SlotSize(s);
+      }
+      bool canonical = true;
+      for (int s = 0; s < m; ++s) {
+        for (int u = s + 1; u < m; ++u) {
+          if (brute.Interchangeable(s, u) && t[static_cast<std::size_t>(s)] > t[static_cast<std::size_t>(u)]) {
+            canonical = false;
+          }
+        }
+      }
+      ascending += canonical;
+    }
+    EXPECT_EQ(brute.evaluated(), ascending) << m;
+    Tuple swapped = a.tuple;
+    std::swap(swapped[0], swapped[2]);
+    EXPECT_EQ(brute.Evaluate(swapped).rho, a.quality.rho) << m;
     EXPECT_LT(pruned.evaluated(), brute.evaluated()) << m;
   }
 }

@@ -62,7 +62,7 @@ std::vector<JointQuality> CachedOracle::EvaluateBatch(const std::vector<Tuple>& 
   }
   auto compute = [&](int m) {
     const std::size_t k = static_cast<std::size_t>(missing[static_cast<std::size_t>(m)]);
-    out[k] = Compute(tuples[k]);
+    out[k] = Compute(keys[k]);
   };
   if (pool_ && missing.size() > 1) {
     pool_->ParallelFor(static_cast<int>(missing.size()), compute);
@@ -77,9 +77,110 @@ std::vector<JointQuality> CachedOracle::EvaluateBatch(const std::vector<Tuple>& 
   return out;
 }
 
+std::vector<double> CachedOracle::TighterUpperBounds(const std::vector<Tuple>& tuples,
+                                                     double target) const {
+  std::vector<double> out(tuples.size());
+  auto bound = [&](int k) {
+    std::vector<const Hand*> hands;
+    std::vector<const Hypothesis*> grasps;
+    Entries(tuples[static_cast<std::size_t>(k)], &hands, &grasps);
+    int columns = 0;
+    for (const Hypothesis* g : grasps) columns += static_cast<int>(g->wrenches.cols());
+    WrenchMatrix united(6, columns);
+    SupportTable h = grasps.front()->support;
+    int at = 0;
+    for (const Hypothesis* g : grasps) {
+      united.middleCols(at, g->wrenches.cols()) = g->wrenches;
+      at += static_cast<int>(g->wrenches.cols());
+      h = h.cwiseMax(g->support);
+    }
+    out[static_cast<std::size_t>(k)] = metric_.RefinedUpperBound(united, h, target);
+  };
+  if (pool_ && tuples.size() > 1) {
+    pool_->ParallelFor(static_cast<int>(tuples.size()), bound);
+  } else {
+    for (int k = 0; k < static_cast<int>(tuples.size()); ++k) bound(k);
+  }
+  return out;
+}
+
+namespace {
+
+// True when two sets hold the same hypotheses for the same hand, so that every
+// joint quality is symmetric in them.
+bool SameHypotheses(const HypothesisSet& a, const HypothesisSet& b) {
+  if (&a == &b) return true;
+  if (a.hand != b.hand || a.items.size() != b.items.size()) return false;
+  for (std::size_t i = 0; i < a.items.size(); ++i) {
+    const Hypothesis& x = a.items[i];
+    const Hypothesis& y = b.items[i];
+    if (x.pose != y.pose || x.state.joints.size() != y.state.joints.size() ||
+        x.state.joints != y.state.joints || x.wrenches.cols() != y.wrenches.cols() ||
+        x.wrenches != y.wrenches) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 TrueHandsOracle::TrueHandsOracle(std::vector<const HypothesisSet*> sets,
                                  const GraspMetric& metric, WorkerPool* pool)
-    : CachedOracle(metric, pool), sets_(std::move(sets)) {}
+    : CachedOracle(metric, pool), sets_(std::move(sets)) {
+  class_of_.resize(sets_.size());
+  for (std::size_t s = 0; s < sets_.size(); ++s) {
+    class_of_[s] = static_cast<int>(s);
+    for (std::size_t t = 0; t < s; ++t) {
+      if (class_of_[t] == static_cast<int>(t) && SameHypotheses(*sets_[t], *sets_[s])) {
+        class_of_[s] = static_cast<int>(t);
+        break;
+      }
+    }
+  }
+}
+
+bool TrueHandsOracle::Interchangeable(int slot_a, int slot_b) const {
+  const int m = static_cast<int>(class_of_.size());
+  if (slot_a < 0 || slot_b < 0 || slot_a >= m || slot_b >= m) return slot_a == slot_b;
+  return class_of_[static_cast<std::size_t>(slot_a)] == class_of_[static_cast<std::size_t>(slot_b)];
+}
+
+Tuple TrueHandsOracle::Key(const Tuple& tuple) const {
+  Tuple key = tuple;
+  const std::size_t n = std::min(tuple.size(), class_of_.size());
+  std::vector<int> values;
+  for (std::size_t c = 0; c < n; ++c) {
+    if (class_of_[c] != static_cast<int>(c)) continue;  // not the first slot of its class.
+    values.clear();
+    for (std::size_t s = c; s < n; ++s) {
+      if (class_of_[s] == static_cast<int>(c)) values.push_back(tuple[s]);
+    }
+    if (values.size() < 2) continue;
+    std::sort(values.begin(), values.end());
+    std::size_t v = 0;
+    for (std::size_t s = c; s < n; ++s) {
+      if (class_of_[s] == static_cast<int>(c)) key[s] = values[v++];
+    }
+  }
+  return key;
+}
+
+void TrueHandsOracle::UpperBoundsOfNext(const Tuple& prefix, std::vector<double>* out) const {
+  const std::size_t slot = prefix.size();
+  if (slot >= sets_.size()) throw std::out_of_range("TrueHandsOracle: too many slots");
+  const std::vector<Hypothesis>& next = sets_[slot]->items;
+  out->resize(next.size());
+  if (prefix.empty()) {
+    for (std::size_t j = 0; j < next.size(); ++j) (*out)[j] = metric_.UpperBound(next[j].support);
+    return;
+  }
+  SupportTable h = sets_[0]->items.at(static_cast<std::size_t>(prefix[0])).support;
+  for (std::size_t s = 1; s < slot; ++s) {
+    h = h.cwiseMax(sets_[s]->items.at(static_cast<std::size_t>(prefix[s])).support);
+  }
+  for (std::size_t j = 0; j < next.size(); ++j) (*out)[j] = metric_.UpperBoundOfMax(h, next[j].support);
+}
 
 int TrueHandsOracle::SlotSize(int slot) const {
   return slot < static_cast<int>(sets_.size()) ? static_cast<int>(sets_[slot]->items.size()) : 0;

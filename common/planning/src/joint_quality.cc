@@ -43,6 +43,27 @@ double JointQualityOracle::UpperBoundOfCompletions(const Tuple&, int) const {
 
 bool JointQualityOracle::Compatible(int, int, int, int) const { return true; }
 
+void JointQualityOracle::UpperBoundsOfNext(const Tuple& prefix, std::vector<double>* out) const {
+  const int n = SlotSize(static_cast<int>(prefix.size()));
+  out->resize(static_cast<std::size_t>(n));
+  Tuple t = prefix;
+  t.push_back(0);
+  for (int j = 0; j < n; ++j) {
+    t.back() = j;
+    (*out)[static_cast<std::size_t>(j)] = UpperBound(t);
+  }
+}
+
+std::vector<double> JointQualityOracle::TighterUpperBounds(const std::vector<Tuple>& tuples,
+                                                           double) const {
+  std::vector<double> out;
+  out.reserve(tuples.size());
+  for (const Tuple& t : tuples) out.push_back(UpperBound(t));
+  return out;
+}
+
+bool JointQualityOracle::Interchangeable(int slot_a, int slot_b) const { return slot_a == slot_b; }
+
 DenseOracle::DenseOracle(std::vector<JointQuality> single)
     : values_{std::move(single)}, single_(true) {}
 

@@ -24,7 +24,13 @@ class CachedOracle : public JointQualityOracle {
   CachedOracle(const GraspMetric& metric, WorkerPool* pool);
 
   JointQuality Evaluate(const Tuple& tuple) const final;
+  /// Each tuple not in the cache is computed in the order of its Key (so that
+  /// tuples with one key get one value, whichever comes first).
   std::vector<JointQuality> EvaluateBatch(const std::vector<Tuple>& tuples) const final;
+  /// GraspMetric::RefinedUpperBound of each tuple's united wrenches (context
+  /// included), in parallel on the pool.
+  std::vector<double> TighterUpperBounds(const std::vector<Tuple>& tuples,
+                                         double target) const final;
 
   /// Distinct joint grasps evaluated exactly so far.
   long evaluated() const { return evaluated_.load(); }
@@ -66,6 +72,13 @@ class TrueHandsOracle final : public CachedOracle {
                   WorkerPool* pool);
   int SlotSize(int slot) const override;
   double UpperBound(const Tuple& tuple) const override;
+  /// The table bound of the prefix with each hypothesis of the next slot, with
+  /// one pass over the tables and no allocation per entry.
+  void UpperBoundsOfNext(const Tuple& prefix, std::vector<double>* out) const override;
+  /// Slots of the same set, or of sets with the same hand and the same
+  /// hypotheses (pose, joints and wrenches equal), are interchangeable: their
+  /// tuples are evaluated in the order of Key (entries of each class ascending).
+  bool Interchangeable(int slot_a, int slot_b) const override;
   /// The metric's bound of the union of the prefix's support tables with, for
   /// each later slot, the envelope of only its hypotheses compatible with every
   /// entry of the prefix (0 when a later slot has none: every completion collides).
@@ -77,10 +90,14 @@ class TrueHandsOracle final : public CachedOracle {
   bool Compatible(int slot_a, int i, int slot_b, int j) const override;
 
  private:
+  /// The tuple with its entries sorted ascending within each class of
+  /// interchangeable slots.
+  Tuple Key(const Tuple& tuple) const override;
   void Entries(const Tuple& tuple, std::vector<const Hand*>* hands,
                std::vector<const Hypothesis*>* grasps) const override;
   void ComputeCompatibility() const;
   std::vector<const HypothesisSet*> sets_;
+  std::vector<int> class_of_;  // the lowest slot interchangeable with each slot.
   mutable std::once_flag compatibility_once_;
   // compatible_[a * M + b][i * N_b + j] for slots a < b.
   mutable std::vector<std::vector<std::uint8_t>> compatible_;
@@ -105,6 +122,8 @@ class OwnHandOracle final : public CachedOracle {
   int SlotSize(int slot) const override;
   double UpperBound(const Tuple& tuple) const override;
   double UpperBoundOfCompletions(const Tuple& prefix, int total_slots) const override;
+  /// Every two slots (the key is the sorted tuple).
+  bool Interchangeable(int, int) const override { return true; }
 
  protected:
   Tuple Key(const Tuple& tuple) const override;

@@ -60,6 +60,25 @@ class JointQualityOracle {
   /// An upper bound on Evaluate(tuple).rho; +infinity when none is known.
   virtual double UpperBound(const Tuple& tuple) const;
 
+  /// UpperBound(prefix + {j}) for every index j of slot prefix.size(), in @p out
+  /// (resized to that slot's size). The default calls UpperBound for each.
+  virtual void UpperBoundsOfNext(const Tuple& prefix, std::vector<double>* out) const;
+
+  /// Upper bounds on Evaluate(t).rho of each tuple, each at most UpperBound(t),
+  /// that may cost more than UpperBound (but far less than Evaluate); an
+  /// implementation may stop tightening a bound once it is below @p target. The
+  /// default returns UpperBound of each.
+  virtual std::vector<double> TighterUpperBounds(const std::vector<Tuple>& tuples,
+                                                 double target) const;
+
+  /// True when slots @p slot_a and @p slot_b are interchangeable: they range over
+  /// the same hypotheses, and Evaluate gives exactly the same value to two tuples
+  /// that differ only by a permutation of the entries of interchangeable slots.
+  /// An equivalence relation. A search then needs only the tuples whose entries
+  /// ascend over each class of interchangeable slots (the lowest of their
+  /// permutations). The default says false (for a != b).
+  virtual bool Interchangeable(int slot_a, int slot_b) const;
+
   /// An upper bound on the rho of every completion of @p prefix to
   /// @p total_slots slots; +infinity when none is known.
   virtual double UpperBoundOfCompletions(const Tuple& prefix, int total_slots) const;

@@ -38,7 +38,11 @@ struct TupleChoice {
 ///     what collides) over every colliding one, then the one nearest to closure;
 ///  3. the lexicographically lowest tuple.
 /// Three or more slots: pairs the oracle reports incompatible (Compatible) are
-/// never evaluated: such tuples are collisions, the lowest rank.
+/// never evaluated: such tuples are collisions, the lowest rank. With pruning,
+/// of the tuples that differ by a permutation over interchangeable slots
+/// (Interchangeable) only the ascending one is evaluated: the others have its
+/// value and are lexicographically higher. A tuple is evaluated only when its
+/// TighterUpperBounds bound can still reach the best found.
 TupleChoice ArgMaxTuple(const JointQualityOracle& oracle, int num_slots,
                         const SearchOptions& options = {});
 
