@@ -103,7 +103,8 @@ TEST_F(EngineTest, SupportBoundsAreUpperBounds) {
       EXPECT_LE(tighter[k], q.UpperBound(all[k])) << metric->name();
       tightened += tighter[k] < q.UpperBound(all[k]);
       q.UpperBoundsOfNext({all[k][0]}, &next);
-      EXPECT_EQ(next.at(static_cast<std::size_t>(all[k][1])), q.UpperBound(all[k])) << metric->name();
+      EXPECT_EQ(next.at(static_cast<std::size_t>(all[k][1])), q.UpperBound(all[k]))
+          << metric->name();
       // The completion bound covers the compatible completions (the others collide: rho 0).
       if (values[k].status != JointStatus::kCollision) {
         EXPECT_GE(q.UpperBoundOfCompletions({all[k][0]}, 2), q.UpperBound(all[k]) - 1e-15);
@@ -173,7 +174,8 @@ TEST_F(EngineTest, PrunedTeamGoEqualsBruteForce) {
       bool canonical = true;
       for (int s = 0; s < m; ++s) {
         for (int u = s + 1; u < m; ++u) {
-          if (brute.Interchangeable(s, u) && t[static_cast<std::size_t>(s)] > t[static_cast<std::size_t>(u)]) {
+          if (brute.Interchangeable(s, u) &&
+              t[static_cast<std::size_t>(s)] > t[static_cast<std::size_t>(u)]) {
             canonical = false;
           }
         }

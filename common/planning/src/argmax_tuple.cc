@@ -72,8 +72,8 @@ void EvaluateAndOffer(const JointQualityOracle& oracle, bool prune, std::vector<
 // (one UpperBoundsOfNext per row), then the pairs in decreasing bound order,
 // sorted a chunk at a time, evaluated in batches until the next bound cannot
 // reach the best. Interchangeable slots: only pairs i <= j.
-void ScanPairs(const JointQualityOracle& oracle, const SearchOptions& options,
-               BestTracker* tracker, long* evaluations) {
+void ScanPairs(const JointQualityOracle& oracle, const SearchOptions& options, BestTracker* tracker,
+               long* evaluations) {
   const int n0 = oracle.SlotSize(0), n1 = oracle.SlotSize(1);
   const bool ascending = oracle.Interchangeable(0, 1);
   std::vector<double> bounds(static_cast<std::size_t>(n0) * static_cast<std::size_t>(n1));

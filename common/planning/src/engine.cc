@@ -125,8 +125,8 @@ bool SameHypotheses(const HypothesisSet& a, const HypothesisSet& b) {
 
 }  // namespace
 
-TrueHandsOracle::TrueHandsOracle(std::vector<const HypothesisSet*> sets,
-                                 const GraspMetric& metric, WorkerPool* pool)
+TrueHandsOracle::TrueHandsOracle(std::vector<const HypothesisSet*> sets, const GraspMetric& metric,
+                                 WorkerPool* pool)
     : CachedOracle(metric, pool), sets_(std::move(sets)) {
   class_of_.resize(sets_.size());
   for (std::size_t s = 0; s < sets_.size(); ++s) {
@@ -179,7 +179,8 @@ void TrueHandsOracle::UpperBoundsOfNext(const Tuple& prefix, std::vector<double>
   for (std::size_t s = 1; s < slot; ++s) {
     h = h.cwiseMax(sets_[s]->items.at(static_cast<std::size_t>(prefix[s])).support);
   }
-  for (std::size_t j = 0; j < next.size(); ++j) (*out)[j] = metric_.UpperBoundOfMax(h, next[j].support);
+  for (std::size_t j = 0; j < next.size(); ++j)
+    (*out)[j] = metric_.UpperBoundOfMax(h, next[j].support);
 }
 
 int TrueHandsOracle::SlotSize(int slot) const {

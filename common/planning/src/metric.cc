@@ -96,8 +96,8 @@ double GraspMetric::UpperBound(const SupportTable& h_w) const {
 }
 
 double GraspMetric::UpperBoundOfMax(const SupportTable& a, const SupportTable& b) const {
-  const double bound = is_epsilon_ ? a.cwiseMax(b).minCoeff()
-                                   : a.cwiseMax(b).cwiseProduct(inverse_h_q_).minCoeff();
+  const double bound =
+      is_epsilon_ ? a.cwiseMax(b).minCoeff() : a.cwiseMax(b).cwiseProduct(inverse_h_q_).minCoeff();
   return std::max(0.0, bound);
 }
 
