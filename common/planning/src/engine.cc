@@ -80,6 +80,12 @@ std::vector<JointQuality> CachedOracle::EvaluateBatch(const std::vector<Tuple>& 
 std::vector<double> CachedOracle::TighterUpperBounds(const std::vector<Tuple>& tuples,
                                                      double target) const {
   std::vector<double> out(tuples.size());
+  std::vector<BoundDirection> found(tuples.size());
+  std::vector<BoundDirection> hints;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    hints = hints_;
+  }
   auto bound = [&](int k) {
     std::vector<const Hand*> hands;
     std::vector<const Hypothesis*> grasps;
@@ -94,13 +100,32 @@ std::vector<double> CachedOracle::TighterUpperBounds(const std::vector<Tuple>& t
       at += static_cast<int>(g->wrenches.cols());
       h = h.cwiseMax(g->support);
     }
-    out[static_cast<std::size_t>(k)] = metric_.RefinedUpperBound(united, h, target);
+    out[static_cast<std::size_t>(k)] = metric_.RefinedUpperBound(
+        united, h, target, hints, &found[static_cast<std::size_t>(k)]);
   };
   if (pool_ && tuples.size() > 1) {
     pool_->ParallelFor(static_cast<int>(tuples.size()), bound);
   } else {
     for (int k = 0; k < static_cast<int>(tuples.size()); ++k) bound(k);
   }
+  // The newest directions that bounded below the target come first.
+  std::vector<BoundDirection> next;
+  for (std::size_t k = tuples.size(); k-- > 0 && next.size() < kBoundHints;) {
+    if (found[k].vertex < 0 || !(out[k] < target)) continue;
+    const bool known = std::any_of(next.begin(), next.end(), [&](const BoundDirection& d) {
+      return d.vertex == found[k].vertex && d.u == found[k].u;
+    });
+    if (!known) next.push_back(found[k]);
+  }
+  for (const BoundDirection& d : hints) {
+    if (next.size() >= kBoundHints) break;
+    const bool known = std::any_of(next.begin(), next.end(), [&](const BoundDirection& e) {
+      return e.vertex == d.vertex && e.u == d.u;
+    });
+    if (!known) next.push_back(d);
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  hints_ = std::move(next);
   return out;
 }
 
@@ -243,13 +268,27 @@ void TrueHandsOracle::ComputeCompatibility() const {
     const HypothesisSet& sb = *sets_[static_cast<std::size_t>(job.b)];
     const int na = static_cast<int>(sa.items.size()), nb = static_cast<int>(sb.items.size());
     std::vector<std::uint8_t>& table = compatible_[static_cast<std::size_t>(job.a * m + job.b)];
+    // Slots of the same classes as an earlier job's hold the same hypotheses: same table.
+    const int ca = class_of_[static_cast<std::size_t>(job.a)];
+    const int cb = class_of_[static_cast<std::size_t>(job.b)];
+    const auto same = std::find_if(jobs.begin(), jobs.end(), [&](const Job& o) {
+      return class_of_[static_cast<std::size_t>(o.a)] == ca &&
+             class_of_[static_cast<std::size_t>(o.b)] == cb;
+    });
+    if (same->a != job.a || same->b != job.b) {
+      table = compatible_[static_cast<std::size_t>(same->a * m + same->b)];
+      continue;
+    }
     table.assign(static_cast<std::size_t>(na * nb), 0);
+    // One class: the table is symmetric (the same test both ways); half is computed.
+    const bool symmetric = ca == cb;
     auto row = [&](int i) {
       const Hypothesis& x = sa.items[static_cast<std::size_t>(i)];
-      for (int j = 0; j < nb; ++j) {
+      for (int j = symmetric ? i : 0; j < nb; ++j) {
         const Hypothesis& y = sb.items[static_cast<std::size_t>(j)];
-        table[static_cast<std::size_t>(i * nb + j)] =
-            !(&x == &y || HypothesesCollide(*sa.hand, x, *sb.hand, y));
+        const std::uint8_t fits = !(&x == &y || HypothesesCollide(*sa.hand, x, *sb.hand, y));
+        table[static_cast<std::size_t>(i * nb + j)] = fits;
+        if (symmetric) table[static_cast<std::size_t>(j * nb + i)] = fits;
       }
     };
     if (pool()) {

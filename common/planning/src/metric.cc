@@ -112,30 +112,59 @@ constexpr double kRefineStep = 0.25;
 }  // namespace
 
 double GraspMetric::RefinedUpperBound(const WrenchMatrix& w, const SupportTable& support,
-                                      double target) const {
+                                      double target, const std::vector<BoundDirection>& hints,
+                                      BoundDirection* found) const {
   const double table_bound = UpperBound(support);
+  if (found) *found = BoundDirection{};
   if (w.cols() == 0 || !(table_bound > 0.0)) return table_bound;
   const auto& dirs = Directions();
   const double stop = target * (1.0 - 1e-6) / (1.0 + kRefinedSlack);
   double best = std::numeric_limits<double>::infinity();
+  BoundDirection best_direction;
   Eigen::VectorXd s(w.cols());
-  if (is_epsilon_) {
+  // The bound of direction u for vertex k (epsilon: k = 0, u normalised); +inf if none.
+  auto value = [&](const Eigen::Matrix<double, 6, 1>& u, int k, Eigen::Index* argmax) {
+    double scale = 1.0;
+    if (is_epsilon_) {
+      const double norm = u.norm();
+      if (!(norm > 0.0)) return std::numeric_limits<double>::infinity();
+      scale = 1.0 / norm;
+    } else {
+      const double dot = u.dot(task_.vertices.col(k));
+      if (!(dot > 0.0)) return std::numeric_limits<double>::infinity();
+      scale = 1.0 / dot;
+    }
+    s.noalias() = w.transpose() * u;
+    return s.maxCoeff(argmax) * scale;
+  };
+  auto offer = [&](double v, const Eigen::Matrix<double, 6, 1>& u, int k) {
+    if (v < best) {
+      best = v;
+      best_direction = {u, k};
+    }
+  };
+  const int vertices = is_epsilon_ ? 1 : static_cast<int>(task_.vertices.cols());
+  for (const BoundDirection& hint : hints) {
+    if (best < stop) break;
+    if (hint.vertex < 0 || hint.vertex >= vertices) continue;
+    Eigen::Index i = 0;
+    offer(value(hint.u, hint.vertex, &i), hint.u, hint.vertex);
+  }
+  if (is_epsilon_ && best >= stop) {
     Eigen::Index d = 0;
     support.minCoeff(&d);
     Eigen::Matrix<double, 6, 1> u = dirs.col(d);
     for (int it = 0; it < kRefineIterations && best >= stop; ++it) {
       u.normalize();
-      s.noalias() = w.transpose() * u;
       Eigen::Index i = 0;
-      best = std::min(best, s.maxCoeff(&i));
+      offer(value(u, 0, &i), u, 0);
       Eigen::Matrix<double, 6, 1> g = w.col(i) - s[i] * u;
       const double norm = g.norm();
       if (!(norm > 1e-12)) break;
       u -= (kRefineStep / std::sqrt(it + 1.0) / norm) * g;
     }
-  } else {
+  } else if (best >= stop) {
     // Table bound of each vertex k: min over directions with u^T q_k > 0 of h / u^T q_k.
-    const int vertices = static_cast<int>(task_.vertices.cols());
     std::vector<std::pair<double, int>> order;  // (bound of vertex, vertex)
     std::vector<Eigen::Index> start(static_cast<std::size_t>(vertices), -1);
     for (int k = 0; k < vertices; ++k) {
@@ -158,11 +187,10 @@ double GraspMetric::RefinedUpperBound(const WrenchMatrix& w, const SupportTable&
       const double step = kRefineStep * u.norm();
       const double qq = q.squaredNorm();
       for (int it = 0; it < kRefineIterations && best >= stop; ++it) {
-        const double dot = u.dot(q);
-        if (!(dot > 0.0)) break;
-        s.noalias() = w.transpose() * u;
         Eigen::Index i = 0;
-        best = std::min(best, s.maxCoeff(&i) / dot);
+        const double v = value(u, k, &i);
+        if (!std::isfinite(v)) break;
+        offer(v, u, k);
         Eigen::Matrix<double, 6, 1> g = w.col(i) - (w.col(i).dot(q) / qq) * q;
         const double norm = g.norm();
         if (!(norm > 1e-12)) break;
@@ -171,7 +199,10 @@ double GraspMetric::RefinedUpperBound(const WrenchMatrix& w, const SupportTable&
     }
   }
   if (!std::isfinite(best)) return table_bound;
-  return std::min(table_bound, std::max(0.0, best) * (1.0 + kRefinedSlack));
+  const double refined = std::max(0.0, best) * (1.0 + kRefinedSlack);
+  if (refined >= table_bound) return table_bound;
+  if (found) *found = best_direction;
+  return refined;
 }
 
 GraspMetric MakeMetric(const std::string& metric, const std::string& tasks_path) {

@@ -28,7 +28,9 @@ class CachedOracle : public JointQualityOracle {
   /// tuples with one key get one value, whichever comes first).
   std::vector<JointQuality> EvaluateBatch(const std::vector<Tuple>& tuples) const final;
   /// GraspMetric::RefinedUpperBound of each tuple's united wrenches (context
-  /// included), in parallel on the pool.
+  /// included), in parallel on the pool. Its hints are the directions that bounded
+  /// below the target in the latest calls (the last kBoundHints of them), so that
+  /// tuples that share hypotheses with earlier ones seldom need the descent.
   std::vector<double> TighterUpperBounds(const std::vector<Tuple>& tuples,
                                          double target) const final;
 
@@ -60,6 +62,8 @@ class CachedOracle : public JointQualityOracle {
   WorkerPool* pool_;
   mutable std::mutex mutex_;
   mutable std::map<Tuple, JointQuality> cache_;
+  static constexpr std::size_t kBoundHints = 8;
+  mutable std::vector<BoundDirection> hints_;  // guarded by mutex_.
   mutable std::atomic<long> evaluated_{0};
 };
 

@@ -3,6 +3,7 @@
 /// its support-function upper bounds (DESIGN §9).
 
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -14,6 +15,13 @@ namespace cograsp {
 
 /// Support values h_W(u) of a wrench set over GraspMetric's fixed directions.
 using SupportTable = Eigen::VectorXd;
+
+/// A direction u of a bound h_W(u) / (u^T q_vertex) (tasks), or h_W(u / |u|)
+/// (epsilon: vertex 0).
+struct BoundDirection {
+  Eigen::Matrix<double, 6, 1> u = Eigen::Matrix<double, 6, 1>::Zero();
+  int vertex = -1;  ///< the vertex of Q it bounds; -1: none (not a direction).
+};
 
 /// A trial's metric. For a task: rho_Q and signed rho_Q - d_Q^+. For NTS:
 /// epsilon, and for non-closure sets the signed value -d^+ with Q the unit
@@ -54,8 +62,15 @@ class GraspMetric {
   /// relative (round-off in the LP), never above UpperBound(support_of_w). It stops early
   /// once below @p target. @p support_of_w is Support(W) (or an upper bound of it
   /// element-wise, such as the max of the hypotheses' tables).
+  ///
+  /// @p hints are directions tried first (directions that bounded similar wrench
+  /// sets, such as the tuples before with one hypothesis changed); the descent
+  /// runs only when none of them bounds below @p target. When @p found is not
+  /// null it gets the direction of the value returned (vertex -1 if that is the
+  /// table's bound).
   double RefinedUpperBound(const WrenchMatrix& wrenches, const SupportTable& support_of_w,
-                           double target) const;
+                           double target, const std::vector<BoundDirection>& hints = {},
+                           BoundDirection* found = nullptr) const;
 
   /// Relative slack added to RefinedUpperBound's value.
   static constexpr double kRefinedSlack = 1e-7;
