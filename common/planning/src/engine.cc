@@ -100,8 +100,8 @@ std::vector<double> CachedOracle::TighterUpperBounds(const std::vector<Tuple>& t
       at += static_cast<int>(g->wrenches.cols());
       h = h.cwiseMax(g->support);
     }
-    out[static_cast<std::size_t>(k)] = metric_.RefinedUpperBound(
-        united, h, target, hints, &found[static_cast<std::size_t>(k)]);
+    out[static_cast<std::size_t>(k)] =
+        metric_.RefinedUpperBound(united, h, target, hints, &found[static_cast<std::size_t>(k)]);
   };
   if (pool_ && tuples.size() > 1) {
     pool_->ParallelFor(static_cast<int>(tuples.size()), bound);
