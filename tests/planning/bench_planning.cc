@@ -5,6 +5,8 @@
 #include <memory>
 #include <vector>
 
+#include <sys/resource.h>
+
 #include <benchmark/benchmark.h>
 
 #include "cograsp/planning/engine.h"
@@ -13,6 +15,15 @@
 
 namespace cograsp {
 namespace {
+
+// User + system CPU seconds of the whole process (every thread of the pool), so
+// that a figure taken on a loaded machine still says what the work costs.
+double ProcessCpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 
 // Two Barrett hypothesis sets of up to 500 on the box, built once.
 struct Fixture {
@@ -51,6 +62,7 @@ void RunGo(benchmark::State& state, bool prune) {
   const HypothesisSet a = f.Top(f.a, n), b = f.Top(f.b, n);
   long evaluated = 0;
   double rho = 0;
+  const double cpu0 = ProcessCpuSeconds();
   for (auto _ : state) {
     TrueHandsOracle oracle({&a, &b}, f.metric, &f.pool);
     SearchOptions options;
@@ -61,6 +73,7 @@ void RunGo(benchmark::State& state, bool prune) {
     benchmark::DoNotOptimize(c);
   }
   const double total = static_cast<double>(a.items.size() * b.items.size());
+  state.counters["cpu_s"] = (ProcessCpuSeconds() - cpu0) / static_cast<double>(state.iterations());
   state.counters["pairs"] = total;
   state.counters["evaluated"] = static_cast<double>(evaluated);
   state.counters["fraction"] = static_cast<double>(evaluated) / total;
@@ -134,6 +147,7 @@ void BM_TeamGo(benchmark::State& state) {
   std::vector<const HypothesisSet*> sets(static_cast<std::size_t>(m), &set);
   long evaluated = 0;
   double rho = 0, total = 0;
+  const double cpu0 = ProcessCpuSeconds();
   for (auto _ : state) {
     TrueHandsOracle oracle(sets, f.metric, &f.pool);
     const TupleChoice c = ArgMaxTuple(oracle, m);
@@ -141,6 +155,7 @@ void BM_TeamGo(benchmark::State& state) {
     rho = c.quality.rho;
     total = static_cast<double>(c.candidates);
   }
+  state.counters["cpu_s"] = (ProcessCpuSeconds() - cpu0) / static_cast<double>(state.iterations());
   state.counters["tuples"] = total;
   state.counters["evaluated"] = static_cast<double>(evaluated);
   state.counters["fraction"] = static_cast<double>(evaluated) / total;
@@ -155,6 +170,7 @@ void BM_TeamDeDecision(benchmark::State& state) {
   const int m = static_cast<int>(state.range(0));
   const HypothesisSet set = TopOf(f.set, static_cast<int>(state.range(1)));
   long evaluated = 0;
+  const double cpu0 = ProcessCpuSeconds();
   for (auto _ : state) {
     OwnHandOracle oracle(&set, {}, f.metric, &f.pool);
     ExpectationOptions o;
@@ -167,6 +183,7 @@ void BM_TeamDeDecision(benchmark::State& state) {
     benchmark::DoNotOptimize(c);
   }
   state.counters["evaluated"] = static_cast<double>(evaluated);
+  state.counters["cpu_s"] = (ProcessCpuSeconds() - cpu0) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_TeamDeDecision)->Args({3, 30})->Args({3, 60})->Iterations(1)
     ->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -230,12 +230,32 @@ namespace {
 // reaches the closure threshold, else 0 with signed quality sum - threshold.
 class PairwiseOracle : public JointQualityOracle {
  public:
-  PairwiseOracle(int slots, int n, double infeasible, double threshold, std::uint64_t seed)
-      : slots_(slots), n_(n), threshold_(threshold) {
+  // @p interchangeable: every slot has the same values and the same clashes
+  // (symmetric, and an index clashes with itself), as agents with one set.
+  PairwiseOracle(int slots, int n, double infeasible, double threshold, std::uint64_t seed,
+                 bool interchangeable = false)
+      : slots_(slots), n_(n), threshold_(threshold), interchangeable_(interchangeable) {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     v_.assign(static_cast<std::size_t>(slots), std::vector<double>(static_cast<std::size_t>(n)));
     for (auto& s : v_) for (double& x : s) x = u(rng);
+    if (interchangeable) {
+      for (auto& s : v_) s = v_.front();
+      clash_.assign(static_cast<std::size_t>(slots * slots * n * n), 0);
+      for (int i = 0; i < n; ++i) {
+        for (int j = i; j < n; ++j) {
+          const bool c = i == j || u(rng) < infeasible;
+          for (int a = 0; a < slots; ++a) {
+            for (int b = 0; b < slots; ++b) {
+              if (a == b) continue;
+              clash_[Index(a, i, b, j)] = c;
+              clash_[Index(a, j, b, i)] = c;
+            }
+          }
+        }
+      }
+      return;
+    }
     clash_.assign(static_cast<std::size_t>(slots * slots * n * n), 0);
     for (int a = 0; a < slots; ++a) {
       for (int b = a + 1; b < slots; ++b) {
@@ -252,6 +272,17 @@ class PairwiseOracle : public JointQualityOracle {
   int SlotSize(int slot) const override { return slot < slots_ ? n_ : 0; }
   JointQuality Evaluate(const Tuple& t) const override {
     ++evaluations;
+    return Value(t);
+  }
+  // Halfway between the value and the sum bound: tighter, still an upper bound.
+  std::vector<double> TighterUpperBounds(const std::vector<Tuple>& tuples,
+                                         double) const override {
+    std::vector<double> out;
+    for (const Tuple& t : tuples) out.push_back(0.5 * (Sum(t) + Value(t).rho));
+    return out;
+  }
+  bool Interchangeable(int a, int b) const override { return a == b || interchangeable_; }
+  JointQuality Value(const Tuple& t) const {
     for (std::size_t a = 0; a < t.size(); ++a) {
       for (std::size_t b = a + 1; b < t.size(); ++b) {
         if (clash_[Index(static_cast<int>(a), t[a], static_cast<int>(b), t[b])]) {
@@ -281,13 +312,18 @@ class PairwiseOracle : public JointQualityOracle {
   std::size_t Index(int a, int i, int b, int j) const {
     return static_cast<std::size_t>(((a * slots_ + b) * n_ + i) * n_ + j);
   }
+  // Summed in ascending index order when interchangeable, so that permutations
+  // have exactly one value.
   double Sum(const Tuple& t) const {
+    Tuple order = t;
+    if (interchangeable_) std::sort(order.begin(), order.end());
     double s = 0.0;
-    for (std::size_t k = 0; k < t.size(); ++k) s += v_[k][static_cast<std::size_t>(t[k])];
+    for (std::size_t k = 0; k < t.size(); ++k) s += v_[k][static_cast<std::size_t>(order[k])];
     return s;
   }
   int slots_, n_;
   double threshold_;
+  bool interchangeable_;
   std::vector<std::vector<double>> v_;
   std::vector<std::uint8_t> clash_;
 };
@@ -298,14 +334,15 @@ struct TeamCase {
   double infeasible;  // probability that a pair of hypotheses collides.
   double threshold;   // closure threshold of the sum (above the maximum: no closure).
   std::uint64_t seed;
+  bool interchangeable = false;  // one set for every slot.
 };
 
 class TeamSearch : public ::testing::TestWithParam<TeamCase> {};
 
 TEST_P(TeamSearch, BranchAndBoundEqualsBruteForce) {
   const TeamCase c = GetParam();
-  PairwiseOracle brute(c.slots, c.n, c.infeasible, c.threshold, c.seed);
-  PairwiseOracle pruned(c.slots, c.n, c.infeasible, c.threshold, c.seed);
+  PairwiseOracle brute(c.slots, c.n, c.infeasible, c.threshold, c.seed, c.interchangeable);
+  PairwiseOracle pruned(c.slots, c.n, c.infeasible, c.threshold, c.seed, c.interchangeable);
   SearchOptions off;
   off.prune = false;
   SearchOptions small_batches;
@@ -338,7 +375,15 @@ INSTANTIATE_TEST_SUITE_P(
                       TeamCase{"four_nearly_all_infeasible", 4, 8, 0.93, 1.0, 9},
                       TeamCase{"four_all_infeasible", 4, 5, 1.0, 1.0, 10},
                       TeamCase{"four_no_closure", 4, 6, 0.5, 10.0, 11},
-                      TeamCase{"four_all_closure", 4, 6, 0.3, 0.0, 12}),
+                      TeamCase{"four_all_closure", 4, 6, 0.3, 0.0, 12},
+                      TeamCase{"two_one_set", 2, 15, 0.3, 0.5, 13, true},
+                      TeamCase{"two_one_set_all_infeasible", 2, 6, 1.0, 0.5, 14, true},
+                      TeamCase{"three_one_set", 3, 12, 0.3, 0.5, 15, true},
+                      TeamCase{"three_one_set_mostly_infeasible", 3, 12, 0.85, 0.5, 16, true},
+                      TeamCase{"three_one_set_no_closure", 3, 10, 0.5, 10.0, 17, true},
+                      TeamCase{"four_one_set", 4, 8, 0.4, 1.0, 18, true},
+                      TeamCase{"four_one_set_nearly_all_infeasible", 4, 9, 0.93, 1.0, 19, true},
+                      TeamCase{"four_one_set_all_infeasible", 4, 5, 1.0, 1.0, 20, true}),
     [](const ::testing::TestParamInfo<TeamCase>& info) { return info.param.name; });
 
 }  // namespace
