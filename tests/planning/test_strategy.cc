@@ -275,8 +275,7 @@ class PairwiseOracle : public JointQualityOracle {
     return Value(t);
   }
   // Halfway between the value and the sum bound: tighter, still an upper bound.
-  std::vector<double> TighterUpperBounds(const std::vector<Tuple>& tuples,
-                                         double) const override {
+  std::vector<double> TighterUpperBounds(const std::vector<Tuple>& tuples, double) const override {
     std::vector<double> out;
     for (const Tuple& t : tuples) out.push_back(0.5 * (Sum(t) + Value(t).rho));
     return out;
