@@ -3,6 +3,7 @@
 /// its support-function upper bounds (DESIGN §9).
 
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -14,6 +15,13 @@ namespace cograsp {
 
 /// Support values h_W(u) of a wrench set over GraspMetric's fixed directions.
 using SupportTable = Eigen::VectorXd;
+
+/// A direction u of a bound h_W(u) / (u^T q_vertex) (tasks), or h_W(u / |u|)
+/// (epsilon: vertex 0).
+struct BoundDirection {
+  Eigen::Matrix<double, 6, 1> u = Eigen::Matrix<double, 6, 1>::Zero();
+  int vertex = -1;  ///< the vertex of Q it bounds; -1: none (not a direction).
+};
 
 /// A trial's metric. For a task: rho_Q and signed rho_Q - d_Q^+. For NTS:
 /// epsilon, and for non-closure sets the signed value -d^+ with Q the unit
@@ -40,6 +48,33 @@ class GraspMetric {
   /// min_u h_W(u) for epsilon, min_u h_W(u) / h_Q(u) for a task; never below 0.
   double UpperBound(const SupportTable& support_of_w) const;
 
+  /// UpperBound(a.cwiseMax(b)) without building the united table.
+  double UpperBoundOfMax(const SupportTable& a, const SupportTable& b) const;
+
+  /// An exact upper bound on Evaluate(W).rho that is usually much tighter than
+  /// UpperBound(Support(W)), for about a hundred products W^T u (tens of
+  /// microseconds, against a millisecond for Evaluate). Every direction u gives a
+  /// bound: h_W(u) / (u^T q_k) for a vertex q_k of Q with u^T q_k > 0 (since rho q_k
+  /// is in co W), or h_W(u) for a unit u (epsilon). Starting from the table's best
+  /// direction for each vertex (the vertices with the lowest table bounds first), a
+  /// projected subgradient descent on h_W(u) over {u : u^T q_k = 1} (for epsilon:
+  /// the unit sphere) lowers it; the least value found, raised by kRefinedSlack
+  /// relative (round-off in the LP), never above UpperBound(support_of_w). It stops early
+  /// once below @p target. @p support_of_w is Support(W) (or an upper bound of it
+  /// element-wise, such as the max of the hypotheses' tables).
+  ///
+  /// @p hints are directions tried first (directions that bounded similar wrench
+  /// sets, such as the tuples before with one hypothesis changed); the descent
+  /// runs only when none of them bounds below @p target. When @p found is not
+  /// null it gets the direction of the value returned (vertex -1 if that is the
+  /// table's bound).
+  double RefinedUpperBound(const WrenchMatrix& wrenches, const SupportTable& support_of_w,
+                           double target, const std::vector<BoundDirection>& hints = {},
+                           BoundDirection* found = nullptr) const;
+
+  /// Relative slack added to RefinedUpperBound's value.
+  static constexpr double kRefinedSlack = 1e-7;
+
   /// The fixed unit directions u (6 x D), the same for every metric.
   static const Eigen::Matrix<double, 6, Eigen::Dynamic>& Directions();
 
@@ -48,6 +83,7 @@ class GraspMetric {
   bool is_epsilon_ = true;
   Task task_;          // the task, or the L1 ball for epsilon's signed value.
   Eigen::VectorXd inverse_h_q_;  // 1 / h_Q(u) (tasks only).
+  Eigen::MatrixXd directions_dot_q_;  // u_d^T q_k (directions x vertices; tasks only).
 };
 
 /// The metric a trial names ("NTS" or a task of the library at @p tasks_path).
