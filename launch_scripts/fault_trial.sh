@@ -194,10 +194,10 @@ log_of() { if [ "$1" = referee ]; then echo "$logs/referee.log"; else echo "$log
 has() { grep -qF -- "$2" "$(log_of "$1")" 2>/dev/null; }
 # --kill HOST@turn and referee@turn: the victim's turn (for the referee: the
 # second agent's) starts when the agent before it has executed, and lasts a few
-# milliseconds, too short to hit from outside. So from the moment that agent
-# starts pre-planning, it drops every datagram from the agent before it
-# ("hold"): the observation it needs cannot arrive, its turn lasts until the
-# kill, and the hold is lifted right after the kill.
+# milliseconds, too short to hit from outside. So from the end of the trial
+# before, it drops every user-data datagram from the agent before it ("hold";
+# discovery still passes, see cg_hold): the observation it needs cannot
+# arrive, its turn lasts until the kill, and the hold is lifted right after the kill.
 hold_host="" hold_from=""
 if [ "$kill_when" = turn ]; then
   if [ "$kill_host" = referee ]; then hold_host="${trial_order[1]}"; else hold_host="$kill_host"; fi
@@ -244,7 +244,7 @@ if [ -n "$hold_host" ]; then
       tail -n +1 -F --pid=$$ "$logs/referee.log" 2>/dev/null | grep -m1 -qE "trial $prev_trial: (ok|aborted)"
     fi
     cg_hold "$hold_host" "$hold_from" && touch "$logs/hold.on"
-    say "HOLD: $hold_host drops every datagram from $hold_from (its turn in $at_trial waits for that observation)" ) &
+    say "HOLD: $hold_host drops every user-data datagram from $hold_from (its turn in $at_trial waits for that observation)" ) &
 fi
 t_run="$(now)" t_announced="" part_state=none kill_state=none t_kill="" verdicts_before=0 code=""
 [ -n "$part_host" ] || part_state=done

@@ -4,7 +4,7 @@
 #   launch_scripts/fuzz.sh TARGET SECONDS [-- LIBFUZZER_OPTIONS...]
 #
 # TARGET: fuzz_trial fuzz_experiment fuzz_hand fuzz_object fuzz_task
-#         fuzz_quality_input fuzz_mesh fuzz_convert
+#         fuzz_quality_input fuzz_mesh fuzz_convert fuzz_hypotheses
 # Builds the clang libFuzzer tree (COGRASP_FUZZ_BUILD, default build-fuzz/) when
 # needed, grows a persistent corpus there (seeded from tests/fuzz/TARGET/corpus)
 # and leaves crashing inputs in COGRASP_FUZZ_BUILD/artifacts/TARGET/. Once fixed,

@@ -7,13 +7,16 @@
 #      unit for the DDS ones), while the unit tests are built with ASan+UBSan into
 #      build-asan/ at the lowest CPU priority: the build takes the CPU those
 #      process-level tests leave idle while they wait on DDS;
-#   3. the unit tests of build-asan/ (ctest -L unit): each unit test runs once, there.
-# The libFuzzer stage (tests/fuzz/run_fuzz_suite.sh BUILD TARGET...) runs by hand.
+#   3. the unit tests of build-asan/ (ctest -L unit): each unit test runs once, there;
+#   4. the fuzz stage (tests/fuzz/run_fuzz_suite.sh): a clang-14 libFuzzer tree in
+#      build-fuzz-suite/ of the fuzz targets and the reader sources they reach only,
+#      started at the lowest CPU priority beside stage 2 like the sanitizer build;
+#      its report is printed once stage 3 is done.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 jobs="$(nproc)"
 
-bash "$root/launch_scripts/setup.sh" --tests --no-unit-tests
+bash "$root/launch_scripts/setup.sh" --tests --fuzz --no-unit-tests
 echo "== Release tests, beside the ASan+UBSan build (${SECONDS} s so far)" >&2
 # Debug keeps assertions (Eigen's index checks among them); -O1 -g1 is the usual
 # sanitizer setting: it compiles in about 60 % of the time of -O2 -g and the
@@ -24,6 +27,9 @@ cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAG
 asan_log="$root/build-asan/build.log"
 nice -n 19 cmake --build "$root/build-asan" -j"$jobs" --target cograsp_unit_tests >"$asan_log" 2>&1 &
 asan_build=$!
+fuzz_log="$root/build-fuzz-suite.log"
+nice -n 19 bash "$root/tests/fuzz/run_fuzz_suite.sh" "$root/build-fuzz-suite" >"$fuzz_log" 2>&1 &
+fuzz_stage=$!
 release=0
 ctest --test-dir "$root/build" --output-on-failure -j"$jobs" --timeout 900 || release=$?
 asan=0
@@ -31,6 +37,7 @@ wait "$asan_build" || asan=$?
 if [ "$asan" != 0 ]; then
   tail -50 "$asan_log" >&2
   echo "== ASan+UBSan build failed (${SECONDS} s)" >&2
+  wait "$fuzz_stage" || true
   exit 1
 fi
 
@@ -40,8 +47,14 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$root/build-asan" -L unit --output-on-failure -j"$jobs" --timeout 900 || asan=$?
 
-if [ "$release" != 0 ] || [ "$asan" != 0 ]; then
-  echo "== tests failed: Release stage exit $release, ASan+UBSan stage exit $asan (${SECONDS} s)" >&2
+echo "== fuzz stage (${SECONDS} s so far)" >&2
+fuzz=0
+wait "$fuzz_stage" || fuzz=$?
+cat "$fuzz_log" >&2
+
+if [ "$release" != 0 ] || [ "$asan" != 0 ] || [ "$fuzz" != 0 ]; then
+  echo "== tests failed: Release stage exit $release, ASan+UBSan stage exit $asan," \
+       "fuzz stage exit $fuzz (${SECONDS} s)" >&2
   exit 1
 fi
 echo "== all tests passed in ${SECONDS} s" >&2

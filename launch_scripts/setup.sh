@@ -5,7 +5,7 @@
 #     (default)   packages and build targets for the programs only: what demo.sh runs
 #     --tests     also the packages the test suite needs (browser, second DDS vendor,
 #                 packet capture, Python) and builds every target
-#     --fuzz      also clang-14 and libFuzzer (tests/fuzz/run_fuzz_suite.sh)
+#     --fuzz      also clang-14 and libFuzzer (the fuzz stage: tests/fuzz/run_fuzz_suite.sh)
 #     --no-unit-tests  with --tests: leave out the unit tests that run_tests.sh runs in
 #                 its sanitizer tree (cmake -DCOGRASP_UNIT_TESTS=OFF)
 #     --no-build  install packages only
@@ -45,7 +45,7 @@ test_packages=(
   tcpdump tshark
   python3-jsonschema
 )
-# The fuzzing compiler (run by hand, not by the suite).
+# The fuzzing compiler (the fuzz stage of run_tests.sh, tests/fuzz/run_fuzz_suite.sh).
 fuzz_packages=(clang-14 libfuzzer-14-dev libclang-rt-14-dev)
 [ "$tests" = 1 ] && packages+=("${test_packages[@]}")
 [ "$fuzz" = 1 ] && packages+=("${fuzz_packages[@]}")

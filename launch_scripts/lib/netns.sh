@@ -115,13 +115,22 @@ cg_ip() {
   return 1
 }
 
-# cg_hold HOST FROM : HOST drops every datagram from host FROM (a one-way cut).
+# cg_hold HOST FROM : HOST drops every user-data datagram from host FROM (a
+# one-way cut of samples, heartbeats and acknowledgements), but not FROM's
+# discovery and liveliness traffic. RTPS's port mapping (7400 + 250 domain +
+# offset) gives user traffic the odd ports (offsets 1 and 11 + 2 participant) and
+# discovery (SPDP, SEDP, the participant liveliness messages and, with DDS
+# Security, the authentication and key exchange) the even ones (0, 10 + 2
+# participant). Dropping FROM's announcements too would make HOST drop FROM as a
+# participant once the participant lease (20 s in udp_faults.xml) passes, and
+# with it every match with FROM's readers: HOST's samples would then never reach
+# FROM, even after the hold.
 cg_hold() {
   local ns; ns="$(cg_ns "$1")"
   ip netns exec "$ns" nft add table inet cgfault
   ip netns exec "$ns" nft "add chain inet cgfault hold { type filter hook input priority -10 ; policy accept ; }"
-  ip netns exec "$ns" nft add rule inet cgfault hold ip saddr "$(cg_ip "$2")" counter drop
-  cg_log "host $1: drops every datagram from $2 ($(cg_ip "$2"))"
+  ip netns exec "$ns" nft add rule inet cgfault hold ip saddr "$(cg_ip "$2")" udp dport and 1 == 1 counter drop
+  cg_log "host $1: drops every user-data datagram from $2 ($(cg_ip "$2"); odd RTPS ports)"
 }
 
 # cg_unhold HOST : undoes cg_hold.

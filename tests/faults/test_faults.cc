@@ -387,13 +387,9 @@ TEST(Faults, AgentKilledInItsTurnAbortsThenRestartedAgentServes) {
   EXPECT_EQ(s->ProcessLog("agent-a2.log").find("trial k2: executed hypothesis"), std::string::npos);
 }
 
-// The same kill under DDS Security: the referee sees the lost liveliness of
+// The same kills under DDS Security: the referee sees the lost liveliness of
 // the authenticated a2, names it and aborts; the restarted a2 authenticates
 // again (a new participant with the same enclave) and serves the third trial.
-// (Not the kill in a2's turn: with --security its hold kept a2's READY from the
-// held a1 in both runs tried, so a1 never executed and the kill never came;
-// see docs/faults.md, "HOST@turn and long pre-planning; HOST@turn under
-// security".)
 TEST(Faults, SecureAgentKilledWhilePreplanningAbortsThenRestartedAgentServes) {
   SKIP_UNLESS_NETNS();
   const auto s = ExpectKillSurvived("secure-kill-plan", "a2@plan", false,
@@ -402,6 +398,22 @@ TEST(Faults, SecureAgentKilledWhilePreplanningAbortsThenRestartedAgentServes) {
             std::string::npos);
   EXPECT_NE(s->log().find("trial k2: aborted: agent a2 lost (liveliness lease of 2000 ms expired)"),
             std::string::npos);
+}
+
+// In a2's turn: held a2 still hears a1's discovery and liveliness traffic
+// (only user data is held), so a pre-planning longer than the 20 s participant
+// lease does not end the match, and a2's READY reaches a1 through the
+// authenticated, encrypted channel set up in k1.
+TEST(Faults, SecureAgentKilledInItsTurnAbortsThenRestartedAgentServes) {
+  SKIP_UNLESS_NETNS();
+  const auto s = ExpectKillSurvived("secure-kill-turn", "a2@turn", false,
+                                    {{"a1", kBarrett}, {"a2", kBarrett}}, true);
+  EXPECT_NE(s->log().find("at the kill, agents that had executed in trial k2: a1\n"),
+            std::string::npos);
+  EXPECT_NE(s->log().find("trial k2: aborted: agent a2 lost (liveliness lease of 2000 ms expired)"),
+            std::string::npos);
+  EXPECT_NE(s->ProcessLog("agent-a1.log").find("trial k2: executed hypothesis"), std::string::npos);
+  EXPECT_EQ(s->ProcessLog("agent-a2.log").find("trial k2: executed hypothesis"), std::string::npos);
 }
 
 TEST(Faults, RefereeKilledAndRestartedResumes) {

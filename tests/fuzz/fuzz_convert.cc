@@ -1,68 +1,48 @@
-// libFuzzer target: the message conversions of common/protocol (convert.cc)
-// on samples as a hostile peer could send them. The first byte picks the
-// message (trial spec, observation, hypotheses); the rest is its CDR
-// serialisation, deserialised as Fast DDS would and then converted. A sample
-// that does not deserialise is dropped by Fast DDS; one that does must give a
-// value or the exception the conversion documents (TrialError,
-// std::invalid_argument), never a crash.
+// libFuzzer target: what an agent or the referee does with a trial spec, an
+// observation or a hypotheses sample as a hostile peer could send it. The first
+// byte picks the message (trial spec, observation, hypotheses); the rest is its
+// serialised payload (encapsulation header, then CDR), deserialised by the same
+// GuardedPubSubType the nodes' readers use. A payload that does not deserialise
+// is dropped (deserialize returns false: Fast DDS drops the sample); one that does
+// is converted as the nodes do (trial spec and observation), and must give a value
+// or the exception the conversion documents (TrialError, std::invalid_argument),
+// never a crash. The hypotheses' conversion is fuzz_hypotheses (campaigns only).
 #include <cstddef>
 #include <cstdint>
-#include <memory>
+#include <cstring>
 #include <stdexcept>
+#include <string>
 
-#include <fastcdr/Cdr.h>
-#include <fastcdr/FastBuffer.h>
-#include <fastcdr/exceptions/Exception.h>
+#include <fastdds/rtps/common/SerializedPayload.h>
 
-#include "cograsp/planning/in_process_trial.h"
-#include "cograsp/planning/metric.h"
+#include "cograsp/dds/topics.h"
+#include "cograsp/planning/trial.h"
 #include "cograsp/protocol/convert.h"
 
 namespace {
 
-// The demo trial, its object, first hand and metric, loaded once.
-struct Demo {
-  Demo()
-      : spec(cograsp::LoadTrial(std::string(COGRASP_SOURCE_DIR) +
-                                "/config/trials/box-T3-DE.yaml")),
-        object(cograsp::LoadTrialObject(spec)),
-        hand(cograsp::LoadTrialHand(spec, 0)),
-        metric(cograsp::MakeMetric(spec.metric, spec.tasks_path)) {}
-  cograsp::TrialSpec spec;
-  cograsp::Object object;
-  cograsp::Hand hand;
-  cograsp::GraspMetric metric;
-};
-
-const Demo& TheDemo() {
-  static const Demo demo;
-  return demo;
+// The demo trial, against which observations are checked.
+const cograsp::TrialSpec& DemoTrial() {
+  static const cograsp::TrialSpec spec =
+      cograsp::LoadTrial(std::string(COGRASP_SOURCE_DIR) + "/config/trials/box-T3-DE.yaml");
+  return spec;
 }
 
-// Deserialises `message` from the bytes as Fast DDS's generated PubSubType
-// does (encapsulation header first); false when the bytes are not a sample.
+// Deserialises the bytes as the nodes' readers do; false when they drop them.
 template <class Message>
 bool Deserialize(const std::uint8_t* data, std::size_t size, Message* message) {
-  eprosima::fastcdr::FastBuffer buffer(reinterpret_cast<char*>(const_cast<std::uint8_t*>(data)),
-                                       size);
-  eprosima::fastcdr::Cdr cdr(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN,
-                             eprosima::fastcdr::Cdr::DDS_CDR);
-  try {
-    cdr.read_encapsulation();
-    message->deserialize(cdr);
-  } catch (const eprosima::fastcdr::exception::Exception&) {
-    return false;
-  } catch (const std::bad_alloc&) {
-    return false;  // a length beyond the buffer: Fast DDS drops such a sample too
-  }
-  return true;
+  typename cograsp::dds::MessageTraits<Message>::PubSubType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
+  if (size > 0) std::memcpy(payload.data, data, size);
+  payload.length = static_cast<std::uint32_t>(size);
+  return type.deserialize(&payload, message);
 }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
-  const Demo& demo = TheDemo();
+  const cograsp::TrialSpec& demo = DemoTrial();
   const std::uint8_t kind = data[0] % 3;
   ++data;
   --size;
@@ -72,14 +52,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (Deserialize(data, size, &message)) (void)cograsp::FromTrialSpecMessage(message);
     } else if (kind == 1) {
       cograsp::msg::Observation message;
-      if (Deserialize(data, size, &message)) {
-        (void)cograsp::FromObservationMessage(message, demo.spec);
-      }
+      if (Deserialize(data, size, &message)) (void)cograsp::FromObservationMessage(message, demo);
     } else {
       cograsp::msg::Hypotheses message;
-      if (Deserialize(data, size, &message) && message.hypotheses().size() <= 64) {
-        (void)cograsp::FromHypothesesMessage(message, demo.hand, demo.object, demo.metric);
-      }
+      (void)Deserialize(data, size, &message);
     }
   } catch (const cograsp::TrialError&) {
   } catch (const std::invalid_argument&) {

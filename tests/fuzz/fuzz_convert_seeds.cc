@@ -1,7 +1,8 @@
-// Writes the seed corpus of fuzz_convert: the demo trial's spec message, an
-// observation and a hypotheses message, each as one kind byte followed by its
-// CDR serialisation (as Fast DDS puts it on the wire).
-//   fuzz_convert_seeds OUT_DIR
+// Writes the seed corpora of fuzz_convert and fuzz_hypotheses from the demo
+// trial: its spec message, an observation and a hypotheses message, each as its
+// serialised payload (as Fast DDS puts it on the wire); for fuzz_convert, after
+// one byte that picks the message.
+//   fuzz_convert_seeds CONVERT_DIR HYPOTHESES_DIR
 #include <cstdint>
 #include <fstream>
 #include <iostream>
@@ -12,18 +13,19 @@
 #include "cograsp/msg/HypothesesPubSubTypes.h"
 #include "cograsp/msg/ObservationPubSubTypes.h"
 #include "cograsp/msg/TrialSpecPubSubTypes.h"
-#include "cograsp/planning/in_process_trial.h"
+#include "cograsp/planning/trial_cache.h"
 #include "cograsp/protocol/convert.h"
 
 namespace {
 
+// kind < 0: no kind byte.
 template <class PubSubType, class Message>
-bool WriteSeed(const std::string& path, std::uint8_t kind, Message message) {
+bool WriteSeed(const std::string& path, int kind, Message message) {
   PubSubType type;
   eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&message)());
   if (!type.serialize(&message, &payload)) return false;
   std::ofstream out(path, std::ios::binary);
-  out.put(static_cast<char>(kind));
+  if (kind >= 0) out.put(static_cast<char>(kind));
   out.write(reinterpret_cast<const char*>(payload.data), payload.length);
   return static_cast<bool>(out);
 }
@@ -38,11 +40,12 @@ cograsp::msg::Pose SomePose() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: fuzz_convert_seeds OUT_DIR\n";
+  if (argc != 3) {
+    std::cerr << "usage: fuzz_convert_seeds CONVERT_DIR HYPOTHESES_DIR\n";
     return 2;
   }
   const std::string out = argv[1];
+  const std::string out_hypotheses = argv[2];
   const std::string trial_path = std::string(COGRASP_SOURCE_DIR) + "/config/trials/box-T3-DE.yaml";
   const cograsp::TrialSpec spec = cograsp::LoadTrial(trial_path);
   const cograsp::Object object = cograsp::LoadTrialObject(spec);
@@ -50,8 +53,7 @@ int main(int argc, char** argv) {
   for (int k = 0; k < static_cast<int>(spec.agents.size()); ++k) {
     hands.push_back(cograsp::LoadTrialHand(spec, k));
   }
-  const cograsp::msg::TrialSpec spec_message = cograsp::ToTrialSpecMessage(
-      spec, cograsp::ReadTrialText(trial_path), 0, object, hands);
+  const cograsp::msg::TrialSpec spec_message = cograsp::ToTrialSpecMessage(spec, 0, object, hands);
 
   cograsp::msg::Observation observation;
   observation.trial_id(spec.id);
@@ -74,6 +76,7 @@ int main(int argc, char** argv) {
   const bool ok =
       WriteSeed<cograsp::msg::TrialSpecPubSubType>(out + "/trial_spec", 0, spec_message) &&
       WriteSeed<cograsp::msg::ObservationPubSubType>(out + "/observation", 1, observation) &&
-      WriteSeed<cograsp::msg::HypothesesPubSubType>(out + "/hypotheses", 2, hypotheses);
+      WriteSeed<cograsp::msg::HypothesesPubSubType>(out + "/hypotheses", 2, hypotheses) &&
+      WriteSeed<cograsp::msg::HypothesesPubSubType>(out_hypotheses + "/hypotheses", -1, hypotheses);
   return ok ? 0 : 1;
 }

@@ -3,8 +3,19 @@
 // named on its command line and publishes every kind of sample the agent and
 // the referee must drop (common/protocol wire_check.h):
 //   hostile_peer DOMAIN TRIAL_ID
+//   hostile_peer DOMAIN --malformed
 // Each injection prints one line "sent KIND" on stdout. It runs until
 // SIGINT/SIGTERM or SIGKILL (the test ends it).
+//
+// --malformed: payloads that are not valid CDR of their type, on every topic,
+// four times a second while it runs (so they reach the nodes in every phase of
+// a trial): a boolean byte other than 0 or 1 (on the topics whose type has a
+// boolean), an encapsulation kind that does not exist, and a payload cut in
+// half. The nodes' readers must drop them at deserialisation
+// (GuardedPubSubType) and go on. It prints "malformed TOPIC: matched by N
+// readers" when that number changes, and "malformed TOPIC: acknowledged by N
+// readers" when N readers, more than ever before, have acknowledged (at the
+// RTPS level, before deserialisation) every sample sent on TOPIC so far.
 //
 // When it sends what:
 // - on the trial's spec: specs, hypotheses, executed grasps, statuses and a
@@ -16,16 +27,24 @@
 //   altered so that it would change the result if it were taken, and a status
 //   that goes back (PREPLANNING after READY).
 #include <algorithm>
+#include <atomic>
 #include <chrono>
-#include <cstdlib>
-#include <optional>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <limits>
+#include <map>
+#include <memory>
+#include <optional>
 #include <set>
+#include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include "cograsp/dds/cdr.h"
+#include "cograsp/dds/endpoint.h"
 #include "cograsp/dds/participant.h"
 #include "cograsp/dds/qos.h"
 #include "cograsp/dds/reader.h"
@@ -312,16 +331,223 @@ class HostilePeer {
   std::set<std::string> observed_, regressed_, copied_;
 };
 
+// How a payload is spoiled after it was serialised.
+enum class Spoil { kBadBoolean, kBadEncapsulation, kCutInHalf };
+
+const char* SpoilName(Spoil spoil) {
+  switch (spoil) {
+    case Spoil::kBadBoolean:
+      return "bad-boolean";
+    case Spoil::kBadEncapsulation:
+      return "bad-encapsulation";
+    case Spoil::kCutInHalf:
+      return "cut-in-half";
+  }
+  return "?";
+}
+
+// The generated PubSubType of a message, whose serialize then spoils the
+// payload as set by next(). DataWriter::write serialises in the caller's
+// thread, so setting next() before each write picks that sample's fault.
+template <class Generated>
+class SpoilingPubSubType : public Generated {
+ public:
+  // `boolean_offset`: the payload byte of one boolean field (none: -1).
+  explicit SpoilingPubSubType(long boolean_offset) : boolean_offset_(boolean_offset) {}
+  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
+    if (!Generated::serialize(data, payload)) return false;
+    switch (next_.load()) {
+      case Spoil::kBadBoolean:
+        if (boolean_offset_ < 0 || static_cast<std::uint32_t>(boolean_offset_) >= payload->length) {
+          return false;
+        }
+        payload->data[boolean_offset_] = 2;  // fastcdr accepts 0 and 1 only
+        break;
+      case Spoil::kBadEncapsulation:
+        payload->data[1] = 0x7f;  // the representation: CDR_BE 0x00, CDR_LE 0x01
+        break;
+      case Spoil::kCutInHalf:
+        payload->length /= 2;
+        break;
+    }
+    return true;
+  }
+  std::atomic<Spoil>& next() { return next_; }
+
+ private:
+  long boolean_offset_;
+  std::atomic<Spoil> next_{Spoil::kCutInHalf};
+};
+
+// The offset of the one payload byte in which `with_true` and `with_false`
+// (the same sample but for one boolean field) differ.
+template <class T>
+long BooleanOffset(const T& with_true, const T& with_false) {
+  const std::vector<std::uint8_t> a = dds::ToCdr(with_true), b = dds::ToCdr(with_false);
+  if (a.size() != b.size()) throw std::logic_error("boolean offset: sizes differ");
+  long offset = -1;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (a[k] == b[k]) continue;
+    if (offset >= 0 || a[k] != 1 || b[k] != 0)
+      throw std::logic_error("boolean offset: not one byte");
+    offset = static_cast<long>(k);
+  }
+  if (offset < 0) throw std::logic_error("boolean offset: no difference");
+  return offset;
+}
+
+// One topic's spoiling writer and the sample it sends.
+class SpoilingTopic {
+ public:
+  template <class T>
+  static std::unique_ptr<SpoilingTopic> Make(dds::Participant& participant, const T& sample,
+                                             long boolean_offset, const dds::TopicQos& qos) {
+    using Type = SpoilingPubSubType<typename dds::MessageTraits<T>::PubSubType>;
+    auto* type = new Type(boolean_offset);  // owned by the TypeSupport
+    auto topic = std::unique_ptr<SpoilingTopic>(new SpoilingTopic());
+    topic->name_ = dds::MessageTraits<T>::kTopic;
+    topic->sample_ = std::make_shared<T>(sample);
+    topic->next_ = &type->next();
+    topic->spoils_ = {Spoil::kBadEncapsulation, Spoil::kCutInHalf};
+    if (boolean_offset >= 0) topic->spoils_.insert(topic->spoils_.begin(), Spoil::kBadBoolean);
+    topic->writer_ = std::make_unique<dds::internal::WriterEndpoint>(
+        participant.core(), topic->name_, eprosima::fastdds::dds::TypeSupport(type), qos);
+    return topic;
+  }
+
+  // Sends one sample spoiled in each way; prints the first failure of a kind.
+  void SendRound() {
+    for (Spoil spoil : spoils_) {
+      next_->store(spoil);
+      if (!writer_->Write(sample_.get()) && failed_.insert(spoil).second) {
+        std::cout << "could not send malformed " << name_ << " " << SpoilName(spoil) << std::endl;
+      }
+    }
+  }
+
+  // Prints the number of matched readers when it changes, and the largest
+  // number of readers that acknowledged everything sent so far when it grows.
+  void Report() {
+    const std::size_t readers = writer_->matched_readers();
+    if (readers != matched_) {
+      matched_ = readers;
+      std::cout << "malformed " << name_ << ": matched by " << readers << " readers" << std::endl;
+    }
+    if (readers <= acknowledged_ ||
+        !writer_->WaitForAcknowledgments(std::chrono::milliseconds(50))) {
+      return;
+    }
+    acknowledged_ = readers;
+    std::cout << "malformed " << name_ << ": acknowledged by " << readers << " readers"
+              << std::endl;
+  }
+
+  const std::vector<Spoil>& spoils() const { return spoils_; }
+  const std::string& name() const { return name_; }
+
+ private:
+  SpoilingTopic() = default;
+  std::string name_;
+  std::shared_ptr<void> sample_;
+  std::atomic<Spoil>* next_ = nullptr;
+  std::vector<Spoil> spoils_;
+  std::set<Spoil> failed_;
+  std::size_t matched_ = 0, acknowledged_ = 0;
+  std::unique_ptr<dds::internal::WriterEndpoint> writer_;
+};
+
+// Publishes malformed payloads on every topic until shut down (--malformed).
+class MalformedPeer {
+ public:
+  explicit MalformedPeer(int domain)
+      : participant_(dds::ParticipantOptions{domain, dds::Transport::kDefault, "malformed-peer"}) {
+    // Keep-last 1: a reader that joins late gets the last malformed sample of
+    // each instance, not every one sent so far.
+    const auto keep_last = [](dds::TopicQos qos) {
+      qos.history_depth = 1;
+      qos.reader_history_depth = -1;
+      return qos;
+    };
+    msg::TrialSpec spec;
+    spec.trial_id("malformed");
+    msg::TrialSpec spec_true = spec;
+    spec_true.prune(true);
+    topics_.push_back(SpoilingTopic::Make(participant_, spec, BooleanOffset(spec_true, spec),
+                                          keep_last(dds::TrialSpecQos())));
+    msg::AgentStatus status;
+    status.agent_id("a1");
+    status.trial_id("malformed");
+    msg::AgentStatus status_true = status;
+    status_true.report().exact(true);
+    topics_.push_back(SpoilingTopic::Make(participant_, status, BooleanOffset(status_true, status),
+                                          keep_last(dds::StatusQos())));
+    msg::Observation observation;
+    observation.trial_id("malformed");
+    observation.observed_agent("a1");
+    observation.recipient("a2");
+    observation.pose_op(UnitPose());
+    msg::Observation observation_true = observation;
+    observation_true.has_contacts(true);
+    topics_.push_back(SpoilingTopic::Make(participant_, observation,
+                                          BooleanOffset(observation_true, observation),
+                                          keep_last(dds::ReliableQos())));
+    msg::TrialResult result;
+    result.trial_id("malformed");
+    msg::TrialResult result_true = result;
+    result_true.go_is_bound(true);
+    topics_.push_back(SpoilingTopic::Make(participant_, result, BooleanOffset(result_true, result),
+                                          keep_last(dds::ResultQos())));
+    msg::Hypotheses hypotheses;
+    hypotheses.trial_id("malformed");
+    hypotheses.agent_id("a1");
+    msg::Hypothesis one;
+    one.pose_op(UnitPose());
+    one.joints(std::vector<double>(4, 0.5));
+    hypotheses.hypotheses().push_back(one);
+    topics_.push_back(
+        SpoilingTopic::Make(participant_, hypotheses, -1, keep_last(dds::ReliableQos())));
+    msg::ExecutedGrasp executed;
+    executed.trial_id("malformed");
+    executed.agent_id("a1");
+    executed.pose_op(UnitPose());
+    executed.contacts().push_back(UnitContact());
+    topics_.push_back(
+        SpoilingTopic::Make(participant_, executed, -1, keep_last(dds::ReliableQos())));
+  }
+
+  void Run(const dds::ShutdownSignal& shutdown) {
+    for (const auto& topic : topics_) {
+      std::cout << "malformed " << topic->name() << ":";
+      for (Spoil spoil : topic->spoils()) std::cout << " " << SpoilName(spoil);
+      std::cout << std::endl;
+    }
+    std::cout << "ready" << std::endl;
+    // At most 4 rounds a second for at most 20 minutes.
+    for (int round = 0; round < 4 * 60 * 20 && !shutdown.requested(); ++round) {
+      for (const auto& topic : topics_) topic->SendRound();
+      for (const auto& topic : topics_) topic->Report();
+      std::this_thread::sleep_for(250ms);
+    }
+  }
+
+ private:
+  dds::Participant participant_;
+  std::vector<std::unique_ptr<SpoilingTopic>> topics_;
+};
+
 }  // namespace
 }  // namespace cograsp
 
 int main(int argc, char** argv) {
   if (argc != 3) {
-    std::cerr << "usage: hostile_peer DOMAIN TRIAL_ID\n";
+    std::cerr << "usage: hostile_peer DOMAIN TRIAL_ID | hostile_peer DOMAIN --malformed\n";
     return 2;
   }
   cograsp::dds::ShutdownSignal shutdown;
-  {
+  if (std::string(argv[2]) == "--malformed") {
+    cograsp::MalformedPeer peer(std::atoi(argv[1]));
+    peer.Run(shutdown);
+  } else {
     cograsp::HostilePeer peer(std::atoi(argv[1]), argv[2]);
     peer.Run(shutdown);
   }

@@ -7,7 +7,11 @@
 // participant). Each is dropped with one log line naming the topic, the
 // claimed sender and the reason; the trial's result equals cograsp-plan's,
 // the next trial too, and both agents are still alive.
-// Domain 91 belongs to this test.
+// Malformed payloads (not valid CDR of their type: a boolean byte other than 0
+// or 1, an unknown encapsulation, a payload cut short) from another plain
+// participant on every topic are dropped at deserialisation: the trial gives
+// cograsp-plan's answer and no node ends.
+// Domains 91 and 92 belong to these tests.
 #include <chrono>
 #include <fstream>
 #include <string>
@@ -27,15 +31,19 @@ using std::chrono::seconds;
 const std::string kSource = COGRASP_SOURCE_DIR;
 const std::string kBarrett = kSource + "/config/hands/barrett_bh8_280.yaml";
 constexpr int kDomain = 91;
+constexpr int kMalformedDomain = 92;
 
-std::string TrialText(const std::string& id) {
+std::string TrialText(const std::string& id, int rings = 2) {
   return "trial:\n  id: " + id + "\n  object: " + kSource + "/config/objects/box.yaml\n" +
          "  metric: T3\n  method: DE\n  ps: 0.5\n  seed: 11\n  hypotheses: 12\n"
-         "  preplanner: {kind: trajectory, rings: 2, samples_per_ring: 6, standoffs: [0], rolls: 2}\n"
+         "  preplanner: {kind: trajectory, rings: " +
+         std::to_string(rings) +
+         ", samples_per_ring: 6, standoffs: [0], rolls: 2}\n"
          "  monte_carlo_samples: 8\n"
          "  observation: {model: pose, sigma_position: 0.005, sigma_rotation_deg: 2.0}\n"
          "  timeouts: {discovery: 15, preplan: 60, turn: 30}\n  agents:\n"
-         "    - {id: a1, hand: " + kBarrett + "}\n    - {id: a2, hand: " + kBarrett + "}\n";
+         "    - {id: a1, hand: " +
+         kBarrett + "}\n    - {id: a2, hand: " + kBarrett + "}\n";
 }
 
 nlohmann::json ReadJson(const std::string& path) {
@@ -95,8 +103,8 @@ TEST(HostileInput, EveryKindIsDroppedWithOneLineAndChangesNoResult) {
   const std::string calm = WriteFile(dir + "/calm.yaml", TrialText("calm"));
   const std::string domain = std::to_string(kDomain);
   const auto agent = [&](const std::string& id) {
-    return std::vector<std::string>{COGRASP_AGENT, "--id", id, "--hand", kBarrett, "--domain",
-                                    domain, "--idle-timeout", "120"};
+    return std::vector<std::string>{
+        COGRASP_AGENT, "--id", id, "--hand", kBarrett, "--domain", domain, "--idle-timeout", "120"};
   };
   Process peer({HOSTILE_PEER, domain, "hostile"}, dir + "/peer.log");
   ASSERT_TRUE(peer.WaitForLog("ready", seconds(30))) << peer.Log();
@@ -108,7 +116,8 @@ TEST(HostileInput, EveryKindIsDroppedWithOneLineAndChangesNoResult) {
   ASSERT_EQ(referee.Wait(seconds(240)), 0) << referee.Log();
 
   // Both trials: cograsp-plan's answer.
-  ExpectSameAnswer(ReadJson(dir + "/results/hostile/result.json"), InProcess(dir, hostile, "hostile"));
+  ExpectSameAnswer(ReadJson(dir + "/results/hostile/result.json"),
+                   InProcess(dir, hostile, "hostile"));
   ExpectSameAnswer(ReadJson(dir + "/results/calm/result.json"), InProcess(dir, calm, "calm"));
 
   // Every injection went out.
@@ -116,7 +125,8 @@ TEST(HostileInput, EveryKindIsDroppedWithOneLineAndChangesNoResult) {
        {"spec-duplicate", "hypotheses-duplicate-a1", "hypotheses-duplicate-a2",
         "executed-duplicate-a1", "executed-duplicate-a2", "observation-duplicate-a2",
         "observation-out-of-order", "status-out-of-order-a1", "status-out-of-order-a2"}) {
-    EXPECT_TRUE(peer.WaitForLog(std::string("sent ") + kind, seconds(30))) << kind << "\n" << peer.Log();
+    EXPECT_TRUE(peer.WaitForLog(std::string("sent ") + kind, seconds(30))) << kind << "\n"
+                                                                           << peer.Log();
   }
 
   // The referee: one line per hostile sample it reads.
@@ -147,8 +157,9 @@ TEST(HostileInput, EveryKindIsDroppedWithOneLineAndChangesNoResult) {
   // next one), it is a sample of a trial the referee no longer runs.
   for (const char* topic : {"hypotheses", "executed_grasp"}) {
     for (const char* id : {"a1", "a2"}) {
-      EXPECT_TRUE(LoggedEither(referee_log, topic, id, "sender: participant ")) << topic << " " << id
-                                                                              << "\n" << referee_log;
+      EXPECT_TRUE(LoggedEither(referee_log, topic, id, "sender: participant "))
+          << topic << " " << id << "\n"
+          << referee_log;
     }
   }
 
@@ -165,8 +176,8 @@ TEST(HostileInput, EveryKindIsDroppedWithOneLineAndChangesNoResult) {
        }) {
     a2_drops.push_back(line);
   }
-  for (auto& [process, lines] :
-       std::vector<std::pair<Process*, std::vector<std::string>>>{{&a1, a1_drops}, {&a2, a2_drops}}) {
+  for (auto& [process, lines] : std::vector<std::pair<Process*, std::vector<std::string>>>{
+           {&a1, a1_drops}, {&a2, a2_drops}}) {
     for (const std::string& line : lines) {
       EXPECT_TRUE(process->WaitForLog(line, seconds(30))) << line << "\n" << process->Log();
     }
@@ -181,6 +192,51 @@ TEST(HostileInput, EveryKindIsDroppedWithOneLineAndChangesNoResult) {
   EXPECT_TRUE(LoggedEither(a2.Log(), "observation", "a1", "sender: participant ")) << a2.Log();
   // No node took a hostile sample into a decision or crashed: both agents
   // still serve (the referee exited 0 above).
+  EXPECT_TRUE(a1.running()) << a1.Log();
+  EXPECT_TRUE(a2.running()) << a2.Log();
+}
+
+TEST(HostileInput, MalformedPayloadsEndNoNodeAndChangeNoResult) {
+  const std::string dir = FreshDirectory("malformed");
+  // 16 rings: the agents pre-plan for a few seconds, while the referee (which
+  // lives only as long as the trial) is sent malformed samples.
+  const std::string trial = WriteFile(dir + "/spoilt.yaml", TrialText("spoilt", 16));
+  const std::string domain = std::to_string(kMalformedDomain);
+  const auto agent = [&](const std::string& id) {
+    return std::vector<std::string>{
+        COGRASP_AGENT, "--id", id, "--hand", kBarrett, "--domain", domain, "--idle-timeout", "120"};
+  };
+  Process peer({HOSTILE_PEER, domain, "--malformed"}, dir + "/peer.log");
+  ASSERT_TRUE(peer.WaitForLog("ready", seconds(30))) << peer.Log();
+  Process a1(agent("a1"), dir + "/agent-a1.log");
+  Process a2(agent("a2"), dir + "/agent-a2.log");
+  // Every topic's malformed samples reach every node that reads the topic
+  // (acknowledged at the RTPS level, before deserialisation) before the trial
+  // is announced: the agents read specs, statuses, observations and results.
+  for (const char* topic : {"trial_spec", "agent_status", "observation", "trial_result"}) {
+    EXPECT_TRUE(peer.WaitForLog(
+        std::string("malformed rt/cograsp/") + topic + ": acknowledged by 2 readers", seconds(60)))
+        << topic << "\n"
+        << peer.Log();
+  }
+  Process referee(
+      {COGRASP_REFEREE, "--results", dir + "/results", "--domain", domain, "--trial", trial},
+      dir + "/referee.log");
+  // The referee reads statuses, hypotheses and executed grasps.
+  EXPECT_TRUE(
+      peer.WaitForLog("malformed rt/cograsp/agent_status: acknowledged by 3 readers", seconds(60)))
+      << peer.Log();
+  for (const char* topic : {"hypotheses", "executed_grasp"}) {
+    EXPECT_TRUE(peer.WaitForLog(
+        std::string("malformed rt/cograsp/") + topic + ": acknowledged by 1 readers", seconds(60)))
+        << topic << "\n"
+        << peer.Log();
+  }
+  ASSERT_EQ(referee.Wait(seconds(240)), 0) << referee.Log();
+  ExpectSameAnswer(ReadJson(dir + "/results/spoilt/result.json"), InProcess(dir, trial, "spoilt"));
+  // The spoilt samples kept coming during the whole trial; the agents still serve.
+  EXPECT_TRUE(peer.running()) << peer.Log();
+  EXPECT_EQ(peer.Log().find("could not send"), std::string::npos) << peer.Log();
   EXPECT_TRUE(a1.running()) << a1.Log();
   EXPECT_TRUE(a2.running()) << a2.Log();
 }
