@@ -7,13 +7,18 @@
 # iterations from a copy of its seed corpus (-runs=N -seed=1). Any crash, leak,
 # sanitizer report, out-of-memory or slow input (-timeout) fails the stage.
 #   tests/fuzz/run_fuzz_suite.sh BUILD [TARGET ...]
-# Environment: COGRASP_FUZZ_RUNS (iterations per target, default 2000),
-# COGRASP_FUZZ_JOBS (build jobs, default 2), COGRASP_FUZZ_OPT (default -O0).
+# Environment: COGRASP_FUZZ_RUNS (iterations per target; default 2000, and 300
+# for fuzz_hand, fuzz_object and fuzz_mesh, whose every input loads URDFs or
+# meshes and builds the object model: 4-10 runs a second at -O0 on a loaded
+# machine), COGRASP_FUZZ_JOBS (build jobs, default 2), COGRASP_FUZZ_OPT (default -O0).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
 build="${1:?usage: run_fuzz_suite.sh BUILD [TARGET ...]}"; shift
-runs="${COGRASP_FUZZ_RUNS:-2000}"
+runs_of() {
+  if [ -n "${COGRASP_FUZZ_RUNS:-}" ]; then echo "$COGRASP_FUZZ_RUNS"; return; fi
+  case "$1" in fuzz_hand | fuzz_object | fuzz_mesh) echo 300 ;; *) echo 2000 ;; esac
+}
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(fuzz_trial fuzz_experiment fuzz_hand fuzz_object fuzz_task
                                      fuzz_quality_input fuzz_mesh fuzz_convert)
@@ -38,8 +43,11 @@ for t in "${targets[@]}"; do
   # Leaks inside Debian's libassimp (its importers on malformed files; the
   # whole stack is in libassimp.so) are suppressed; ours are still reported.
   export LSAN_OPTIONS="suppressions=$here/lsan_fuzz.supp:print_suppressions=0"
-  # -timeout: an input that takes longer is a finding (libFuzzer's "timeout").
-  limits=(-rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=20)
+  # -timeout: an input that takes longer (wall time) is a finding (libFuzzer's
+  # "timeout"). 60 s: the stage runs at nice 19 beside the other stages, where
+  # an input of a second's CPU can take ten times that.
+  limits=(-rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=60)
+  runs="$(runs_of "$t")"
   # Regressions: each input once (libFuzzer runs the files it is given).
   regressions=("$here/$t/regressions"/*)
   if [ -e "${regressions[0]}" ]; then
