@@ -25,6 +25,7 @@
 #include "cograsp/dds/qos.h"
 #include "cograsp/dds/reader.h"
 #include "cograsp/dds/shutdown.h"
+#include "cograsp/dds/waitset.h"
 #include "cograsp/logging/cli.h"
 #include "cograsp_watch_page.h"
 
@@ -104,16 +105,19 @@ class Watcher {
                                               participant_, dds::ReliableQos())),
         observations_(participant_, dds::ReliableQos()),
         results_(participant_, dds::ResultQos()),
-        log_(log) {}
+        news_(participant_, status_, spec_, hypotheses_, observations_, results_),
+        log_(log) {
+    news_.AttachLosses(status_);
+    if (executed_) news_.Attach(*executed_);
+  }
 
   void Interrupt() { participant_.Interrupt(); }
 
-  // Until interrupted: wait for activity (at most a second), take everything.
+  // Until interrupted: take everything, wait for news (at most a second).
   void Run() {
     while (!participant_.interrupted()) {
-      const std::uint64_t seen = participant_.activity();
       Drain();
-      participant_.WaitForActivity(seen, std::chrono::milliseconds(1000));
+      news_.Wait(std::chrono::milliseconds(1000));
     }
   }
 
@@ -124,7 +128,7 @@ class Watcher {
       log_->Add({{"type", "status"}, {"agent_id", m.agent_id()}, {"hand", m.hand_id()},
                  {"state", StateName(static_cast<int>(m.state()))}, {"trial_id", m.trial_id()}});
     }
-    while (auto lost = status_.TakeWriterLost(std::chrono::milliseconds(0))) {
+    while (auto lost = status_.TakeWriterLost()) {
       if (lost->last_sample) {
         log_->Add({{"type", "lost"}, {"agent_id", lost->last_sample->agent_id()},
                    {"trial_id", lost->last_sample->trial_id()}});
@@ -166,6 +170,7 @@ class Watcher {
   std::unique_ptr<dds::Reader<msg::ExecutedGrasp>> executed_;  // null under security
   dds::Reader<msg::Observation> observations_;
   dds::Reader<msg::TrialResult> results_;
+  dds::WaitSet news_;  // after the readers: destroyed before them
   EventLog* log_;
 };
 

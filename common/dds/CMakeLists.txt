@@ -5,6 +5,7 @@ find_package(OpenSSL REQUIRED)
 add_library(cograsp_dds
   src/participant.cc
   src/endpoint.cc
+  src/waitset.cc
   src/qos.cc
   src/shutdown.cc
   src/pose.cc

@@ -14,6 +14,7 @@
 
 #include "cograsp/dds/participant.h"
 #include "cograsp/dds/reader.h"
+#include "cograsp/dds/waitset.h"
 #include "cograsp/dds/writer.h"
 #include "peer_process.h"
 
@@ -63,6 +64,7 @@ int Main(int argc, char** argv) {
     dds::TopicQos qos;  // reliable, volatile, keep-all
     dds::Writer<msg::Observation> ping(participant, "rt/cograsp/bench_ping", qos);
     dds::Reader<msg::Observation> pong(participant, "rt/cograsp/bench_pong", qos);
+    dds::WaitSet waits(participant, pong);
     dds::testing::PeerProcess echo(
         {"echo", std::to_string(options.domain_id), dds::ToString(options.transport)}, 30s);
     if (!echo.ready() || !ping.WaitForReaders(1, 30s) || !pong.WaitForWriters(1, 30s)) {
@@ -78,7 +80,7 @@ int Main(int argc, char** argv) {
       observation.recipient(std::to_string(i));
       const auto start = std::chrono::steady_clock::now();
       if (!ping.Write(observation)) return 1;
-      auto back = pong.Take(10s);
+      auto back = dds::TakeWithin(waits, pong, 10s);
       const auto stop = std::chrono::steady_clock::now();
       if (!back || back->recipient() != observation.recipient()) {
         std::cerr << "bench_dds_latency: lost echo " << i << "\n";

@@ -18,6 +18,7 @@
 #include "cograsp/dds/qos.h"
 #include "cograsp/dds/reader.h"
 #include "cograsp/dds/shutdown.h"
+#include "cograsp/dds/waitset.h"
 #include "cograsp/dds/writer.h"
 
 namespace cograsp {
@@ -44,9 +45,10 @@ int RunEcho(dds::Participant& participant, const dds::ShutdownSignal& shutdown) 
   dds::TopicQos qos;  // reliable, volatile, keep-all
   dds::Reader<msg::Observation> ping(participant, "rt/cograsp/bench_ping", qos);
   dds::Writer<msg::Observation> pong(participant, "rt/cograsp/bench_pong", qos);
+  dds::WaitSet waits(participant, ping);
   std::cout << "ready" << std::endl;
   while (!shutdown.requested()) {
-    if (auto sample = ping.Take(100ms)) {
+    if (auto sample = dds::TakeWithin(waits, ping, 100ms)) {
       if (!pong.Write(*sample)) return 1;
     }
   }

@@ -19,6 +19,7 @@
 #include "cograsp/dds/participant.h"
 #include "cograsp/dds/qos.h"
 #include "cograsp/dds/reader.h"
+#include "cograsp/dds/waitset.h"
 #include "cograsp/dds/writer.h"
 
 namespace cograsp {
@@ -65,7 +66,8 @@ TEST_F(DdsProfiles, UdpOnlyProfileAppliesToDefaultTransport) {
   result.status("ok");
   result.choices({1, 2});
   ASSERT_TRUE(writer.Write(result));
-  auto received = reader.Take(20s);
+  WaitSet waits(participant, reader);
+  auto received = TakeWithin(waits, reader, 20s);
   ASSERT_TRUE(received.has_value());
   EXPECT_EQ(*received, result);
 }

@@ -16,6 +16,7 @@
 #include "cograsp/dds/participant.h"
 #include "cograsp/dds/qos.h"
 #include "cograsp/dds/reader.h"
+#include "cograsp/dds/waitset.h"
 #include "cograsp/dds/writer.h"
 #include "peer_process.h"
 
@@ -72,7 +73,8 @@ TEST(DdsUdp, LargeHypothesisSetCrossesUdpInOneProcess) {
     set.hypotheses().push_back(hypothesis);
   }
   ASSERT_TRUE(writer.Write(set));
-  auto received = reader.Take(kWait);
+  WaitSet waits(referee, reader);
+  auto received = TakeWithin(waits, reader, kWait);
   ASSERT_TRUE(received.has_value());
   EXPECT_EQ(*received, set);
 }
@@ -82,7 +84,8 @@ TEST(DdsUdp, UdpChildProcessReachesUdpReader) {
   Reader<msg::AgentStatus> reader(referee, StatusQos(1000ms));
   testing::PeerProcess peer({"status", "172", "udp", "udp_agent", "1000"}, 30s);
   ASSERT_TRUE(peer.ready());
-  auto status = reader.Take(kWait);
+  WaitSet waits(referee, reader);
+  auto status = TakeWithin(waits, reader, kWait);
   ASSERT_TRUE(status.has_value());
   EXPECT_EQ(status->agent_id(), "udp_agent");
 }

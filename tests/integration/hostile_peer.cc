@@ -30,6 +30,7 @@
 #include "cograsp/dds/qos.h"
 #include "cograsp/dds/reader.h"
 #include "cograsp/dds/shutdown.h"
+#include "cograsp/dds/waitset.h"
 #include "cograsp/dds/writer.h"
 
 namespace cograsp {
@@ -72,7 +73,8 @@ class HostilePeer {
         statuses_(participant_, dds::StatusQos()),
         hypotheses_(participant_, dds::ReliableQos()),
         executed_(participant_, dds::ReliableQos()),
-        observations_(participant_, dds::ReliableQos()) {
+        observations_(participant_, dds::ReliableQos()),
+        news_(participant_, specs_, statuses_, hypotheses_, executed_, observations_) {
     for (const dds::WriterHandle& w :
          {spec_writer_.handle(), status_writer_.handle(), hypotheses_writer_.handle(),
           executed_writer_.handle(), observation_writer_.handle(), result_writer_.handle()}) {
@@ -83,7 +85,6 @@ class HostilePeer {
   void Run(const dds::ShutdownSignal& shutdown) {
     std::cout << "ready" << std::endl;
     while (!shutdown.requested()) {
-      const std::uint64_t seen = participant_.activity();
       for (auto& s : specs_.TakeAll()) {
         if (!own_.count(s.meta.writer)) OnSpec(s.data);
       }
@@ -99,7 +100,7 @@ class HostilePeer {
       for (auto& s : observations_.TakeAll()) {
         if (!own_.count(s.meta.writer)) OnObservation(s.data);
       }
-      participant_.WaitForActivity(seen, 200ms);
+      news_.Wait(200ms);
     }
   }
 
@@ -307,6 +308,7 @@ class HostilePeer {
   dds::Reader<msg::Hypotheses> hypotheses_;
   dds::Reader<msg::ExecutedGrasp> executed_;
   dds::Reader<msg::Observation> observations_;
+  dds::WaitSet news_;  // after the readers: destroyed before them
   std::set<dds::WriterHandle> own_;
   std::optional<msg::TrialSpec> spec_;
   std::set<std::string> observed_, regressed_, copied_;

@@ -25,6 +25,7 @@
 #include "cograsp/dds/reader.h"
 #include "cograsp/dds/security.h"
 #include "cograsp/dds/shutdown.h"
+#include "cograsp/dds/waitset.h"
 #include "cograsp/dds/writer.h"
 
 namespace cograsp {
@@ -155,9 +156,10 @@ int RunForge(dds::Participant& participant, const dds::ShutdownSignal& shutdown)
 
 int RunListen(dds::Participant& participant, const dds::ShutdownSignal& shutdown) {
   dds::Reader<msg::Observation> reader(participant, dds::ReliableQos());
+  dds::WaitSet waits(participant, reader);
   std::cout << "ready" << std::endl;
   while (!shutdown.requested()) {
-    if (auto sample = reader.Take(200ms)) {
+    if (auto sample = dds::TakeWithin(waits, reader, 200ms)) {
       std::cout << "observed " << sample->observed_agent() << std::endl;
     }
   }

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include <fastdds/dds/core/condition/StatusCondition.hpp>
+
 namespace cograsp {
 namespace dds {
 
@@ -40,9 +42,50 @@ eprosima::fastrtps::Duration_t ToDuration(std::chrono::milliseconds duration) {
                                         static_cast<std::uint32_t>((count % 1000) * 1000000));
 }
 
+bool WaitOn(const fdds::WaitSet& waits, std::chrono::milliseconds timeout) {
+  fdds::ConditionSeq active;
+  const ReturnCode_t code =
+      waits.wait(active, ToDuration(std::max(timeout, std::chrono::milliseconds(0))));
+  if (code == ReturnCode_t::RETCODE_PRECONDITION_NOT_MET) {
+    throw std::logic_error("dds: two threads wait on one WaitSet");
+  }
+  return code == ReturnCode_t::RETCODE_OK;
+}
+
+MatchWait::MatchWait(const ParticipantCore& core) : core_(core) {
+  waits_.attach_condition(changed_);
+  waits_.attach_condition(core_.interrupt_condition());
+}
+
+MatchWait::~MatchWait() {
+  waits_.detach_condition(core_.interrupt_condition());
+  waits_.detach_condition(changed_);
+}
+
+void MatchWait::Set(std::size_t count) {
+  count_.store(count);
+  changed_.set_trigger_value(true);
+}
+
+bool MatchWait::WaitFor(std::size_t wanted, std::chrono::milliseconds timeout) const {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::unique_lock<std::timed_mutex> turn(turn_, std::defer_lock);
+  if (!turn.try_lock_until(deadline)) return count() >= wanted;
+  for (;;) {
+    // Reset, then look: a change after the look triggers the condition again
+    // and ends the wait below.
+    changed_.set_trigger_value(false);
+    if (count() >= wanted) return true;
+    if (core_.interrupted()) return false;
+    const auto left =
+        std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0 || !WaitOn(waits_, left)) return count() >= wanted;
+  }
+}
+
 WriterEndpoint::WriterEndpoint(std::shared_ptr<ParticipantCore> core, const std::string& topic_name,
                                const fdds::TypeSupport& type, const TopicQos& qos)
-    : core_(std::move(core)), topic_name_(topic_name), wait_state_(std::make_shared<WaitState>()) {
+    : core_(std::move(core)), topic_name_(topic_name), matched_readers_(*core_) {
   fdds::Topic* topic = core_->AcquireTopic(topic_name_, type);
   writer_ = core_->publisher()->create_datawriter(topic, MakeWriterQos(*core_, qos), this,
                                                   fdds::StatusMask::publication_matched());
@@ -50,24 +93,21 @@ WriterEndpoint::WriterEndpoint(std::shared_ptr<ParticipantCore> core, const std:
     core_->ReleaseTopic(topic_name_);
     throw std::runtime_error("dds: cannot create a writer on topic " + topic_name_);
   }
-  core_->AddWaitState(wait_state_);
   if (qos.liveliness_lease) {
     // 20 assertions per lease: over a lossy link a lease is only missed when 20
     // assertions in a row are lost (2^-20 at 50 % loss; with lease/4 it was
     // 1/16, and trials aborted at 50 % loss: tests/faults).
     const auto period = std::max(std::chrono::milliseconds(1), *qos.liveliness_lease / 20);
+    liveliness_waits_.attach_condition(stop_asserting_);
     liveliness_thread_ = std::thread([this, period] { AssertLiveliness(period); });
   }
 }
 
 WriterEndpoint::~WriterEndpoint() {
   if (liveliness_thread_.joinable()) {
-    {
-      std::lock_guard<std::mutex> lock(wait_state_->mutex);
-      stop_asserting_ = true;
-    }
-    wait_state_->changed.notify_all();
+    stop_asserting_.set_trigger_value(true);
     liveliness_thread_.join();
+    liveliness_waits_.detach_condition(stop_asserting_);
   }
   writer_->set_listener(nullptr);
   core_->publisher()->delete_datawriter(writer_);
@@ -76,14 +116,10 @@ WriterEndpoint::~WriterEndpoint() {
 
 bool WriterEndpoint::Write(void* sample) { return writer_->write(sample); }
 
-std::size_t WriterEndpoint::matched_readers() const {
-  std::lock_guard<std::mutex> lock(wait_state_->mutex);
-  return matched_readers_;
-}
+std::size_t WriterEndpoint::matched_readers() const { return matched_readers_.count(); }
 
 bool WriterEndpoint::WaitForReaders(std::size_t count, std::chrono::milliseconds timeout) const {
-  std::unique_lock<std::mutex> lock(wait_state_->mutex);
-  return WaitUntil(*wait_state_, lock, *core_, timeout, [&] { return matched_readers_ >= count; });
+  return matched_readers_.WaitFor(count, timeout);
 }
 
 bool WriterEndpoint::WaitForAcknowledgments(std::chrono::milliseconds timeout) {
@@ -91,42 +127,35 @@ bool WriterEndpoint::WaitForAcknowledgments(std::chrono::milliseconds timeout) {
 }
 
 void WriterEndpoint::AssertLiveliness(std::chrono::milliseconds period) {
-  std::unique_lock<std::mutex> lock(wait_state_->mutex);
-  while (!stop_asserting_) {
-    lock.unlock();
+  // Each wait ends after `period` or when the destructor triggers the stop.
+  do {
     writer_->assert_liveliness();
-    lock.lock();
-    wait_state_->changed.wait_for(lock, period, [&] { return stop_asserting_; });
-  }
+  } while (!WaitOn(liveliness_waits_, period));
 }
 
 void WriterEndpoint::on_publication_matched(fdds::DataWriter* /*writer*/,
                                             const fdds::PublicationMatchedStatus& info) {
-  {
-    std::lock_guard<std::mutex> lock(wait_state_->mutex);
-    matched_readers_ = static_cast<std::size_t>(info.current_count);
-  }
-  wait_state_->changed.notify_all();
-  core_->NotifyActivity();
+  matched_readers_.Set(static_cast<std::size_t>(info.current_count));
 }
 
-ReaderEndpoint::ReaderEndpoint(std::shared_ptr<ParticipantCore> core, const std::string& topic_name,
-                               const fdds::TypeSupport& type, const TopicQos& qos,
-                               ReaderCallbacks callbacks)
+ReaderEndpoint::ReaderEndpoint(
+    std::shared_ptr<ParticipantCore> core, const std::string& topic_name,
+    const fdds::TypeSupport& type, const TopicQos& qos,
+    std::function<void(WriterLossKind, const WriterHandle&)> on_writer_lost)
     : core_(std::move(core)),
       topic_name_(topic_name),
-      wait_state_(std::make_shared<WaitState>()),
-      callbacks_(std::move(callbacks)) {
+      on_writer_lost_(std::move(on_writer_lost)),
+      matched_writers_(*core_) {
   fdds::Topic* topic = core_->AcquireTopic(topic_name_, type);
-  fdds::StatusMask mask = fdds::StatusMask::data_available();
-  mask << fdds::StatusMask::subscription_matched() << fdds::StatusMask::liveliness_changed()
-       << fdds::StatusMask::requested_incompatible_qos();
+  // Data is not the listener's: it waits in the DataReader until taken.
+  fdds::StatusMask mask = fdds::StatusMask::subscription_matched();
+  mask << fdds::StatusMask::liveliness_changed() << fdds::StatusMask::requested_incompatible_qos();
   reader_ = core_->subscriber()->create_datareader(topic, MakeReaderQos(*core_, qos), this, mask);
   if (reader_ == nullptr) {
     core_->ReleaseTopic(topic_name_);
     throw std::runtime_error("dds: cannot create a reader on topic " + topic_name_);
   }
-  core_->AddWaitState(wait_state_);
+  reader_->get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
 }
 
 ReaderEndpoint::~ReaderEndpoint() {
@@ -135,57 +164,33 @@ ReaderEndpoint::~ReaderEndpoint() {
   core_->ReleaseTopic(topic_name_);
 }
 
-std::size_t ReaderEndpoint::matched_writers() const {
-  std::lock_guard<std::mutex> lock(wait_state_->mutex);
-  return matched_writers_;
-}
+std::size_t ReaderEndpoint::matched_writers() const { return matched_writers_.count(); }
 
 bool ReaderEndpoint::WaitForWriters(std::size_t count, std::chrono::milliseconds timeout) const {
-  std::unique_lock<std::mutex> lock(wait_state_->mutex);
-  return WaitUntil(*wait_state_, lock, *core_, timeout, [&] { return matched_writers_ >= count; });
+  return matched_writers_.WaitFor(count, timeout);
 }
 
-std::size_t ReaderEndpoint::incompatible_writers() const {
-  std::lock_guard<std::mutex> lock(wait_state_->mutex);
-  return incompatible_writers_;
-}
+std::size_t ReaderEndpoint::incompatible_writers() const { return incompatible_writers_.load(); }
 
 void ReaderEndpoint::on_requested_incompatible_qos(
     fdds::DataReader* /*reader*/, const fdds::RequestedIncompatibleQosStatus& status) {
-  {
-    std::lock_guard<std::mutex> lock(wait_state_->mutex);
-    incompatible_writers_ = static_cast<std::size_t>(status.total_count);
-  }
-  wait_state_->changed.notify_all();
-  core_->NotifyActivity();
-}
-
-void ReaderEndpoint::on_data_available(fdds::DataReader* reader) {
-  if (callbacks_.on_data) callbacks_.on_data(*reader);
-  core_->NotifyActivity();
+  incompatible_writers_.store(static_cast<std::size_t>(status.total_count));
 }
 
 void ReaderEndpoint::on_subscription_matched(fdds::DataReader* /*reader*/,
                                              const fdds::SubscriptionMatchedStatus& info) {
-  {
-    std::lock_guard<std::mutex> lock(wait_state_->mutex);
-    matched_writers_ = static_cast<std::size_t>(info.current_count);
+  matched_writers_.Set(static_cast<std::size_t>(info.current_count));
+  if (info.current_count_change < 0 && on_writer_lost_) {
+    on_writer_lost_(WriterLossKind::kUnmatched, ToWriterHandle(info.last_publication_handle));
   }
-  wait_state_->changed.notify_all();
-  if (info.current_count_change < 0 && callbacks_.on_writer_lost) {
-    callbacks_.on_writer_lost(WriterLossKind::kUnmatched,
-                              ToWriterHandle(info.last_publication_handle));
-  }
-  core_->NotifyActivity();
 }
 
 void ReaderEndpoint::on_liveliness_changed(fdds::DataReader* /*reader*/,
                                            const fdds::LivelinessChangedStatus& status) {
-  if (status.not_alive_count_change > 0 && callbacks_.on_writer_lost) {
-    callbacks_.on_writer_lost(WriterLossKind::kLivelinessLost,
-                              ToWriterHandle(status.last_publication_handle));
+  if (status.not_alive_count_change > 0 && on_writer_lost_) {
+    on_writer_lost_(WriterLossKind::kLivelinessLost,
+                    ToWriterHandle(status.last_publication_handle));
   }
-  core_->NotifyActivity();
 }
 
 }  // namespace internal

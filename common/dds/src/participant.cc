@@ -175,48 +175,11 @@ void ParticipantCore::ReleaseTopic(const std::string& name) {
   topics_.erase(it);
 }
 
-void ParticipantCore::AddWaitState(const std::shared_ptr<WaitState>& state) {
-  std::lock_guard<std::mutex> lock(wait_states_mutex_);
-  // Drop states of endpoints already gone.
-  std::vector<std::weak_ptr<WaitState>> alive;
-  for (auto& weak : wait_states_) {
-    if (!weak.expired()) alive.push_back(weak);
-  }
-  alive.push_back(state);
-  wait_states_ = std::move(alive);
-}
-
 void ParticipantCore::Interrupt() {
-  interrupted_.store(true);
-  { std::lock_guard<std::mutex> activity_lock(activity_mutex_); }
-  activity_changed_.notify_all();
-  std::lock_guard<std::mutex> lock(wait_states_mutex_);
-  for (auto& weak : wait_states_) {
-    if (auto state = weak.lock()) {
-      // Taking the mutex orders the flag before any waiter's predicate check.
-      { std::lock_guard<std::mutex> state_lock(state->mutex); }
-      state->changed.notify_all();
-    }
-  }
-}
-
-void ParticipantCore::NotifyActivity() {
-  {
-    std::lock_guard<std::mutex> lock(activity_mutex_);
-    ++activity_;
-  }
-  activity_changed_.notify_all();
-}
-
-std::uint64_t ParticipantCore::activity() const {
-  std::lock_guard<std::mutex> lock(activity_mutex_);
-  return activity_;
-}
-
-bool ParticipantCore::WaitForActivity(std::uint64_t seen, std::chrono::milliseconds timeout) const {
-  std::unique_lock<std::mutex> lock(activity_mutex_);
-  return activity_changed_.wait_for(lock, timeout,
-                                    [&] { return activity_ != seen || interrupted(); });
+  interrupt_.set_trigger_value(true);
+  // WriterPublishesAs waits on a condition variable for discovery data.
+  { std::lock_guard<std::mutex> lock(writers_mutex_); }
+  writers_changed_.notify_all();
 }
 
 }  // namespace internal

@@ -69,10 +69,15 @@ AgentNode::AgentNode(AgentOptions options, dds::ShutdownSignal* shutdown)
   observation_reader_ =
       std::make_unique<dds::Reader<msg::Observation>>(*participant_, dds::ReliableQos());
   result_reader_ = std::make_unique<dds::Reader<msg::TrialResult>>(*participant_, dds::ResultQos());
+  // Pump takes every sample of these four readers (not their losses).
+  news_ = std::make_unique<dds::WaitSet>(*participant_, *spec_reader_, *status_reader_,
+                                         *observation_reader_, *result_reader_);
 }
 
 AgentNode::~AgentNode() {
-  // Readers and writers first, then the participant (RAII order made explicit).
+  // The wait set, readers and writers first, then the participant (RAII order
+  // made explicit).
+  news_.reset();
   result_reader_.reset();
   observation_reader_.reset();
   status_reader_.reset();
@@ -175,7 +180,6 @@ void AgentNode::CloseDuplicateWindow() {
 // agent is stopping.
 bool AgentNode::AwaitDuplicateWindow() {
   for (;;) {
-    const std::uint64_t seen = participant_->activity();
     Pump();
     if (duplicate_ || Stopping()) return false;
     if (!window_open_) return true;
@@ -183,7 +187,7 @@ bool AgentNode::AwaitDuplicateWindow() {
       CloseDuplicateWindow();
       return true;
     }
-    WaitForNews(*participant_, seen, window_end_);
+    WaitForNews(*news_, window_end_);
   }
 }
 
@@ -222,7 +226,6 @@ const Object& AgentNode::ObjectFor(const TrialSpec& spec, const std::string& che
 
 bool AgentNode::WaitForReadyTeam(const Trial& trial, Clock::time_point deadline) {
   for (;;) {
-    const std::uint64_t seen = participant_->activity();
     Pump();
     bool all = true;
     for (const AgentSpec& a : trial.spec.agents) {
@@ -234,13 +237,12 @@ bool AgentNode::WaitForReadyTeam(const Trial& trial, Clock::time_point deadline)
     }
     if (all) return true;
     if (Abandoned(trial) || Clock::now() >= deadline) return false;
-    WaitForNews(*participant_, seen, deadline);
+    WaitForNews(*news_, deadline);
   }
 }
 
 bool AgentNode::WaitForObservations(Trial* trial, Clock::time_point deadline) {
   for (;;) {
-    const std::uint64_t seen = participant_->activity();
     Pump();
     // Pump admitted only observations of this trial and attempt, addressed to
     // this agent, of earlier agents, each once (wire_check.h).
@@ -255,7 +257,7 @@ bool AgentNode::WaitForObservations(Trial* trial, Clock::time_point deadline) {
     inbox_.clear();
     if (trial->planner->MissingObservations().empty()) return true;
     if (Abandoned(*trial) || Clock::now() >= deadline) return false;
-    WaitForNews(*participant_, seen, deadline);
+    WaitForNews(*news_, deadline);
   }
 }
 
@@ -374,7 +376,6 @@ int AgentNode::Run() {
   int code = kAgentOk;
   while (!Stopping()) {
     if (options_.max_trials > 0 && trials_served_ >= options_.max_trials) break;
-    const std::uint64_t seen = participant_->activity();
     Pump();
     if (duplicate_) return refuse();
     if (window_open_ && Clock::now() >= window_end_) {
@@ -401,7 +402,7 @@ int AgentNode::Run() {
       code = kAgentIdleTimeout;
       break;
     }
-    WaitForNews(*participant_, seen, IdleWakeUp(idle_since));
+    WaitForNews(*news_, IdleWakeUp(idle_since));
   }
   PublishStatus(msg::AGENT_SHUTDOWN, "", 0);
   // Let readers acknowledge what this agent published before its entities go,

@@ -3,10 +3,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdint>
 
 #include "cograsp/dds/endpoint.h"
-#include "cograsp/dds/participant.h"
+#include "cograsp/dds/waitset.h"
 
 namespace cograsp {
 
@@ -31,16 +30,15 @@ inline Clock::time_point After(Clock::time_point t, double seconds) {
   return t + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
 }
 
-/// Waits until an endpoint of @p participant has news since @p seen (a sample,
-/// a lost writer, a match), the participant is interrupted (a signal), or
-/// @p deadline (at most kLongestWait from now). Read @p seen with
-/// participant.activity() before looking at the readers.
-inline void WaitForNews(const dds::Participant& participant, std::uint64_t seen,
-                        Clock::time_point deadline) {
+/// Waits on @p news until one of its readers has samples or losses to take,
+/// the participant is interrupted (a signal), or @p deadline (at most
+/// kLongestWait from now). Take everything from the readers before calling
+/// it: it returns at once while anything is left.
+inline void WaitForNews(const dds::WaitSet& news, Clock::time_point deadline) {
   const Clock::time_point now = Clock::now();
   if (deadline <= now) return;
   const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - now);
-  participant.WaitForActivity(seen, std::min(left, kLongestWait));
+  news.Wait(std::min(left, kLongestWait));
 }
 
 }  // namespace cograsp

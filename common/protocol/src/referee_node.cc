@@ -170,9 +170,14 @@ RefereeNode::RefereeNode(RefereeOptions options, dds::ShutdownSignal* shutdown)
       std::make_unique<dds::Reader<msg::Hypotheses>>(*participant_, dds::ReliableQos());
   executed_reader_ =
       std::make_unique<dds::Reader<msg::ExecutedGrasp>>(*participant_, dds::ReliableQos());
+  // Watch takes every sample of these readers and every lost status writer.
+  news_ = std::make_unique<dds::WaitSet>(*participant_, *status_reader_, *hypotheses_reader_,
+                                         *executed_reader_);
+  news_->AttachLosses(*status_reader_);
 }
 
 RefereeNode::~RefereeNode() {
+  news_.reset();
   executed_reader_.reset();
   hypotheses_reader_.reset();
   status_reader_.reset();
@@ -275,7 +280,7 @@ bool RefereeNode::Watch(Live* live) {
     present_[s.agent_id()][sample.meta.writer] = s;
     if (live->InTrial(s.agent_id())) NoteStatus(live, sample.meta.writer, s);
   }
-  while (auto lost = status_reader_->TakeWriterLost(milliseconds(0))) NoteLoss(live, *lost);
+  while (auto lost = status_reader_->TakeWriterLost()) NoteLoss(live, *lost);
   for (auto& sample : hypotheses_reader_->TakeAll()) {
     const msg::Hypotheses& h = sample.data;
     if (!wire::Accept(h, log, [&] { return wire::CheckSample(h); },
@@ -324,7 +329,6 @@ void RefereeNode::RebuildArrived(Live* live) {
 bool RefereeNode::Await(Live* live, const std::function<bool()>& done, Clock::time_point deadline,
                         const std::function<std::string()>& timeout_reason) {
   for (;;) {
-    const std::uint64_t seen = participant_->activity();
     if (!Watch(live)) return false;
     RebuildArrived(live);
     if (done()) return true;
@@ -332,7 +336,7 @@ bool RefereeNode::Await(Live* live, const std::function<bool()>& done, Clock::ti
       live->abort_reason = timeout_reason();
       return false;
     }
-    WaitForNews(*participant_, seen, deadline);
+    WaitForNews(*news_, deadline);
   }
 }
 

@@ -3,6 +3,7 @@
 /// Untyped halves of Writer and Reader (internal; use writer.h and reader.h).
 
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -12,6 +13,8 @@
 #include <string>
 #include <thread>
 
+#include <fastdds/dds/core/condition/GuardCondition.hpp>
+#include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -47,6 +50,8 @@ struct SampleMeta {
   std::chrono::system_clock::time_point source_time;
   /// Reader's clock when received.
   std::chrono::system_clock::time_point reception_time;
+  /// The writer's sequence number of the sample (increasing in write order).
+  std::uint64_t sequence = 0;
 };
 
 namespace internal {
@@ -60,14 +65,38 @@ std::chrono::system_clock::time_point ToTimePoint(const eprosima::fastrtps::rtps
 /// Converts milliseconds to a Fast DDS duration.
 eprosima::fastrtps::Duration_t ToDuration(std::chrono::milliseconds duration);
 
-/// Waits on `state` (with `lock` held) until `done()`, the participant is
-/// interrupted, or `timeout` passes; returns done().
-template <class Done>
-bool WaitUntil(WaitState& state, std::unique_lock<std::mutex>& lock, const ParticipantCore& core,
-               std::chrono::milliseconds timeout, Done done) {
-  state.changed.wait_for(lock, timeout, [&] { return done() || core.interrupted(); });
-  return done();
-}
+/// Waits on `waits` for at most `timeout` (negative counts as zero); true when
+/// a condition of it is triggered, false on time-out. Throws std::logic_error
+/// when another thread is already waiting on `waits` (Fast DDS allows one).
+bool WaitOn(const eprosima::fastdds::dds::WaitSet& waits, std::chrono::milliseconds timeout);
+
+/// A wait for a count of matched endpoints: a guard condition the listener
+/// triggers at every match change, in a WaitSet with the participant's
+/// interrupt condition. Waiters take turns (one Fast DDS wait at a time).
+class MatchWait {
+ public:
+  /// Attaches the match condition and `core`'s interrupt condition.
+  explicit MatchWait(const ParticipantCore& core);
+  /// Detaches both.
+  ~MatchWait();
+  MatchWait(const MatchWait&) = delete;
+  MatchWait& operator=(const MatchWait&) = delete;
+
+  /// Sets the count (listener thread) and wakes the waiter.
+  void Set(std::size_t count);
+  /// The current count.
+  std::size_t count() const { return count_.load(); }
+  /// Waits until count() >= `wanted`, the participant is interrupted or
+  /// `timeout` passes; true when count() >= `wanted`.
+  bool WaitFor(std::size_t wanted, std::chrono::milliseconds timeout) const;
+
+ private:
+  const ParticipantCore& core_;
+  std::atomic<std::size_t> count_{0};
+  mutable eprosima::fastdds::dds::GuardCondition changed_;
+  eprosima::fastdds::dds::WaitSet waits_;
+  mutable std::timed_mutex turn_;  // held by the one thread waiting on waits_
+};
 
 /// A DataWriter on a shared topic, with its matched-reader count.
 class WriterEndpoint : private eprosima::fastdds::dds::DataWriterListener {
@@ -95,38 +124,37 @@ class WriterEndpoint : private eprosima::fastdds::dds::DataWriterListener {
   eprosima::fastdds::dds::DataWriter& native() const { return *writer_; }
 
  private:
-  void on_publication_matched(eprosima::fastdds::dds::DataWriter* writer,
-                              const eprosima::fastdds::dds::PublicationMatchedStatus& info) override;
+  void on_publication_matched(
+      eprosima::fastdds::dds::DataWriter* writer,
+      const eprosima::fastdds::dds::PublicationMatchedStatus& info) override;
   // Asserts liveliness every `period` until stop_asserting_.
   void AssertLiveliness(std::chrono::milliseconds period);
 
   std::shared_ptr<ParticipantCore> core_;
   std::string topic_name_;
-  std::shared_ptr<WaitState> wait_state_;
-  std::size_t matched_readers_ = 0;  // guarded by wait_state_->mutex
-  bool stop_asserting_ = false;      // guarded by wait_state_->mutex
+  MatchWait matched_readers_;
+  // Triggered by the destructor: ends the liveliness thread's waits.
+  eprosima::fastdds::dds::GuardCondition stop_asserting_;
+  eprosima::fastdds::dds::WaitSet liveliness_waits_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   std::thread liveliness_thread_;
 };
 
-/// Callbacks a ReaderEndpoint makes from Fast DDS threads.
-struct ReaderCallbacks {
-  /// Data is available on the reader: take it.
-  std::function<void(eprosima::fastdds::dds::DataReader&)> on_data;
-  /// A writer was lost.
-  std::function<void(WriterLossKind, const WriterHandle&)> on_writer_lost;
-};
-
-/// A DataReader on a shared topic, with its matched-writer count.
+/// A DataReader on a shared topic, with its matched-writer count. Samples stay
+/// in the DataReader until taken; its StatusCondition is enabled for
+/// DATA_AVAILABLE only, so it is triggered exactly while untaken data may be
+/// there (every take resets it). A listener reports lost writers and counts
+/// matches.
 class ReaderEndpoint : private eprosima::fastdds::dds::DataReaderListener {
  public:
-  /// Creates the reader of `topic_name` (type `type`) with QoS `qos`; the
-  /// callbacks run on Fast DDS threads from then on. Throws std::runtime_error
-  /// naming the topic when Fast DDS refuses.
+  /// Creates the reader of `topic_name` (type `type`) with QoS `qos`;
+  /// `on_writer_lost` runs on Fast DDS threads from then on. Throws
+  /// std::runtime_error naming the topic when Fast DDS refuses.
   ReaderEndpoint(std::shared_ptr<ParticipantCore> core, const std::string& topic_name,
                  const eprosima::fastdds::dds::TypeSupport& type, const TopicQos& qos,
-                 ReaderCallbacks callbacks);
-  /// Deletes the DataReader (no callback runs afterwards), then releases the topic.
+                 std::function<void(WriterLossKind, const WriterHandle&)> on_writer_lost);
+  /// Deletes the DataReader (no callback runs afterwards; Fast DDS drops its
+  /// StatusCondition from every WaitSet still holding it), then releases the topic.
   ~ReaderEndpoint() override;
   ReaderEndpoint(const ReaderEndpoint&) = delete;
   ReaderEndpoint& operator=(const ReaderEndpoint&) = delete;
@@ -138,8 +166,10 @@ class ReaderEndpoint : private eprosima::fastdds::dds::DataReaderListener {
   /// Number of times a writer on the topic offered QoS this reader cannot
   /// accept (e.g. a longer liveliness lease than requested): no match, no data.
   std::size_t incompatible_writers() const;
-  /// Mutex and condition variable guarding the typed reader's state.
-  WaitState& wait_state() const { return *wait_state_; }
+  /// Triggered while samples may be waiting to be taken (DATA_AVAILABLE).
+  const eprosima::fastdds::dds::Condition& data_condition() const {
+    return reader_->get_statuscondition();
+  }
   /// The participant core.
   const ParticipantCore& core() const { return *core_; }
   /// Topic name.
@@ -148,21 +178,21 @@ class ReaderEndpoint : private eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::DataReader& native() const { return *reader_; }
 
  private:
-  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
-  void on_subscription_matched(eprosima::fastdds::dds::DataReader* reader,
-                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
-  void on_liveliness_changed(eprosima::fastdds::dds::DataReader* reader,
-                             const eprosima::fastdds::dds::LivelinessChangedStatus& status) override;
+  void on_subscription_matched(
+      eprosima::fastdds::dds::DataReader* reader,
+      const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
+  void on_liveliness_changed(
+      eprosima::fastdds::dds::DataReader* reader,
+      const eprosima::fastdds::dds::LivelinessChangedStatus& status) override;
   void on_requested_incompatible_qos(
       eprosima::fastdds::dds::DataReader* reader,
       const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& status) override;
 
   std::shared_ptr<ParticipantCore> core_;
   std::string topic_name_;
-  std::shared_ptr<WaitState> wait_state_;
-  ReaderCallbacks callbacks_;
-  std::size_t matched_writers_ = 0;       // guarded by wait_state_->mutex
-  std::size_t incompatible_writers_ = 0;  // guarded by wait_state_->mutex
+  std::function<void(WriterLossKind, const WriterHandle&)> on_writer_lost_;
+  MatchWait matched_writers_;
+  std::atomic<std::size_t> incompatible_writers_{0};
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
 };
 

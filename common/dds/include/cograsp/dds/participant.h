@@ -2,7 +2,6 @@
 /// @file
 /// A DDS domain participant that owns every entity it creates.
 
-#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -14,6 +13,7 @@
 
 #include <array>
 
+#include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -59,15 +59,6 @@ struct ParticipantOptions {
 
 namespace internal {
 
-/// Mutex and condition variable of one waitable endpoint; Participant::Interrupt
-/// wakes every one of them.
-struct WaitState {
-  /// Guards the endpoint's state.
-  std::mutex mutex;
-  /// Notified whenever the endpoint's state changes.
-  std::condition_variable changed;
-};
-
 /// The participant's entities, shared by the Participant and its endpoints so
 /// that the DomainParticipant outlives every Writer and Reader made from it.
 class ParticipantCore : private eprosima::fastdds::dds::DomainParticipantListener {
@@ -87,23 +78,14 @@ class ParticipantCore : private eprosima::fastdds::dds::DomainParticipantListene
   /// Drops one use of topic `name`; deletes it when unused.
   void ReleaseTopic(const std::string& name);
 
-  /// Adds an endpoint's wait state to those Interrupt() wakes.
-  void AddWaitState(const std::shared_ptr<WaitState>& state);
-  /// Sets the interrupted flag and wakes every waiting endpoint and every
-  /// WaitForActivity.
+  /// Triggers the interrupt condition: every WaitSet of this participant
+  /// (they all hold it) wakes, and from then on returns at once.
   void Interrupt();
   /// True once Interrupt() was called.
-  bool interrupted() const { return interrupted_.load(); }
-
-  /// Counts one event on an endpoint (a sample, a writer lost, a match
-  /// change) and wakes every WaitForActivity. Endpoints call it from Fast DDS
-  /// threads after their own state is updated.
-  void NotifyActivity();
-  /// Number of endpoint events so far.
-  std::uint64_t activity() const;
-  /// Waits until activity() differs from `seen`, Interrupt(), or `timeout`
-  /// passes; true unless it timed out.
-  bool WaitForActivity(std::uint64_t seen, std::chrono::milliseconds timeout) const;
+  bool interrupted() const { return interrupt_.get_trigger_value(); }
+  /// The guard condition Interrupt() triggers; every wait of this participant's
+  /// endpoints and WaitSets holds it.
+  const eprosima::fastdds::dds::GuardCondition& interrupt_condition() const { return interrupt_; }
 
   /// True when this participant runs DDS Security.
   bool secure() const { return options_.security.enabled(); }
@@ -139,12 +121,7 @@ class ParticipantCore : private eprosima::fastdds::dds::DomainParticipantListene
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::mutex topics_mutex_;
   std::map<std::string, TopicUse> topics_;
-  std::mutex wait_states_mutex_;
-  std::vector<std::weak_ptr<WaitState>> wait_states_;
-  std::atomic<bool> interrupted_{false};
-  mutable std::mutex activity_mutex_;
-  mutable std::condition_variable activity_changed_;
-  std::uint64_t activity_ = 0;  // guarded by activity_mutex_
+  eprosima::fastdds::dds::GuardCondition interrupt_;
   mutable std::mutex writers_mutex_;
   mutable std::condition_variable writers_changed_;
   // Partitions of every remote writer discovered (guarded by writers_mutex_).
@@ -169,22 +146,13 @@ class Participant {
   int domain_id() const { return core_->options().domain_id; }
   /// Transport selection.
   Transport transport() const { return core_->options().transport; }
-  /// Wakes every wait on this participant's endpoints; from then on their
-  /// waits return at once (empty/false). Thread-safe; not signal-safe.
+  /// Wakes every wait on this participant's endpoints and WaitSets (it
+  /// triggers the GuardCondition they all hold); from then on their waits
+  /// return at once (empty/false). Thread-safe; not signal-safe (a
+  /// ShutdownSignal callback calls it from its watcher thread).
   void Interrupt() { core_->Interrupt(); }
   /// True once Interrupt() was called.
   bool interrupted() const { return core_->interrupted(); }
-  /// Number of events so far on all of this participant's readers and writers
-  /// (samples received, writers lost, matches changed): one counter for the
-  /// whole node, so that a node can wait for "anything new" on several readers.
-  /// Read it before draining the readers, then WaitForActivity(seen, …): an
-  /// event between the two is never missed.
-  std::uint64_t activity() const { return core_->activity(); }
-  /// Waits until activity() differs from `seen`, Interrupt() was called, or
-  /// `timeout` passes; true unless it timed out.
-  bool WaitForActivity(std::uint64_t seen, std::chrono::milliseconds timeout) const {
-    return core_->WaitForActivity(seen, timeout);
-  }
   /// The Fast DDS participant (for inspection; do not delete it).
   eprosima::fastdds::dds::DomainParticipant& native() const { return *core_->participant(); }
   /// Shared core, used by Writer and Reader.

@@ -16,6 +16,7 @@
 #include "cograsp/dds/qos.h"
 #include "cograsp/dds/reader.h"
 #include "cograsp/dds/shutdown.h"
+#include "cograsp/dds/waitset.h"
 #include "cograsp/dds/writer.h"
 #include "cograsp/model/hand.h"
 #include "cograsp/model/object.h"
@@ -99,6 +100,7 @@ class AgentNode {
   std::unique_ptr<dds::Reader<msg::AgentStatus>> status_reader_;
   std::unique_ptr<dds::Reader<msg::Observation>> observation_reader_;
   std::unique_ptr<dds::Reader<msg::TrialResult>> result_reader_;
+  std::unique_ptr<dds::WaitSet> news_;  // the readers above and the interrupt.
   // (agent id, trial id, attempt) -> the furthest AgentState heard.
   std::map<std::tuple<std::string, std::string, std::uint32_t>, int> reached_;
   // Samples accepted so far: refuses duplicates and statuses out of order.

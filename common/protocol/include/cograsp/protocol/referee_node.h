@@ -16,6 +16,7 @@
 #include "cograsp/dds/qos.h"
 #include "cograsp/dds/reader.h"
 #include "cograsp/dds/shutdown.h"
+#include "cograsp/dds/waitset.h"
 #include "cograsp/dds/writer.h"
 #include "cograsp/model/hand.h"
 #include "cograsp/model/object.h"
@@ -103,6 +104,7 @@ class RefereeNode {
   std::unique_ptr<dds::Reader<msg::AgentStatus>> status_reader_;
   std::unique_ptr<dds::Reader<msg::Hypotheses>> hypotheses_reader_;
   std::unique_ptr<dds::Reader<msg::ExecutedGrasp>> executed_reader_;
+  std::unique_ptr<dds::WaitSet> news_;  // the readers above and the interrupt.
   // Agents heard and neither lost nor shut down since, across trials: agent id
   // -> its status writers (one, unless two processes claim the id) -> latest
   // status. A trial's discovery phase starts from them: an idle agent
