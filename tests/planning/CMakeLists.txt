@@ -1,7 +1,8 @@
 cograsp_gtest(test_strategy SOURCES test_strategy.cc LIBS cograsp_planning)
 cograsp_gtest(test_trial SOURCES test_trial.cc LIBS cograsp_planning)
-# One process: EngineTest's fixture pre-plans two hypothesis sets once for its cases.
 cograsp_gtest(test_preplan_cache SOURCES test_preplan_cache.cc LIBS cograsp_planning cograsp_test_support)
+cograsp_gtest(test_worker_pool SOURCES test_worker_pool.cc LIBS cograsp_planning)
+# One process: EngineTest's fixture pre-plans two hypothesis sets once for its cases.
 cograsp_gtest(test_engine SOURCES test_engine.cc LIBS cograsp_planning ONE_PROCESS)
 cograsp_gtest(test_trial_session SOURCES test_trial_session.cc LIBS cograsp_planning cograsp_test_support
               LABELS integration)

@@ -31,8 +31,11 @@ void WorkerPool::RunIndices() {
     try {
       (*body)(i);
     } catch (...) {
+      // The first exception ends the loop: ParallelFor rethrows it, so the
+      // indices not started yet are skipped.
       std::lock_guard<std::mutex> lock(mutex_);
       if (!error_) error_ = std::current_exception();
+      next_ = n_;
     }
   }
 }

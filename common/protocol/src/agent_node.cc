@@ -310,8 +310,20 @@ void AgentNode::Serve(const msg::TrialSpec& message) {
       std::to_string(t.spec.agents.size()));
   const Clock::time_point tp = Clock::now();
   const int read_before = cache_.closed_grasps()->loaded();
+  // Every 64 closings the pre-planner reports progress; the agent then reads
+  // the readers and stops pre-planning a trial that ended or was superseded
+  // (e.g. aborted because another agent vanished), so that it is free for the
+  // next. The reports are serialized (one at a time, while this thread waits
+  // in the pre-planner), so Pump runs on one thread at a time.
+  struct Abandon {};
+  const ProgressFn look = [this, &t](int, int) {
+    Pump();
+    if (Abandoned(t)) throw Abandon{};
+  };
   try {
-    t.planner->Preplan({}, &cache_);
+    t.planner->Preplan(look, &cache_);
+  } catch (const Abandon&) {
+    return Log("trial " + trial_id + " abandoned while pre-planning (ended or superseded)");
   } catch (const std::exception& e) {
     return PublishFailure(trial_id, t.attempt, e.what());
   }

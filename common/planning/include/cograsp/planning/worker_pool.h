@@ -10,8 +10,9 @@
 namespace cograsp {
 
 /// Runs ParallelFor loops on a fixed set of threads. One loop at a time; the
-/// calling thread takes part. Exceptions thrown by the body are rethrown (the
-/// first one) by ParallelFor after every index has been handed out.
+/// calling thread takes part. The first exception thrown by the body ends the
+/// loop: indices not yet started are skipped, and ParallelFor rethrows it once
+/// the running ones have returned.
 class WorkerPool {
  public:
   /// @p threads total threads including the caller; 0 = hardware concurrency.
