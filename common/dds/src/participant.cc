@@ -108,15 +108,16 @@ void ParticipantCore::on_publisher_discovery(fdds::DomainParticipant* /*particip
   const eprosima::fastrtps::rtps::InstanceHandle_t handle(info.info.guid());
   std::array<std::uint8_t, 16> writer{};
   for (std::size_t i = 0; i < writer.size(); ++i) writer[i] = handle.value[i];
+  // A removed writer keeps its entry: its samples may still wait in a reader
+  // and are checked when taken, after the writer has gone. Fast DDS reports a
+  // writer here before it pairs it with our readers, so no sample of a writer
+  // arrives before its entry.
+  if (info.status == Status::REMOVED_WRITER) return;
   {
+    std::vector<std::string> names;
+    for (const std::string& name : info.info.m_qos.m_partition.names()) names.push_back(name);
     std::lock_guard<std::mutex> lock(writers_mutex_);
-    if (info.status == Status::REMOVED_WRITER) {
-      writer_partitions_.erase(writer);
-    } else {
-      std::vector<std::string> names;
-      for (const std::string& name : info.info.m_qos.m_partition.names()) names.push_back(name);
-      writer_partitions_[writer] = std::move(names);
-    }
+    writer_partitions_[writer] = std::move(names);
   }
   writers_changed_.notify_all();
 }

@@ -124,7 +124,8 @@ class ParticipantCore : private eprosima::fastdds::dds::DomainParticipantListene
   eprosima::fastdds::dds::GuardCondition interrupt_;
   mutable std::mutex writers_mutex_;
   mutable std::condition_variable writers_changed_;
-  // Partitions of every remote writer discovered (guarded by writers_mutex_).
+  // Partitions of every remote writer discovered, kept after it leaves
+  // (guarded by writers_mutex_).
   std::map<std::array<std::uint8_t, 16>, std::vector<std::string>> writer_partitions_;
 };
 

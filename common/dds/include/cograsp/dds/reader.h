@@ -189,7 +189,7 @@ class Reader {
     const internal::ParticipantCore& core = endpoint_.core();
     if (!core.secure()) return true;
     const std::string sender = MessageTraits<T>::Sender(sample.data);
-    if (core.WriterPublishesAs(sample.meta.writer, sender, std::chrono::seconds(2))) return true;
+    if (core.WriterPublishesAs(sample.meta.writer, sender, std::chrono::milliseconds(200))) return true;
     std::cerr << "dds: " << endpoint_.topic_name() << ": dropped a sample claiming sender '"
               << sender.substr(0, 64) << "' from writer " << ToString(sample.meta.writer)
               << ", which is not authorised to publish as it" << std::endl;
