@@ -7,7 +7,10 @@
 #      unit for the DDS ones), while the unit tests are built with ASan+UBSan into
 #      build-asan/ at the lowest CPU priority: the build takes the CPU those
 #      process-level tests leave idle while they wait on DDS;
-#   3. the unit tests of build-asan/ (ctest -L unit): each unit test runs once, there.
+#   3. the unit tests of build-asan/ (ctest -L unit): each unit test runs once, there
+#      (the three DDS message/pose/shutdown units in both trees); then, in build-asan/
+#      too, a short set of process-level DDS tests whose agents, referees and peers
+#      are all instrumented (the asan_dds cases below).
 # The libFuzzer stage (tests/fuzz/run_fuzz_suite.sh BUILD TARGET...) runs by hand.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -19,10 +22,11 @@ echo "== Release tests, beside the ASan+UBSan build (${SECONDS} s so far)" >&2
 # sanitizer setting: it compiles in about 60 % of the time of -O2 -g and the
 # tests run as fast.
 cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
-  -DCOGRASP_SANITIZE=ON -DCOGRASP_BUILD_DDS=OFF -DCOGRASP_BUILD_BENCHMARKS=OFF \
+  -DCOGRASP_SANITIZE=ON -DCOGRASP_BUILD_DDS=ON -DCOGRASP_BUILD_BENCHMARKS=OFF \
   -DCOGRASP_BUILD_PYTHON=OFF -DCOGRASP_BUILD_VIEWER=OFF >/dev/null
 asan_log="$root/build-asan/build.log"
-nice -n 19 cmake --build "$root/build-asan" -j"$jobs" --target cograsp_unit_tests >"$asan_log" 2>&1 &
+nice -n 19 cmake --build "$root/build-asan" -j"$jobs" --target cograsp_unit_tests cograsp_sanitizer_dds \
+  >"$asan_log" 2>&1 &
 asan_build=$!
 release=0
 ctest --test-dir "$root/build" --output-on-failure -j"$jobs" --timeout 900 || release=$?
@@ -39,6 +43,15 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
   LSAN_OPTIONS=suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$root/build-asan" -L unit --output-on-failure -j"$jobs" --timeout 900 || asan=$?
+# Process-level DDS under ASan+UBSan: a killed peer, a two-agent trial against
+# cograsp-plan, bad inputs and hostile samples. A sanitizer report in any child
+# process aborts it, and the test sees the failed process or trial.
+asan_dds='^(DdsLiveliness\.KilledAgentIsDetectedAndNamed|DdsTrial\.TwoAgentsGiveTheSameAnswerAsOneProcess|DdsTrial\.BadInputsFailClearlyWithoutHanging|HostileInput\..*)$'
+echo "== ASan+UBSan process-level DDS tests (${SECONDS} s so far)" >&2
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+  LSAN_OPTIONS=suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir "$root/build-asan" -R "$asan_dds" --output-on-failure -j"$jobs" --timeout 900 || asan=$?
 
 if [ "$release" != 0 ] || [ "$asan" != 0 ]; then
   echo "== tests failed: Release stage exit $release, ASan+UBSan stage exit $asan (${SECONDS} s)" >&2

@@ -24,3 +24,12 @@ endforeach()
 get_property(_unit_tests GLOBAL PROPERTY COGRASP_UNIT_TESTS)
 add_custom_target(cograsp_unit_tests)
 add_dependencies(cograsp_unit_tests ${_unit_tests})
+
+# `cmake --build B --target cograsp_sanitizer_dds` builds the process-level DDS
+# tests that the sanitizer stage of launch_scripts/run_tests.sh runs in its
+# ASan+UBSan tree beside the unit tests (a few cases of each, by name): real
+# agent, referee and peer processes, every one of them instrumented.
+if(COGRASP_BUILD_DDS)
+  add_custom_target(cograsp_sanitizer_dds)
+  add_dependencies(cograsp_sanitizer_dds test_dds_liveliness test_dds_trials test_hostile_input)
+endif()

@@ -3,7 +3,7 @@
 # (tests/dds owns domains 150..189) so they can run side by side.
 
 # These unit tests need DDS: they stay in a tree built with COGRASP_UNIT_TESTS=OFF
-# (cmake/CograspHelpers.cmake), since the sanitizer tree has no DDS.
+# (cmake/CograspHelpers.cmake) too, so that a tree without a sanitizer runs them.
 set(COGRASP_NEEDS_DDS ON)
 
 # Helper child process (status writer / echo peer) for the process-level tests
