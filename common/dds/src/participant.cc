@@ -108,15 +108,16 @@ void ParticipantCore::on_publisher_discovery(fdds::DomainParticipant* /*particip
   const eprosima::fastrtps::rtps::InstanceHandle_t handle(info.info.guid());
   std::array<std::uint8_t, 16> writer{};
   for (std::size_t i = 0; i < writer.size(); ++i) writer[i] = handle.value[i];
+  // A removed writer keeps its entry: its samples may still wait in a reader
+  // and are checked when taken, after the writer has gone. Fast DDS reports a
+  // writer here before it pairs it with our readers, so no sample of a writer
+  // arrives before its entry.
+  if (info.status == Status::REMOVED_WRITER) return;
   {
+    std::vector<std::string> names;
+    for (const std::string& name : info.info.m_qos.m_partition.names()) names.push_back(name);
     std::lock_guard<std::mutex> lock(writers_mutex_);
-    if (info.status == Status::REMOVED_WRITER) {
-      writer_partitions_.erase(writer);
-    } else {
-      std::vector<std::string> names;
-      for (const std::string& name : info.info.m_qos.m_partition.names()) names.push_back(name);
-      writer_partitions_[writer] = std::move(names);
-    }
+    writer_partitions_[writer] = std::move(names);
   }
   writers_changed_.notify_all();
 }
@@ -175,48 +176,11 @@ void ParticipantCore::ReleaseTopic(const std::string& name) {
   topics_.erase(it);
 }
 
-void ParticipantCore::AddWaitState(const std::shared_ptr<WaitState>& state) {
-  std::lock_guard<std::mutex> lock(wait_states_mutex_);
-  // Drop states of endpoints already gone.
-  std::vector<std::weak_ptr<WaitState>> alive;
-  for (auto& weak : wait_states_) {
-    if (!weak.expired()) alive.push_back(weak);
-  }
-  alive.push_back(state);
-  wait_states_ = std::move(alive);
-}
-
 void ParticipantCore::Interrupt() {
-  interrupted_.store(true);
-  { std::lock_guard<std::mutex> activity_lock(activity_mutex_); }
-  activity_changed_.notify_all();
-  std::lock_guard<std::mutex> lock(wait_states_mutex_);
-  for (auto& weak : wait_states_) {
-    if (auto state = weak.lock()) {
-      // Taking the mutex orders the flag before any waiter's predicate check.
-      { std::lock_guard<std::mutex> state_lock(state->mutex); }
-      state->changed.notify_all();
-    }
-  }
-}
-
-void ParticipantCore::NotifyActivity() {
-  {
-    std::lock_guard<std::mutex> lock(activity_mutex_);
-    ++activity_;
-  }
-  activity_changed_.notify_all();
-}
-
-std::uint64_t ParticipantCore::activity() const {
-  std::lock_guard<std::mutex> lock(activity_mutex_);
-  return activity_;
-}
-
-bool ParticipantCore::WaitForActivity(std::uint64_t seen, std::chrono::milliseconds timeout) const {
-  std::unique_lock<std::mutex> lock(activity_mutex_);
-  return activity_changed_.wait_for(lock, timeout,
-                                    [&] { return activity_ != seen || interrupted(); });
+  interrupt_.set_trigger_value(true);
+  // WriterPublishesAs waits on a condition variable for discovery data.
+  { std::lock_guard<std::mutex> lock(writers_mutex_); }
+  writers_changed_.notify_all();
 }
 
 }  // namespace internal
