@@ -69,13 +69,26 @@ if(COGRASP_BUILD_DDS AND CYCLONE_IDLC AND CYCLONE_DDSC AND CYCLONE_INCLUDE_DIR)
   target_link_libraries(cyclone_read_trial_result PRIVATE ${CYCLONE_DDSC})
   target_compile_options(cyclone_read_trial_result PRIVATE
     $<$<COMPILE_LANGUAGE:C>:-Wall -Wextra -Werror>)
+  # Announces a trial from TrialSpec's typed fields (a name=value file) and
+  # prints the agents' AgentStatus, Hypotheses and ExecutedGrasp.
+  add_executable(cyclone_announce_trial cyclone/announce_trial.c ${cyclone_sources})
+  set_target_properties(cyclone_announce_trial PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON)
+  target_include_directories(cyclone_announce_trial PRIVATE ${cyclone_gen} ${CYCLONE_INCLUDE_DIR})
+  target_link_libraries(cyclone_announce_trial PRIVATE ${CYCLONE_DDSC} m)
+  target_compile_options(cyclone_announce_trial PRIVATE
+    $<$<COMPILE_LANGUAGE:C>:-Wall -Wextra -Werror>)
 
+  # The test computes the spec's checksums and resolved paths with cograsp's
+  # libraries (cograsp_planning); the Cyclone programs know only the IDL.
   cograsp_gtest(test_cyclone_interop SOURCES test_cyclone_interop.cc process.cc
-                LIBS cograsp_test_support nlohmann_json::nlohmann_json LABELS integration)
+                LIBS cograsp_test_support cograsp_planning nlohmann_json::nlohmann_json
+                LABELS integration)
   target_compile_definitions(test_cyclone_interop PRIVATE
     CYCLONE_READER="$<TARGET_FILE:cyclone_read_trial_result>"
+    CYCLONE_ANNOUNCER="$<TARGET_FILE:cyclone_announce_trial>"
+    COGRASP_AGENT="$<TARGET_FILE:cograsp-agent>"
     COGRASP_BUILD_DIR="${PROJECT_BINARY_DIR}"
     COGRASP_PLAN="$<TARGET_FILE:cograsp-plan>")
-  add_dependencies(test_cyclone_interop cyclone_read_trial_result cograsp-agent cograsp-referee
-                   cograsp-plan)
+  add_dependencies(test_cyclone_interop cyclone_read_trial_result cyclone_announce_trial
+                   cograsp-agent cograsp-referee cograsp-plan)
 endif()

@@ -23,45 +23,12 @@
 #include "TrialResult.h"
 #include "TrialSpec.h"
 #include "dds/dds.h"
-
-/* Prints @p s as a JSON string (ids and statuses are ASCII; quotes, backslashes
- * and control characters are escaped). */
-static void print_string(const char* s) {
-  putchar('"');
-  for (const char* c = s ? s : ""; *c; ++c) {
-    if (*c == '"' || *c == '\\') {
-      printf("\\%c", *c);
-    } else if ((unsigned char)*c < 0x20) {
-      printf("\\u%04x", (unsigned)(unsigned char)*c);
-    } else {
-      putchar(*c);
-    }
-  }
-  putchar('"');
-}
+#include "ros2_types.h"
 
 static void print_uints(const char* name, const dds_sequence_unsigned_long* seq) {
   printf("\"%s\":[", name);
   for (uint32_t i = 0; i < seq->_length; ++i) printf("%s%u", i ? "," : "", seq->_buffer[i]);
   printf("],");
-}
-
-/* @p generated under its ROS 2 type name @p type_name, as fastddsgen -typeros2
- * registers it. Without XTypes metadata the type is matched by name, as Fast
- * DDS 2.x does. */
-static dds_topic_descriptor_t ros2_descriptor(const dds_topic_descriptor_t* generated,
-                                              const char* type_name) {
-  const dds_topic_descriptor_t desc = {
-      .m_size = generated->m_size,
-      .m_align = generated->m_align,
-      .m_flagset = generated->m_flagset & ~(uint32_t)DDS_TOPIC_XTYPES_METADATA,
-      .m_nkeys = generated->m_nkeys,
-      .m_typename = type_name,
-      .m_keys = generated->m_keys,
-      .m_nops = generated->m_nops,
-      .m_ops = generated->m_ops,
-      .m_meta = generated->m_meta};
-  return desc;
 }
 
 static volatile sig_atomic_t stop_requested = 0;
