@@ -29,11 +29,12 @@ if(COGRASP_BUILD_DDS)
   set_tests_properties(agent_cache PROPERTIES LABELS integration TIMEOUT 700)
 endif()
 
-# Interop with another vendor: a Cyclone DDS program, compiled by Cyclone's
-# idlc from idl/*.idl and linked only to libddsc, reads the referee's
+# Interop with another vendor: Cyclone DDS programs, compiled by Cyclone's
+# idlc from idl/*.idl and linked only to libddsc. One reads the referee's
 # TrialResult of a run_trial.sh trial (and, in its "spy" mode, is the
-# unauthenticated outsider of tests/security). Skipped (not built) when
-# Cyclone DDS (Debian cyclonedds-dev) is not installed.
+# unauthenticated outsider of tests/security); the other announces a trial
+# from TrialSpec's typed fields to two agents (domain 71). Skipped (not built)
+# when Cyclone DDS (Debian cyclonedds-dev) is not installed.
 find_program(CYCLONE_IDLC idlc)
 find_library(CYCLONE_DDSC ddsc)
 find_path(CYCLONE_INCLUDE_DIR dds/dds.h)
