@@ -54,8 +54,12 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 # cograsp-plan, bad inputs and hostile samples. A sanitizer report in any child
 # process aborts it, and the test sees the failed process or trial.
 asan_dds='^(DdsLiveliness\.KilledAgentIsDetectedAndNamed|DdsTrial\.TwoAgentsGiveTheSameAnswerAsOneProcess|DdsTrial\.BadInputsFailClearlyWithoutHanging|HostileInput\..*)$'
+# new_delete_type_mismatch=0: Debian's Fast DDS 2.9.1 frees an object with a
+# sized delete of the wrong size inside RTPSReader::~RTPSReader (libfastrtps, not
+# instrumented, reached from every DataReader's deletion); every other ASan check
+# stays on, and the unit tests above keep this one too.
 echo "== ASan+UBSan process-level DDS tests (${SECONDS} s so far)" >&2
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:new_delete_type_mismatch=0 \
   LSAN_OPTIONS=suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$root/build-asan" -R "$asan_dds" --output-on-failure -j"$jobs" --timeout 900 || asan=$?
