@@ -352,12 +352,7 @@ int main(int argc, char** argv) {
   /* Readers: reliable, transient local, keep all (each agent's writers keep
    * what they published for late readers); writer: reliable, transient local,
    * keep last 1, as a TrialSpec writer offers. Plain CDR (XCDR1). */
-  dds_qos_t* qos = dds_create_qos();
-  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
-  dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
-  dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);
-  const int16_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
-  dds_qset_data_representation(qos, 1, &xcdr1);
+  dds_qos_t* qos = reliable_transient_keep_all_qos();
   const dds_topic_descriptor_t descs[3] = {
       ros2_descriptor(&cograsp_msg_AgentStatus_desc, "cograsp::msg::dds_::AgentStatus_"),
       ros2_descriptor(&cograsp_msg_Hypotheses_desc, "cograsp::msg::dds_::Hypotheses_"),

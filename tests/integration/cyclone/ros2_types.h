@@ -42,4 +42,17 @@ static inline dds_topic_descriptor_t ros2_descriptor(const dds_topic_descriptor_
   return desc;
 }
 
+/* Reliable, transient-local, keep-all QoS in plain CDR (XCDR1): how these
+ * programs read cograsp's topics (the writers keep what they published for
+ * late readers). The caller deletes it with dds_delete_qos. */
+static inline dds_qos_t* reliable_transient_keep_all_qos(void) {
+  dds_qos_t* qos = dds_create_qos();
+  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
+  dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);
+  const int16_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
+  dds_qset_data_representation(qos, 1, &xcdr1);
+  return qos;
+}
+
 #endif
