@@ -3,7 +3,10 @@
 #include "cograsp/planning/worker_pool.h"
 
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
+#include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -32,22 +35,44 @@ TEST_P(WorkerPoolTest, TheFirstExceptionEndsTheLoopAndIsRethrown) {
   const int n = GetParam().n;
   const int thrower = n / 10;
   std::atomic<int> started{0};
+  std::atomic<bool> gave_up{false};
   try {
     pool.ParallelFor(n, [&](int i) {
       ++started;
       if (i == thrower) throw std::runtime_error("stop at " + std::to_string(i));
+      if (i < thrower) return;
+      // A body after the thrower waits until the pool has recorded the
+      // exception, so the result does not depend on how long unwinding takes
+      // (long under the sanitizers) against how fast the other threads run.
+      const auto limit = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+      while (!pool.Stopping() && !gave_up) {
+        if (std::chrono::steady_clock::now() > limit) {
+          gave_up = true;
+          return;
+        }
+        std::this_thread::yield();
+      }
     });
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()), "stop at " + std::to_string(thrower));
   }
-  // Indices are handed out in order, so at most the thrower, the ones before
-  // it and one per other thread in flight ran; none of the rest.
+  EXPECT_FALSE(gave_up) << "the pool never reported that the loop was ending";
+  EXPECT_TRUE(pool.Stopping());
+  // Indices are handed out in order and each other thread holds at most one
+  // index until the exception is recorded, so at most the thrower, the ones
+  // before it and one per other thread ran; none of the rest.
   EXPECT_LE(started.load(), thrower + GetParam().threads);
-  // The pool still works afterwards.
+  // The pool still works afterwards, and a loop without exception never stops.
   std::atomic<int> after{0};
-  pool.ParallelFor(n, [&](int) { ++after; });
+  std::atomic<bool> stopped_early{false};
+  pool.ParallelFor(n, [&](int) {
+    ++after;
+    if (pool.Stopping()) stopped_early = true;
+  });
   EXPECT_EQ(after.load(), n);
+  EXPECT_FALSE(stopped_early);
+  EXPECT_FALSE(pool.Stopping());
 }
 
 INSTANTIATE_TEST_SUITE_P(Sizes, WorkerPoolTest,

@@ -36,6 +36,7 @@ void WorkerPool::RunIndices() {
       std::lock_guard<std::mutex> lock(mutex_);
       if (!error_) error_ = std::current_exception();
       next_ = n_;
+      stopping_.store(true, std::memory_order_release);
     }
   }
 }
@@ -62,7 +63,13 @@ void WorkerPool::WorkerLoop() {
 void WorkerPool::ParallelFor(int n, const std::function<void(int)>& body) {
   if (n <= 0) return;
   if (workers_.empty() || n == 1) {
-    for (int i = 0; i < n; ++i) body(i);
+    stopping_.store(false, std::memory_order_release);
+    try {
+      for (int i = 0; i < n; ++i) body(i);
+    } catch (...) {
+      stopping_.store(true, std::memory_order_release);
+      throw;
+    }
     return;
   }
   {
@@ -71,6 +78,7 @@ void WorkerPool::ParallelFor(int n, const std::function<void(int)>& body) {
     n_ = n;
     next_ = 0;
     error_ = nullptr;
+    stopping_.store(false, std::memory_order_release);
     ++generation_;
   }
   wake_.notify_all();

@@ -1,6 +1,7 @@
 #pragma once
 /// @file A fixed pool of worker threads for data-parallel loops (both cores).
 
+#include <atomic>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
@@ -12,7 +13,8 @@ namespace cograsp {
 /// Runs ParallelFor loops on a fixed set of threads. One loop at a time; the
 /// calling thread takes part. The first exception thrown by the body ends the
 /// loop: indices not yet started are skipped, and ParallelFor rethrows it once
-/// the running ones have returned.
+/// the running ones have returned. The bodies still running when that happens
+/// can see it through Stopping() and end early.
 class WorkerPool {
  public:
   /// @p threads total threads including the caller; 0 = hardware concurrency.
@@ -23,6 +25,10 @@ class WorkerPool {
 
   /// Calls body(i) for every i in [0, n), spread over the threads.
   void ParallelFor(int n, const std::function<void(int)>& body);
+
+  /// True once an exception has ended the current loop: no further index
+  /// starts. Long bodies may poll it to give up early.
+  bool Stopping() const { return stopping_.load(std::memory_order_acquire); }
 
   /// Threads that run a loop, the caller included.
   int size() const { return static_cast<int>(workers_.size()) + 1; }
@@ -39,6 +45,7 @@ class WorkerPool {
   long generation_ = 0;
   bool stop_ = false;
   std::exception_ptr error_;
+  std::atomic<bool> stopping_{false};
 };
 
 }  // namespace cograsp
