@@ -5,7 +5,12 @@
 # See docs/experiments.md.
 #
 #   launch_scripts/run_experiments.sh CONFIG.yaml OUT [--in-process] [--jobs N] [--no-heatmaps]
-#                                     [--security KEYSTORE]
+#                                     [--security KEYSTORE] [--shard K/N | --report-only]
+#
+# --shard K/N (1-based, e.g. a Slurm array job's $SLURM_ARRAY_TASK_ID/N): runs only
+# shard K's trials, in OUT/shards/K-of-N/ (its own results.jsonl, trial files and
+# cache), and writes no report. Afterwards one call without --shard (or with
+# --report-only, which runs nothing) merges every shard into OUT/ and reports.
 #
 # Default: every trial over DDS processes (launch_scripts/run_trial.sh, batches of
 # COGRASP_DDS_BATCH=10 trials per call, --jobs N batches at a time, each on the
@@ -18,24 +23,36 @@
 set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${COGRASP_BUILD:-$root/build}"
-config="" out="" in_process=0 jobs=0 report_flags=()
+config="" out="" in_process=0 jobs=0 report_flags=() shard="" report_only=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --in-process) in_process=1; shift ;;
     --jobs) jobs="${2:-}"; shift 2 ;;
     --no-heatmaps) report_flags+=(--no-heatmaps); shift ;;
     --security) export COGRASP_SECURITY_KEYSTORE="${2:-}"; shift 2 ;;  # read by run_trial.sh
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    --shard) shard="${2:-}"; shift 2 ;;
+    --report-only) report_only=1; shift ;;
+    -h|--help) sed -n '2,21p' "$0"; exit 0 ;;
     -*) echo "run_experiments.sh: unknown option $1" >&2; exit 2 ;;
     *) if [ -z "$config" ]; then config="$1"; elif [ -z "$out" ]; then out="$1";
        else echo "run_experiments.sh: unexpected argument $1" >&2; exit 2; fi; shift ;;
   esac
 done
 if [ -z "$config" ] || [ -z "$out" ]; then
-  echo "usage: run_experiments.sh CONFIG.yaml OUT [--in-process] [--jobs N]" >&2; exit 2
+  echo "usage: run_experiments.sh CONFIG.yaml OUT [--in-process] [--jobs N] [--shard K/N | --report-only]" >&2; exit 2
 fi
 if ! [[ "$jobs" =~ ^[0-9]+$ ]]; then echo "run_experiments.sh: --jobs: not a number: $jobs" >&2; exit 2; fi
 if [ ! -f "$config" ]; then echo "run_experiments.sh: $config: no such file" >&2; exit 2; fi
+work="$out" shard_args=()
+if [ -n "$shard" ]; then
+  if [ "$report_only" = 1 ]; then echo "run_experiments.sh: --shard and --report-only exclude each other" >&2; exit 2; fi
+  if ! [[ "$shard" =~ ^([0-9]{1,6})/([0-9]{1,6})$ ]] || [ $((10#${BASH_REMATCH[1]})) -lt 1 ] ||
+     [ $((10#${BASH_REMATCH[1]})) -gt $((10#${BASH_REMATCH[2]})) ]; then
+    echo "run_experiments.sh: --shard: '$shard' is not K/N with 1 <= K <= N" >&2; exit 2
+  fi
+  work="$out/shards/$((10#${BASH_REMATCH[1]}))-of-$((10#${BASH_REMATCH[2]}))"  # = cograsp-experiment's
+  shard_args=(--shard "$shard")
+fi
 
 tool="$build/common/experiment/cograsp-experiment"
 if [ ! -x "$tool" ]; then
@@ -43,12 +60,16 @@ if [ ! -x "$tool" ]; then
   bash "$root/launch_scripts/setup.sh" || exit 1
   build="$root/build"; tool="$build/common/experiment/cograsp-experiment"
 fi
-mkdir -p "$out"
-"$tool" expand "$config" "$out" || exit $?
+mkdir -p "$work"
+"$tool" expand "$config" "$out" "${shard_args[@]}" || exit $?
+# Without --shard: the shards' records and trial folders first join OUT's.
+if [ -z "$shard" ]; then "$tool" merge "$config" "$out" || exit $?; fi
 
 status=0
-if [ "$in_process" = 1 ]; then
-  "$tool" run "$config" "$out" --jobs "$jobs" >/dev/null
+if [ "$report_only" = 1 ]; then
+  :
+elif [ "$in_process" = 1 ]; then
+  "$tool" run "$config" "$out" --jobs "$jobs" "${shard_args[@]}" >/dev/null
   status=$?
 else
   launcher="$root/launch_scripts/run_trial.sh"
@@ -56,8 +77,8 @@ else
     echo "run_experiments.sh: $launcher is missing: the DDS runs are skipped (use --in-process)" >&2
     exit 3
   fi
-  mapfile -t pending < <("$tool" pending "$config" "$out")
-  total=$(wc -l < "$out/trials/index.jsonl")
+  mapfile -t pending < <("$tool" pending "$config" "$out" "${shard_args[@]}")
+  total=$(wc -l < "$work/trials/index.jsonl")
   done_before=$((total - ${#pending[@]}))
   echo "run_experiments.sh: $total trials, $done_before already done, ${#pending[@]} to run over DDS" >&2
   [ "$jobs" -ge 1 ] || jobs=1
@@ -73,13 +94,13 @@ else
   # One batch; if run_trial.sh refuses it as a whole (exit 2: e.g. an agent id with
   # different hands in a heterogeneous sweep), its trials run one by one.
   run_batch() {
-    local log="$out/trials/dds-$1.log"; shift
-    COGRASP_BUILD="$build" bash "$launcher" --out "$out" --cache "$out/cache" "$@" >"$log" 2>&1
+    local log="$work/trials/dds-$1.log"; shift
+    COGRASP_BUILD="$build" bash "$launcher" --out "$work" --cache "$work/cache" "$@" >"$log" 2>&1
     local code=$?
     if [ $code -eq 2 ] && [ $# -gt 1 ]; then
       code=0
       for t in "$@"; do
-        COGRASP_BUILD="$build" bash "$launcher" --out "$out" --cache "$out/cache" "$t" >>"$log" 2>&1 || code=1
+        COGRASP_BUILD="$build" bash "$launcher" --out "$work" --cache "$work/cache" "$t" >>"$log" 2>&1 || code=1
       done
     fi
     return $code
@@ -100,6 +121,11 @@ else
     [ "$finished" -le "${#pending[@]}" ] || finished=${#pending[@]}
     progress
   done
+fi
+if [ -n "$shard" ]; then
+  echo "run_experiments.sh: shard $shard: results in $work/results.jsonl; when every shard is done:" \
+    "run_experiments.sh $config $out --report-only" >&2
+  exit "$status"
 fi
 "$tool" report "$config" "$out" "${report_flags[@]}" || status=1
 echo "run_experiments.sh: report: $out/report.md" >&2

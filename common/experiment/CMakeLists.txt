@@ -6,6 +6,7 @@ add_library(cograsp_experiment
   src/report.cc
   src/report_tables.cc
   src/runner.cc
+  src/shard.cc
   src/statistics.cc
 )
 target_include_directories(cograsp_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -4,6 +4,7 @@
 cograsp_gtest(test_statistics SOURCES test_statistics.cc LIBS cograsp_experiment cograsp_test_support)
 cograsp_gtest(test_experiment_file SOURCES test_experiment_file.cc LIBS cograsp_experiment cograsp_test_support)
 cograsp_gtest(test_experiment_report SOURCES test_experiment_report.cc LIBS cograsp_experiment cograsp_test_support)
+cograsp_gtest(test_shard SOURCES test_shard.cc LIBS cograsp_experiment cograsp_test_support)
 cograsp_gtest(test_experiment_runner SOURCES test_experiment_runner.cc LIBS cograsp_experiment cograsp_test_support)
 
 add_test(NAME experiment_end_to_end

@@ -42,6 +42,41 @@ for line in open(sys.argv[1]):
     n += 1
 assert n == 26, n
 PY
+# Shards: three independent in-process shards, then one --report-only call,
+# give the same records as the single run (every value, trial by trial).
+sharded="$out-sharded"
+rm -rf "$sharded"
+for k in 1 2 3; do
+  COGRASP_BUILD="$build" bash "$root/launch_scripts/run_experiments.sh" "$config" "$sharded" --in-process \
+    --jobs 2 --shard "$k/3" 2> "$out.shard$k.log" || { cat "$out.shard$k.log" >&2; fail "shard $k/3"; }
+  [ -s "$sharded/shards/$k-of-3/results.jsonl" ] || fail "shard $k/3 wrote no results"
+done
+[ ! -e "$sharded/report.md" ] || fail "a shard wrote the report"
+COGRASP_BUILD="$build" bash "$root/launch_scripts/run_experiments.sh" "$config" "$sharded" --report-only \
+  --no-heatmaps 2> "$out.merge.log" || { cat "$out.merge.log" >&2; fail "--report-only"; }
+grep -qF "$expected of $expected planned trials have an ok record" "$sharded/report.md" || fail "sharded report counts"
+python3 - "$out/results.jsonl" "$sharded/results.jsonl" <<'PY' || fail "sharded records differ"
+import json, sys
+def load(p):
+    return {r["trial"]: r for r in map(json.loads, open(p))}
+one, many = load(sys.argv[1]), load(sys.argv[2])
+assert one.keys() == many.keys(), sorted(one.keys() ^ many.keys())
+for t, r in one.items():
+    for k in ("choices", "go", "go_quality", "achieved_quality", "achieved_epsilon", "task_qualities", "agents"):
+        a, b = r.get(k), many[t].get(k)
+        if k == "agents":  # timings differ; the grasps and decisions must not
+            a = [{x: v for x, v in g.items() if "seconds" not in x} for g in a]
+            b = [{x: v for x, v in g.items() if "seconds" not in x} for g in b]
+        assert a == b, (t, k)
+PY
+set +e
+bash "$root/launch_scripts/run_experiments.sh" "$config" "$sharded" --in-process --shard 4/3 2> "$out.err0"
+code=$?
+set -e
+[ $code -eq 2 ] || fail "--shard 4/3 exit code $code"
+grep -qF "'4/3' is not K/N with 1 <= K <= N" "$out.err0" || fail "--shard 4/3 message: $(cat "$out.err0")"
+"$build/common/experiment/cograsp-experiment" run "$config" "$sharded" --shard 1/3 > "$out.run4" 2> /dev/null
+grep -q '"run": 0' "$out.run4" || fail "a merged shard re-ran trials: $(cat "$out.run4")"
 # Resume: nothing new.
 COGRASP_BUILD="$build" "$build/common/experiment/cograsp-experiment" run "$config" "$out" > "$out.run2" 2> "$out.log2"
 grep -q '"run": 0' "$out.run2" || fail "second run evaluated trials: $(cat "$out.run2")"

@@ -71,11 +71,12 @@ TrialRecord ExperimentRunner::Run(const TrialSpec& spec, const nlohmann::json& t
 }
 
 BatchSummary RunBatch(const std::vector<PlannedTrial>& trials, const std::string& results_path,
-                      int threads, const ExperimentLog& log) {
+                      int threads, const ExperimentLog& log,
+                      const std::vector<std::string>& earlier) {
   const Clock::time_point t0 = Clock::now();
   BatchSummary s;
   s.total = static_cast<int>(trials.size());
-  ResultsJournal journal(results_path, log);
+  ResultsJournal journal(results_path, earlier, log);
   std::vector<const PlannedTrial*> todo;
   for (const auto& t : trials) {
     if (journal.done(t.id)) {

@@ -212,6 +212,25 @@ TrialRecord TrialRecordFromJson(const nlohmann::json& j) {
   return r;
 }
 
+ResultsJournal::ResultsJournal(std::string path, const std::vector<std::string>& earlier,
+                               const JournalLog& warn)
+    : path_(std::move(path)) {
+  for (const std::string& file : earlier) {
+    const ResultsJournal other(file, warn);
+    for (const TrialRecord& r : other.records()) {
+      ++attempts_[r.trial];
+      if (r.ok()) done_.insert(r.trial);
+    }
+  }
+  const ResultsJournal own(path_, warn);
+  records_ = own.records_;
+  bad_lines_ = own.bad_lines_;
+  for (const TrialRecord& r : records_) {
+    ++attempts_[r.trial];
+    if (r.ok()) done_.insert(r.trial);
+  }
+}
+
 ResultsJournal::ResultsJournal(std::string path, const JournalLog& warn) : path_(std::move(path)) {
   std::ifstream in(path_, std::ios::binary);
   if (!in) return;

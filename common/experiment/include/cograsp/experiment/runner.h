@@ -50,10 +50,12 @@ struct BatchSummary {
   double seconds = 0.0;  ///< wall time.
 };
 
-/// Runs every trial of @p trials not done in @p results_path (appending each
-/// record as it finishes; aborted trials run again as a new attempt), logging
-/// progress (done / total, elapsed, time left).
+/// Runs every trial of @p trials not done in @p results_path nor in the
+/// read-only journals @p earlier (appending each record to @p results_path as
+/// it finishes; aborted trials run again as a new attempt), logging progress
+/// (done / total, elapsed, time left).
 BatchSummary RunBatch(const std::vector<PlannedTrial>& trials, const std::string& results_path,
-                      int threads, const ExperimentLog& log);
+                      int threads, const ExperimentLog& log,
+                      const std::vector<std::string>& earlier = {});
 
 }  // namespace cograsp

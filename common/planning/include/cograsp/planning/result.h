@@ -94,6 +94,10 @@ class ResultsJournal {
   /// torn last line) is dropped and reported through @p warn; a torn last
   /// line is terminated so the next record starts on its own line.
   explicit ResultsJournal(std::string path, const JournalLog& warn = {});
+  /// As above; the records of @p earlier (read-only journals, e.g. the
+  /// experiment's own when this is one shard's) also count for done() and the
+  /// attempt numbers, but are not in records().
+  ResultsJournal(std::string path, const std::vector<std::string>& earlier, const JournalLog& warn);
 
   /// True when @p trial has an ok record.
   bool done(const std::string& trial) const { return done_.count(trial) > 0; }
