@@ -313,7 +313,27 @@ bool TrueHandsOracle::Compatible(int slot_a, int i, int slot_b, int j) const {
 
 OwnHandOracle::OwnHandOracle(const HypothesisSet* own, std::vector<const Hypothesis*> context,
                              const GraspMetric& metric, WorkerPool* pool)
-    : CachedOracle(metric, pool), own_(own), context_(std::move(context)) {}
+    : CachedOracle(metric, pool),
+      own_(own),
+      context_(std::move(context)),
+      compatible_(own->items.size() * own->items.size()) {}
+
+bool OwnHandOracle::Compatible(int slot_a, int i, int slot_b, int j) const {
+  if (slot_a == slot_b) return true;
+  if (i == j) return false;  // one pose, two hands.
+  if (i > j) std::swap(i, j);  // Compute checks a sorted key's entries in this order.
+  const std::size_t n = own_->items.size();
+  std::atomic<std::uint8_t>& known =
+      compatible_.at(static_cast<std::size_t>(i) * n + static_cast<std::size_t>(j));
+  std::uint8_t state = known.load(std::memory_order_relaxed);
+  if (state == 0) {
+    const bool collide = HypothesesCollide(*own_->hand, own_->items[static_cast<std::size_t>(i)],
+                                           *own_->hand, own_->items[static_cast<std::size_t>(j)]);
+    state = collide ? 2 : 1;
+    known.store(state, std::memory_order_relaxed);
+  }
+  return state == 1;
+}
 
 int OwnHandOracle::SlotSize(int) const { return static_cast<int>(own_->items.size()); }
 

@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <memory>
 #include <numeric>
 #include <random>
 #include <stdexcept>
@@ -133,103 +135,266 @@ std::vector<std::vector<int>> DrawRollouts(const ExpectationOptions& options, in
   return draws;
 }
 
-// The rank-th best completion of @p prefix by one more own hypothesis, or
-// nullopt-like (index -1) when rank >= N. Evaluates in bound order only as far
-// as needed to know the rank-th best exactly.
-std::pair<int, JointQuality> RankedCompletion(const JointQualityOracle& oracle,
-                                              const Tuple& prefix, int rank,
-                                              const SearchOptions& search, long* evaluations) {
-  const int n = oracle.SlotSize(static_cast<int>(prefix.size()));
-  if (rank >= n) return {-1, JointQuality{}};
+// Ranks a then b as RankedCompletion's contract says: RanksAbove, then the lower index.
+bool RankedBefore(const std::pair<JointQuality, int>& a, const std::pair<JointQuality, int>& b) {
+  if (RanksAbove(a.first, b.first)) return true;
+  if (RanksAbove(b.first, a.first)) return false;
+  return a.second < b.second;
+}
+
+// The completions of one prefix by one more own hypothesis, ranked lazily: At(rank)
+// is the rank-th best of all of them (RankedBefore), exactly, from as few
+// evaluations as the bounds allow. A completion whose pair with a prefix entry the
+// oracle reports incompatible is a collision, known without evaluation. The others
+// are evaluated a few at a time in decreasing order of the oracle's bounds
+// (UpperBoundsOfNext), until every unevaluated one is bounded below the rank-th
+// best known. Every rollout through the same prefix asks the same object, so each
+// completion is evaluated at most once per decision. (Refined bounds,
+// TighterUpperBounds, are not used here: on the team benchmark they cost as much
+// as the evaluations they would save.)
+class LazyRanking {
+ public:
+  LazyRanking(const JointQualityOracle& oracle, Tuple prefix, const SearchOptions& search,
+              long* evaluations)
+      : oracle_(oracle), prefix_(std::move(prefix)), search_(search), evaluations_(evaluations) {
+    const int slot = static_cast<int>(prefix_.size());
+    n_ = oracle_.SlotSize(slot);
+    if (search_.prune) {
+      oracle_.UpperBoundsOfNext(prefix_, &bound_);
+    } else {
+      bound_.assign(static_cast<std::size_t>(n_), std::numeric_limits<double>::infinity());
+    }
+    for (int j = 0; j < n_; ++j) {
+      bool fits = true;
+      for (int a = 0; a < slot && fits; ++a) {
+        fits = oracle_.Compatible(a, prefix_[static_cast<std::size_t>(a)], slot, j);
+      }
+      if (fits) {
+        pending_.push_back(j);
+      } else {
+        Insert(InfeasibleQuality(), j);
+      }
+    }
+    SortPending();
+  }
+
+  int size() const { return n_; }
+
+  // The rank-th best completion (its index and quality); index -1 when rank >= size().
+  std::pair<int, JointQuality> At(int rank) {
+    if (rank >= n_) return {-1, JointQuality{}};
+    const std::size_t r = static_cast<std::size_t>(rank);
+    while (true) {
+      if (known_.size() > r) {
+        const JointQuality& t = known_[r].first;
+        // Everything unevaluated has rho <= its bound < the rank-th best known.
+        if (pending_.empty() || CannotReach(bound_[Index(pending_.front())], t)) break;
+      }
+      EvaluateNext();
+    }
+    return {known_[r].second, known_[r].first};
+  }
+
+  // An upper bound on At(rank).second.rho: the rank-th largest of the exact values
+  // known and the bounds of the others (0 when rank >= size()).
+  double UpperOfRank(int rank) const {
+    if (rank >= n_) return 0.0;
+    std::vector<double> v;
+    v.reserve(static_cast<std::size_t>(n_));
+    for (const auto& k : known_) v.push_back(k.first.rho);
+    for (int j : pending_) v.push_back(bound_[Index(j)]);
+    const auto nth = v.begin() + rank;
+    std::nth_element(v.begin(), nth, v.end(), std::greater<double>());
+    return std::max(0.0, *nth);
+  }
+
+ private:
+  static std::size_t Index(int j) { return static_cast<std::size_t>(j); }
+
+  void Insert(const JointQuality& q, int j) {
+    const std::pair<JointQuality, int> item{q, j};
+    known_.insert(std::upper_bound(known_.begin(), known_.end(), item, RankedBefore), item);
+  }
+
+  // Decreasing bound, then increasing index (the order of RankedCompletion).
+  void SortPending() {
+    std::stable_sort(pending_.begin(), pending_.end(),
+                     [&](int a, int b) { return bound_[Index(a)] > bound_[Index(b)]; });
+  }
+
+  // Evaluates the next few unevaluated completions in bound order.
+  void EvaluateNext() {
+    const std::size_t count =
+        std::min(pending_.size(), static_cast<std::size_t>(std::max(1, std::min(search_.batch,
+                                                                            kRankingBatch))));
+    std::vector<Tuple> batch;
+    for (std::size_t k = 0; k < count; ++k) {
+      Tuple t = prefix_;
+      t.push_back(pending_[k]);
+      batch.push_back(std::move(t));
+    }
+    const std::vector<JointQuality> values = oracle_.EvaluateBatch(batch);
+    *evaluations_ += static_cast<long>(batch.size());
+    for (std::size_t k = 0; k < count; ++k) Insert(values[k], pending_[k]);
+    pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(count));
+  }
+
+  // Completions evaluated together: enough for two cores, few enough that a
+  // ranking stops soon after its rank is known.
+  static constexpr int kRankingBatch = 4;
+
+  const JointQualityOracle& oracle_;
+  Tuple prefix_;
+  SearchOptions search_;
+  long* evaluations_;
+  int n_ = 0;
+  std::vector<double> bound_;                       // per completion.
+  std::vector<int> pending_;                        // unevaluated, in bound order.
+  std::vector<std::pair<JointQuality, int>> known_;  // evaluated or known, RankedBefore.
+};
+
+// DE rollouts with two or more later agents. Rollout d of candidate i walks
+// prefix {i}: later agent l takes the d[l]-th best completion of the prefix so far
+// (none if d[l] >= N: the rollout fails, value 0); the value is the final tuple's.
+// Each prefix's ranking is one LazyRanking shared by every rollout through it.
+// Exactly the same estimates as evaluating every rollout in full, summed in draw
+// order; a candidate is skipped only when an upper bound on its estimate (the
+// final rankings' UpperOfRank, averaged) cannot reach the best estimate so far.
+ExpectationChoice GeometricMonteCarlo(const JointQualityOracle& oracle, int later,
+                                      const std::vector<std::vector<int>>& draws,
+                                      const ExpectationOptions& options) {
+  const int n = oracle.SlotSize(0);
+  ExpectationChoice choice;
+  std::map<Tuple, std::unique_ptr<LazyRanking>> rankings;
+  auto ranking = [&](const Tuple& prefix) -> LazyRanking& {
+    auto& slot = rankings[prefix];
+    if (!slot) {
+      slot = std::make_unique<LazyRanking>(oracle, prefix, options.search, &choice.evaluations);
+    }
+    return *slot;
+  };
+  // Walks every rollout of candidate i up to its last later agent: the ranking that
+  // agent chooses from, per rollout (null when an earlier agent found nothing).
+  auto last_rankings = [&](int i) {
+    std::vector<LazyRanking*> last(draws.size(), nullptr);
+    for (std::size_t s = 0; s < draws.size(); ++s) {
+      Tuple prefix{i};
+      bool failed = false;
+      for (int l = 0; l + 1 < later && !failed; ++l) {
+        const int j = ranking(prefix).At(draws[s][static_cast<std::size_t>(l)]).first;
+        if (j < 0) failed = true;
+        prefix.push_back(j);
+      }
+      if (!failed) last[s] = &ranking(prefix);
+    }
+    return last;
+  };
+  const std::size_t final_rank = static_cast<std::size_t>(later - 1);
+  const double samples = static_cast<double>(draws.size());
+  auto upper_bound = [&](const std::vector<LazyRanking*>& last) {
+    double sum = 0.0;
+    for (std::size_t s = 0; s < draws.size(); ++s) {
+      if (last[s]) sum += last[s]->UpperOfRank(draws[s][final_rank]);
+    }
+    return sum / samples;
+  };
+  // Candidates in decreasing quality of the first later agent's best response
+  // (then by index): good candidates early make the bound prune more.
+  std::vector<std::vector<LazyRanking*>> last(static_cast<std::size_t>(n));
   std::vector<std::pair<double, int>> order;
-  for (int j = 0; j < n; ++j) {
-    Tuple t = prefix;
-    t.push_back(j);
-    order.emplace_back(search.prune ? oracle.UpperBound(t)
-                                    : std::numeric_limits<double>::infinity(), j);
+  for (int i = 0; i < n; ++i) {
+    last[static_cast<std::size_t>(i)] = last_rankings(i);
+    order.emplace_back(options.search.prune ? ranking({i}).At(0).second.rho : 0.0, i);
   }
   std::stable_sort(order.begin(), order.end(),
                    [](const auto& a, const auto& b) { return a.first > b.first; });
-  std::vector<std::pair<JointQuality, int>> known;
-  auto ranked_before = [](const std::pair<JointQuality, int>& a,
-                          const std::pair<JointQuality, int>& b) {
-    if (RanksAbove(a.first, b.first)) return true;
-    if (RanksAbove(b.first, a.first)) return false;
-    return a.second < b.second;
-  };
-  std::size_t next = 0;
-  while (next < order.size()) {
-    if (static_cast<int>(known.size()) > rank) {
-      std::sort(known.begin(), known.end(), ranked_before);
-      // Everything unevaluated has rho <= order[next].first < the rank-th best.
-      if (CannotReach(order[next].first, known[static_cast<std::size_t>(rank)].first)) break;
+  BestRow best;
+  for (const auto& entry : order) {
+    const int i = entry.second;
+    const std::vector<LazyRanking*>& mine = last[static_cast<std::size_t>(i)];
+    if (options.search.prune && best.index >= 0 &&
+        CannotReachScore(upper_bound(mine), best.value.rho)) {
+      continue;
     }
-    std::vector<Tuple> batch;
-    std::vector<int> ids;
-    while (next < order.size() && batch.size() < static_cast<std::size_t>(search.batch)) {
-      Tuple t = prefix;
-      t.push_back(order[next].second);
-      batch.push_back(std::move(t));
-      ids.push_back(order[next].second);
-      ++next;
+    // The final rankings by decreasing number of rollouts (then first use), each
+    // resolved before the bound is checked again.
+    std::vector<std::pair<int, LazyRanking*>> uses;
+    for (LazyRanking* r : mine) {
+      if (!r) continue;
+      auto it = std::find_if(uses.begin(), uses.end(), [&](const auto& u) { return u.second == r; });
+      if (it == uses.end()) {
+        uses.emplace_back(1, r);
+      } else {
+        ++it->first;
+      }
     }
-    const std::vector<JointQuality> values = oracle.EvaluateBatch(batch);
-    *evaluations += static_cast<long>(batch.size());
-    for (std::size_t k = 0; k < values.size(); ++k) known.emplace_back(values[k], ids[k]);
+    std::stable_sort(uses.begin(), uses.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    bool pruned = false;
+    for (const auto& use : uses) {
+      for (std::size_t s = 0; s < draws.size(); ++s) {
+        if (mine[s] == use.second) use.second->At(draws[s][final_rank]);
+      }
+      if (options.search.prune && best.index >= 0 &&
+          CannotReachScore(upper_bound(mine), best.value.rho)) {
+        pruned = true;
+        break;
+      }
+    }
+    if (pruned) continue;
+    RowValue sum;
+    for (std::size_t s = 0; s < draws.size(); ++s) {
+      if (!mine[s]) continue;
+      const auto [j, q] = mine[s]->At(draws[s][final_rank]);
+      if (j < 0) continue;  // no later hypothesis worked: quality 0.
+      sum.rho += q.rho;
+      sum.signed_quality += q.status == JointStatus::kCollision ? 0.0 : q.signed_quality;
+    }
+    best.Offer(i, {sum.rho / samples, sum.signed_quality / samples});
   }
-  std::sort(known.begin(), known.end(), ranked_before);
-  return {known[static_cast<std::size_t>(rank)].second,
-          known[static_cast<std::size_t>(rank)].first};
+  choice.index = best.index;
+  choice.expected_quality = best.value.rho;
+  return choice;
 }
 
-// Monte Carlo expectation when two or more agents remain.
-ExpectationChoice MonteCarlo(const JointQualityOracle& oracle, int later,
-                             const ExpectationOptions& options) {
+// DA rollouts with two or more later agents: each later agent uses a uniformly
+// drawn own hypothesis; the value is that tuple's.
+ExpectationChoice UniformMonteCarlo(const JointQualityOracle& oracle,
+                                    const std::vector<std::vector<int>>& draws) {
   const int n = oracle.SlotSize(0);
-  const auto draws = DrawRollouts(options, later, oracle.SlotSize(1));
   ExpectationChoice choice;
-  choice.exact = false;
-  choice.samples = options.monte_carlo_samples;
   BestRow best;
   for (int i = 0; i < n; ++i) {
     RowValue sum;
-    if (options.model == FutureModel::kUniform) {
-      std::vector<Tuple> tuples;
-      for (const auto& d : draws) {
-        Tuple t{i};
-        t.insert(t.end(), d.begin(), d.end());
-        tuples.push_back(std::move(t));
-      }
-      const auto values = oracle.EvaluateBatch(tuples);
-      choice.evaluations += static_cast<long>(tuples.size());
-      for (const JointQuality& q : values) {
-        sum.rho += q.rho;
-        sum.signed_quality += q.status == JointStatus::kCollision ? 0.0 : q.signed_quality;
-      }
-    } else {
-      for (const auto& d : draws) {
-        Tuple prefix{i};
-        JointQuality last;
-        bool failed = false;
-        for (int rank : d) {
-          auto [j, q] = RankedCompletion(oracle, prefix, rank, options.search, &choice.evaluations);
-          if (j < 0) {
-            failed = true;
-            break;
-          }
-          prefix.push_back(j);
-          last = q;
-        }
-        if (failed) continue;  // no later hypothesis worked: quality 0.
-        sum.rho += last.rho;
-        sum.signed_quality += last.status == JointStatus::kCollision ? 0.0 : last.signed_quality;
-      }
+    std::vector<Tuple> tuples;
+    for (const auto& d : draws) {
+      Tuple t{i};
+      t.insert(t.end(), d.begin(), d.end());
+      tuples.push_back(std::move(t));
+    }
+    const auto values = oracle.EvaluateBatch(tuples);
+    choice.evaluations += static_cast<long>(tuples.size());
+    for (const JointQuality& q : values) {
+      sum.rho += q.rho;
+      sum.signed_quality += q.status == JointStatus::kCollision ? 0.0 : q.signed_quality;
     }
     const double s = static_cast<double>(draws.size());
     best.Offer(i, {sum.rho / s, sum.signed_quality / s});
   }
   choice.index = best.index;
   choice.expected_quality = best.value.rho;
+  return choice;
+}
+
+// Monte Carlo expectation when two or more agents remain.
+ExpectationChoice MonteCarlo(const JointQualityOracle& oracle, int later,
+                             const ExpectationOptions& options) {
+  const auto draws = DrawRollouts(options, later, oracle.SlotSize(1));
+  ExpectationChoice choice = options.model == FutureModel::kUniform
+                                 ? UniformMonteCarlo(oracle, draws)
+                                 : GeometricMonteCarlo(oracle, later, draws, options);
+  choice.exact = false;
+  choice.samples = options.monte_carlo_samples;
   const double rho_max = std::max(0.0, oracle.UpperBoundOfCompletions({}, later + 1));
   choice.error_bound = std::isfinite(rho_max)
                            ? rho_max * std::sqrt(std::log(2.0 / kMonteCarloDelta) /

@@ -128,6 +128,11 @@ class OwnHandOracle final : public CachedOracle {
   double UpperBoundOfCompletions(const Tuple& prefix, int total_slots) const override;
   /// Every two slots (the key is the sorted tuple).
   bool Interchangeable(int, int) const override { return true; }
+  /// Exact pairwise feasibility of two own hypotheses in different slots: false
+  /// iff they are one hypothesis or the hand collides with itself at the two
+  /// poses (HypothesesCollide, the very test Compute applies). Each pair is
+  /// checked on its first query and remembered.
+  bool Compatible(int slot_a, int i, int slot_b, int j) const override;
 
  protected:
   Tuple Key(const Tuple& tuple) const override;
@@ -138,6 +143,8 @@ class OwnHandOracle final : public CachedOracle {
                std::vector<const Hypothesis*>* grasps) const override;
   const HypothesisSet* own_;
   std::vector<const Hypothesis*> context_;
+  // compatible_[i * N + j] for i < j: 0 not yet checked, 1 compatible, 2 colliding.
+  mutable std::vector<std::atomic<std::uint8_t>> compatible_;
 };
 
 }  // namespace cograsp
