@@ -164,12 +164,14 @@ void BM_TeamGo(benchmark::State& state) {
 BENCHMARK(BM_TeamGo)->Args({3, 20})->Args({3, 40})->Args({3, 60})->Args({3, 100})
     ->Args({4, 20})->Args({4, 40})->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Agent 1's DE decision with M - 1 agents after it (args: M, N), 64 rollouts.
+// Agent 1's DE decision with M - 1 agents after it (args: M, N), 64 rollouts;
+// the chosen index and its estimate are reported so that runs can be compared.
 void BM_TeamDeDecision(benchmark::State& state) {
   BeamFixture& f = Beam();
   const int m = static_cast<int>(state.range(0));
   const HypothesisSet set = TopOf(f.set, static_cast<int>(state.range(1)));
   long evaluated = 0;
+  ExpectationChoice choice;
   const double cpu0 = ProcessCpuSeconds();
   for (auto _ : state) {
     OwnHandOracle oracle(&set, {}, f.metric, &f.pool);
@@ -178,14 +180,17 @@ void BM_TeamDeDecision(benchmark::State& state) {
     o.success_probability = 0.5;
     o.monte_carlo_samples = 64;
     o.seed = 1;
-    const ExpectationChoice c = ChooseByExpectation(oracle, m - 1, o);
+    choice = ChooseByExpectation(oracle, m - 1, o);
     evaluated = oracle.evaluated();
-    benchmark::DoNotOptimize(c);
+    benchmark::DoNotOptimize(choice);
   }
   state.counters["evaluated"] = static_cast<double>(evaluated);
+  state.counters["index"] = choice.index;
+  state.counters["estimate"] = choice.expected_quality;
+  state.counters["error_bound"] = choice.error_bound;
   state.counters["cpu_s"] = (ProcessCpuSeconds() - cpu0) / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_TeamDeDecision)->Args({3, 30})->Args({3, 60})->Iterations(1)
+BENCHMARK(BM_TeamDeDecision)->Args({3, 30})->Args({3, 60})->Args({4, 20})->Iterations(1)
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
