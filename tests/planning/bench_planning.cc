@@ -10,8 +10,8 @@
 #include <benchmark/benchmark.h>
 
 #include "cograsp/planning/engine.h"
-#include "cograsp/planning/trial_session.h"
 #include "cograsp/planning/preplanner.h"
+#include "cograsp/planning/trial_session.h"
 
 namespace cograsp {
 namespace {
@@ -83,7 +83,11 @@ void RunGo(benchmark::State& state, bool prune) {
 void BM_GoBranchAndBound(benchmark::State& state) { RunGo(state, true); }
 void BM_GoBruteForce(benchmark::State& state) { RunGo(state, false); }
 
-BENCHMARK(BM_GoBranchAndBound)->Arg(100)->Arg(200)->Arg(500)->Unit(benchmark::kMillisecond)
+BENCHMARK(BM_GoBranchAndBound)
+    ->Arg(100)
+    ->Arg(200)
+    ->Arg(500)
+    ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_GoBruteForce)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_GoBruteForce)->Arg(500)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -93,10 +97,13 @@ void BM_DeTrial(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const std::string text = std::string("trial:\n  id: bench\n  object: ") + COGRASP_SOURCE_DIR +
                            "/config/objects/box.yaml\n  metric: T3\n  method: DE\n  ps: 0.5\n"
-                           "  seed: 42\n  hypotheses: " + std::to_string(n) +
+                           "  seed: 42\n  hypotheses: " +
+                           std::to_string(n) +
                            "\n  preplanner: trajectory\n  agents:\n"
-                           "    - {id: a1, hand: " COGRASP_SOURCE_DIR "/config/hands/barrett_bh8_280.yaml}\n"
-                           "    - {id: a2, hand: " COGRASP_SOURCE_DIR "/config/hands/barrett_bh8_280.yaml}\n";
+                           "    - {id: a1, hand: " COGRASP_SOURCE_DIR
+                           "/config/hands/barrett_bh8_280.yaml}\n"
+                           "    - {id: a2, hand: " COGRASP_SOURCE_DIR
+                           "/config/hands/barrett_bh8_280.yaml}\n";
   const TrialSpec spec = ParseTrial(text, "bench.yaml");
   double go = 0;
   for (auto _ : state) {
@@ -161,8 +168,16 @@ void BM_TeamGo(benchmark::State& state) {
   state.counters["fraction"] = static_cast<double>(evaluated) / total;
   state.counters["go_rho"] = rho;
 }
-BENCHMARK(BM_TeamGo)->Args({3, 20})->Args({3, 40})->Args({3, 60})->Args({3, 100})
-    ->Args({4, 20})->Args({4, 40})->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TeamGo)
+    ->Args({3, 20})
+    ->Args({3, 40})
+    ->Args({3, 60})
+    ->Args({3, 100})
+    ->Args({4, 20})
+    ->Args({4, 40})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Agent 1's DE decision with M - 1 agents after it (args: M, N), 64 rollouts;
 // the chosen index and its estimate are reported so that runs can be compared.
@@ -190,8 +205,13 @@ void BM_TeamDeDecision(benchmark::State& state) {
   state.counters["error_bound"] = choice.error_bound;
   state.counters["cpu_s"] = (ProcessCpuSeconds() - cpu0) / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_TeamDeDecision)->Args({3, 30})->Args({3, 60})->Args({4, 20})->Iterations(1)
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TeamDeDecision)
+    ->Args({3, 30})
+    ->Args({3, 60})
+    ->Args({4, 20})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace cograsp

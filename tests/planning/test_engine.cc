@@ -109,7 +109,8 @@ TEST_F(EngineTest, SupportBoundsAreUpperBounds) {
       if (values[k].status != JointStatus::kCollision) {
         EXPECT_GE(q.UpperBoundOfCompletions({all[k][0]}, 2), q.UpperBound(all[k]) - 1e-15);
       }
-      EXPECT_EQ(q.Compatible(0, all[k][0], 1, all[k][1]), values[k].status != JointStatus::kCollision);
+      EXPECT_EQ(q.Compatible(0, all[k][0], 1, all[k][1]),
+                values[k].status != JointStatus::kCollision);
       closure += values[k].status == JointStatus::kOk;
     }
     EXPECT_GT(closure, 0) << metric->name();
@@ -217,6 +218,51 @@ TEST_F(EngineTest, PrunedExpectationsEqualBruteForce) {
   }
 }
 
+TEST_F(EngineTest, OwnHandCompatibleIsThePairCollision) {
+  OwnHandOracle q(set_a_.get(), {}, *task_, pool_.get());
+  const int n = static_cast<int>(set_a_->items.size());
+  int incompatible = 0;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const bool fits = q.Compatible(0, i, 1, j);
+      EXPECT_EQ(fits, q.Evaluate({i, j}).status != JointStatus::kCollision) << i << " " << j;
+      EXPECT_EQ(fits, q.Compatible(2, j, 1, i));
+      incompatible += !fits;
+    }
+  }
+  EXPECT_GT(incompatible, n);             // more than the repeats: some poses collide.
+  EXPECT_TRUE(q.Compatible(1, 3, 1, 3));  // one slot: no pair.
+}
+
+// DE with two and three later agents on real hypotheses (box, T3, 24 Barrett
+// grasps): the choices and estimates of the rollouts evaluated in full, one
+// rollout after another (the implementation before the lazy rankings), printed
+// with 17 digits.
+TEST_F(EngineTest, MonteCarloDeMatchesFullRollouts) {
+  struct Case {
+    int later;
+    double ps;
+    std::uint64_t seed;
+    int index;
+    double estimate;
+  };
+  const Case cases[] = {{2, 0.5, 1, 7, 0.77650840587025105},
+                        {2, 0.3, 7, 7, 0.62104025605263491},
+                        {2, 0.8, 11, 7, 0.78750577633871666},
+                        {3, 0.5, 3, 18, 0.54392832940214841}};
+  for (const Case& c : cases) {
+    OwnHandOracle q(set_a_.get(), {}, *task_, pool_.get());
+    ExpectationOptions o;
+    o.model = FutureModel::kGeometric;
+    o.success_probability = c.ps;
+    o.monte_carlo_samples = 32;
+    o.seed = c.seed;
+    const ExpectationChoice got = ChooseByExpectation(q, c.later, o);
+    EXPECT_EQ(got.index, c.index) << c.later << " " << c.seed;
+    EXPECT_EQ(got.expected_quality, c.estimate) << c.later << " " << c.seed;
+  }
+}
+
 TEST_F(EngineTest, ContextJoinsEveryEvaluation) {
   // With hypothesis 0 as observed context, a 1-tuple {j} is the pair (0, j).
   OwnHandOracle pair(set_a_.get(), {}, *task_, nullptr);
@@ -252,7 +298,8 @@ TEST_F(EngineTest, PreplanCacheGivesTheSameHypotheses) {
   spec.density = 0.5;  // the cache is the point here, not the grid: 112 approaches.
   const auto planner = MakePrePlanner(spec);
   PreplanCache cache;
-  const HypothesisSet direct = GenerateHypotheses(*planner, *hand_, *object_, *task_, 10, 1, pool_.get());
+  const HypothesisSet direct =
+      GenerateHypotheses(*planner, *hand_, *object_, *task_, 10, 1, pool_.get());
   const HypothesisSet first =
       GenerateHypotheses(*planner, *hand_, *object_, *task_, 10, 1, pool_.get(), {}, &cache);
   // A different seed: the primitive sampler does not use it, so the entry is shared.

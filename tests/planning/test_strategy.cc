@@ -1,7 +1,8 @@
 // Strategies of DESIGN §6 on small hand-made oracles with known answers.
 #include <algorithm>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -72,8 +73,8 @@ TEST(ChooseByExpectation, DeWeighsTheRankingGeometrically) {
 }
 
 TEST(ChooseByExpectation, ExpectedGeometricByHand) {
-  EXPECT_NEAR(ExpectedGeometric({0.2, 0.8, 0.4}, 0.25),
-              0.25 * 0.8 + 0.1875 * 0.4 + 0.140625 * 0.2, 1e-15);
+  EXPECT_NEAR(ExpectedGeometric({0.2, 0.8, 0.4}, 0.25), 0.25 * 0.8 + 0.1875 * 0.4 + 0.140625 * 0.2,
+              1e-15);
 }
 
 TEST(ChooseByExpectation, RejectsBadProbability) {
@@ -178,11 +179,13 @@ TEST(ArgMaxTuple, ThreeSlotsBranchAndBoundEqualsBruteForce) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<std::vector<double>> v(3, std::vector<double>(12));
-  for (auto& s : v) for (double& x : s) x = u(rng);
+  for (auto& s : v)
+    for (double& x : s) x = u(rng);
   AdditiveOracle q(v);
   const TupleChoice c = ArgMaxTuple(q, 3);
   Tuple expected;
-  for (const auto& s : v) expected.push_back(static_cast<int>(std::max_element(s.begin(), s.end()) - s.begin()));
+  for (const auto& s : v)
+    expected.push_back(static_cast<int>(std::max_element(s.begin(), s.end()) - s.begin()));
   EXPECT_EQ(c.tuple, expected);
   EXPECT_EQ(c.candidates, 12 * 12 * 12);
   EXPECT_LT(c.evaluations, 12 * 12 * 12 / 4);
@@ -238,7 +241,8 @@ class PairwiseOracle : public JointQualityOracle {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     v_.assign(static_cast<std::size_t>(slots), std::vector<double>(static_cast<std::size_t>(n)));
-    for (auto& s : v_) for (double& x : s) x = u(rng);
+    for (auto& s : v_)
+      for (double& x : s) x = u(rng);
     if (interchangeable) {
       for (auto& s : v_) s = v_.front();
       clash_.assign(static_cast<std::size_t>(slots * slots * n * n), 0);
@@ -384,6 +388,275 @@ INSTANTIATE_TEST_SUITE_P(
                       TeamCase{"four_one_set_nearly_all_infeasible", 4, 9, 0.93, 1.0, 19, true},
                       TeamCase{"four_one_set_all_infeasible", 4, 5, 1.0, 1.0, 20, true}),
     [](const ::testing::TestParamInfo<TeamCase>& info) { return info.param.name; });
+
+}  // namespace
+}  // namespace cograsp
+
+namespace cograsp {
+namespace {
+
+// DE with two or more later agents, computed the plain way: every rollout in full,
+// each later agent's ranking by evaluating and sorting every completion (RanksAbove,
+// then the lower index). The draws follow the documented rule: one mt19937_64
+// seeded with the seed; per rollout, per later agent, a geometric rank with
+// success probability P_S (0 when P_S = 1); a rank >= N fails (value 0).
+struct ReferenceDe {
+  int index = -1;
+  double rho = 0.0;
+  double signed_quality = 0.0;
+  long evaluations = 0;
+};
+
+ReferenceDe BruteForceDe(const JointQualityOracle& oracle, int later, const ExpectationOptions& o) {
+  std::mt19937_64 rng(o.seed);
+  std::vector<std::vector<int>> draws(static_cast<std::size_t>(o.monte_carlo_samples));
+  for (auto& d : draws) {
+    for (int l = 0; l < later; ++l) {
+      if (o.success_probability >= 1.0) {
+        d.push_back(0);
+      } else {
+        std::geometric_distribution<int> rank(o.success_probability);
+        d.push_back(rank(rng));
+      }
+    }
+  }
+  ReferenceDe best;
+  for (int i = 0; i < oracle.SlotSize(0); ++i) {
+    double rho = 0.0, signed_quality = 0.0;
+    for (const auto& d : draws) {
+      Tuple prefix{i};
+      JointQuality last;
+      bool failed = false;
+      for (int rank : d) {
+        const int n = oracle.SlotSize(static_cast<int>(prefix.size()));
+        if (rank >= n) {
+          failed = true;
+          break;
+        }
+        std::vector<std::pair<JointQuality, int>> all;
+        for (int j = 0; j < n; ++j) {
+          Tuple t = prefix;
+          t.push_back(j);
+          all.emplace_back(oracle.Evaluate(t), j);
+          ++best.evaluations;
+        }
+        std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) {
+          if (a.first.rho != b.first.rho) return a.first.rho > b.first.rho;
+          if (a.first.signed_quality != b.first.signed_quality) {
+            return a.first.signed_quality > b.first.signed_quality;
+          }
+          return a.second < b.second;
+        });
+        prefix.push_back(all[static_cast<std::size_t>(rank)].second);
+        last = all[static_cast<std::size_t>(rank)].first;
+      }
+      if (failed) continue;
+      rho += last.rho;
+      signed_quality += last.status == JointStatus::kCollision ? 0.0 : last.signed_quality;
+    }
+    const double s = static_cast<double>(draws.size());
+    rho /= s;
+    signed_quality /= s;
+    const bool better = best.index < 0 || rho > best.rho ||
+                        (rho == best.rho && signed_quality > best.signed_quality);
+    if (better) {
+      best.index = i;
+      best.rho = rho;
+      best.signed_quality = signed_quality;
+    }
+  }
+  return best;
+}
+
+struct DeCase {
+  const char* name;
+  int slots, n;
+  double infeasible, threshold;
+  std::uint64_t seed;
+  bool interchangeable;
+  double ps;
+  int samples;
+};
+
+class DeMonteCarlo : public ::testing::TestWithParam<DeCase> {};
+
+// The fast rollouts (lazy rankings, collision pairs skipped, candidates skipped by
+// bound) return the plain computation's choice and estimate to the last bit, with
+// and without pruning, and never evaluate more.
+TEST_P(DeMonteCarlo, EqualsBruteForceRollouts) {
+  const DeCase c = GetParam();
+  PairwiseOracle plain(c.slots, c.n, c.infeasible, c.threshold, c.seed, c.interchangeable);
+  ExpectationOptions o;
+  o.model = FutureModel::kGeometric;
+  o.success_probability = c.ps;
+  o.monte_carlo_samples = c.samples;
+  o.seed = c.seed * 7919 + 3;
+  const ReferenceDe want = BruteForceDe(plain, c.slots - 1, o);
+  for (bool prune : {true, false}) {
+    for (int batch : {64, 1}) {
+      PairwiseOracle q(c.slots, c.n, c.infeasible, c.threshold, c.seed, c.interchangeable);
+      o.search.prune = prune;
+      o.search.batch = batch;
+      const ExpectationChoice got = ChooseByExpectation(q, c.slots - 1, o);
+      EXPECT_EQ(got.index, want.index) << c.name << " prune " << prune << " batch " << batch;
+      EXPECT_EQ(got.expected_quality, want.rho) << c.name << " prune " << prune;
+      EXPECT_FALSE(got.exact);
+      EXPECT_EQ(got.samples, c.samples);
+      EXPECT_LE(q.evaluations, want.evaluations) << c.name;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, DeMonteCarlo,
+    ::testing::Values(DeCase{"three_free", 3, 10, 0.0, 0.5, 1, false, 0.5, 64},
+                      DeCase{"three_half_collide", 3, 12, 0.5, 0.5, 2, false, 0.5, 64},
+                      DeCase{"three_mostly_infeasible", 3, 12, 0.85, 0.5, 3, false, 0.3, 40},
+                      DeCase{"three_all_infeasible", 3, 6, 1.0, 0.5, 4, false, 0.5, 16},
+                      DeCase{"three_no_closure", 3, 8, 0.4, 10.0, 5, false, 0.5, 32},
+                      DeCase{"three_ps_one", 3, 9, 0.3, 0.5, 6, false, 1.0, 8},
+                      DeCase{"three_ps_small_ranks_fail", 3, 5, 0.2, 0.5, 7, false, 0.1, 64},
+                      DeCase{"three_one_set", 3, 12, 0.3, 0.5, 8, true, 0.5, 64},
+                      DeCase{"three_one_set_collide", 3, 14, 0.7, 0.5, 9, true, 0.4, 64},
+                      DeCase{"three_one_set_no_closure", 3, 9, 0.3, 10.0, 10, true, 0.5, 24},
+                      DeCase{"three_one_set_some_closure", 3, 10, 0.2, 1.4, 11, true, 0.6, 50},
+                      DeCase{"four_free", 4, 7, 0.0, 1.0, 12, false, 0.5, 32},
+                      DeCase{"four_one_set", 4, 8, 0.4, 1.0, 13, true, 0.5, 32},
+                      DeCase{"four_one_set_collide", 4, 9, 0.8, 1.0, 14, true, 0.3, 20},
+                      DeCase{"five_one_set", 5, 7, 0.3, 1.5, 15, true, 0.5, 12}),
+    [](const ::testing::TestParamInfo<DeCase>& info) { return info.param.name; });
+
+// PairwiseOracle's values rounded up to a coarse grid (bounds too, so they stay
+// bounds): many completions tie, and the lower-index rule decides the rankings.
+class CoarseOracle : public JointQualityOracle {
+ public:
+  explicit CoarseOracle(const PairwiseOracle& base) : base_(base) {}
+  int SlotSize(int slot) const override { return base_.SlotSize(slot); }
+  JointQuality Evaluate(const Tuple& t) const override {
+    ++evaluations;
+    JointQuality q = base_.Value(t);
+    if (q.status == JointStatus::kOk) q.rho = q.signed_quality = Grid(q.rho);
+    if (q.status == JointStatus::kNotClosure) q.signed_quality = -1.0;
+    return q;
+  }
+  double UpperBound(const Tuple& t) const override { return Grid(base_.UpperBound(t)); }
+  double UpperBoundOfCompletions(const Tuple& p, int total) const override {
+    return Grid(base_.UpperBoundOfCompletions(p, total));
+  }
+  bool Compatible(int a, int i, int b, int j) const override {
+    return base_.Compatible(a, i, b, j);
+  }
+  bool Interchangeable(int a, int b) const override { return base_.Interchangeable(a, b); }
+  mutable long evaluations = 0;
+
+ private:
+  static double Grid(double v) { return std::ceil(v * 2.0) / 2.0; }
+  const PairwiseOracle& base_;
+};
+
+TEST(DeMonteCarloTies, LowerIndexDecidesAsInBruteForce) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const PairwiseOracle base(3, 9, 0.3, 0.8, seed, seed % 2 == 0);
+    const CoarseOracle plain(base), q(base);
+    ExpectationOptions o;
+    o.model = FutureModel::kGeometric;
+    o.success_probability = 0.4;
+    o.monte_carlo_samples = 48;
+    o.seed = seed;
+    const ReferenceDe want = BruteForceDe(plain, 2, o);
+    const ExpectationChoice got = ChooseByExpectation(q, 2, o);
+    EXPECT_EQ(got.index, want.index) << seed;
+    EXPECT_EQ(got.expected_quality, want.rho) << seed;
+  }
+}
+
+// One candidate, two later agents over N hypotheses with seeded values in [0, 1]:
+// rho(0, j) = pair[j], rho(0, j, k) = triple[j][k] (k = j collides). The exact DE
+// expectation sums P_S(1-P_S)^a P_S(1-P_S)^b over the ranks a, b < N.
+class OneCandidateOracle : public JointQualityOracle {
+ public:
+  OneCandidateOracle(int n, std::uint64_t seed) : n_(n) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int j = 0; j < n; ++j) pair_.push_back(u(rng));
+    triple_.assign(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(n)));
+    for (auto& row : triple_) {
+      for (double& v : row) v = u(rng);
+    }
+  }
+  int SlotSize(int slot) const override { return slot == 0 ? 1 : slot < 3 ? n_ : 0; }
+  JointQuality Evaluate(const Tuple& t) const override {
+    if (t.size() == 2) return Ok(pair_[static_cast<std::size_t>(t[1])]);
+    if (t[1] == t[2]) return InfeasibleQuality();
+    return Ok(triple_[static_cast<std::size_t>(t[1])][static_cast<std::size_t>(t[2])]);
+  }
+  double UpperBoundOfCompletions(const Tuple&, int) const override { return 1.0; }
+  double Exact(double ps) const {
+    auto order = [](const std::vector<double>& v) {
+      std::vector<int> idx(v.size());
+      for (std::size_t k = 0; k < v.size(); ++k) idx[k] = static_cast<int>(k);
+      std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return v[a] > v[b]; });
+      return idx;
+    };
+    const std::vector<int> by_pair = order(pair_);
+    double e = 0.0;
+    for (int a = 0; a < n_; ++a) {
+      const int j = by_pair[static_cast<std::size_t>(a)];
+      std::vector<double> row = triple_[static_cast<std::size_t>(j)];
+      row[static_cast<std::size_t>(j)] = -1.0;  // the collision ranks last (value 0).
+      const std::vector<int> by_triple = order(row);
+      for (int b = 0; b < n_; ++b) {
+        const double v =
+            std::max(0.0, row[static_cast<std::size_t>(by_triple[static_cast<std::size_t>(b)])]);
+        e += ps * std::pow(1.0 - ps, a) * ps * std::pow(1.0 - ps, b) * v;
+      }
+    }
+    return e;
+  }
+
+ private:
+  int n_;
+  std::vector<double> pair_;
+  std::vector<std::vector<double>> triple_;
+};
+
+// Hoeffding's claim, checked over independent seeds: with probability >= 1 - delta
+// the estimate is within error_bound of the exact expectation. Its spread is far
+// inside the bound (Hoeffding assumes the worst spread of a [0, rho_max] value).
+TEST(DeMonteCarloError, HoeffdingBoundHoldsOverSeeds) {
+  const OneCandidateOracle q(10, 5);
+  const double ps = 0.5;
+  const double exact = q.Exact(ps);
+  ExpectationOptions o;
+  o.model = FutureModel::kGeometric;
+  o.success_probability = ps;
+  o.monte_carlo_samples = 64;
+  const int runs = 400;
+  int outside = 0;
+  double sum = 0.0, sum_sq = 0.0, worst = 0.0, bound = 0.0;
+  for (int r = 0; r < runs; ++r) {
+    o.seed = 1000 + static_cast<std::uint64_t>(r);
+    const ExpectationChoice c = ChooseByExpectation(q, 2, o);
+    bound = c.error_bound;
+    const double err = c.expected_quality - exact;
+    outside += std::abs(err) > c.error_bound;
+    worst = std::max(worst, std::abs(err));
+    sum += err;
+    sum_sq += err * err;
+  }
+  // rho_max = 1 (the oracle's completion bound), S = 64, delta = 0.05.
+  EXPECT_NEAR(bound, std::sqrt(std::log(2.0 / 0.05) / 128.0), 1e-15);
+  EXPECT_LE(outside, static_cast<int>(kMonteCarloDelta * runs));
+  const double mean = sum / runs;
+  const double spread = std::sqrt(sum_sq / runs - mean * mean);
+  // Unbiased: the mean error is within 4 standard errors of 0.
+  EXPECT_LT(std::abs(mean), 4.0 * spread / std::sqrt(static_cast<double>(runs)));
+  EXPECT_LT(worst, bound);
+  std::printf(
+      "DE Monte Carlo, S = 64, %d seeds: exact %.6f, error spread %.4f, worst %.4f, "
+      "Hoeffding bound %.4f, outside %d\n",
+      runs, exact, spread, worst, bound, outside);
+}
 
 }  // namespace
 }  // namespace cograsp

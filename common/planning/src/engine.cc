@@ -238,11 +238,13 @@ double TrueHandsOracle::UpperBoundOfCompletions(const Tuple& prefix, int total_s
   for (const Hypothesis* g : grasps) h = h.cwiseMax(g->support);
   for (int s = depth; s < total_slots; ++s) {
     const HypothesisSet& set = *sets_[static_cast<std::size_t>(s)];
-    SupportTable envelope = SupportTable::Constant(h.size(), -std::numeric_limits<double>::infinity());
+    SupportTable envelope =
+        SupportTable::Constant(h.size(), -std::numeric_limits<double>::infinity());
     bool any = false;
     for (int j = 0; j < static_cast<int>(set.items.size()); ++j) {
       bool fits = true;
-      for (int a = 0; a < depth && fits; ++a) fits = Compatible(a, prefix[static_cast<std::size_t>(a)], s, j);
+      for (int a = 0; a < depth && fits; ++a)
+        fits = Compatible(a, prefix[static_cast<std::size_t>(a)], s, j);
       if (!fits) continue;
       envelope = envelope.cwiseMax(set.items[static_cast<std::size_t>(j)].support);
       any = true;
@@ -308,7 +310,8 @@ bool TrueHandsOracle::Compatible(int slot_a, int i, int slot_b, int j) const {
   }
   const int m = static_cast<int>(sets_.size());
   const int nb = static_cast<int>(sets_[static_cast<std::size_t>(slot_b)]->items.size());
-  return compatible_[static_cast<std::size_t>(slot_a * m + slot_b)][static_cast<std::size_t>(i * nb + j)] != 0;
+  return compatible_[static_cast<std::size_t>(slot_a * m + slot_b)]
+                    [static_cast<std::size_t>(i * nb + j)] != 0;
 }
 
 OwnHandOracle::OwnHandOracle(const HypothesisSet* own, std::vector<const Hypothesis*> context,
@@ -320,7 +323,7 @@ OwnHandOracle::OwnHandOracle(const HypothesisSet* own, std::vector<const Hypothe
 
 bool OwnHandOracle::Compatible(int slot_a, int i, int slot_b, int j) const {
   if (slot_a == slot_b) return true;
-  if (i == j) return false;  // one pose, two hands.
+  if (i == j) return false;    // one pose, two hands.
   if (i > j) std::swap(i, j);  // Compute checks a sorted key's entries in this order.
   const std::size_t n = own_->items.size();
   std::atomic<std::uint8_t>& known =

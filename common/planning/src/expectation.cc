@@ -59,8 +59,7 @@ double BoundRow(std::vector<double> bounds, const ExpectationOptions& options) {
   for (double& b : bounds) b = std::max(0.0, b);
   if (bounds.empty()) return 0.0;
   if (options.model == FutureModel::kUniform) {
-    return std::accumulate(bounds.begin(), bounds.end(), 0.0) /
-           static_cast<double>(bounds.size());
+    return std::accumulate(bounds.begin(), bounds.end(), 0.0) / static_cast<double>(bounds.size());
   }
   return ExpectedGeometric(std::move(bounds), options.success_probability);
 }
@@ -70,10 +69,10 @@ struct BestRow {
   int index = -1;
   RowValue value;
   void Offer(int i, const RowValue& v) {
-    const bool better = index < 0 || v.rho > value.rho ||
-                        (v.rho == value.rho && v.signed_quality > value.signed_quality) ||
-                        (v.rho == value.rho && v.signed_quality == value.signed_quality &&
-                         i < index);
+    const bool better =
+        index < 0 || v.rho > value.rho ||
+        (v.rho == value.rho && v.signed_quality > value.signed_quality) ||
+        (v.rho == value.rho && v.signed_quality == value.signed_quality && i < index);
     if (better) {
       index = i;
       value = v;
@@ -225,8 +224,8 @@ class LazyRanking {
   // Evaluates the next few unevaluated completions in bound order.
   void EvaluateNext() {
     const std::size_t count =
-        std::min(pending_.size(), static_cast<std::size_t>(std::max(1, std::min(search_.batch,
-                                                                            kRankingBatch))));
+        std::min(pending_.size(),
+                 static_cast<std::size_t>(std::max(1, std::min(search_.batch, kRankingBatch))));
     std::vector<Tuple> batch;
     for (std::size_t k = 0; k < count; ++k) {
       Tuple t = prefix_;
@@ -248,8 +247,8 @@ class LazyRanking {
   SearchOptions search_;
   long* evaluations_;
   int n_ = 0;
-  std::vector<double> bound_;                       // per completion.
-  std::vector<int> pending_;                        // unevaluated, in bound order.
+  std::vector<double> bound_;                        // per completion.
+  std::vector<int> pending_;                         // unevaluated, in bound order.
   std::vector<std::pair<JointQuality, int>> known_;  // evaluated or known, RankedBefore.
 };
 
@@ -321,7 +320,8 @@ ExpectationChoice GeometricMonteCarlo(const JointQualityOracle& oracle, int late
     std::vector<std::pair<int, LazyRanking*>> uses;
     for (LazyRanking* r : mine) {
       if (!r) continue;
-      auto it = std::find_if(uses.begin(), uses.end(), [&](const auto& u) { return u.second == r; });
+      auto it =
+          std::find_if(uses.begin(), uses.end(), [&](const auto& u) { return u.second == r; });
       if (it == uses.end()) {
         uses.emplace_back(1, r);
       } else {
