@@ -134,7 +134,7 @@ std::vector<std::vector<int>> DrawRollouts(const ExpectationOptions& options, in
   return draws;
 }
 
-// Ranks a then b as RankedCompletion's contract says: RanksAbove, then the lower index.
+// The order of a ranking: RanksAbove, then the lower index.
 bool RankedBefore(const std::pair<JointQuality, int>& a, const std::pair<JointQuality, int>& b) {
   if (RanksAbove(a.first, b.first)) return true;
   if (RanksAbove(b.first, a.first)) return false;
@@ -215,7 +215,7 @@ class LazyRanking {
     known_.insert(std::upper_bound(known_.begin(), known_.end(), item, RankedBefore), item);
   }
 
-  // Decreasing bound, then increasing index (the order of RankedCompletion).
+  // Decreasing bound, then increasing index.
   void SortPending() {
     std::stable_sort(pending_.begin(), pending_.end(),
                      [&](int a, int b) { return bound_[Index(a)] > bound_[Index(b)]; });
@@ -299,21 +299,19 @@ ExpectationChoice GeometricMonteCarlo(const JointQualityOracle& oracle, int late
   };
   // Candidates in decreasing quality of the first later agent's best response
   // (then by index): good candidates early make the bound prune more.
-  std::vector<std::vector<LazyRanking*>> last(static_cast<std::size_t>(n));
   std::vector<std::pair<double, int>> order;
   for (int i = 0; i < n; ++i) {
-    last[static_cast<std::size_t>(i)] = last_rankings(i);
     order.emplace_back(options.search.prune ? ranking({i}).At(0).second.rho : 0.0, i);
   }
   std::stable_sort(order.begin(), order.end(),
                    [](const auto& a, const auto& b) { return a.first > b.first; });
   BestRow best;
-  for (const auto& entry : order) {
-    const int i = entry.second;
-    const std::vector<LazyRanking*>& mine = last[static_cast<std::size_t>(i)];
+  // The estimate of candidate i, unless its bound shows it cannot reach the best.
+  auto consider = [&](int i) {
+    const std::vector<LazyRanking*> mine = last_rankings(i);
     if (options.search.prune && best.index >= 0 &&
         CannotReachScore(upper_bound(mine), best.value.rho)) {
-      continue;
+      return;
     }
     // The final rankings by decreasing number of rollouts (then first use), each
     // resolved before the bound is checked again.
@@ -341,7 +339,7 @@ ExpectationChoice GeometricMonteCarlo(const JointQualityOracle& oracle, int late
         break;
       }
     }
-    if (pruned) continue;
+    if (pruned) return;
     RowValue sum;
     for (std::size_t s = 0; s < draws.size(); ++s) {
       if (!mine[s]) continue;
@@ -351,6 +349,12 @@ ExpectationChoice GeometricMonteCarlo(const JointQualityOracle& oracle, int late
       sum.signed_quality += q.status == JointStatus::kCollision ? 0.0 : q.signed_quality;
     }
     best.Offer(i, {sum.rho / samples, sum.signed_quality / samples});
+  };
+  for (const auto& entry : order) {
+    const int i = entry.second;
+    consider(i);
+    // Every prefix that starts with i served candidate i only.
+    rankings.erase(rankings.lower_bound(Tuple{i}), rankings.lower_bound(Tuple{i + 1}));
   }
   choice.index = best.index;
   choice.expected_quality = best.value.rho;
