@@ -238,11 +238,13 @@ double TrueHandsOracle::UpperBoundOfCompletions(const Tuple& prefix, int total_s
   for (const Hypothesis* g : grasps) h = h.cwiseMax(g->support);
   for (int s = depth; s < total_slots; ++s) {
     const HypothesisSet& set = *sets_[static_cast<std::size_t>(s)];
-    SupportTable envelope = SupportTable::Constant(h.size(), -std::numeric_limits<double>::infinity());
+    SupportTable envelope =
+        SupportTable::Constant(h.size(), -std::numeric_limits<double>::infinity());
     bool any = false;
     for (int j = 0; j < static_cast<int>(set.items.size()); ++j) {
       bool fits = true;
-      for (int a = 0; a < depth && fits; ++a) fits = Compatible(a, prefix[static_cast<std::size_t>(a)], s, j);
+      for (int a = 0; a < depth && fits; ++a)
+        fits = Compatible(a, prefix[static_cast<std::size_t>(a)], s, j);
       if (!fits) continue;
       envelope = envelope.cwiseMax(set.items[static_cast<std::size_t>(j)].support);
       any = true;
@@ -308,12 +310,33 @@ bool TrueHandsOracle::Compatible(int slot_a, int i, int slot_b, int j) const {
   }
   const int m = static_cast<int>(sets_.size());
   const int nb = static_cast<int>(sets_[static_cast<std::size_t>(slot_b)]->items.size());
-  return compatible_[static_cast<std::size_t>(slot_a * m + slot_b)][static_cast<std::size_t>(i * nb + j)] != 0;
+  return compatible_[static_cast<std::size_t>(slot_a * m + slot_b)]
+                    [static_cast<std::size_t>(i * nb + j)] != 0;
 }
 
 OwnHandOracle::OwnHandOracle(const HypothesisSet* own, std::vector<const Hypothesis*> context,
                              const GraspMetric& metric, WorkerPool* pool)
-    : CachedOracle(metric, pool), own_(own), context_(std::move(context)) {}
+    : CachedOracle(metric, pool),
+      own_(own),
+      context_(std::move(context)),
+      compatible_(own->items.size() * own->items.size()) {}
+
+bool OwnHandOracle::Compatible(int slot_a, int i, int slot_b, int j) const {
+  if (slot_a == slot_b) return true;
+  if (i == j) return false;    // one pose, two hands.
+  if (i > j) std::swap(i, j);  // Compute checks a sorted key's entries in this order.
+  const std::size_t n = own_->items.size();
+  std::atomic<std::uint8_t>& known =
+      compatible_.at(static_cast<std::size_t>(i) * n + static_cast<std::size_t>(j));
+  std::uint8_t state = known.load(std::memory_order_relaxed);
+  if (state == 0) {
+    const bool collide = HypothesesCollide(*own_->hand, own_->items[static_cast<std::size_t>(i)],
+                                           *own_->hand, own_->items[static_cast<std::size_t>(j)]);
+    state = collide ? 2 : 1;
+    known.store(state, std::memory_order_relaxed);
+  }
+  return state == 1;
+}
 
 int OwnHandOracle::SlotSize(int) const { return static_cast<int>(own_->items.size()); }
 
