@@ -23,9 +23,6 @@ namespace {
 
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 
-// Ridge keys pack four column indices into 16 bits each.
-constexpr Eigen::Index kMaxWrenches = 65535;  // also: vertex * 8 + slot fits an int
-
 // A simplicial facet: six vertices (columns of W), the hyperplane n^T x = b with unit n
 // pointing away from the interior point, and the neighbour across each ridge:
 // neighbour[s] shares every vertex but vertex[s], and back[s] is the slot of that
@@ -44,17 +41,6 @@ struct Facet {
   bool visible = false;
 };
 
-// A ridge of a new facet that contains the added point, named by its other four vertices
-// (sorted, 16 bits each: W has at most kMaxWrenches columns), as an entry of the
-// open-addressing table that pairs them; entries of other insertions (another `stamp`)
-// count as empty, so the table is never cleared.
-struct OpenRidge {
-  std::uint64_t key = 0;
-  int facet = 0;
-  int slot = 0;
-  std::uint64_t stamp = 0;
-};
-
 using QueueEntry = std::pair<double, int>;  // (offset, facet), least offset on top
 
 // The buffers of one thread's runs, kept between calls so that a call allocates nothing
@@ -63,8 +49,6 @@ struct Workspace {
   std::vector<Facet> facets;
   std::vector<int> visible;
   std::vector<std::pair<int, int>> horizon;
-  std::vector<OpenRidge> table;
-  std::uint64_t stamp = 0;
   std::vector<QueueEntry> queue;
 };
 
@@ -83,8 +67,6 @@ class ExpandingPolytope {
         in_polytope_(wrenches.cols(), false),
         visible_(workspace->visible),
         horizon_(workspace->horizon),
-        table_(workspace->table),
-        stamp_(workspace->stamp),
         queue_(workspace->queue) {
     facets_.clear();
     queue_.clear();
@@ -157,6 +139,7 @@ class ExpandingPolytope {
           support = i;
         }
       }
+      bound_ = std::min(bound_, reach);
       if (reach <= f.offset + certificate_tol) {
         // Certificate: no wrench beyond the nearest facet, so epsilon(W) <= h_W(n) ~ b; and
         // b <= epsilon(P) <= epsilon(W) once P is checked convex.
@@ -167,6 +150,7 @@ class ExpandingPolytope {
           *result = EpsilonResult{};
           return true;  // 0 is not strictly inside co(W): no lower bound needed
         }
+        if (f.offset > unqueued_) return Fail(stats, "a facet left out of the queue is nearer");
         if (!Convex(certificate_tol)) return Fail(stats, "not convex");
         result->force_closure = true;
         result->epsilon = f.offset;
@@ -194,8 +178,17 @@ class ExpandingPolytope {
   // Rounding allowance (relative) of one hyperplane computation.
   static constexpr double kRounding = 1e-15;
 
+  // Queues a facet by its offset. A facet farther than the least support value found so
+  // far (plus the certificate tolerance) cannot be the nearest facet of the final
+  // polytope (its offset is epsilon(P) <= epsilon(W) <= that value), so it is left out;
+  // the least offset left out is kept, and the certificate checks the answer against it.
   void Push(int facet) {
-    queue_.push_back({facets_[facet].offset, facet});
+    const double offset = facets_[facet].offset;
+    if (offset > bound_ + queue_margin_) {
+      unqueued_ = std::min(unqueued_, offset);
+      return;
+    }
+    queue_.push_back({offset, facet});
     std::push_heap(queue_.begin(), queue_.end(), std::greater<QueueEntry>());
   }
 
@@ -315,29 +308,18 @@ class ExpandingPolytope {
       }
     }
     Mark(p);
-    // The ridges through p pair up exactly (the horizon is a closed 4-manifold): matched
-    // by their keys in an open-addressing table of load at most 1/4 (a paired entry gets
-    // facet -1, so a third ridge with the same key is caught).
-    const std::size_t ridges = 5 * horizon_.size();
-    if (table_.size() < 4 * ridges) {
-      std::size_t size = 16;
-      while (size < 4 * ridges) size *= 2;
-      table_.assign(size, OpenRidge{});
-      stamp_ = 0;
-    }
-    const std::uint64_t stamp = ++stamp_;
-    int bits = 0;
-    while ((std::size_t{1} << bits) < table_.size()) ++bits;
-    const std::size_t mask = table_.size() - 1;
-    OpenRidge* table = table_.data();
-    std::size_t pairs = 0;
     const int first_new = static_cast<int>(facets_.size());
+    const int count = static_cast<int>(horizon_.size());
     facets_.resize(facets_.size() + horizon_.size());
     Facet* facets = facets_.data();
-    int id = first_new;
-    for (const auto& [g, s] : horizon_) {
+    // One new facet per horizon ridge (g, s): g's vertices with p in slot s, across slot s
+    // the neighbour of g that does not see p. Slot s of g (removed below) is pointed at the
+    // new facet, for the walks that follow.
+    for (int k = 0; k < count; ++k) {
+      const auto [g, s] = horizon_[k];
+      const int id = first_new + k;
       Facet& f = facets[id];
-      const Facet& old = facets[g];
+      Facet& old = facets[g];
       f.vertex = old.vertex;
       f.vertex[s] = p;
       const int outside = old.neighbour[s];
@@ -351,61 +333,53 @@ class ExpandingPolytope {
       Facet& o = facets[outside];
       o.neighbour[outside_slot] = id;
       o.back[outside_slot] = static_cast<std::int8_t>(s);
-      // The ridge of f without slot t (t != s) contains p; it is named by the other four
-      // vertices: the horizon ridge (f's vertices but p), sorted once (each entry packs
-      // vertex * 8 + slot, a sorting network), without vertex t.
-      std::array<int, 5> r;
-      int m = 0;
-      for (int u = 0; u < 6; ++u) {
-        if (u != s) r[m++] = f.vertex[u] * 8 + u;
-      }
-      auto order = [&r](int i, int j) {
-        const int lo = std::min(r[i], r[j]);
-        r[j] = std::max(r[i], r[j]);
-        r[i] = lo;
-      };
-      order(0, 1);
-      order(3, 4);
-      order(2, 4);
-      order(2, 3);
-      order(0, 3);
-      order(0, 2);
-      order(1, 4);
-      order(1, 3);
-      order(1, 2);
-      std::array<std::uint64_t, 5> v;
-      for (int k = 0; k < 5; ++k) v[k] = static_cast<std::uint64_t>(r[k] >> 3);
-      const std::array<std::uint64_t, 5> keys = {
-          v[1] << 48 | v[2] << 32 | v[3] << 16 | v[4], v[0] << 48 | v[2] << 32 | v[3] << 16 | v[4],
-          v[0] << 48 | v[1] << 32 | v[3] << 16 | v[4], v[0] << 48 | v[1] << 32 | v[2] << 16 | v[4],
-          v[0] << 48 | v[1] << 32 | v[2] << 16 | v[3]};
-      for (int drop = 0; drop < 5; ++drop) {
-        const std::uint64_t key = keys[drop];
-        const int slot = r[drop] & 7;
-        std::size_t h = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> (64 - bits));
-        while (true) {
-          OpenRidge& e = table[h];
-          if (e.stamp != stamp) {
-            e = OpenRidge{key, id, slot, stamp};
+      old.neighbour[s] = id;
+    }
+    // The other ridges of a new facet f (on horizon ridge (g, s)) contain p. The one without
+    // slot t is p and the face R of g without slots s and t (four vertices); the facets
+    // around R form a cycle, and its arc that sees p runs from g to the first facet c whose
+    // ridge across some slot is on the horizon: the new facet there is f's neighbour. The
+    // walk leaves each facet across the slot of the vertex it entered with, and enters the
+    // next at the slot of its vertex not in the shared ridge (the back pointer).
+    const int max_steps = static_cast<int>(visible_.size());
+    for (int k = 0; k < count; ++k) {
+      const int id = first_new + k;
+      const int s = horizon_[k].second;
+      for (int t = 0; t < 6; ++t) {
+        if (t == s || facets[id].neighbour[t] >= 0) continue;
+        int c = horizon_[k].first;
+        int leave = t;  // leave c across this slot ...
+        int keep = s;   // ... through the ridge that holds c.vertex[keep]
+        for (int step = 0;; ++step) {
+          if (step > max_steps) return Fail(stats, "ridge walk does not close");
+          const Facet& from = facets[c];
+          const int next = from.neighbour[leave];
+          if (next >= first_new) {
+            // The new facet on horizon ridge (c, leave): c's vertices with p in slot leave,
+            // so the vertex of it that f lacks, c.vertex[keep], is in slot keep.
+            Facet& partner = facets[next];
+            if (next == id || partner.neighbour[keep] >= 0) {
+              return Fail(stats, "ridge in three facets");
+            }
+            facets[id].neighbour[t] = next;
+            facets[id].back[t] = static_cast<std::int8_t>(keep);
+            partner.neighbour[keep] = id;
+            partner.back[keep] = static_cast<std::int8_t>(t);
             break;
           }
-          if (e.key == key) {
-            if (e.facet < 0) return Fail(stats, "ridge in three facets");
-            Facet& a = facets[e.facet];
-            a.neighbour[e.slot] = id;
-            a.back[e.slot] = static_cast<std::int8_t>(slot);
-            f.neighbour[slot] = e.facet;
-            f.back[slot] = static_cast<std::int8_t>(e.slot);
-            e.facet = -1;
-            ++pairs;
-            break;
-          }
-          h = (h + 1) & mask;
+          const Facet& to = facets[next];
+          if (to.visit != iteration || !to.visible) return Fail(stats, "ridge walk left the cap");
+          const int kept = from.vertex[keep];
+          const int entered = from.back[leave];
+          int slot = 0;
+          while (slot < 6 && to.vertex[slot] != kept) ++slot;
+          if (slot == 6) return Fail(stats, "ridge walk lost its face");
+          c = next;
+          leave = slot;
+          keep = entered;
         }
       }
-      ++id;
     }
-    if (2 * pairs != ridges) return Fail(stats, "unpaired ridge");
     for (int g : visible_) facets_[g].alive = false;
     for (int id = first_new; id < static_cast<int>(facets_.size()); ++id) {
       Push(id);
@@ -439,14 +413,15 @@ class ExpandingPolytope {
   const WrenchMatrix& w_;
   const double scale_;
   const double visible_tol_;
+  const double queue_margin_ = kCertificateTolerance * scale_;
+  double bound_ = std::numeric_limits<double>::infinity();     // least h_W(n) seen
+  double unqueued_ = std::numeric_limits<double>::infinity();  // least offset not queued
   Vector6 interior_;
   std::vector<Facet>& facets_;
   std::vector<bool> in_polytope_;
   std::vector<int> vertices_;
   std::vector<int>& visible_;
   std::vector<std::pair<int, int>>& horizon_;
-  std::vector<OpenRidge>& table_;
-  std::uint64_t& stamp_;
   std::vector<QueueEntry>& queue_;
 };
 
@@ -459,8 +434,8 @@ bool EpsilonByExpandingPolytope(const WrenchMatrix& wrenches, EpsilonResult* res
   *stats = ExpandingPolytopeStats{};
   *result = EpsilonResult{};
   if (wrenches.cols() < 7) return true;
-  if (wrenches.cols() > kMaxWrenches) {
-    stats->failure = "more than 65535 wrenches";
+  if (wrenches.cols() > std::numeric_limits<int>::max()) {
+    stats->failure = "more columns than an int counts";
     return false;
   }
   const double scale = wrenches.colwise().norm().maxCoeff();
