@@ -120,7 +120,7 @@ class ExpandingPolytope {
 
   // Runs the expansion. Returns false when the construction cannot be trusted (a
   // degenerate new facet, a ridge without partner, a support point already a vertex, or a
-  // failed convexity check); *result is then unset.
+  // failed surface check); *result is then unset.
   bool Expand(EpsilonResult* result, ExpandingPolytopeStats* stats) {
     const double certificate_tol = kCertificateTolerance * scale_;
     for (int iteration = 0;; ++iteration) {
@@ -142,7 +142,7 @@ class ExpandingPolytope {
       bound_ = std::min(bound_, reach);
       if (reach <= f.offset + certificate_tol) {
         // Certificate: no wrench beyond the nearest facet, so epsilon(W) <= h_W(n) ~ b; and
-        // b <= epsilon(P) <= epsilon(W) once P is checked convex.
+        // b ~ epsilon(W) from below once the surface is checked (Encloses).
         stats->iterations = iteration;
         stats->live_facets = 0;
         for (const Facet& g : facets_) stats->live_facets += g.alive;
@@ -151,7 +151,7 @@ class ExpandingPolytope {
           return true;  // 0 is not strictly inside co(W): no lower bound needed
         }
         if (f.offset > unqueued_) return Fail(stats, "a facet left out of the queue is nearer");
-        if (!Convex(certificate_tol)) return Fail(stats, "not convex");
+        if (!Encloses()) return Fail(stats, "surface check failed");
         result->force_closure = true;
         result->epsilon = f.offset;
         return true;
@@ -387,24 +387,35 @@ class ExpandingPolytope {
     return true;
   }
 
-  // Every facet's vertices lie on its hyperplane to 1e-12 s (measured), and local
-  // convexity at every ridge: each neighbour's opposite vertex lies beneath the facet's
-  // hyperplane. With the closed surface built above this makes the facets the boundary of
-  // the convex polytope they bound, so its epsilon is the least offset.
-  bool Convex(double tol) const {
+  // The lower bound epsilon(W) >= b - e, for b the least offset of the live facets (> 0,
+  // checked by the caller) and e = 1e-12 s. The live facets form a closed surface S (the
+  // back pointers agree at every ridge) whose vertices are wrenches, and:
+  // - S encloses the interior point z an odd number of times (mod 2): the boundary of the
+  //   initial simplex does, and each insertion of p adds to S, mod 2, the boundary of the
+  //   simplices co(f, p) over the removed facets f, none of which holds z (z is beneath the
+  //   hyperplane of f, p beyond it), so the count at z does not change;
+  // - 0 and z are on the same side (beneath) of every facet's hyperplane (offset > 0 and
+  //   height > 0, measured here), so the segment from z to 0 meets no facet, and S
+  //   encloses 0 as it encloses z;
+  // - every vertex of a facet lies on its hyperplane to e (measured here), so S misses
+  //   the open ball B(0, b - e), which is then enclosed by S with 0;
+  // - what S encloses lies in co(W): from a point outside co(W) a ray leaves co(W) behind,
+  //   and with it S.
+  // Convexity of the polytope is not needed.
+  bool Encloses() const {
     const double on_tol = kOnHyperplaneTolerance * scale_;
-    for (int id = 0; id < static_cast<int>(facets_.size()); ++id) {
+    const int count = static_cast<int>(facets_.size());
+    for (int id = 0; id < count; ++id) {
       const Facet& f = facets_[id];
       if (!f.alive) continue;
       for (int s = 0; s < 6; ++s) {
         if (std::abs(f.normal.dot(w_.col(f.vertex[s])) - f.offset) > on_tol) return false;
       }
+      if (!(f.offset - f.normal.dot(interior_) > on_tol)) return false;
       for (int s = 0; s < 6; ++s) {
         const Facet& g = facets_[f.neighbour[s]];
-        if (!g.alive) return false;
         const int back = f.back[s];
-        if (back < 0 || back >= 6 || g.neighbour[back] != id) return false;
-        if (f.normal.dot(w_.col(g.vertex[back])) > f.offset + tol) return false;
+        if (!g.alive || back < 0 || back >= 6 || g.neighbour[back] != id) return false;
       }
     }
     return true;
