@@ -43,9 +43,11 @@ struct ExpandingPolytopeStats {
 /// simplex of seven wrenches, and while a wrench lies beyond the nearest facet of P by
 /// more than 1e-10 s (s = largest wrench norm), add the farthest one (the support point
 /// along that facet's normal) by beneath-beyond. Certified when the nearest facet has
-/// all of W beneath it (epsilon(W) <= its offset) and P is convex at every ridge (offset
-/// = epsilon(P) <= epsilon(W)). Returns false, with *result reset, when the construction
-/// cannot be certified (degenerate facet, inconsistent topology, non-convex ridge); the
+/// all of W beneath it (epsilon(W) <= its offset) and the facets form a closed surface,
+/// their vertices on their hyperplanes, that encloses the origin (then the ball of radius
+/// the least offset is in co(W); see expanding_polytope.cc). Returns false, with *result
+/// reset, when the construction cannot be certified (degenerate facet, inconsistent
+/// topology, failed surface check); the
 /// caller then needs another route. W within 1e-10 s of a 5-flat, or fewer than 7
 /// columns: certified, not force closure.
 bool EpsilonByExpandingPolytope(const WrenchMatrix& wrenches, EpsilonResult* result,
