@@ -345,8 +345,12 @@ class ExpandingPolytope {
     for (int k = 0; k < count; ++k) {
       const int id = first_new + k;
       const int s = horizon_[k].second;
-      for (int t = 0; t < 6; ++t) {
-        if (t == s || facets[id].neighbour[t] >= 0) continue;
+      // The slots still unpaired (not s: its neighbour is the outside facet), as bits; only
+      // this facet's own walks change them below, so the mask is read once.
+      unsigned open = 0;
+      for (int t = 0; t < 6; ++t) open |= unsigned{facets[id].neighbour[t] < 0} << t;
+      for (; open != 0; open &= open - 1) {
+        const int t = __builtin_ctz(open);
         int c = horizon_[k].first;
         int leave = t;  // leave c across this slot ...
         int keep = s;   // ... through the ridge that holds c.vertex[keep]
@@ -371,9 +375,11 @@ class ExpandingPolytope {
           if (to.visit != iteration || !to.visible) return Fail(stats, "ridge walk left the cap");
           const int kept = from.vertex[keep];
           const int entered = from.back[leave];
-          int slot = 0;
-          while (slot < 6 && to.vertex[slot] != kept) ++slot;
-          if (slot == 6) return Fail(stats, "ridge walk lost its face");
+          // The slot of `kept` in `to`, without a branch per vertex.
+          const int slot = (to.vertex[1] == kept) + 2 * (to.vertex[2] == kept) +
+                           3 * (to.vertex[3] == kept) + 4 * (to.vertex[4] == kept) +
+                           5 * (to.vertex[5] == kept);
+          if (to.vertex[slot] != kept) return Fail(stats, "ridge walk lost its face");
           c = next;
           leave = slot;
           keep = entered;
