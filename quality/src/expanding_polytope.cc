@@ -43,6 +43,11 @@ struct Facet {
 
 using QueueEntry = std::pair<double, int>;  // (offset, facet), least offset on top
 
+// Heap order of the queue: by offset alone (ties in any order).
+struct Nearer {
+  bool operator()(const QueueEntry& a, const QueueEntry& b) const { return a.first > b.first; }
+};
+
 // The buffers of one thread's runs, kept between calls so that a call allocates nothing
 // once they have grown.
 struct Workspace {
@@ -125,7 +130,7 @@ class ExpandingPolytope {
     const double certificate_tol = kCertificateTolerance * scale_;
     for (int iteration = 0;; ++iteration) {
       if (queue_.empty()) return Fail(stats, "no facet left");
-      std::pop_heap(queue_.begin(), queue_.end(), std::greater<QueueEntry>());
+      std::pop_heap(queue_.begin(), queue_.end(), Nearer());
       const int nearest = queue_.back().second;
       queue_.pop_back();
       if (!facets_[nearest].alive) continue;
@@ -189,7 +194,7 @@ class ExpandingPolytope {
       return;
     }
     queue_.push_back({offset, facet});
-    std::push_heap(queue_.begin(), queue_.end(), std::greater<QueueEntry>());
+    std::push_heap(queue_.begin(), queue_.end(), Nearer());
   }
 
   void Mark(int v) {
@@ -287,36 +292,47 @@ class ExpandingPolytope {
   // walk from the seed) and cones their horizon to p.
   bool AddPoint(int seed, int p, int iteration, ExpandingPolytopeStats* stats) {
     const Vector6 point = w_.col(p);
-    visible_.clear();
-    horizon_.clear();
+    // The buffers hold every live facet and each of its ridges, so that the walk appends
+    // without a branch per neighbour (a slot is written, and counted only if it holds).
+    const std::size_t bound = facets_.size() + 1;
+    if (visible_.size() < bound) visible_.resize(2 * bound);
+    if (horizon_.size() < 6 * bound) horizon_.resize(12 * bound);
+    int* visible = visible_.data();
+    std::pair<int, int>* horizon = horizon_.data();
+    std::size_t num_visible = 0;
+    std::size_t num_horizon = 0;
     facets_[seed].visit = iteration;
     facets_[seed].visible = true;
     facets_[seed].distance = facets_[seed].normal.dot(point) - facets_[seed].offset;
-    visible_.push_back(seed);
-    for (std::size_t k = 0; k < visible_.size(); ++k) {
-      const int g = visible_[k];
+    visible[num_visible++] = seed;
+    for (std::size_t k = 0; k < num_visible; ++k) {
+      const int g = visible[k];
       for (int s = 0; s < 6; ++s) {
         const int h = facets_[g].neighbour[s];
         Facet& other = facets_[h];
-        if (other.visit != iteration) {
-          other.visit = iteration;
-          other.distance = other.normal.dot(point) - other.offset;
-          other.visible = other.distance > visible_tol_;
-          if (other.visible) visible_.push_back(h);
-        }
-        if (!other.visible) horizon_.push_back({g, s});
+        // A facet met again gets the same distance (same point, same hyperplane).
+        const bool first = other.visit != iteration;
+        other.visit = iteration;
+        const double distance = other.normal.dot(point) - other.offset;
+        other.distance = distance;
+        const bool sees = distance > visible_tol_;
+        other.visible = sees;
+        visible[num_visible] = h;
+        num_visible += first & sees;
+        horizon[num_horizon] = {g, s};
+        num_horizon += !sees;
       }
     }
     Mark(p);
     const int first_new = static_cast<int>(facets_.size());
-    const int count = static_cast<int>(horizon_.size());
-    facets_.resize(facets_.size() + horizon_.size());
+    const int count = static_cast<int>(num_horizon);
+    facets_.resize(facets_.size() + num_horizon);
     Facet* facets = facets_.data();
     // One new facet per horizon ridge (g, s): g's vertices with p in slot s, across slot s
     // the neighbour of g that does not see p. Slot s of g (removed below) is pointed at the
     // new facet, for the walks that follow.
     for (int k = 0; k < count; ++k) {
-      const auto [g, s] = horizon_[k];
+      const auto [g, s] = horizon[k];
       const int id = first_new + k;
       Facet& f = facets[id];
       Facet& old = facets[g];
@@ -341,17 +357,17 @@ class ExpandingPolytope {
     // ridge across some slot is on the horizon: the new facet there is f's neighbour. The
     // walk leaves each facet across the slot of the vertex it entered with, and enters the
     // next at the slot of its vertex not in the shared ridge (the back pointer).
-    const int max_steps = static_cast<int>(visible_.size());
+    const int max_steps = static_cast<int>(num_visible);
     for (int k = 0; k < count; ++k) {
       const int id = first_new + k;
-      const int s = horizon_[k].second;
+      const int s = horizon[k].second;
       // The slots still unpaired (not s: its neighbour is the outside facet), as bits; only
       // this facet's own walks change them below, so the mask is read once.
       unsigned open = 0;
       for (int t = 0; t < 6; ++t) open |= unsigned{facets[id].neighbour[t] < 0} << t;
       for (; open != 0; open &= open - 1) {
         const int t = __builtin_ctz(open);
-        int c = horizon_[k].first;
+        int c = horizon[k].first;
         int leave = t;  // leave c across this slot ...
         int keep = s;   // ... through the ridge that holds c.vertex[keep]
         for (int step = 0;; ++step) {
@@ -386,7 +402,7 @@ class ExpandingPolytope {
         }
       }
     }
-    for (int g : visible_) facets_[g].alive = false;
+    for (std::size_t k = 0; k < num_visible; ++k) facets_[visible[k]].alive = false;
     for (int id = first_new; id < static_cast<int>(facets_.size()); ++id) {
       Push(id);
     }
