@@ -23,9 +23,6 @@ namespace {
 
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 
-// Ridge keys pack four column indices into 16 bits each.
-constexpr Eigen::Index kMaxWrenches = 65535;  // also: vertex * 8 + slot fits an int
-
 // A simplicial facet: six vertices (columns of W), the hyperplane n^T x = b with unit n
 // pointing away from the interior point, and the neighbour across each ridge:
 // neighbour[s] shares every vertex but vertex[s], and back[s] is the slot of that
@@ -44,18 +41,12 @@ struct Facet {
   bool visible = false;
 };
 
-// A ridge of a new facet that contains the added point, named by its other four vertices
-// (sorted, 16 bits each: W has at most kMaxWrenches columns), as an entry of the
-// open-addressing table that pairs them; entries of other insertions (another `stamp`)
-// count as empty, so the table is never cleared.
-struct OpenRidge {
-  std::uint64_t key = 0;
-  int facet = 0;
-  int slot = 0;
-  std::uint64_t stamp = 0;
-};
-
 using QueueEntry = std::pair<double, int>;  // (offset, facet), least offset on top
+
+// Heap order of the queue: by offset alone (ties in any order).
+struct Nearer {
+  bool operator()(const QueueEntry& a, const QueueEntry& b) const { return a.first > b.first; }
+};
 
 // The buffers of one thread's runs, kept between calls so that a call allocates nothing
 // once they have grown.
@@ -63,8 +54,6 @@ struct Workspace {
   std::vector<Facet> facets;
   std::vector<int> visible;
   std::vector<std::pair<int, int>> horizon;
-  std::vector<OpenRidge> table;
-  std::uint64_t stamp = 0;
   std::vector<QueueEntry> queue;
 };
 
@@ -83,8 +72,6 @@ class ExpandingPolytope {
         in_polytope_(wrenches.cols(), false),
         visible_(workspace->visible),
         horizon_(workspace->horizon),
-        table_(workspace->table),
-        stamp_(workspace->stamp),
         queue_(workspace->queue) {
     facets_.clear();
     queue_.clear();
@@ -138,12 +125,12 @@ class ExpandingPolytope {
 
   // Runs the expansion. Returns false when the construction cannot be trusted (a
   // degenerate new facet, a ridge without partner, a support point already a vertex, or a
-  // failed convexity check); *result is then unset.
+  // failed surface check); *result is then unset.
   bool Expand(EpsilonResult* result, ExpandingPolytopeStats* stats) {
     const double certificate_tol = kCertificateTolerance * scale_;
     for (int iteration = 0;; ++iteration) {
       if (queue_.empty()) return Fail(stats, "no facet left");
-      std::pop_heap(queue_.begin(), queue_.end(), std::greater<QueueEntry>());
+      std::pop_heap(queue_.begin(), queue_.end(), Nearer());
       const int nearest = queue_.back().second;
       queue_.pop_back();
       if (!facets_[nearest].alive) continue;
@@ -157,9 +144,10 @@ class ExpandingPolytope {
           support = i;
         }
       }
+      bound_ = std::min(bound_, reach);
       if (reach <= f.offset + certificate_tol) {
         // Certificate: no wrench beyond the nearest facet, so epsilon(W) <= h_W(n) ~ b; and
-        // b <= epsilon(P) <= epsilon(W) once P is checked convex.
+        // b ~ epsilon(W) from below once the surface is checked (Encloses).
         stats->iterations = iteration;
         stats->live_facets = 0;
         for (const Facet& g : facets_) stats->live_facets += g.alive;
@@ -167,7 +155,8 @@ class ExpandingPolytope {
           *result = EpsilonResult{};
           return true;  // 0 is not strictly inside co(W): no lower bound needed
         }
-        if (!Convex(certificate_tol)) return Fail(stats, "not convex");
+        if (f.offset > unqueued_) return Fail(stats, "a facet left out of the queue is nearer");
+        if (!Encloses()) return Fail(stats, "surface check failed");
         result->force_closure = true;
         result->epsilon = f.offset;
         return true;
@@ -194,9 +183,18 @@ class ExpandingPolytope {
   // Rounding allowance (relative) of one hyperplane computation.
   static constexpr double kRounding = 1e-15;
 
+  // Queues a facet by its offset. A facet farther than the least support value found so
+  // far (plus the certificate tolerance) cannot be the nearest facet of the final
+  // polytope (its offset is epsilon(P) <= epsilon(W) <= that value), so it is left out;
+  // the least offset left out is kept, and the certificate checks the answer against it.
   void Push(int facet) {
-    queue_.push_back({facets_[facet].offset, facet});
-    std::push_heap(queue_.begin(), queue_.end(), std::greater<QueueEntry>());
+    const double offset = facets_[facet].offset;
+    if (offset > bound_ + queue_margin_) {
+      unqueued_ = std::min(unqueued_, offset);
+      return;
+    }
+    queue_.push_back({offset, facet});
+    std::push_heap(queue_.begin(), queue_.end(), Nearer());
   }
 
   void Mark(int v) {
@@ -294,50 +292,50 @@ class ExpandingPolytope {
   // walk from the seed) and cones their horizon to p.
   bool AddPoint(int seed, int p, int iteration, ExpandingPolytopeStats* stats) {
     const Vector6 point = w_.col(p);
-    visible_.clear();
-    horizon_.clear();
+    // The buffers hold every live facet and each of its ridges, so that the walk appends
+    // without a branch per neighbour (a slot is written, and counted only if it holds).
+    const std::size_t bound = facets_.size() + 1;
+    if (visible_.size() < bound) visible_.resize(2 * bound);
+    if (horizon_.size() < 6 * bound) horizon_.resize(12 * bound);
+    int* visible = visible_.data();
+    std::pair<int, int>* horizon = horizon_.data();
+    std::size_t num_visible = 0;
+    std::size_t num_horizon = 0;
     facets_[seed].visit = iteration;
     facets_[seed].visible = true;
     facets_[seed].distance = facets_[seed].normal.dot(point) - facets_[seed].offset;
-    visible_.push_back(seed);
-    for (std::size_t k = 0; k < visible_.size(); ++k) {
-      const int g = visible_[k];
+    visible[num_visible++] = seed;
+    for (std::size_t k = 0; k < num_visible; ++k) {
+      const int g = visible[k];
       for (int s = 0; s < 6; ++s) {
         const int h = facets_[g].neighbour[s];
         Facet& other = facets_[h];
-        if (other.visit != iteration) {
-          other.visit = iteration;
-          other.distance = other.normal.dot(point) - other.offset;
-          other.visible = other.distance > visible_tol_;
-          if (other.visible) visible_.push_back(h);
-        }
-        if (!other.visible) horizon_.push_back({g, s});
+        // A facet met again gets the same distance (same point, same hyperplane).
+        const bool first = other.visit != iteration;
+        other.visit = iteration;
+        const double distance = other.normal.dot(point) - other.offset;
+        other.distance = distance;
+        const bool sees = distance > visible_tol_;
+        other.visible = sees;
+        visible[num_visible] = h;
+        num_visible += first & sees;
+        horizon[num_horizon] = {g, s};
+        num_horizon += !sees;
       }
     }
     Mark(p);
-    // The ridges through p pair up exactly (the horizon is a closed 4-manifold): matched
-    // by their keys in an open-addressing table of load at most 1/4 (a paired entry gets
-    // facet -1, so a third ridge with the same key is caught).
-    const std::size_t ridges = 5 * horizon_.size();
-    if (table_.size() < 4 * ridges) {
-      std::size_t size = 16;
-      while (size < 4 * ridges) size *= 2;
-      table_.assign(size, OpenRidge{});
-      stamp_ = 0;
-    }
-    const std::uint64_t stamp = ++stamp_;
-    int bits = 0;
-    while ((std::size_t{1} << bits) < table_.size()) ++bits;
-    const std::size_t mask = table_.size() - 1;
-    OpenRidge* table = table_.data();
-    std::size_t pairs = 0;
     const int first_new = static_cast<int>(facets_.size());
-    facets_.resize(facets_.size() + horizon_.size());
+    const int count = static_cast<int>(num_horizon);
+    facets_.resize(facets_.size() + num_horizon);
     Facet* facets = facets_.data();
-    int id = first_new;
-    for (const auto& [g, s] : horizon_) {
+    // One new facet per horizon ridge (g, s): g's vertices with p in slot s, across slot s
+    // the neighbour of g that does not see p. Slot s of g (removed below) is pointed at the
+    // new facet, for the walks that follow.
+    for (int k = 0; k < count; ++k) {
+      const auto [g, s] = horizon[k];
+      const int id = first_new + k;
       Facet& f = facets[id];
-      const Facet& old = facets[g];
+      Facet& old = facets[g];
       f.vertex = old.vertex;
       f.vertex[s] = p;
       const int outside = old.neighbour[s];
@@ -351,86 +349,95 @@ class ExpandingPolytope {
       Facet& o = facets[outside];
       o.neighbour[outside_slot] = id;
       o.back[outside_slot] = static_cast<std::int8_t>(s);
-      // The ridge of f without slot t (t != s) contains p; it is named by the other four
-      // vertices: the horizon ridge (f's vertices but p), sorted once (each entry packs
-      // vertex * 8 + slot, a sorting network), without vertex t.
-      std::array<int, 5> r;
-      int m = 0;
-      for (int u = 0; u < 6; ++u) {
-        if (u != s) r[m++] = f.vertex[u] * 8 + u;
-      }
-      auto order = [&r](int i, int j) {
-        const int lo = std::min(r[i], r[j]);
-        r[j] = std::max(r[i], r[j]);
-        r[i] = lo;
-      };
-      order(0, 1);
-      order(3, 4);
-      order(2, 4);
-      order(2, 3);
-      order(0, 3);
-      order(0, 2);
-      order(1, 4);
-      order(1, 3);
-      order(1, 2);
-      std::array<std::uint64_t, 5> v;
-      for (int k = 0; k < 5; ++k) v[k] = static_cast<std::uint64_t>(r[k] >> 3);
-      const std::array<std::uint64_t, 5> keys = {
-          v[1] << 48 | v[2] << 32 | v[3] << 16 | v[4], v[0] << 48 | v[2] << 32 | v[3] << 16 | v[4],
-          v[0] << 48 | v[1] << 32 | v[3] << 16 | v[4], v[0] << 48 | v[1] << 32 | v[2] << 16 | v[4],
-          v[0] << 48 | v[1] << 32 | v[2] << 16 | v[3]};
-      for (int drop = 0; drop < 5; ++drop) {
-        const std::uint64_t key = keys[drop];
-        const int slot = r[drop] & 7;
-        std::size_t h = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> (64 - bits));
-        while (true) {
-          OpenRidge& e = table[h];
-          if (e.stamp != stamp) {
-            e = OpenRidge{key, id, slot, stamp};
+      old.neighbour[s] = id;
+    }
+    // The other ridges of a new facet f (on horizon ridge (g, s)) contain p. The one without
+    // slot t is p and the face R of g without slots s and t (four vertices); the facets
+    // around R form a cycle, and its arc that sees p runs from g to the first facet c whose
+    // ridge across some slot is on the horizon: the new facet there is f's neighbour. The
+    // walk leaves each facet across the slot of the vertex it entered with, and enters the
+    // next at the slot of its vertex not in the shared ridge (the back pointer).
+    const int max_steps = static_cast<int>(num_visible);
+    for (int k = 0; k < count; ++k) {
+      const int id = first_new + k;
+      const int s = horizon[k].second;
+      // The slots still unpaired (not s: its neighbour is the outside facet), as bits; only
+      // this facet's own walks change them below, so the mask is read once.
+      unsigned open = 0;
+      for (int t = 0; t < 6; ++t) open |= unsigned{facets[id].neighbour[t] < 0} << t;
+      for (; open != 0; open &= open - 1) {
+        const int t = __builtin_ctz(open);
+        int c = horizon[k].first;
+        int leave = t;  // leave c across this slot ...
+        int keep = s;   // ... through the ridge that holds c.vertex[keep]
+        for (int step = 0;; ++step) {
+          if (step > max_steps) return Fail(stats, "ridge walk does not close");
+          const Facet& from = facets[c];
+          const int next = from.neighbour[leave];
+          if (next >= first_new) {
+            // The new facet on horizon ridge (c, leave): c's vertices with p in slot leave,
+            // so the vertex of it that f lacks, c.vertex[keep], is in slot keep.
+            Facet& partner = facets[next];
+            if (next == id || partner.neighbour[keep] >= 0) {
+              return Fail(stats, "ridge in three facets");
+            }
+            facets[id].neighbour[t] = next;
+            facets[id].back[t] = static_cast<std::int8_t>(keep);
+            partner.neighbour[keep] = id;
+            partner.back[keep] = static_cast<std::int8_t>(t);
             break;
           }
-          if (e.key == key) {
-            if (e.facet < 0) return Fail(stats, "ridge in three facets");
-            Facet& a = facets[e.facet];
-            a.neighbour[e.slot] = id;
-            a.back[e.slot] = static_cast<std::int8_t>(slot);
-            f.neighbour[slot] = e.facet;
-            f.back[slot] = static_cast<std::int8_t>(e.slot);
-            e.facet = -1;
-            ++pairs;
-            break;
-          }
-          h = (h + 1) & mask;
+          const Facet& to = facets[next];
+          if (to.visit != iteration || !to.visible) return Fail(stats, "ridge walk left the cap");
+          const int kept = from.vertex[keep];
+          const int entered = from.back[leave];
+          // The slot of `kept` in `to`, without a branch per vertex.
+          const int slot = (to.vertex[1] == kept) + 2 * (to.vertex[2] == kept) +
+                           3 * (to.vertex[3] == kept) + 4 * (to.vertex[4] == kept) +
+                           5 * (to.vertex[5] == kept);
+          if (to.vertex[slot] != kept) return Fail(stats, "ridge walk lost its face");
+          c = next;
+          leave = slot;
+          keep = entered;
         }
       }
-      ++id;
     }
-    if (2 * pairs != ridges) return Fail(stats, "unpaired ridge");
-    for (int g : visible_) facets_[g].alive = false;
+    for (std::size_t k = 0; k < num_visible; ++k) facets_[visible[k]].alive = false;
     for (int id = first_new; id < static_cast<int>(facets_.size()); ++id) {
       Push(id);
     }
     return true;
   }
 
-  // Every facet's vertices lie on its hyperplane to 1e-12 s (measured), and local
-  // convexity at every ridge: each neighbour's opposite vertex lies beneath the facet's
-  // hyperplane. With the closed surface built above this makes the facets the boundary of
-  // the convex polytope they bound, so its epsilon is the least offset.
-  bool Convex(double tol) const {
+  // The lower bound epsilon(W) >= b - e, for b the least offset of the live facets (> 0,
+  // checked by the caller) and e = 1e-12 s. The live facets form a closed surface S (the
+  // back pointers agree at every ridge) whose vertices are wrenches, and:
+  // - S encloses the interior point z an odd number of times (mod 2): the boundary of the
+  //   initial simplex does, and each insertion of p adds to S, mod 2, the boundary of the
+  //   simplices co(f, p) over the removed facets f, none of which holds z (z is beneath the
+  //   hyperplane of f, p beyond it), so the count at z does not change;
+  // - 0 and z are on the same side (beneath) of every facet's hyperplane (offset > 0 and
+  //   height > 0, measured here), so the segment from z to 0 meets no facet, and S
+  //   encloses 0 as it encloses z;
+  // - every vertex of a facet lies on its hyperplane to e (measured here), so S misses
+  //   the open ball B(0, b - e), which is then enclosed by S with 0;
+  // - what S encloses lies in co(W): from a point outside co(W) a ray leaves co(W) behind,
+  //   and with it S.
+  // Convexity of the polytope is not needed.
+  bool Encloses() const {
     const double on_tol = kOnHyperplaneTolerance * scale_;
-    for (int id = 0; id < static_cast<int>(facets_.size()); ++id) {
+    const int count = static_cast<int>(facets_.size());
+    for (int id = 0; id < count; ++id) {
       const Facet& f = facets_[id];
       if (!f.alive) continue;
       for (int s = 0; s < 6; ++s) {
         if (std::abs(f.normal.dot(w_.col(f.vertex[s])) - f.offset) > on_tol) return false;
       }
+      if (!(f.offset - f.normal.dot(interior_) > on_tol)) return false;
       for (int s = 0; s < 6; ++s) {
         const Facet& g = facets_[f.neighbour[s]];
-        if (!g.alive) return false;
         const int back = f.back[s];
-        if (back < 0 || back >= 6 || g.neighbour[back] != id) return false;
-        if (f.normal.dot(w_.col(g.vertex[back])) > f.offset + tol) return false;
+        if (!g.alive || back < 0 || back >= 6 || g.neighbour[back] != id) return false;
       }
     }
     return true;
@@ -439,14 +446,15 @@ class ExpandingPolytope {
   const WrenchMatrix& w_;
   const double scale_;
   const double visible_tol_;
+  const double queue_margin_ = kCertificateTolerance * scale_;
+  double bound_ = std::numeric_limits<double>::infinity();     // least h_W(n) seen
+  double unqueued_ = std::numeric_limits<double>::infinity();  // least offset not queued
   Vector6 interior_;
   std::vector<Facet>& facets_;
   std::vector<bool> in_polytope_;
   std::vector<int> vertices_;
   std::vector<int>& visible_;
   std::vector<std::pair<int, int>>& horizon_;
-  std::vector<OpenRidge>& table_;
-  std::uint64_t& stamp_;
   std::vector<QueueEntry>& queue_;
 };
 
@@ -459,8 +467,8 @@ bool EpsilonByExpandingPolytope(const WrenchMatrix& wrenches, EpsilonResult* res
   *stats = ExpandingPolytopeStats{};
   *result = EpsilonResult{};
   if (wrenches.cols() < 7) return true;
-  if (wrenches.cols() > kMaxWrenches) {
-    stats->failure = "more than 65535 wrenches";
+  if (wrenches.cols() > std::numeric_limits<int>::max()) {
+    stats->failure = "more columns than an int counts";
     return false;
   }
   const double scale = wrenches.colwise().norm().maxCoeff();
