@@ -2,12 +2,21 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
+#include <system_error>
 #include <tuple>
 #include <utility>
 
@@ -44,12 +53,648 @@ void AppendNodeMeshes(const aiScene* scene, const aiNode* node, const aiMatrix4x
   }
 }
 
+// ---------------------------------------------------------------------------
+// Screens that PLY and OFF files pass before assimp reads them. Debian's assimp
+// 5.2.5 loops forever on a PLY header without end_header, reads past the data
+// of a binary PLY that is shorter than its header declares, and aborts in
+// post-processing on faces its readers declared but did not fill (an OFF body
+// with fewer lines than its counts). Each screen is a parser of the format, in
+// the subset that assimp reads as the format means it, and names the first
+// thing that is wrong; common/model/README.md lists the rules and why.
+
+/// What a screen found wrong; LoadTriangleMesh prefixes the file.
+struct Refusal {
+  std::string why;
+};
+
+[[noreturn]] void Refuse(std::string why) { throw Refusal{std::move(why)}; }
+
+bool IsBlank(char c) { return c == ' ' || c == '\t'; }
+
+std::vector<std::string_view> SplitBlanks(std::string_view line) {
+  std::vector<std::string_view> tokens;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && IsBlank(line[i])) ++i;
+    const std::size_t start = i;
+    while (i < line.size() && !IsBlank(line[i])) ++i;
+    if (i > start) tokens.push_back(line.substr(start, i - start));
+  }
+  return tokens;
+}
+
+/// A token for a message: at most 24 characters, bytes outside printable ASCII as '?'.
+std::string Quoted(std::string_view token) {
+  std::string out = "'";
+  for (std::size_t i = 0; i < token.size() && i < 24; ++i) {
+    const unsigned char c = static_cast<unsigned char>(token[i]);
+    out += c >= 0x20 && c < 0x7f ? static_cast<char>(c) : '?';
+  }
+  return out + (token.size() > 24 ? "...'" : "'");
+}
+
+/// A decimal number such as "-1.5e-3", "2" or ".5" that is finite as a double.
+bool ParseFinite(std::string_view s, double* value) {
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  if (s.empty()) return false;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), *value);
+  return ec == std::errc() && end == s.data() + s.size() && std::isfinite(*value);
+}
+
+/// A decimal integer ("-12", "7"; no '+', no exponent).
+bool ParseInteger(std::string_view s, long long* value) {
+  if (s.empty()) return false;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), *value);
+  return ec == std::errc() && end == s.data() + s.size();
+}
+
+// --- PLY -------------------------------------------------------------------
+
+/// Header lines up to end_header must fit here (assimp reads the header line by
+/// line until end_header, without an end).
+constexpr std::size_t kMaxPlyHeaderBytes = 64 * 1024;
+constexpr long long kMaxPlyCount = std::numeric_limits<int>::max();
+
+enum class PlyType { kInt8, kUInt8, kInt16, kUInt16, kInt32, kUInt32, kFloat32, kFloat64 };
+
+struct PlyTypeName {
+  std::string_view name;
+  PlyType type;
+};
+
+// The type names of the PLY format and their sized aliases, as assimp reads them.
+constexpr PlyTypeName kPlyTypes[] = {
+    {"char", PlyType::kInt8},      {"int8", PlyType::kInt8},       {"uchar", PlyType::kUInt8},
+    {"uint8", PlyType::kUInt8},    {"short", PlyType::kInt16},     {"int16", PlyType::kInt16},
+    {"ushort", PlyType::kUInt16},  {"uint16", PlyType::kUInt16},   {"int", PlyType::kInt32},
+    {"int32", PlyType::kInt32},    {"uint", PlyType::kUInt32},     {"uint32", PlyType::kUInt32},
+    {"float", PlyType::kFloat32},  {"float32", PlyType::kFloat32}, {"double", PlyType::kFloat64},
+    {"float64", PlyType::kFloat64}};
+
+std::string_view PlyTypeNameOf(PlyType type) {
+  for (const PlyTypeName& t : kPlyTypes) {
+    if (t.type == type) return t.name;
+  }
+  return "?";
+}
+
+std::size_t PlySize(PlyType type) {
+  switch (type) {
+    case PlyType::kInt8:
+    case PlyType::kUInt8:
+      return 1;
+    case PlyType::kInt16:
+    case PlyType::kUInt16:
+      return 2;
+    case PlyType::kInt32:
+    case PlyType::kUInt32:
+    case PlyType::kFloat32:
+      return 4;
+    case PlyType::kFloat64:
+      return 8;
+  }
+  return 0;
+}
+
+bool PlyIsReal(PlyType type) { return type == PlyType::kFloat32 || type == PlyType::kFloat64; }
+
+/// The range of an integer type.
+std::pair<long long, long long> PlyRange(PlyType type) {
+  switch (type) {
+    case PlyType::kInt8:
+      return {-128, 127};
+    case PlyType::kUInt8:
+      return {0, 255};
+    case PlyType::kInt16:
+      return {-32768, 32767};
+    case PlyType::kUInt16:
+      return {0, 65535};
+    case PlyType::kInt32:
+      return {-2147483648LL, 2147483647LL};
+    default:
+      return {0, 4294967295LL};
+  }
+}
+
+struct PlyProperty {
+  std::string name;
+  bool list = false;
+  PlyType count_type = PlyType::kUInt8;  ///< the length's type, for a list
+  PlyType type = PlyType::kFloat32;      ///< the value's type, or a list item's
+};
+
+struct PlyElement {
+  std::string name;
+  long long count = 0;
+  std::vector<PlyProperty> properties;
+};
+
+struct PlyHeader {
+  enum class Format { kAscii, kBinaryLittleEndian, kBinaryBigEndian } format = Format::kAscii;
+  std::vector<PlyElement> elements;
+  std::size_t body = 0;       ///< offset of the first byte after end_header's line
+  bool ends_in_crlf = false;  ///< end_header's line ends in "\r\n"
+  int lines = 0;              ///< header lines, end_header included
+};
+
+bool IsVertexIndexList(const std::string& name) {
+  return name == "vertex_indices" || name == "vertex_index";
+}
+
+PlyHeader ParsePlyHeader(std::string_view data) {
+  PlyHeader header;
+  std::size_t pos = 0;
+  enum class Last { kOther, kElement, kProperty } last = Last::kOther;
+  for (;;) {
+    const std::size_t newline = data.substr(0, kMaxPlyHeaderBytes).find('\n', pos);
+    if (newline == std::string_view::npos) {
+      Refuse("PLY header: no end_header line within the first " +
+             std::to_string(kMaxPlyHeaderBytes) + " bytes");
+    }
+    std::string_view line = data.substr(pos, newline - pos);
+    pos = newline + 1;
+    const int n = ++header.lines;
+    const std::string where = "PLY line " + std::to_string(n) + ": ";
+    header.ends_in_crlf = !line.empty() && line.back() == '\r';
+    if (header.ends_in_crlf) line.remove_suffix(1);
+    for (const char c : line) {
+      if (static_cast<unsigned char>(c) < 0x20 && c != '\t') {
+        Refuse(where + "control character in the header");
+      }
+    }
+    const std::vector<std::string_view> t = SplitBlanks(line);
+    if (n == 1) {
+      if (line != "ply") Refuse(where + "the first line must be 'ply', not " + Quoted(line));
+      continue;
+    }
+    if (n == 2) {
+      if (t.size() != 3 || t[0] != "format" || t[2] != "1.0" ||
+          (t[1] != "ascii" && t[1] != "binary_little_endian" && t[1] != "binary_big_endian")) {
+        Refuse(where + "expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
+      }
+      header.format = t[1] == "ascii"                  ? PlyHeader::Format::kAscii
+                      : t[1] == "binary_little_endian" ? PlyHeader::Format::kBinaryLittleEndian
+                                                       : PlyHeader::Format::kBinaryBigEndian;
+      continue;
+    }
+    if (t.empty()) Refuse(where + "blank line in the header");
+    if (IsBlank(line.front())) Refuse(where + "header line starts with a blank");
+    if (t[0] == "comment" || t[0] == "obj_info") {
+      last = Last::kOther;
+    } else if (t[0] == "element") {
+      if (t.size() != 3) Refuse(where + "expected 'element NAME COUNT'");
+      if (t[1] != "vertex" && t[1] != "face" && t[1] != "edge") {
+        Refuse(where + "element " + Quoted(t[1]) + " is not read (vertex, face and edge are)");
+      }
+      for (const PlyElement& e : header.elements) {
+        if (e.name == t[1]) Refuse(where + "second element " + Quoted(t[1]));
+      }
+      PlyElement element;
+      element.name = std::string(t[1]);
+      if (!ParseInteger(t[2], &element.count) || element.count < 0 ||
+          element.count > kMaxPlyCount) {
+        Refuse(where + "element count " + Quoted(t[2]) + " is not an integer in 0.." +
+               std::to_string(kMaxPlyCount));
+      }
+      header.elements.push_back(std::move(element));
+      last = Last::kElement;
+    } else if (t[0] == "property") {
+      // assimp ends an element's property list at the first other line.
+      if (last == Last::kOther) {
+        Refuse(where + "a property line must follow its element line or another property line");
+      }
+      PlyProperty property;
+      property.list = t.size() > 1 && t[1] == "list";
+      if (t.size() != (property.list ? 5u : 3u)) {
+        Refuse(where + "expected 'property TYPE NAME' or 'property list COUNT_TYPE TYPE NAME'");
+      }
+      auto type_of = [&](std::string_view name) {
+        for (const PlyTypeName& type : kPlyTypes) {
+          if (type.name == name) return type.type;
+        }
+        Refuse(where + "unknown property type " + Quoted(name));
+      };
+      if (property.list) {
+        property.count_type = type_of(t[2]);
+        if (PlyIsReal(property.count_type)) {
+          Refuse(where + "a list's length type must be an integer type, not " + Quoted(t[2]));
+        }
+      }
+      property.type = type_of(t[t.size() - 2]);
+      property.name = std::string(t.back());
+      PlyElement& element = header.elements.back();
+      for (const PlyProperty& p : element.properties) {
+        if (p.name == property.name) Refuse(where + "second property " + Quoted(t.back()));
+      }
+      if (element.name == "face" && IsVertexIndexList(property.name) &&
+          (!property.list || PlyIsReal(property.type))) {
+        Refuse(where + "a face's " + property.name + " must be a list of integers");
+      }
+      element.properties.push_back(std::move(property));
+      last = Last::kProperty;
+    } else if (t[0] == "end_header" && t.size() == 1) {
+      break;
+    } else {
+      Refuse(where + "unknown header line " + Quoted(t[0]));
+    }
+  }
+  header.body = pos;
+  const PlyElement* vertex = nullptr;
+  const PlyElement* face = nullptr;
+  for (const PlyElement& e : header.elements) {
+    if (e.properties.empty()) Refuse("PLY header: element " + e.name + " has no properties");
+    if (e.name == "vertex") vertex = &e;
+    if (e.name == "face") {
+      if (vertex == nullptr) Refuse("PLY header: element face comes before element vertex");
+      face = &e;
+    }
+  }
+  if (vertex == nullptr || face == nullptr) {
+    Refuse("PLY header: a mesh needs a vertex and a face element");
+  }
+  for (const char* axis : {"x", "y", "z"}) {
+    const auto p = std::find_if(vertex->properties.begin(), vertex->properties.end(),
+                                [&](const PlyProperty& q) { return q.name == axis; });
+    if (p == vertex->properties.end() || p->list) {
+      Refuse(std::string("PLY header: element vertex has no property ") + axis);
+    }
+  }
+  if (std::none_of(face->properties.begin(), face->properties.end(),
+                   [](const PlyProperty& p) { return IsVertexIndexList(p.name); })) {
+    Refuse("PLY header: element face has no list vertex_indices");
+  }
+  return header;
+}
+
+/// The data of an ascii PLY: one element per line, values separated by blanks.
+class PlyAsciiReader {
+ public:
+  PlyAsciiReader(std::string_view body, int header_lines) : body_(body), line_(header_lines) {}
+
+  void BeginElement(const PlyElement& element, long long index) {
+    element_ = &element;
+    index_ = index;
+    if (body_.find_first_not_of(" \t\r\n", pos_) == std::string_view::npos) EndsEarly();
+    std::size_t end = body_.find('\n', pos_);
+    if (end == std::string_view::npos) end = body_.size();
+    std::string_view line = body_.substr(pos_, end - pos_);
+    pos_ = end + 1;
+    ++line_;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    tokens_ = SplitBlanks(line);
+    next_ = 0;
+    if (tokens_.empty()) Refuse(Where() + "blank line");
+  }
+
+  double Read(PlyType type) {
+    if (next_ >= tokens_.size()) Refuse(Where() + "fewer values than its properties declare");
+    const std::string_view token = tokens_[next_++];
+    double value = 0.0;
+    long long integer = 0;
+    if (PlyIsReal(type) ? ParseFinite(token, &value)
+                        : ParseInteger(token, &integer) && integer >= PlyRange(type).first &&
+                              integer <= PlyRange(type).second) {
+      return PlyIsReal(type) ? value : static_cast<double>(integer);
+    }
+    Refuse(Where() + Quoted(token) + " is not " +
+           (PlyIsReal(type) ? std::string("a finite number")
+                            : "an integer of type " + std::string(PlyTypeNameOf(type))));
+  }
+
+  void EndElement() {
+    if (next_ != tokens_.size()) Refuse(Where() + "more values than its properties declare");
+  }
+
+  void End() {
+    for (std::size_t i = pos_; i < body_.size(); ++i) {
+      if (!IsBlank(body_[i]) && body_[i] != '\r' && body_[i] != '\n') {
+        Refuse("PLY line " + std::to_string(line_ + 1) + ": data after the last element");
+      }
+    }
+  }
+
+  std::string Where() const {
+    return "PLY line " + std::to_string(line_) + " (" + element_->name + " " +
+           std::to_string(index_) + "): ";
+  }
+
+  [[noreturn]] void EndsEarly() const {
+    Refuse("PLY data ends after " + std::to_string(index_) + " of " +
+           std::to_string(element_->count) + " " + element_->name + " elements");
+  }
+
+ private:
+  std::string_view body_;
+  std::size_t pos_ = 0;
+  int line_;
+  const PlyElement* element_ = nullptr;
+  long long index_ = 0;
+  std::vector<std::string_view> tokens_;
+  std::size_t next_ = 0;
+};
+
+/// The data of a binary PLY: values back to back in the header's byte order.
+class PlyBinaryReader {
+ public:
+  PlyBinaryReader(std::string_view body, std::size_t offset, bool big_endian)
+      : body_(body), offset_(offset), swap_(big_endian != HostIsBigEndian()) {}
+
+  void BeginElement(const PlyElement& element, long long index) {
+    element_ = &element;
+    index_ = index;
+    if (pos_ >= body_.size()) EndsEarly();
+  }
+
+  double Read(PlyType type) {
+    const std::size_t size = PlySize(type);
+    if (body_.size() - pos_ < size) EndsEarly();
+    unsigned char bytes[8];
+    std::memcpy(bytes, body_.data() + pos_, size);
+    pos_ += size;
+    if (swap_) std::reverse(bytes, bytes + size);
+    switch (type) {
+      case PlyType::kInt8:
+        return Decode<std::int8_t>(bytes);
+      case PlyType::kUInt8:
+        return Decode<std::uint8_t>(bytes);
+      case PlyType::kInt16:
+        return Decode<std::int16_t>(bytes);
+      case PlyType::kUInt16:
+        return Decode<std::uint16_t>(bytes);
+      case PlyType::kInt32:
+        return Decode<std::int32_t>(bytes);
+      case PlyType::kUInt32:
+        return Decode<std::uint32_t>(bytes);
+      case PlyType::kFloat32:
+        return Finite(Decode<float>(bytes));
+      case PlyType::kFloat64:
+        return Finite(Decode<double>(bytes));
+    }
+    return 0.0;
+  }
+
+  void EndElement() {}
+  void End() {}  // bytes after the last element are not read
+
+  std::string Where() const {
+    return "PLY " + element_->name + " " + std::to_string(index_) + " (byte " +
+           std::to_string(offset_ + pos_) + "): ";
+  }
+
+  [[noreturn]] void EndsEarly() const {
+    Refuse("PLY data ends in " + element_->name + " " + std::to_string(index_) + " of " +
+           std::to_string(element_->count) + " (the header declares more than the file holds)");
+  }
+
+ private:
+  static bool HostIsBigEndian() {
+    const std::uint16_t one = 1;
+    unsigned char first;
+    std::memcpy(&first, &one, 1);
+    return first == 0;
+  }
+  template <class T>
+  static double Decode(const unsigned char* bytes) {
+    T value;
+    std::memcpy(&value, bytes, sizeof value);
+    return static_cast<double>(value);
+  }
+  double Finite(double value) const {
+    if (!std::isfinite(value)) Refuse(Where() + "a value is not finite");
+    return value;
+  }
+
+  std::string_view body_;
+  std::size_t offset_;
+  bool swap_;
+  std::size_t pos_ = 0;
+  const PlyElement* element_ = nullptr;
+  long long index_ = 0;
+};
+
+/// Reads every element the header declares, checking each face's vertex indices
+/// (at least three, each naming a vertex) and its texcoord list, if any (two
+/// numbers per corner: assimp reads as many corners as the list implies).
+template <class Reader>
+void CheckPlyData(const PlyHeader& header, Reader& in) {
+  long long vertices = 0;
+  for (const PlyElement& e : header.elements) {
+    if (e.name == "vertex") vertices = e.count;
+    const bool face = e.name == "face";
+    for (long long k = 0; k < e.count; ++k) {
+      in.BeginElement(e, k);
+      long long corners = 0, texcoords = -1;
+      for (const PlyProperty& p : e.properties) {
+        if (!p.list) {
+          in.Read(p.type);
+          continue;
+        }
+        const double length = in.Read(p.count_type);
+        if (length < 0) Refuse(in.Where() + "list " + p.name + " has a negative length");
+        const bool indices = face && IsVertexIndexList(p.name);
+        if (indices && length < 3) {
+          Refuse(in.Where() + "a face needs at least 3 vertex indices, not " +
+                 std::to_string(static_cast<long long>(length)));
+        }
+        for (double i = 0; i < length; ++i) {
+          const double value = in.Read(p.type);
+          if (indices && (value < 0 || value >= static_cast<double>(vertices))) {
+            Refuse(in.Where() + "vertex index " + std::to_string(static_cast<long long>(value)) +
+                   " is not below the vertex count " + std::to_string(vertices));
+          }
+        }
+        if (indices) corners = static_cast<long long>(length);
+        if (face && p.name == "texcoord") texcoords = static_cast<long long>(length);
+      }
+      if (texcoords >= 0 && texcoords != 2 * corners) {
+        Refuse(in.Where() + "texcoord holds " + std::to_string(texcoords) + " numbers for " +
+               std::to_string(corners) + " corners (two per corner)");
+      }
+      in.EndElement();
+    }
+  }
+  in.End();
+}
+
+void ScreenPly(std::string_view data) {
+  const PlyHeader header = ParsePlyHeader(data);
+  const std::string_view body = data.substr(header.body);
+  if (header.format == PlyHeader::Format::kAscii) {
+    PlyAsciiReader reader(body, header.lines);
+    CheckPlyData(header, reader);
+    return;
+  }
+  // After a header line ending in "\n" alone, assimp drops a first data byte 0x0A
+  // (it takes it for the "\n" of a "\r\n").
+  if (!header.ends_in_crlf && !body.empty() && body.front() == '\n') {
+    Refuse(
+        "PLY data: the first byte is 0x0A, which assimp drops after an end_header line "
+        "ending in \\n (end the header lines with \\r\\n)");
+  }
+  PlyBinaryReader reader(body, header.body, header.format == PlyHeader::Format::kBinaryBigEndian);
+  CheckPlyData(header, reader);
+}
+
+// --- OFF -------------------------------------------------------------------
+
+/// assimp reads OFF data lines into a 4096-byte buffer (terminator included).
+constexpr std::size_t kMaxOffLineBytes = 4095;
+/// assimp's OFF reader drops faces of more corners.
+constexpr long long kMaxOffCorners = 9;
+
+// assimp's OFF reader: a header of counts, then one line per vertex and one per
+// face, lines ending at any run of \r, \n and \f (so blank lines do not count).
+void ScreenOff(std::string_view data) {
+  if (data.find('\0') != std::string_view::npos) Refuse("OFF: a NUL byte (not a text file)");
+  std::size_t pos = 0;
+  int line = 1;  // of data[pos]
+  auto at_line = [](int n) { return "OFF line " + std::to_string(n) + ": "; };
+  // Header: blanks, line ends and '#' comments between tokens, as in assimp.
+  auto skip_space = [&] {
+    for (;;) {
+      while (pos < data.size() && (IsBlank(data[pos]) || data[pos] == '\r' || data[pos] == '\n')) {
+        line += data[pos++] == '\n';
+      }
+      if (pos >= data.size() || data[pos] != '#') return;
+      while (pos < data.size() && data[pos] != '\n') ++pos;
+    }
+  };
+  auto next_token = [&] {
+    skip_space();
+    const std::size_t start = pos;
+    while (pos < data.size() && !IsBlank(data[pos]) && data[pos] != '\r' && data[pos] != '\n' &&
+           data[pos] != '#') {
+      ++pos;
+    }
+    return data.substr(start, pos - start);
+  };
+  std::string_view magic = next_token();
+  bool has[3] = {false, false, false};  // texture coordinates, colour, normal
+  const std::string_view prefixes[3] = {"ST", "C", "N"};
+  for (int i = 0; i < 3; ++i) {
+    has[i] = magic.substr(0, prefixes[i].size()) == prefixes[i];
+    if (has[i]) magic.remove_prefix(prefixes[i].size());
+  }
+  // Numbers on a vertex line: x y z, then nx ny nz, a colour and u v; assimp
+  // reads a colour as four numbers.
+  const std::size_t min_numbers = 3 + (has[2] ? 3 : 0) + (has[1] ? 4 : 0) + (has[0] ? 2 : 0);
+  if (magic.substr(0, 3) != "OFF") {
+    Refuse(at_line(line) +
+           "expected the keyword [ST][C][N]OFF (4OFF and nOFF are not read), "
+           "found " +
+           Quoted(magic));
+  }
+  magic.remove_prefix(3);
+  // Counts of vertices, faces and edges; the vertex count may follow OFF directly.
+  long long counts[3];
+  for (int i = 0; i < 3; ++i) {
+    const std::string_view token = i == 0 && !magic.empty() ? magic : next_token();
+    if (!ParseInteger(token, &counts[i]) || counts[i] < 0 || counts[i] > kMaxPlyCount) {
+      Refuse(at_line(line) + "expected the vertex, face and edge counts, found " + Quoted(token));
+    }
+  }
+  const long long vertices = counts[0], faces = counts[1];
+  if (vertices == 0 || faces == 0) Refuse("OFF: the header counts no vertices or no faces");
+  skip_space();
+  auto is_end = [](char c) { return c == '\r' || c == '\n' || c == '\f'; };
+  std::string_view text;
+  int text_line = 0;
+  auto next_line = [&] {
+    if (pos >= data.size()) return false;
+    const std::size_t start = pos;
+    text_line = line;
+    while (pos < data.size() && !is_end(data[pos])) ++pos;
+    text = data.substr(start, pos - start);
+    while (pos < data.size() && is_end(data[pos])) line += data[pos++] == '\n';
+    if (text.size() > kMaxOffLineBytes) {
+      Refuse(at_line(text_line) + "longer than " + std::to_string(kMaxOffLineBytes) + " bytes");
+    }
+    return true;
+  };
+  for (long long v = 0; v < vertices; ++v) {
+    if (!next_line()) {
+      Refuse("OFF: the file ends after " + std::to_string(v) + " of " + std::to_string(vertices) +
+             " vertices");
+    }
+    const std::vector<std::string_view> t = SplitBlanks(text);
+    auto where = [&] { return at_line(text_line) + "vertex " + std::to_string(v) + ": "; };
+    if (t.size() < min_numbers) {
+      Refuse(where() + "expected at least " + std::to_string(min_numbers) + " numbers");
+    }
+    for (const std::string_view token : t) {
+      double value;
+      if (!ParseFinite(token, &value)) Refuse(where() + Quoted(token) + " is not a finite number");
+    }
+  }
+  for (long long f = 0; f < faces; ++f) {
+    if (!next_line()) {
+      Refuse("OFF: the file ends after " + std::to_string(f) + " of " + std::to_string(faces) +
+             " faces");
+    }
+    const std::vector<std::string_view> t = SplitBlanks(text);
+    auto where = [&] { return at_line(text_line) + "face " + std::to_string(f) + ": "; };
+    long long corners = 0;
+    if (t.empty() || !ParseInteger(t[0], &corners) || corners < 3 || corners > kMaxOffCorners) {
+      Refuse(where() + "expected a corner count in 3.." + std::to_string(kMaxOffCorners) +
+             ", found " + Quoted(t.empty() ? std::string_view() : t[0]));
+    }
+    if (static_cast<long long>(t.size()) < 1 + corners) {
+      Refuse(where() + "fewer than " + std::to_string(corners) + " vertex indices");
+    }
+    for (std::size_t i = 1; i < t.size(); ++i) {
+      long long index = 0;
+      double value;
+      if (static_cast<long long>(i) <= corners) {
+        if (!ParseInteger(t[i], &index) || index < 0 || index >= vertices) {
+          Refuse(where() + "vertex index " + Quoted(t[i]) + " is not in 0.." +
+                 std::to_string(vertices - 1));
+        }
+      } else if (!ParseFinite(t[i], &value)) {  // a colour may follow
+        Refuse(where() + Quoted(t[i]) + " is not a finite number");
+      }
+    }
+  }
+}
+
+/// Refuses a file that assimp would not read by its extension, and a PLY or OFF
+/// file that fails its screen.
+void ScreenMeshFile(const std::string& path, const Assimp::Importer& importer) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  // Without an extension it knows, assimp guesses the format from the content.
+  if (extension.size() < 2 || !importer.IsExtensionSupported(extension.c_str())) {
+    throw std::runtime_error(path + ": mesh: " +
+                             (extension.size() < 2 ? std::string("no extension")
+                                                   : "unknown extension " + Quoted(extension)) +
+                             " (the extension names the mesh format)");
+  }
+  if (extension != ".ply" && extension != ".off") return;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": mesh: cannot open the file");
+  const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  try {
+    if (extension == ".ply") {
+      ScreenPly(data);
+    } else {
+      ScreenOff(data);
+    }
+  } catch (const Refusal& refusal) {
+    throw std::runtime_error(path + ": mesh: " + refusal.why);
+  }
+}
+
 }  // namespace
 
 TriangleMesh LoadTriangleMesh(const std::string& path, WeldReport* report) {
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  ScreenMeshFile(path, importer);
+  // ValidateDataStructure runs before the other steps and turns a malformed
+  // scene (a face without indices, an index past the vertices) into an error
+  // where Triangulate would abort().
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+                                  aiProcess_JoinIdenticalVertices);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     std::string why = importer.GetErrorString();
     if (why.empty()) why = "cannot read file";
