@@ -9,8 +9,8 @@
 #   tests/fuzz/run_fuzz_suite.sh BUILD [TARGET ...]
 # Environment: COGRASP_FUZZ_RUNS (iterations per target; default 2000, and 300
 # for fuzz_hand and fuzz_object, whose every input loads URDFs or meshes and
-# builds the object model: 4-10 runs a second at -O0 on a loaded machine;
-# fuzz_mesh runs its seeds only, see below), COGRASP_FUZZ_JOBS (build jobs, default 2), COGRASP_FUZZ_OPT (default -O0).
+# builds the object model: 4-10 runs a second at -O0 on a loaded machine),
+# COGRASP_FUZZ_JOBS (build jobs, default 2), COGRASP_FUZZ_OPT (default -O0).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -59,20 +59,6 @@ for t in "${targets[@]}"; do
     fi
   else
     regressions=()
-  fi
-  # fuzz_mesh: its seeds once each, no mutation. Mutations of them reach two
-  # open findings inside Debian's assimp 5.2.5 within a few dozen runs
-  # (tests/fuzz/fuzz_mesh/findings/: a PLY header without end_header loops in
-  # assimp's reader; an OFF face list makes a post-processing step abort), which
-  # would fail every suite run until the loader screens such files.
-  if [ "$t" = fuzz_mesh ]; then
-    if "$bin" "${limits[@]}" "$here/$t/corpus/"* >"$work/$t.log" 2>&1; then
-      echo "fuzz: $t: $(ls "$here/$t/corpus" | wc -l) seeds clean, no mutation" \
-           "(${#regressions[@]} regression file(s))" >&2
-    else
-      echo "fuzz: $t: a seed fails:" >&2; tail -60 "$work/$t.log" >&2; failed=1
-    fi
-    continue
   fi
   # Fixed iterations from a copy of the seed corpus (the source tree stays as it is).
   mkdir -p "$work/$t/corpus" "$work/$t/artifacts"

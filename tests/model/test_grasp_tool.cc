@@ -127,6 +127,27 @@ TEST(GraspTool, UnsafeObjectNameExitsWithCode2NamingFileAndField) {
   EXPECT_NE(err.find(object + ": name: '../../escape' is not a valid id"), std::string::npos) << err;
 }
 
+TEST(GraspTool, MalformedMeshFilesExitWithCode2NamingTheFile) {
+  // fuzz_mesh's two findings: assimp loops forever on the first and aborts on the second.
+  test::ScratchDir dir;
+  const std::string tet_lines = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n";
+  const std::string ply =
+      dir.Write("no_end_header.ply",
+                "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                "property float z\nelement face 4\nproperty list uchar int vertex_indices\n" +
+                    tet_lines + "3 1 2 3\n");
+  const std::string off = dir.Write("few_faces.off", "OFF\n4 4 6\n" + tet_lines);
+  for (const std::string& object : {ply, off}) {
+    std::string err;
+    const ToolRun run =
+        RunTool("--object " + object + " --hand " + kBarrett + " --pose '0 0 0.15 0 1 0 0'", &err);
+    EXPECT_EQ(run.exit_code, 2) << object;
+    EXPECT_TRUE(run.out.empty()) << object;
+    EXPECT_EQ(err.find('\n'), err.size() - 1) << err;
+    EXPECT_NE(err.find(object + ": mesh: "), std::string::npos) << err;
+  }
+}
+
 TEST(GraspTool, LogLevelDebugAddsLinesOnStderrOnly) {
   std::string err;
   const ToolRun run = RunTool("--object " + kBox + " --hand " + kBarrett +
