@@ -9,7 +9,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -71,16 +70,16 @@ struct Refusal {
 
 bool IsBlank(char c) { return c == ' ' || c == '\t'; }
 
-std::vector<std::string_view> SplitBlanks(std::string_view line) {
-  std::vector<std::string_view> tokens;
+/// The blank-separated tokens of @p line into @p tokens (reused: no allocation per line).
+void SplitBlanks(std::string_view line, std::vector<std::string_view>* tokens) {
+  tokens->clear();
   std::size_t i = 0;
   while (i < line.size()) {
     while (i < line.size() && IsBlank(line[i])) ++i;
     const std::size_t start = i;
     while (i < line.size() && !IsBlank(line[i])) ++i;
-    if (i > start) tokens.push_back(line.substr(start, i - start));
+    if (i > start) tokens->push_back(line.substr(start, i - start));
   }
-  return tokens;
 }
 
 /// A token for a message: at most 24 characters, bytes outside printable ASCII as '?'.
@@ -222,7 +221,8 @@ PlyHeader ParsePlyHeader(std::string_view data) {
         Refuse(where + "control character in the header");
       }
     }
-    const std::vector<std::string_view> t = SplitBlanks(line);
+    std::vector<std::string_view> t;
+    SplitBlanks(line, &t);
     if (n == 1) {
       if (line != "ply") Refuse(where + "the first line must be 'ply', not " + Quoted(line));
       continue;
@@ -341,7 +341,7 @@ class PlyAsciiReader {
     pos_ = end + 1;
     ++line_;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    tokens_ = SplitBlanks(line);
+    SplitBlanks(line, &tokens_);
     next_ = 0;
     if (tokens_.empty()) Refuse(Where() + "blank line");
   }
@@ -599,6 +599,7 @@ void ScreenOff(std::string_view data) {
   auto is_end = [](char c) { return c == '\r' || c == '\n' || c == '\f'; };
   std::string_view text;
   int text_line = 0;
+  std::vector<std::string_view> t;
   auto next_line = [&] {
     if (pos >= data.size()) return false;
     const std::size_t start = pos;
@@ -616,7 +617,7 @@ void ScreenOff(std::string_view data) {
       Refuse("OFF: the file ends after " + std::to_string(v) + " of " + std::to_string(vertices) +
              " vertices");
     }
-    const std::vector<std::string_view> t = SplitBlanks(text);
+    SplitBlanks(text, &t);
     auto where = [&] { return at_line(text_line) + "vertex " + std::to_string(v) + ": "; };
     if (t.size() < min_numbers) {
       Refuse(where() + "expected at least " + std::to_string(min_numbers) + " numbers");
@@ -631,7 +632,7 @@ void ScreenOff(std::string_view data) {
       Refuse("OFF: the file ends after " + std::to_string(f) + " of " + std::to_string(faces) +
              " faces");
     }
-    const std::vector<std::string_view> t = SplitBlanks(text);
+    SplitBlanks(text, &t);
     auto where = [&] { return at_line(text_line) + "face " + std::to_string(f) + ": "; };
     long long corners = 0;
     if (t.empty() || !ParseInteger(t[0], &corners) || corners < 3 || corners > kMaxOffCorners) {
@@ -672,7 +673,12 @@ void ScreenMeshFile(const std::string& path, const Assimp::Importer& importer) {
   if (extension != ".ply" && extension != ".off") return;
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": mesh: cannot open the file");
-  const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string data;
+  in.seekg(0, std::ios::end);
+  data.resize(static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg())));
+  in.seekg(0);
+  in.read(data.data(), static_cast<std::streamsize>(data.size()));
+  if (!in) throw std::runtime_error(path + ": mesh: cannot read the file");
   try {
     if (extension == ".ply") {
       ScreenPly(data);
