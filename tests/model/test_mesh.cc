@@ -465,6 +465,8 @@ TEST(MeshFile, MalformedFilesAreRefusedWithOneLineNamingTheFile) {
        "PLY line 11 (vertex 1): more values than its properties declare"},
       {"blank.ply", Replace(kTetPly, "0 0 1\n", "0 0 1\n\n"), "PLY line 14 (face 0): blank line"},
       {"trailing.ply", kTetPly + "0 0 0\n", "PLY line 18: data after the last element"},
+      {"trailing_after_blanks.ply", kTetPly + "\n \n0\n",
+       "PLY line 20: data after the last element"},
       {"texcoord.ply",
        Replace(kTetPly, "vertex_indices\n",
                "vertex_indices\nproperty list uchar float texcoord\n") +
@@ -488,7 +490,7 @@ TEST(MeshFile, MalformedFilesAreRefusedWithOneLineNamingTheFile) {
       {"nan_le.ply",
        little + Replace(TetPlyBinary(false), std::string("\0\0\x80\x3f", 4),
                         std::string("\0\0\xc0\x7f", 4)),
-       "PLY vertex 1 (byte "},
+       "PLY vertex 1 (from byte 181): a value is not finite"},
       {"first_byte_0a.ply",
        PlyHeader("binary_little_endian", "property uchar flags\n" + kXyz) + TetPlyBinary(false, 10),
        "PLY data: the first byte is 0x0A, which assimp drops after an end_header line ending in "

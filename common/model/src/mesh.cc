@@ -366,10 +366,12 @@ class PlyAsciiReader {
   }
 
   void End() {
+    int line = line_ + 1;
     for (std::size_t i = pos_; i < body_.size(); ++i) {
       if (!IsBlank(body_[i]) && body_[i] != '\r' && body_[i] != '\n') {
-        Refuse("PLY line " + std::to_string(line_ + 1) + ": data after the last element");
+        Refuse("PLY line " + std::to_string(line) + ": data after the last element");
       }
+      line += body_[i] == '\n';
     }
   }
 
@@ -402,6 +404,7 @@ class PlyBinaryReader {
   void BeginElement(const PlyElement& element, long long index) {
     element_ = &element;
     index_ = index;
+    start_ = pos_;
     if (pos_ >= body_.size()) EndsEarly();
   }
 
@@ -437,8 +440,8 @@ class PlyBinaryReader {
   void End() {}  // bytes after the last element are not read
 
   std::string Where() const {
-    return "PLY " + element_->name + " " + std::to_string(index_) + " (byte " +
-           std::to_string(offset_ + pos_) + "): ";
+    return "PLY " + element_->name + " " + std::to_string(index_) + " (from byte " +
+           std::to_string(offset_ + start_) + "): ";
   }
 
   [[noreturn]] void EndsEarly() const {
@@ -468,6 +471,7 @@ class PlyBinaryReader {
   std::size_t offset_;
   bool swap_;
   std::size_t pos_ = 0;
+  std::size_t start_ = 0;  ///< of the current element
   const PlyElement* element_ = nullptr;
   long long index_ = 0;
 };
