@@ -42,6 +42,18 @@ if(COGRASP_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The linker: lld (Debian lld, installed with the test packages) when present, else
+# the compiler's default (GNU ld). Measured on an ASan+UBSan test program
+# (test_engine): 1.1 s CPU with GNU ld, 0.4 s with lld; the suite links about a
+# hundred programs (docs/build_speed.md).
+option(COGRASP_LLD "Link with lld when it is installed" ON)
+if(COGRASP_LLD)
+  find_program(COGRASP_LLD_EXECUTABLE ld.lld)
+  if(COGRASP_LLD_EXECUTABLE)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(CograspHelpers)
 

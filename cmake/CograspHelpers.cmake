@@ -29,9 +29,8 @@ function(cograsp_gtest name)
   if("unit" IN_LIST ARG_LABELS)
     set_property(GLOBAL APPEND PROPERTY COGRASP_UNIT_TESTS ${name})
     # COGRASP_UNIT_TESTS OFF: built on request only (target cograsp_unit_tests) and
-    # not registered, except where the calling directory sets COGRASP_NEEDS_DDS
-    # (the sanitizer tree is built without DDS, so those run here).
-    if(NOT COGRASP_UNIT_TESTS AND NOT COGRASP_NEEDS_DDS)
+    # not registered (the sanitizer tree, built with DDS, runs every unit test).
+    if(NOT COGRASP_UNIT_TESTS)
       set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL TRUE)
       return()
     endif()

@@ -1,26 +1,28 @@
 #!/usr/bin/env bash
 # The whole test suite, printing the seconds elapsed at each stage:
-#   1. setup.sh --tests --no-unit-tests: packages, then the Release build into build/ of
-#      the programs, the Python module, the viewer, the benchmarks and every test that
-#      is not a unit test (and the unit tests that need DDS);
-#   2. every ctest test of build/ (labels integration, dds, faults, browser, python, and
-#      unit for the DDS ones), while the unit tests are built with ASan+UBSan into
-#      build-asan/ at the lowest CPU priority: the build takes the CPU those
-#      process-level tests leave idle while they wait on DDS;
-#   3. the unit tests of build-asan/ (ctest -L unit): each unit test runs once, there
-#      (the three DDS message/pose/shutdown units in both trees); then, in build-asan/
-#      too, a short set of process-level DDS tests whose agents, referees and peers
-#      are all instrumented (the asan_dds cases below);
-#   4. the fuzz stage (tests/fuzz/run_fuzz_suite.sh): a clang-14 libFuzzer tree in
-#      build-fuzz-suite/ of the fuzz targets and the reader sources they reach only,
-#      started at the lowest CPU priority beside stage 2 like the sanitizer build;
-#      its report is printed once stage 3 is done.
+#   1. setup.sh --tests --fuzz --no-build: packages;
+#   2. the three builds at once: the Release tree in build/ (setup.sh --tests
+#      --no-unit-tests --no-benchmarks: the programs, the Python module, the viewer
+#      and every test that is not a unit test) at normal priority, and at the
+#      lowest CPU priority the ASan+UBSan tree in build-asan/ (the unit tests and
+#      the programs of the asan_dds cases below) and the fuzz stage's clang-14
+#      libFuzzer tree (4.): the two instrumented builds take the CPU the Release
+#      build leaves idle (links, fastddsgen, npm ci) and then the CPU the
+#      process-level tests of 3. leave idle while they wait on DDS;
+#   3. every ctest test of build/ (labels integration, dds, faults, browser, python);
+#   4. the unit tests of build-asan/ (ctest -L unit): each unit test runs once,
+#      there, the DDS ones included; then, in build-asan/ too, a short set of
+#      process-level DDS tests whose agents, referees and peers are all
+#      instrumented (the asan_dds cases below);
+#   5. the fuzz stage (tests/fuzz/run_fuzz_suite.sh): the libFuzzer targets,
+#      built in build-fuzz-suite/ from the reader sources they reach only, run
+#      beside the other stages; its report is printed once stage 4 is done.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 jobs="$(nproc)"
 
-bash "$root/launch_scripts/setup.sh" --tests --fuzz --no-unit-tests
-echo "== Release tests, beside the ASan+UBSan build (${SECONDS} s so far)" >&2
+bash "$root/launch_scripts/setup.sh" --tests --fuzz --no-build
+echo "== builds: Release, and beside it ASan+UBSan and libFuzzer (${SECONDS} s so far)" >&2
 # Debug keeps assertions (Eigen's index checks among them); -O1 -g1 is the usual
 # sanitizer setting: it compiles in about 60 % of the time of -O2 -g and the
 # tests run as fast.
@@ -35,6 +37,13 @@ fuzz_log="$root/build-fuzz-suite.log"
 nice -n 19 bash "$root/tests/fuzz/run_fuzz_suite.sh" "$root/build-fuzz-suite" >"$fuzz_log" 2>&1 &
 fuzz_stage=$!
 release=0
+bash "$root/launch_scripts/setup.sh" --tests --fuzz --no-unit-tests --no-benchmarks || release=$?
+if [ "$release" != 0 ]; then
+  echo "== Release build failed (${SECONDS} s)" >&2
+  wait "$asan_build" "$fuzz_stage" || true
+  exit 1
+fi
+echo "== Release tests, beside the ASan+UBSan build (${SECONDS} s so far)" >&2
 ctest --test-dir "$root/build" --output-on-failure -j"$jobs" --timeout 900 || release=$?
 asan=0
 wait "$asan_build" || asan=$?

@@ -8,17 +8,20 @@
 #     --fuzz      also clang-14 and libFuzzer (the fuzz stage: tests/fuzz/run_fuzz_suite.sh)
 #     --no-unit-tests  with --tests: leave out the unit tests that run_tests.sh runs in
 #                 its sanitizer tree (cmake -DCOGRASP_UNIT_TESTS=OFF)
+#     --no-benchmarks  leave out the benchmark programs, which no test runs
+#                 (cmake -DCOGRASP_BUILD_BENCHMARKS=OFF)
 #     --no-build  install packages only
 #     --target T  build target T only (repeatable)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
-tests=0 fuzz=0 build=1 unit=ON targets=()
+tests=0 fuzz=0 build=1 unit=ON bench=ON targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --tests) tests=1 ;;
     --fuzz) fuzz=1 ;;
     --no-unit-tests) unit=OFF ;;
+    --no-benchmarks) bench=OFF ;;
     --no-build) build=0 ;;
     --target) targets+=("$2"); shift ;;
     *) echo "setup.sh: unknown option $1" >&2; exit 2 ;;
@@ -44,6 +47,7 @@ test_packages=(
   chromium
   tcpdump tshark
   python3-jsonschema
+  lld
 )
 # The fuzzing compiler (the fuzz stage of run_tests.sh, tests/fuzz/run_fuzz_suite.sh).
 fuzz_packages=(clang-14 libfuzzer-14-dev libclang-rt-14-dev)
@@ -68,7 +72,8 @@ fi
 
 [ "$build" = 0 ] && exit 0
 
-cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DCOGRASP_UNIT_TESTS="$unit" >/dev/null
+cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DCOGRASP_UNIT_TESTS="$unit" \
+  -DCOGRASP_BUILD_BENCHMARKS="$bench" >/dev/null
 if [ ${#targets[@]} -gt 0 ]; then
   cmake --build "$root/build" -j"$(nproc)" --target "${targets[@]}"
 elif [ "$tests" = 1 ]; then

@@ -2,10 +2,6 @@
 # DDS participants are labelled `integration`; each uses its own domain ids
 # (tests/dds owns domains 150..189) so they can run side by side.
 
-# These unit tests need DDS: they stay in a tree built with COGRASP_UNIT_TESTS=OFF
-# (cmake/CograspHelpers.cmake) too, so that a tree without a sanitizer runs them.
-set(COGRASP_NEEDS_DDS ON)
-
 # Helper child process (status writer / echo peer) for the process-level tests
 # and the latency benchmark.
 add_executable(dds_test_peer dds_test_peer.cc)
@@ -16,19 +12,30 @@ cograsp_gtest(test_dds_messages SOURCES test_dds_messages.cc LIBS cograsp_dds)
 cograsp_gtest(test_dds_shutdown SOURCES test_dds_shutdown.cc LIBS cograsp_dds)
 cograsp_gtest(test_dds_pose SOURCES test_dds_pose.cc LIBS cograsp_dds)
 
+# The peer's launcher, compiled once for the tests and the benchmark that use it.
+add_library(cograsp_dds_peer_process OBJECT peer_process.cc)
+target_link_libraries(cograsp_dds_peer_process PUBLIC cograsp_dds cograsp_test_support)
+target_compile_definitions(cograsp_dds_peer_process PRIVATE
+  DDS_TEST_PEER="$<TARGET_FILE:dds_test_peer>")
+add_dependencies(cograsp_dds_peer_process dds_test_peer)
+cograsp_warnings(cograsp_dds_peer_process)
+
 foreach(name test_dds_pubsub test_dds_liveliness test_dds_udp test_dds_profiles)
-  cograsp_gtest(${name} SOURCES ${name}.cc peer_process.cc LIBS cograsp_dds cograsp_test_support
-                LABELS integration)
+  cograsp_gtest(${name} SOURCES ${name}.cc $<TARGET_OBJECTS:cograsp_dds_peer_process>
+                LIBS cograsp_dds cograsp_test_support LABELS integration)
   target_compile_definitions(${name} PRIVATE DDS_TEST_PEER="$<TARGET_FILE:dds_test_peer>")
   add_dependencies(${name} dds_test_peer)
 endforeach()
 
-# Round-trip latency, default vs udp transport (see common/dds/README.md).
-add_executable(bench_dds_latency bench_dds_latency.cc peer_process.cc)
-target_link_libraries(bench_dds_latency PRIVATE cograsp_dds cograsp_test_support)
-target_compile_definitions(bench_dds_latency PRIVATE DDS_TEST_PEER="$<TARGET_FILE:dds_test_peer>")
-add_dependencies(bench_dds_latency dds_test_peer)
-cograsp_warnings(bench_dds_latency)
+# Round-trip latency, default vs udp transport (see common/dds/README.md): a
+# benchmark program, built with the others (COGRASP_BUILD_BENCHMARKS).
+if(COGRASP_BUILD_BENCHMARKS)
+  add_executable(bench_dds_latency bench_dds_latency.cc $<TARGET_OBJECTS:cograsp_dds_peer_process>)
+  target_link_libraries(bench_dds_latency PRIVATE cograsp_dds cograsp_test_support)
+  target_compile_definitions(bench_dds_latency PRIVATE DDS_TEST_PEER="$<TARGET_FILE:dds_test_peer>")
+  add_dependencies(bench_dds_latency dds_test_peer)
+  cograsp_warnings(bench_dds_latency)
+endif()
 
 # Conversions between the planning types and the messages (no DDS participants).
 cograsp_gtest(test_protocol_convert SOURCES test_protocol_convert.cc

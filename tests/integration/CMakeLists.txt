@@ -1,6 +1,11 @@
 # Process-level tests: real cograsp-agent / cograsp-referee processes over DDS.
 if(COGRASP_BUILD_DDS)
-  cograsp_gtest(test_dds_trials SOURCES test_dds_trials.cc process.cc
+  # The process helpers (process.cc), compiled once for the tests that use them.
+  add_library(cograsp_integration_process OBJECT process.cc)
+  target_link_libraries(cograsp_integration_process PUBLIC cograsp_test_support)
+  cograsp_warnings(cograsp_integration_process)
+
+  cograsp_gtest(test_dds_trials SOURCES test_dds_trials.cc $<TARGET_OBJECTS:cograsp_integration_process>
                 LIBS cograsp_test_support nlohmann_json::nlohmann_json LABELS integration)
   target_compile_definitions(test_dds_trials PRIVATE
     COGRASP_AGENT="$<TARGET_FILE:cograsp-agent>"
@@ -13,7 +18,7 @@ if(COGRASP_BUILD_DDS)
   add_executable(hostile_peer hostile_peer.cc)
   target_link_libraries(hostile_peer PRIVATE cograsp_dds)
   cograsp_warnings(hostile_peer)
-  cograsp_gtest(test_hostile_input SOURCES test_hostile_input.cc process.cc
+  cograsp_gtest(test_hostile_input SOURCES test_hostile_input.cc $<TARGET_OBJECTS:cograsp_integration_process>
                 LIBS cograsp_test_support nlohmann_json::nlohmann_json LABELS integration)
   target_compile_definitions(test_hostile_input PRIVATE
     COGRASP_AGENT="$<TARGET_FILE:cograsp-agent>"
@@ -62,9 +67,13 @@ if(COGRASP_BUILD_DDS AND CYCLONE_IDLC AND CYCLONE_DDSC AND CYCLONE_INCLUDE_DIR)
     WORKING_DIRECTORY ${cyclone_gen}
     COMMENT "Cyclone idlc: idl/*.idl"
     VERBATIM)
-  # Generated code: built without warnings as errors (not ours to fix).
-  set_source_files_properties(${cyclone_sources} PROPERTIES COMPILE_OPTIONS "-w")
-  add_executable(cyclone_read_trial_result cyclone/read_trial_result.c ${cyclone_sources})
+  # Generated code: built without warnings as errors (not ours to fix), once for
+  # both programs.
+  add_library(cyclone_types OBJECT ${cyclone_sources})
+  set_target_properties(cyclone_types PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON)
+  target_include_directories(cyclone_types PUBLIC ${cyclone_gen} ${CYCLONE_INCLUDE_DIR})
+  target_compile_options(cyclone_types PRIVATE -w)
+  add_executable(cyclone_read_trial_result cyclone/read_trial_result.c $<TARGET_OBJECTS:cyclone_types>)
   set_target_properties(cyclone_read_trial_result PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON)
   target_include_directories(cyclone_read_trial_result PRIVATE ${cyclone_gen} ${CYCLONE_INCLUDE_DIR})
   target_link_libraries(cyclone_read_trial_result PRIVATE ${CYCLONE_DDSC})
@@ -72,7 +81,7 @@ if(COGRASP_BUILD_DDS AND CYCLONE_IDLC AND CYCLONE_DDSC AND CYCLONE_INCLUDE_DIR)
     $<$<COMPILE_LANGUAGE:C>:-Wall -Wextra -Werror>)
   # Announces a trial from TrialSpec's typed fields (a name=value file) and
   # prints the agents' AgentStatus, Hypotheses and ExecutedGrasp.
-  add_executable(cyclone_announce_trial cyclone/announce_trial.c ${cyclone_sources})
+  add_executable(cyclone_announce_trial cyclone/announce_trial.c $<TARGET_OBJECTS:cyclone_types>)
   set_target_properties(cyclone_announce_trial PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON)
   target_include_directories(cyclone_announce_trial PRIVATE ${cyclone_gen} ${CYCLONE_INCLUDE_DIR})
   target_link_libraries(cyclone_announce_trial PRIVATE ${CYCLONE_DDSC} m)
@@ -81,7 +90,7 @@ if(COGRASP_BUILD_DDS AND CYCLONE_IDLC AND CYCLONE_DDSC AND CYCLONE_INCLUDE_DIR)
 
   # The test computes the spec's checksums and resolved paths with cograsp's
   # libraries (cograsp_planning); the Cyclone programs know only the IDL.
-  cograsp_gtest(test_cyclone_interop SOURCES test_cyclone_interop.cc process.cc
+  cograsp_gtest(test_cyclone_interop SOURCES test_cyclone_interop.cc $<TARGET_OBJECTS:cograsp_integration_process>
                 LIBS cograsp_test_support cograsp_planning nlohmann_json::nlohmann_json
                 LABELS integration)
   target_compile_definitions(test_cyclone_interop PRIVATE
