@@ -135,6 +135,32 @@ TEST_F(EngineTest, PrunedGoEqualsBruteForce) {
   }
 }
 
+// The referee over DDS loads each agent's hand on its own: a set whose hand is
+// a second load of the same model file is interchangeable with the original,
+// so a tuple and its swap give one value, bit for bit, on both paths.
+TEST_F(EngineTest, ASecondLoadOfTheSameHandIsInterchangeable) {
+  const Hand again = LoadHand("config/hands/barrett_bh8_280.yaml");
+  ASSERT_NE(&again, hand_.get());
+  HypothesisSet copy = *set_a_;
+  copy.hand = &again;
+  TrueHandsOracle shared({set_a_.get(), set_a_.get()}, *task_, pool_.get());
+  TrueHandsOracle loaded_twice({set_a_.get(), &copy}, *task_, pool_.get());
+  EXPECT_TRUE(loaded_twice.Interchangeable(0, 1));
+  for (const Tuple& t : {Tuple{3, 1}, Tuple{1, 3}, Tuple{7, 2}, Tuple{2, 7}}) {
+    const JointQuality a = shared.Evaluate(t), b = loaded_twice.Evaluate(t);
+    EXPECT_EQ(a.rho, b.rho) << t[0] << "," << t[1];
+    EXPECT_EQ(a.status, b.status) << t[0] << "," << t[1];
+  }
+  // Another model with the very same hypotheses stays a different hand.
+  const Hand jaw = LoadHand("config/hands/parallel_jaw.yaml");
+  HypothesisSet foreign = *set_a_;
+  foreign.hand = &jaw;
+  TrueHandsOracle other_hand({set_a_.get(), &foreign}, *task_, pool_.get());
+  EXPECT_FALSE(other_hand.Interchangeable(0, 1));
+  TrueHandsOracle other_set({set_a_.get(), set_b_.get()}, *task_, pool_.get());
+  EXPECT_FALSE(other_set.Interchangeable(0, 1));
+}
+
 // Three and four Barrett hands on the box: most tuples collide. Best-first
 // branch and bound with the pairwise collision tables equals brute force.
 TEST_F(EngineTest, PrunedTeamGoEqualsBruteForce) {

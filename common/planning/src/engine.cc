@@ -135,7 +135,11 @@ namespace {
 // joint quality is symmetric in them.
 bool SameHypotheses(const HypothesisSet& a, const HypothesisSet& b) {
   if (&a == &b) return true;
-  if (a.hand != b.hand || a.items.size() != b.items.size()) return false;
+  // The same hand model loaded twice (e.g. once per agent by the referee over
+  // DDS) is the same hand: its checksum covers its YAML and URDF bytes.
+  const bool same_hand = a.hand == b.hand || (a.hand && b.hand && !a.hand->checksum().empty() &&
+                                              a.hand->checksum() == b.hand->checksum());
+  if (!same_hand || a.items.size() != b.items.size()) return false;
   for (std::size_t i = 0; i < a.items.size(); ++i) {
     const Hypothesis& x = a.items[i];
     const Hypothesis& y = b.items[i];
