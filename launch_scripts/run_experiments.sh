@@ -14,7 +14,7 @@
 #
 # Default: every trial over DDS processes (launch_scripts/run_trial.sh, batches of
 # COGRASP_DDS_BATCH=10 trials per call, --jobs N batches at a time, each on the
-# domain run_trial.sh picks; agents keep their closed grasps in OUT/cache/<agent id>/,
+# domain of its --jobs slot (below; two batches at a time never share one); agents keep their closed grasps in OUT/cache/<agent id>/,
 # so every batch after the first pre-plans nothing it has closed before). --in-process: one process, shared
 # pre-planning, --jobs N worker threads. Environment: COGRASP_BUILD (build tree,
 # default build/; built with setup.sh when the tools are missing),
@@ -94,25 +94,37 @@ else
   # One batch; if run_trial.sh refuses it as a whole (exit 2: e.g. an agent id with
   # different hands in a heterogeneous sweep), its trials run one by one.
   run_batch() {
-    local log="$work/trials/dds-$1.log"; shift
-    COGRASP_BUILD="$build" bash "$launcher" --out "$work" --cache "$work/cache" "$@" >"$log" 2>&1
+    local log="$work/trials/dds-$1.log" domain="$2"; shift 2
+    COGRASP_BUILD="$build" bash "$launcher" --out "$work" --cache "$work/cache" --domain "$domain" \
+      "$@" >"$log" 2>&1
     local code=$?
     if [ $code -eq 2 ] && [ $# -gt 1 ]; then
       code=0
       for t in "$@"; do
-        COGRASP_BUILD="$build" bash "$launcher" --out "$work" --cache "$work/cache" "$t" >>"$log" 2>&1 || code=1
+        COGRASP_BUILD="$build" bash "$launcher" --out "$work" --cache "$work/cache" --domain "$domain" \
+          "$t" >>"$log" 2>&1 || code=1
       done
     fi
     return $code
   }
-  running=0 index=0
+  # Each batch running at the same time has a domain of its own: slot s of the
+  # --jobs slots uses (D + 37 s) mod 233 (233 is prime, so --jobs up to 233 never
+  # share one), D = COGRASP_DOMAIN or 20 + this script's pid % 100.
+  first_domain="${COGRASP_DOMAIN:-$((20 + $$ % 100))}"
+  declare -A slot_of=()
+  free_slots=()
+  for ((s = 0; s < jobs; s++)); do free_slots+=("$s"); done
+  running=0 index=0 ended=""
   for ((first = 0; first < ${#pending[@]}; first += batch)); do
     chunk=("${pending[@]:first:batch}")
     if [ "$running" -ge "$jobs" ]; then
-      wait -n || status=1
+      wait -n -p ended || status=1
+      free_slots+=("${slot_of[$ended]}"); unset "slot_of[$ended]"
       running=$((running - 1)); finished=$((finished + batch)); progress
     fi
-    run_batch "$index" "${chunk[@]}" &
+    slot="${free_slots[0]}"; free_slots=("${free_slots[@]:1}")
+    run_batch "$index" "$(( (first_domain + 37 * slot) % 233 ))" "${chunk[@]}" &
+    slot_of[$!]="$slot"
     running=$((running + 1)); index=$((index + 1))
   done
   while [ "$running" -gt 0 ]; do
