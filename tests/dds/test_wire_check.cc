@@ -527,8 +527,9 @@ TEST(WireCheck, LedgerRefusesDuplicatesAndStatusesOutOfOrder) {
   }
 }
 
-// Senders: a process's statuses come from one participant, and an agent's
-// data from a participant its statuses came from.
+// Senders: a status names the participant that publishes it, a process's
+// statuses come from one participant, and an agent's data from a participant
+// its statuses came from.
 TEST(WireCheck, LedgerRefusesSamplesFromAnotherParticipantThanTheAgents) {
   wire::SampleLedger ledger;
   const auto writer = [](std::uint8_t participant, std::uint8_t entity) {
@@ -537,6 +538,10 @@ TEST(WireCheck, LedgerRefusesSamplesFromAnotherParticipantThanTheAgents) {
     w[15] = entity;
     return w;
   };
+  const auto naming = [](msg::AgentStatus s, std::uint8_t participant) {
+    s.participant().fill(participant);
+    return s;
+  };
   // Before any status of a1, nothing to compare with.
   EXPECT_EQ(ledger.FromAgent("a1", writer(9, 1)), std::nullopt);
   msg::AgentStatus s = ValidStatus();
@@ -544,19 +549,33 @@ TEST(WireCheck, LedgerRefusesSamplesFromAnotherParticipantThanTheAgents) {
   s.state(msg::AGENT_STARTING);
   s.trial_id("");
   s.attempt(0);
-  EXPECT_EQ(ledger.Admit(s, writer(1, 1)), std::nullopt);
+  // A copy of a1's status republished by participant 9 reaches this node
+  // before a1's own: refused by its content, whatever the order, and it
+  // binds nothing.
+  EXPECT_NE(ledger.Admit(naming(s, 1), writer(9, 1))
+                .value_or("")
+                .find("sender: a status naming participant 010101010101010101010101 came from "
+                      "participant 0909"),
+            std::string::npos);
+  EXPECT_EQ(ledger.FromAgent("a1", writer(9, 2)), std::nullopt);
+  // A status that names no participant (zeros) from participant 1: refused.
+  EXPECT_TRUE(ledger.Admit(s, writer(1, 1)).has_value());
+  EXPECT_EQ(ledger.Admit(naming(s, 1), writer(1, 1)), std::nullopt);
   // Its data from another entity of its participant: accepted.
   EXPECT_EQ(ledger.FromAgent("a1", writer(1, 2)), std::nullopt);
   // From another participant: refused.
   EXPECT_NE(ledger.FromAgent("a1", writer(9, 2)).value_or("").find("sender: participant 0909"),
             std::string::npos);
-  // A copy of a status of that process from elsewhere: refused.
+  // Participant 9 naming itself in a status of that process: refused by the
+  // binding to the process's first accepted status.
   s.state(msg::AGENT_IDLE);
-  EXPECT_NE(ledger.Admit(s, writer(9, 1)).value_or("").find("sender: the process of agent 'a1' started at 1000 ms"),
+  EXPECT_NE(ledger.Admit(naming(s, 9), writer(9, 1))
+                .value_or("")
+                .find("sender: the process of agent 'a1' started at 1000 ms"),
             std::string::npos);
   // A second process with the agent's id (another started_ms): its own binding.
   s.started_ms(2000);
-  EXPECT_EQ(ledger.Admit(s, writer(7, 1)), std::nullopt);
+  EXPECT_EQ(ledger.Admit(naming(s, 7), writer(7, 1)), std::nullopt);
   EXPECT_EQ(ledger.FromAgent("a1", writer(7, 3)), std::nullopt);
   EXPECT_EQ(ledger.FromAgent("a1", writer(1, 3)), std::nullopt);
 }

@@ -92,8 +92,8 @@ std::vector<std::string> EveryAgentDrops() {
       Dropped("agent_status", "a2", "report.score: NaN"),
       Dropped("agent_status", "a2", "state: 99 is not an AgentState"),
       Dropped("agent_status", "../../x", "agent_id: '../../x' is not a valid id"),
-      Dropped("agent_status", "a1", "sender: the process of agent 'a1' started at"),
-      Dropped("agent_status", "a2", "sender: the process of agent 'a2' started at"),
+      Dropped("agent_status", "a1", "sender: a status naming participant "),
+      Dropped("agent_status", "a2", "sender: a status naming participant "),
   };
 }
 
@@ -145,8 +145,8 @@ TEST(HostileInput, EveryKindIsDroppedWithOneLineAndChangesNoResult) {
       Dropped("agent_status", "a2", "report.score: NaN"),
       Dropped("agent_status", "a2", "state: 99 is not an AgentState"),
       Dropped("agent_status", "../../x", "agent_id: '../../x' is not a valid id"),
-      Dropped("agent_status", "a1", "sender: the process of agent 'a1' started at"),
-      Dropped("agent_status", "a2", "sender: the process of agent 'a2' started at"),
+      Dropped("agent_status", "a1", "sender: a status naming participant "),
+      Dropped("agent_status", "a2", "sender: a status naming participant "),
   };
   for (const std::string& line : referee_drops) {
     EXPECT_NE(referee_log.find(line), std::string::npos) << line << "\n" << referee_log;

@@ -411,6 +411,12 @@ Problem SampleLedger::FromAgent(const std::string& agent_id,
 
 Problem SampleLedger::Admit(const msg::AgentStatus& m, const dds::WriterHandle& writer) {
   const ParticipantId sender = ParticipantOf(writer);
+  ParticipantId named{};
+  std::copy(m.participant().begin(), m.participant().end(), named.begin());
+  if (named != sender) {
+    return "sender: a status naming participant " + Hex(named) + " came from participant " +
+           Hex(sender);
+  }
   const auto [process, fresh] =
       processes_[m.agent_id()].emplace(static_cast<std::int64_t>(m.started_ms()), sender);
   if (!fresh && process->second != sender) {

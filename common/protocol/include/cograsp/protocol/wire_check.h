@@ -13,13 +13,18 @@
 ///    sequences no longer than the trial allows (N hypotheses, the hand's
 ///    joints), an observation of an earlier agent by a later one.
 /// 3. `SampleLedger`: the sample against what the node accepted before.
-///    - Senders (`FromAgent`): a Hypotheses, ExecutedGrasp or Observation
-///      claiming agent X must come from a participant X's statuses came from
-///      (once any status of X arrived), and a status of one agent process
-///      (agent id and started_ms) from the participant of that process's first
-///      status. An agent publishes statuses from its start, long before its
-///      data, so a copy of a real sample published by another participant is
-///      refused whichever of the two arrives first.
+///    - Senders (`FromAgent`): a status must come from the participant it
+///      names (`AgentStatus.participant`, the GUID prefix of its publisher),
+///      so a copy of a real status republished by another participant is
+///      refused whichever of the two arrives first, and binds nothing. A
+///      status of one agent process (agent id and started_ms) must come from
+///      the participant of that process's first accepted status, and a
+///      Hypotheses, ExecutedGrasp or Observation claiming agent X from a
+///      participant X's statuses came from (once any status of X arrived).
+///      This is consistency, not authentication: a participant that names
+///      itself in a status of another agent's process before that process's
+///      own status arrives is bound instead; only DDS Security keeps such a
+///      participant out.
 ///    - Duplicates (`Admit`): the first sample of a key wins (Hypotheses and
 ///      ExecutedGrasp per trial, attempt and agent; Observation per trial,
 ///      attempt, observed agent and recipient; TrialSpec and TrialResult per
