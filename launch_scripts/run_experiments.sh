@@ -14,7 +14,7 @@
 #
 # Default: every trial over DDS processes (launch_scripts/run_trial.sh, batches of
 # COGRASP_DDS_BATCH=10 trials per call, --jobs N batches at a time, each on the
-# domain of its --jobs slot (below; two batches at a time never share one); agents keep their closed grasps in OUT/cache/<agent id>/,
+# domain of its --jobs slot (below; two batches at a time never share one); agents keep their closed grasps in OUT/cache/ (one entry per object, hand, pre-planner and seed),
 # so every batch after the first pre-plans nothing it has closed before). --in-process: one process, shared
 # pre-planning, --jobs N worker threads. Environment: COGRASP_BUILD (build tree,
 # default build/; built with setup.sh when the tools are missing),

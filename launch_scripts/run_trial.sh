@@ -7,8 +7,10 @@
 #                               [--lease S] [--security KEYSTORE] [--cache DIR]
 #                               TRIAL.yaml [TRIAL.yaml ...]
 #
-# --cache DIR: each agent keeps its closed grasps in DIR/<agent id>/ (cograsp-agent
-# --cache), so a later call with the same DIR does not pre-plan them again.
+# --cache DIR: the agents keep their closed grasps in DIR (cograsp-agent --cache),
+# so a later call with the same DIR does not pre-plan them again. An entry is keyed
+# by object, hand, pre-planner and seed: agents with the same hand and seed close
+# it once (one computes, the others wait for its file), others never share one.
 #
 # --security KEYSTORE: DDS Security (docs/security.md); the keystore, or the
 # enclaves it lacks for the referee and the trials' agents, are made first
@@ -120,7 +122,7 @@ while read -r id hand; do
 done <<<"$agents"
 for id in "${ids[@]}"; do
   agent_cache=()
-  [ -z "$cache" ] || agent_cache=(--cache "$cache/$id")
+  [ -z "$cache" ] || agent_cache=(--cache "$cache")
   "$agent_bin" --id "$id" --hand "${hand_of[$id]}" --domain "$domain" --transport "$transport" \
     --lease "$lease" "${security[@]}" "${agent_cache[@]}" >"$out/logs/agent-$id.log" 2>&1 &
   pids+=($!)

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Agents' pre-planning cache across processes (cograsp-agent --cache through
-# run_trial.sh --cache): a second run with the same cache directory reads every
-# agent's closed grasps instead of closing the hand again, and gives the same
-# record, to the last digit. Unit: one trial, run twice (domain 97).
+# run_trial.sh --cache, one directory for all agents): two agents with the same
+# hand and pre-planner (the primitive grid uses no seed) close the hand once in
+# the first run — one computes, the other waits for its file and reads it —, a
+# second run with the same cache directory reads every agent's closed grasps
+# instead of closing the hand again, and both give the same record, to the last
+# digit. Unit: one trial, run twice (domain 97).
 #   agent_cache.sh BUILD_DIR SCRATCH_DIR
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -27,16 +30,21 @@ run() {  # OUT
     echo "agent_cache.sh: run_trial.sh failed for $1:" >&2; cat "$1.log" >&2; exit 1; }
 }
 run "$scratch/first"
+entries=$(ls "$scratch/cache"/closed-*.json 2>/dev/null | wc -l)
+[ "$entries" -eq 1 ] ||
+  { echo "agent_cache.sh: $entries cache entries for one hand, object and grid (1 expected)" >&2; exit 1; }
+readers=0
 for id in a1 a2; do
-  ls "$scratch/cache/$id"/closed-*.json >/dev/null 2>&1 ||
-    { echo "agent_cache.sh: no cache file for $id" >&2; exit 1; }
-  if grep -q "closed grasps read from" "$scratch/first/logs/agent-$id.log"; then
-    echo "agent_cache.sh: $id read a cache that did not exist yet" >&2; exit 1
+  if grep -q "closed grasps read from $scratch/cache" "$scratch/first/logs/agent-$id.log"; then
+    readers=$((readers + 1))
   fi
 done
+[ "$readers" -eq 1 ] ||
+  { echo "agent_cache.sh: in the first run $readers agents read the other's grasps (1 expected)" >&2;
+    cat "$scratch/first/logs/agent-a1.log" "$scratch/first/logs/agent-a2.log" >&2; exit 1; }
 run "$scratch/second"
 for id in a1 a2; do
-  grep -q "closed grasps read from $scratch/cache/$id" "$scratch/second/logs/agent-$id.log" ||
+  grep -q "closed grasps read from $scratch/cache" "$scratch/second/logs/agent-$id.log" ||
     { echo "agent_cache.sh: $id did not read its cache:" >&2;
       cat "$scratch/second/logs/agent-$id.log" >&2; exit 1; }
 done

@@ -2,11 +2,14 @@
 // directory that a later cache (a later process) reads back bit for bit.
 #include "cograsp/planning/preplan_cache.h"
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <limits>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -53,9 +56,12 @@ void ExpectSame(const ClosedGrasps& a, const ClosedGrasps& b) {
 const std::string kKey = "object/hand/primitive/density=1";
 const HypothesisSelection kChosen = {{2, 0.25}, {0, 1.0 / 3.0}};
 
+// The one entry file of @p dir (entries are .json; .lock files sit beside them).
 std::string OnlyFile(const std::string& dir) {
   std::vector<std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) files.push_back(e.path().string());
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() == ".json") files.push_back(e.path().string());
+  }
   EXPECT_EQ(files.size(), 1u);
   return files.empty() ? "" : files[0];
 }
@@ -135,6 +141,87 @@ TEST(PreplanCache, ALaterCacheReadsTheDirectoryBitForBit) {
 }
 
 // Each way a file can be wrong: recomputed, one warning naming the file, rewritten.
+// Two caches on one directory (two agent processes of one run; flock(2) locks
+// of separate opens exclude each other within a process too): while the first
+// computes an entry or a selection, the second waits and reads it instead of
+// computing it again.
+TEST(PreplanCache, ACacheWaitsForAnotherComputingTheSameEntry) {
+  test::ScratchDir dir;
+  PreplanCache first, second;
+  first.PersistIn(dir.path());
+  second.PersistIn(dir.path());
+  int first_computed = 0, second_computed = 0;
+  std::promise<void> started;
+  std::future<void> release_started = started.get_future();
+  std::thread computing([&] {
+    first.Get(kKey, [&] {
+      ++first_computed;
+      started.set_value();
+      // Long enough that the second Get below starts while this one computes.
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));
+      return Awkward();
+    });
+  });
+  ASSERT_EQ(release_started.wait_for(std::chrono::seconds(30)), std::future_status::ready);
+  const auto got = second.Get(kKey, [&] {
+    ++second_computed;
+    return ClosedGrasps();
+  });
+  computing.join();
+  EXPECT_EQ(first_computed, 1);
+  EXPECT_EQ(second_computed, 0);
+  EXPECT_EQ(second.loaded(), 1);
+  ExpectSame(*got, Awkward());
+
+  // The same for a selection: the second reads the first's.
+  std::promise<void> selecting;
+  std::future<void> selecting_started = selecting.get_future();
+  std::thread choosing([&] {
+    first.Selection(kKey, 2, [&] {
+      ++first_computed;
+      selecting.set_value();
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));
+      return kChosen;
+    });
+  });
+  ASSERT_EQ(selecting_started.wait_for(std::chrono::seconds(30)), std::future_status::ready);
+  EXPECT_EQ(second.Selection(kKey, 2,
+                             [&] {
+                               ++second_computed;
+                               return HypothesisSelection();
+                             }),
+            kChosen);
+  choosing.join();
+  EXPECT_EQ(first_computed, 2);
+  EXPECT_EQ(second_computed, 0);
+  // Both selections and the grasps are in the one file.
+  PreplanCache third;
+  third.PersistIn(dir.path());
+  third.Get(kKey, [&] {
+    ++second_computed;
+    return ClosedGrasps();
+  });
+  const HypothesisSelection one = {{1, 0.5}};
+  EXPECT_EQ(second.Selection(kKey, 1, [&] { return one; }), one);
+  PreplanCache fourth;
+  fourth.PersistIn(dir.path());
+  fourth.Get(kKey, [&] {
+    ++second_computed;
+    return ClosedGrasps();
+  });
+  EXPECT_EQ(fourth.Selection(kKey, 2, [&] {
+    ++second_computed;
+    return HypothesisSelection();
+  }),
+            kChosen);
+  EXPECT_EQ(fourth.Selection(kKey, 1, [&] {
+    ++second_computed;
+    return HypothesisSelection();
+  }),
+            one);
+  EXPECT_EQ(second_computed, 0);
+}
+
 TEST(PreplanCache, ABadFileIsRecomputedAndRewritten) {
   struct Case {
     std::string name;

@@ -1,11 +1,17 @@
 #include "cograsp/planning/preplan_cache.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <system_error>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -16,6 +22,8 @@ namespace {
 
 constexpr const char* kFormat = "cograsp-closed-grasps";
 constexpr int kVersion = 1;
+// How long a process waits for another one computing the same entry.
+constexpr std::chrono::milliseconds kEntryLockLimit = std::chrono::minutes(10);
 
 nlohmann::json ToJson(const std::string& key, const ClosedGrasps& closed,
                       const std::map<int, HypothesisSelection>& selections) {
@@ -73,6 +81,43 @@ void FromJson(const nlohmann::json& j, ClosedGrasps* closed,
   }
 }
 
+// An exclusive flock(2) on one entry's lock file, held while that entry is
+// computed and written, so that processes sharing the directory compute an
+// entry once: the others wait here, then read the file. The kernel drops the
+// lock of a process that dies. Waiting ends after @p limit; the caller then
+// computes the entry itself (the same value: an entry depends on its key only).
+class EntryLock {
+ public:
+  EntryLock(const std::filesystem::path& path, std::chrono::milliseconds limit,
+            const std::function<void(const std::string&)>& warn) {
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) {
+      warn(path.string() + ": cannot open the lock file (" + std::strerror(errno) +
+           "); computing without it");
+      return;
+    }
+    const auto deadline = std::chrono::steady_clock::now() + limit;
+    while (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      if ((errno != EWOULDBLOCK && errno != EINTR) || std::chrono::steady_clock::now() >= deadline) {
+        warn(path.string() + ": another process held the entry for " +
+             std::to_string(limit.count() / 1000) + " s; computing it here too");
+        ::close(fd_);
+        fd_ = -1;
+        return;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+  ~EntryLock() {
+    if (fd_ >= 0) ::close(fd_);  // closing the descriptor releases the lock.
+  }
+  EntryLock(const EntryLock&) = delete;
+  EntryLock& operator=(const EntryLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 }  // namespace
 
 void PreplanCache::PersistIn(const std::filesystem::path& dir, WarnFn warn) {
@@ -86,6 +131,10 @@ void PreplanCache::PersistIn(const std::filesystem::path& dir, WarnFn warn) {
 
 std::filesystem::path PreplanCache::FileOf(const std::string& key) const {
   return dir_ / ("closed-" + BytesChecksum(key) + ".json");
+}
+
+std::filesystem::path PreplanCache::LockOf(const std::string& key) const {
+  return dir_ / ("closed-" + BytesChecksum(key) + ".lock");
 }
 
 void PreplanCache::Warn(const std::string& message) const {
@@ -148,6 +197,13 @@ std::shared_ptr<const ClosedGrasps> PreplanCache::Get(
     std::lock_guard<std::mutex> lock(mutex_);
     return !dir_.empty();
   }();
+  // Under the entry's lock: a process computing it now has written it when
+  // the lock is ours.
+  std::unique_ptr<EntryLock> file_lock;
+  if (persist) {
+    file_lock = std::make_unique<EntryLock>(LockOf(key), kEntryLockLimit,
+                                            [this](const std::string& w) { Warn(w); });
+  }
   const bool loaded = persist && Load(key, &entry);
   if (!loaded) entry.closed = std::make_shared<const ClosedGrasps>(compute());
   std::lock_guard<std::mutex> lock(mutex_);
@@ -159,18 +215,35 @@ std::shared_ptr<const ClosedGrasps> PreplanCache::Get(
 
 HypothesisSelection PreplanCache::Selection(const std::string& key, int keep,
                                             const std::function<HypothesisSelection()>& compute) {
+  bool persist = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     const auto it = entries_.find(key);
     if (it == entries_.end()) throw std::logic_error("PreplanCache::Selection before Get");
     const auto s = it->second.selections.find(keep);
     if (s != it->second.selections.end()) return s->second;
+    persist = !dir_.empty();
+  }
+  std::unique_ptr<EntryLock> file_lock;
+  if (persist) {
+    file_lock = std::make_unique<EntryLock>(LockOf(key), kEntryLockLimit,
+                                            [this](const std::string& w) { Warn(w); });
+    // Another process may have added this N's selection while this one waited.
+    // Its selections join this one's, so that the file written below keeps them.
+    Entry on_disk;
+    if (Load(key, &on_disk)) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      Entry& entry = entries_.at(key);
+      for (auto& [n, selection] : on_disk.selections) entry.selections.emplace(n, selection);
+      const auto s = entry.selections.find(keep);
+      if (s != entry.selections.end()) return s->second;
+    }
   }
   HypothesisSelection selection = compute();
   std::lock_guard<std::mutex> lock(mutex_);
   Entry& entry = entries_.at(key);
   const auto [s, inserted] = entry.selections.emplace(keep, std::move(selection));
-  if (inserted && !dir_.empty()) Save(key, entry);
+  if (inserted && persist) Save(key, entry);
   return s->second;
 }
 

@@ -26,6 +26,14 @@ namespace cograsp {
 /// bit. A file that is unreadable, malformed or holds another key is recomputed
 /// and rewritten; a directory that cannot be written leaves the cache in memory
 /// only. Both are reported through the warning callback.
+///
+/// Processes may share one directory (the agents of one run do): an entry
+/// depends on its key only, and the key names the hand, so a process reads
+/// only what its own hand computes. While one process computes an entry (or a
+/// selection of it) it holds an flock(2) on `closed-<hash>.lock`; another
+/// process that needs the same entry waits for it (at most 10 minutes, then
+/// computes it too) and reads the file, so two agents with the same hand, object,
+/// sampler and seed close the hand once.
 class PreplanCache {
  public:
   using WarnFn = std::function<void(const std::string&)>;
@@ -52,6 +60,7 @@ class PreplanCache {
     std::map<int, HypothesisSelection> selections;
   };
   std::filesystem::path FileOf(const std::string& key) const;
+  std::filesystem::path LockOf(const std::string& key) const;
   bool Load(const std::string& key, Entry* entry) const;
   void Save(const std::string& key, const Entry& entry) const;
   void Warn(const std::string& message) const;
