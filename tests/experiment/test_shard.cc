@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <string>
@@ -217,6 +218,38 @@ TEST(ShardJournal, AShardSkipsWhatTheExperimentsJournalHasDone) {
   j.Append(&b2);
   EXPECT_EQ(b2.attempt, 2);
   EXPECT_EQ(Lines(shard + "/results.jsonl").size(), 1u);
+  fs::remove_all(dir);
+}
+
+// The experiment's journal belongs to another writer (the single run, or the
+// merge): a shard reads it and never writes it, not even the newline that ends
+// a torn last line (its own journal's torn line it does end).
+TEST(ShardJournal, AShardLeavesATornExperimentJournalAsItIs) {
+  const fs::path dir = fs::temp_directory_path() / ("cograsp_shardt_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    ResultsJournal own((dir / "results.jsonl").string());
+    TrialRecord a = Record("a", "ok", 1.0);
+    own.Append(&a);
+  }
+  std::ofstream((dir / "results.jsonl").string(), std::ios::app) << "{\"trial\": \"b\", \"sta";
+  std::ifstream before_in((dir / "results.jsonl").string(), std::ios::binary);
+  const std::string before((std::istreambuf_iterator<char>(before_in)), {});
+  const std::string shard = ShardDirectory(dir.string(), Shard{1, 2});
+  fs::create_directories(shard);
+  std::ofstream(shard + "/results.jsonl", std::ios::binary) << "{\"trial\": \"c\"";
+  std::vector<std::string> log;
+  ResultsJournal j(shard + "/results.jsonl", {(dir / "results.jsonl").string()},
+                   [&](const std::string& line) { log.push_back(line); });
+  EXPECT_TRUE(j.done("a"));
+  EXPECT_EQ(log.size(), 2u);  // one torn line in each journal
+  std::ifstream after_in((dir / "results.jsonl").string(), std::ios::binary);
+  const std::string after((std::istreambuf_iterator<char>(after_in)), {});
+  EXPECT_EQ(after, before);
+  std::ifstream shard_in(shard + "/results.jsonl", std::ios::binary);
+  const std::string shard_text((std::istreambuf_iterator<char>(shard_in)), {});
+  EXPECT_EQ(shard_text, "{\"trial\": \"c\"\n");
   fs::remove_all(dir);
 }
 

@@ -212,52 +212,62 @@ TrialRecord TrialRecordFromJson(const nlohmann::json& j) {
   return r;
 }
 
-ResultsJournal::ResultsJournal(std::string path, const std::vector<std::string>& earlier,
-                               const JournalLog& warn)
-    : path_(std::move(path)) {
-  for (const std::string& file : earlier) {
-    const ResultsJournal other(file, warn);
-    for (const TrialRecord& r : other.records()) {
-      ++attempts_[r.trial];
-      if (r.ok()) done_.insert(r.trial);
-    }
-  }
-  const ResultsJournal own(path_, warn);
-  records_ = own.records_;
-  bad_lines_ = own.bad_lines_;
-  for (const TrialRecord& r : records_) {
-    ++attempts_[r.trial];
-    if (r.ok()) done_.insert(r.trial);
-  }
-}
+namespace {
 
-ResultsJournal::ResultsJournal(std::string path, const JournalLog& warn) : path_(std::move(path)) {
-  std::ifstream in(path_, std::ios::binary);
-  if (!in) return;
+// The records of the journal @p path (missing file: none), in file order. A line
+// that is not a record is dropped, counted in @p bad_lines and reported through
+// @p warn; @p terminated says whether the file ends with a newline. Reads only.
+std::vector<TrialRecord> ReadJournal(const std::string& path, const JournalLog& warn,
+                                     int* bad_lines, bool* terminated) {
+  std::vector<TrialRecord> records;
+  *terminated = true;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return records;
   std::string line;
   int number = 0;
-  bool terminated = true;
   while (std::getline(in, line)) {
     ++number;
-    terminated = !in.eof();
+    *terminated = !in.eof();
     if (line.empty()) continue;
     const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
     try {
       if (j.is_discarded() || !j.is_object()) throw std::runtime_error("not a JSON object");
-      records_.push_back(TrialRecordFromJson(j));
+      records.push_back(TrialRecordFromJson(j));
     } catch (const std::exception& e) {
-      ++bad_lines_;
+      ++*bad_lines;
       if (warn) {
-        warn(path_ + ": line " + std::to_string(number) +
+        warn(path + ": line " + std::to_string(number) +
              " is not a complete record (torn write?): ignored");
       }
-      continue;
     }
-    const TrialRecord& r = records_.back();
+  }
+  return records;
+}
+
+}  // namespace
+
+ResultsJournal::ResultsJournal(std::string path, const std::vector<std::string>& earlier,
+                               const JournalLog& warn)
+    : ResultsJournal(std::move(path), warn) {
+  // Earlier journals are another writer's files (the experiment's own journal,
+  // read by each shard): read, never written, not even to end a torn line.
+  for (const std::string& file : earlier) {
+    int bad = 0;
+    bool terminated = true;
+    for (const TrialRecord& r : ReadJournal(file, warn, &bad, &terminated)) {
+      ++attempts_[r.trial];
+      if (r.ok()) done_.insert(r.trial);
+    }
+  }
+}
+
+ResultsJournal::ResultsJournal(std::string path, const JournalLog& warn) : path_(std::move(path)) {
+  bool terminated = true;
+  records_ = ReadJournal(path_, warn, &bad_lines_, &terminated);
+  for (const TrialRecord& r : records_) {
     ++attempts_[r.trial];
     if (r.ok()) done_.insert(r.trial);
   }
-  in.close();
   if (!terminated) {
     std::ofstream out(path_, std::ios::app | std::ios::binary);
     out << '\n';
