@@ -8,6 +8,10 @@ cograsp_gtest(test_replay_json SOURCES test_replay_json.cc
 # The referee's page: run_trial.sh runs box-NTS-DI over DDS and the referee writes
 # RESULTS/box-NTS-DI/replay.html; checked without a browser here (file, embedded
 # scene JSON against result.json), in chromium below.
+# DDS domains of these tests (each its own, none shared with another test of the
+# suite, so that ctest -j runs them beside any other): 121 replay_referee_dds,
+# 122 replay_referee_aborted, 123 watch_browser; run_trial.sh and the scripts read
+# COGRASP_DOMAIN.
 set(referee_out ${CMAKE_CURRENT_BINARY_DIR}/referee)
 if(TARGET cograsp_viewer_modules AND TARGET cograsp-agent AND TARGET cograsp-referee)
   find_program(COGRASP_NODE_EXE NAMES node nodejs REQUIRED)
@@ -16,13 +20,13 @@ if(TARGET cograsp_viewer_modules AND TARGET cograsp-agent AND TARGET cograsp-ref
                    ${COGRASP_SOURCE_DIR}/config/trials/box-NTS-DI.yaml ${referee_out})
   set_tests_properties(replay_referee_dds PROPERTIES FIXTURES_SETUP replay_referee
     LABELS "dds" TIMEOUT 400
-    ENVIRONMENT "COGRASP_RUN_TRIAL=${COGRASP_SOURCE_DIR}/launch_scripts/run_trial.sh;COGRASP_BUILD=${CMAKE_BINARY_DIR}")
+    ENVIRONMENT "COGRASP_RUN_TRIAL=${COGRASP_SOURCE_DIR}/launch_scripts/run_trial.sh;COGRASP_BUILD=${CMAKE_BINARY_DIR};COGRASP_DOMAIN=121")
   # An aborted trial's page: the referee alone, discovery times out.
   add_test(NAME replay_referee_aborted
            COMMAND ${COGRASP_NODE_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/test_referee_replay.cjs --alone
                    ${CMAKE_CURRENT_SOURCE_DIR}/abort-discovery.yaml ${referee_out}-aborted)
   set_tests_properties(replay_referee_aborted PROPERTIES FIXTURES_SETUP replay_referee_aborted
-    LABELS "dds" TIMEOUT 120 ENVIRONMENT "COGRASP_REFEREE=$<TARGET_FILE:cograsp-referee>")
+    LABELS "dds" TIMEOUT 120 ENVIRONMENT "COGRASP_REFEREE=$<TARGET_FILE:cograsp-referee>;COGRASP_DOMAIN=122")
 endif()
 
 find_program(COGRASP_CHROMIUM NAMES chromium chromium-browser)
@@ -60,7 +64,7 @@ if(TARGET cograsp-watch AND TARGET cograsp-agent AND TARGET cograsp-referee)
            COMMAND ${COGRASP_NODE_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/test_watch.cjs
                    ${COGRASP_SOURCE_DIR}/config/trials/box-NTS-DI.yaml ${out}/watch)
   set_tests_properties(watch_browser PROPERTIES LABELS "browser;dds" TIMEOUT 400
-    ENVIRONMENT "${browser_env};COGRASP_WATCH=$<TARGET_FILE:cograsp-watch>;COGRASP_RUN_TRIAL=${COGRASP_SOURCE_DIR}/launch_scripts/run_trial.sh;COGRASP_BUILD=${CMAKE_BINARY_DIR}")
+    ENVIRONMENT "${browser_env};COGRASP_WATCH=$<TARGET_FILE:cograsp-watch>;COGRASP_RUN_TRIAL=${COGRASP_SOURCE_DIR}/launch_scripts/run_trial.sh;COGRASP_BUILD=${CMAKE_BINARY_DIR};COGRASP_DOMAIN=123")
 endif()
 
 # The referee's page of box-NTS-DI (written by replay_referee_dds) in chromium.

@@ -26,7 +26,7 @@ const [trial, out] = process.argv.slice(alone ? 3 : 2);
 fs.rmSync(out, { recursive: true, force: true });
 const run = alone
   ? spawnSync(process.env.COGRASP_REFEREE, ['--trial', trial, '--results', out,
-    '--domain', String(140 + (process.pid % 80))],
+    '--domain', process.env.COGRASP_DOMAIN],
   { encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'] })
   : spawnSync('bash', [process.env.COGRASP_RUN_TRIAL, '--out', out, trial],
     { encoding: 'utf8', env: { ...process.env }, stdio: ['ignore', 'pipe', 'inherit'] });

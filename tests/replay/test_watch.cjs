@@ -35,7 +35,7 @@ function exitOf(child, ms) {
 
 main(async () => {
   const [trial, out] = process.argv.slice(2);
-  const domain = String(120 + (process.pid % 100));
+  const domain = process.env.COGRASP_DOMAIN;  // the test's own (tests/replay/CMakeLists.txt)
   fs.rmSync(out, { recursive: true, force: true });
   fs.mkdirSync(out, { recursive: true });
   const watch = spawn(process.env.COGRASP_WATCH, ['--domain', domain, '--port', '0'],
