@@ -221,5 +221,32 @@ TEST(Hand, ChecksumCoversTheSidecar) {
   EXPECT_EQ(a.checksum(), c.checksum());
 }
 
+// Two hands whose YAML and URDF are the same bytes but whose link mesh (at the
+// same relative path) differs are two hands; the same mesh gives one checksum,
+// and a hand without meshes keeps the checksum of its YAML and URDF alone.
+TEST(Hand, ChecksumCoversLinkMeshes) {
+  const std::string urdf =
+      "<robot name='m'><link name='palm'><collision><geometry><mesh filename='pad.obj' "
+      "scale='0.01 0.01 0.01'/></geometry></collision></link><link name='f'><collision>"
+      "<geometry><sphere radius='0.01'/></geometry></collision></link>"
+      "<joint name='j' type='prismatic'><parent link='palm'/><child link='f'/>"
+      "<axis xyz='1 0 0'/><limit lower='0' upper='0.05' effort='1' velocity='1'/></joint></robot>";
+  const std::string yaml = "urdf: m.urdf\nfriction: 0.5\ndofs: [{joint: j, closes: true}]\n";
+  const std::string box = ReadText(test::ConfigPath("objects/box.obj"));
+  std::string stretched = box;  // the same box with its first vertex moved
+  stretched.replace(stretched.find("0.5"), 3, "0.6");
+  ASSERT_NE(stretched, box);
+  test::ScratchDir one, two, three;
+  for (auto* dir : {&one, &two, &three}) dir->Write("m.urdf", urdf);
+  one.Write("pad.obj", box);
+  two.Write("pad.obj", stretched);
+  three.Write("pad.obj", box);
+  const Hand a = LoadHand(one.Write("m.yaml", yaml));
+  const Hand b = LoadHand(two.Write("m.yaml", yaml));
+  const Hand c = LoadHand(three.Write("m.yaml", yaml));
+  EXPECT_NE(a.checksum(), b.checksum());
+  EXPECT_EQ(a.checksum(), c.checksum());
+}
+
 }  // namespace
 }  // namespace cograsp

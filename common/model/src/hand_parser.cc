@@ -3,10 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <set>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
@@ -191,12 +195,16 @@ class HandBuilder {
         yaml_.source(), yaml_.Scalar<std::string>(root_["urdf"], "urdf")));
     const std::string urdf_bytes = urdf_.ReadText("urdf");
     ReadName();
-    hand_.checksum_ = internal::Hex64(internal::Fnv1a(yaml_bytes, internal::Fnv1a(urdf_bytes)));
     const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(urdf_bytes);
     if (!model || !model->getRoot()) {
       urdf_.Fail("urdf", "cannot parse URDF (see the parser message above)");
     }
     ReadTree(*model);
+    // The sidecar and the URDF; with link meshes, also the meshes as loaded (so
+    // two hands whose files differ only in a mesh's contents are two hands).
+    const std::uint64_t urdf_hash =
+        meshes_.empty() ? internal::Fnv1a(urdf_bytes) : internal::Fnv1a(urdf_bytes, MeshHash());
+    hand_.checksum_ = internal::Hex64(internal::Fnv1a(yaml_bytes, urdf_hash));
     ReadDofs();
     ReadPalm();
     ReadFriction();
@@ -206,6 +214,18 @@ class HandBuilder {
   }
 
  private:
+  // FNV-1a of every link mesh's vertices and triangles, in link order.
+  std::uint64_t MeshHash() const {
+    std::string bytes;
+    for (const auto& mesh : meshes_) {
+      bytes.append(reinterpret_cast<const char*>(mesh->vertices.data()),
+                   sizeof(double) * static_cast<std::size_t>(mesh->vertices.size()));
+      bytes.append(reinterpret_cast<const char*>(mesh->triangles.data()),
+                   sizeof(int) * static_cast<std::size_t>(mesh->triangles.size()));
+    }
+    return internal::Fnv1a(bytes);
+  }
+
   static inline const std::set<std::string> kHandKeys = {"name", "urdf",          "friction",
                                                          "palm", "approach_axis", "thumb_axis",
                                                          "dofs", "preshapes",     "description"};
@@ -233,6 +253,7 @@ class HandBuilder {
       std::vector<Vector3d> samples_G;
       const std::string field = "link " + link.name + ": collision " + std::to_string(c);
       LinkGeometry g = MakeGeometry(*collision, urdf_, field, &samples_G);
+      if (g.mesh) meshes_.push_back(g.mesh);
       for (const Vector3d& p : samples_G) out.samples_L.push_back(g.X_LG * p);
       out.bounding_radius = std::max(out.bounding_radius, GeometryRadius(g));
       out.geometries.push_back(std::move(g));
@@ -452,6 +473,7 @@ class HandBuilder {
   YAML::Node root_;
   Hand hand_;
   std::map<std::string, Mimic> mimic_;
+  std::vector<std::shared_ptr<const TriangleMesh>> meshes_;  // link meshes, in link order
 };
 
 Hand LoadHand(const std::string& yaml_path) { return HandBuilder(yaml_path).Build(); }

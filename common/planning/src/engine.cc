@@ -136,7 +136,7 @@ namespace {
 bool SameHypotheses(const HypothesisSet& a, const HypothesisSet& b) {
   if (&a == &b) return true;
   // The same hand model loaded twice (e.g. once per agent by the referee over
-  // DDS) is the same hand: its checksum covers its YAML and URDF bytes.
+  // DDS) is the same hand: its checksum covers its YAML and URDF bytes and its link meshes.
   const bool same_hand = a.hand == b.hand || (a.hand && b.hand && !a.hand->checksum().empty() &&
                                               a.hand->checksum() == b.hand->checksum());
   if (!same_hand || a.items.size() != b.items.size()) return false;
