@@ -1,9 +1,14 @@
 #include "dense_simplex.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include <Eigen/LU>
+
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#include <immintrin.h>
+#endif
 
 namespace cograsp {
 namespace internal {
@@ -15,6 +20,70 @@ constexpr int kBlandAfter = 50;
 constexpr int kRefactorEvery = 100;
 // Ratios closer than this count as ties.
 constexpr double kTie = 1e-12;
+
+// out = M v (m x m, column-major with leading dimension m): plain loops, cheaper than a
+// general matrix-vector call at this size; fixed-size (unrolled) for the 6- and 7-row LPs.
+template <int M>
+inline void SmallTimesFixed(const double* matrix, const double* v, double* out) {
+  double sum[M];
+  for (int i = 0; i < M; ++i) sum[i] = matrix[i] * v[0];
+  for (int k = 1; k < M; ++k) {
+    for (int i = 0; i < M; ++i) sum[i] += matrix[k * M + i] * v[k];
+  }
+  for (int i = 0; i < M; ++i) out[i] = sum[i];
+}
+
+inline void SmallTimes(const double* matrix, const double* v, int m, double* out) {
+  if (m == 6) return SmallTimesFixed<6>(matrix, v, out);
+  if (m == 7) return SmallTimesFixed<7>(matrix, v, out);
+  for (int i = 0; i < m; ++i) out[i] = matrix[i] * v[0];
+  for (int k = 1; k < m; ++k) {
+    for (int i = 0; i < m; ++i) out[i] += matrix[k * m + i] * v[k];
+  }
+}
+
+// out = M^T v.
+template <int M>
+inline void SmallTransposeTimesFixed(const double* matrix, const double* v, double* out) {
+  for (int k = 0; k < M; ++k) {
+    double sum = matrix[k * M] * v[0];
+    for (int i = 1; i < M; ++i) sum += matrix[k * M + i] * v[i];
+    out[k] = sum;
+  }
+}
+
+inline void SmallTransposeTimes(const double* matrix, const double* v, int m, double* out) {
+  if (m == 6) return SmallTransposeTimesFixed<6>(matrix, v, out);
+  if (m == 7) return SmallTransposeTimesFixed<7>(matrix, v, out);
+  for (int k = 0; k < m; ++k) {
+    double sum = matrix[k * m] * v[0];
+    for (int i = 1; i < m; ++i) sum += matrix[k * m + i] * v[i];
+    out[k] = sum;
+  }
+}
+
+// The pivot's update of B^-1: row `row` divided by the pivot, every other row i minus
+// column[i] times the new row; column by column (contiguous).
+template <int M>
+inline void UpdateInverseFixed(double* binv, const double* column, int row, double pivot) {
+  for (int c = 0; c < M; ++c) {
+    double* entries = binv + c * M;
+    const double scaled = entries[row] / pivot;
+    for (int i = 0; i < M; ++i) entries[i] -= column[i] * scaled;
+    entries[row] = scaled;
+  }
+}
+
+inline void UpdateInverse(double* binv, const double* column, int row, double pivot, int m) {
+  if (m == 6) return UpdateInverseFixed<6>(binv, column, row, pivot);
+  if (m == 7) return UpdateInverseFixed<7>(binv, column, row, pivot);
+  for (int c = 0; c < m; ++c) {
+    double* entries = binv + c * m;
+    const double scaled = entries[row] / pivot;
+    for (int i = 0; i < m; ++i) entries[i] -= column[i] * scaled;
+    entries[row] = scaled;
+  }
+}
 }  // namespace
 
 DenseSimplex::DenseSimplex(const Eigen::MatrixXd& A, const Eigen::VectorXd& c,
@@ -30,6 +99,7 @@ DenseSimplex::DenseSimplex(const Eigen::MatrixXd& A, const Eigen::VectorXd& c,
   x_.resize(m_);
   d_.resize(n_ + m_);
   row_.resize(n_ + m_);
+  ratio_.resize(n_);
   column_.resize(m_);
   basis_.assign(m_, 0);
   zero_ = Eigen::VectorXd::Zero(m_);
@@ -67,7 +137,7 @@ bool DenseSimplex::AcceptIfDualFeasible(const std::vector<int>& basis, const Sma
       if (basis[u] == basis[r]) return false;
     }
   }
-  const std::vector<int> old_basis = basis_;
+  saved_basis_ = basis_;
   const SmallMatrix old_binv = Binv_;
   const bool old_warm = warm_;
   const int old_since = pivots_since_refactor_;
@@ -82,7 +152,7 @@ bool DenseSimplex::AcceptIfDualFeasible(const std::vector<int>& basis, const Sma
   }
   for (int j = 0; j < n_ && feasible; ++j) feasible = d_(j) >= -tol_.optimality;
   if (!feasible) {
-    basis_ = old_basis;
+    basis_ = saved_basis_;
     Binv_ = old_binv;
     warm_ = old_warm;
     pivots_since_refactor_ = old_since;
@@ -97,7 +167,9 @@ bool DenseSimplex::AcceptIfDualFeasible(const std::vector<int>& basis, const Sma
 Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 8, 1> DenseSimplex::duals() const {
   SmallVector cost_basic(m_);
   for (int r = 0; r < m_; ++r) cost_basic(r) = IsArtificial(basis_[r]) ? 0.0 : c_(basis_[r]);
-  return Binv_.transpose() * cost_basic;
+  SmallVector y(m_);
+  SmallTransposeTimes(Binv_.data(), cost_basic.data(), m_, y.data());
+  return y;
 }
 
 SimplexStatus DenseSimplex::Solve(const Eigen::VectorXd& b) {
@@ -121,9 +193,11 @@ SimplexStatus DenseSimplex::Solve(const Eigen::VectorXd& b) {
 namespace {
 
 // out_j = sum_i at(j, i) r_i for j < n, at column-major n x M: one pass over the columns of
-// A^T, vectorised over j.
+// A^T, vectorised over j (the sum over i in the same order in every lane and clone, so the
+// results do not depend on the instruction set).
 template <int M>
-void RowTimesA(const double* at, const double* r, int n, double* out) {
+inline __attribute__((always_inline)) void RowTimesAImpl(const double* at, const double* r, int n,
+                                                         double* out) {
   double rr[M];
   for (int i = 0; i < M; ++i) rr[i] = r[i];
   for (int j = 0; j < n; ++j) {
@@ -133,18 +207,127 @@ void RowTimesA(const double* at, const double* r, int n, double* out) {
   }
 }
 
+__attribute__((target_clones("avx2", "default"))) void RowTimesA6(const double* at, const double* r,
+                                                                  int n, double* out) {
+  RowTimesAImpl<6>(at, r, n, out);
+}
+
+__attribute__((target_clones("avx2", "default"))) void RowTimesA7(const double* at, const double* r,
+                                                                  int n, double* out) {
+  RowTimesAImpl<7>(at, r, n, out);
+}
+
+// The dual ratio test over the n structural columns: ratio_j = max(0, d_j) / -a_j for the
+// columns with a_j < -pivot_tol (+inf for the others), written to @p ratio; returns the
+// least ratio. Branch-free; with AVX2 four columns at a time. The same values in every
+// version (divisions and minima are exact).
+double DualRatiosDefault(const double* a, const double* d, int n, double pivot_tol, double* ratio) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double least = kInf;
+  for (int j = 0; j < n; ++j) {
+    const double minus_a = -a[j];
+    const double value = minus_a > pivot_tol ? std::max(0.0, d[j]) / minus_a : kInf;
+    ratio[j] = value;
+    least = std::min(least, value);
+  }
+  return least;
+}
+
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+__attribute__((target("avx2"))) double DualRatiosAvx2(const double* a, const double* d, int n,
+                                                      double pivot_tol, double* ratio) {
+  const __m256d zero = _mm256_setzero_pd();
+  const __m256d tol = _mm256_set1_pd(pivot_tol);
+  const __m256d inf = _mm256_set1_pd(std::numeric_limits<double>::infinity());
+  __m256d least4 = inf;
+  int j = 0;
+  for (; j + 4 <= n; j += 4) {
+    const __m256d minus_a = _mm256_sub_pd(zero, _mm256_loadu_pd(a + j));
+    const __m256d reduced = _mm256_max_pd(_mm256_loadu_pd(d + j), zero);
+    const __m256d value = _mm256_div_pd(reduced, _mm256_max_pd(minus_a, tol));
+    const __m256d mask = _mm256_cmp_pd(minus_a, tol, _CMP_GT_OQ);
+    const __m256d selected = _mm256_blendv_pd(inf, value, mask);
+    _mm256_storeu_pd(ratio + j, selected);
+    least4 = _mm256_min_pd(least4, selected);
+  }
+  double lanes[4];
+  _mm256_storeu_pd(lanes, least4);
+  const double least = std::min(std::min(lanes[0], lanes[1]), std::min(lanes[2], lanes[3]));
+  return std::min(least, DualRatiosDefault(a + j, d + j, n - j, pivot_tol, ratio + j));
+}
+#endif
+
+// The entering column of the dual ratio test: among the columns with ratio <= cutoff, the
+// one with the most negative a_j (Bland: the first).
+int DualEnterDefault(const double* ratio, const double* a, int begin, int n, double cutoff,
+                     bool bland, int enter) {
+  for (int j = begin; j < n; ++j) {
+    if (!(ratio[j] <= cutoff)) continue;
+    if (bland) return enter < 0 ? j : enter;
+    if (enter < 0 || a[j] < a[enter]) enter = j;
+  }
+  return enter;
+}
+
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+__attribute__((target("avx2"))) int DualEnterAvx2(const double* ratio, const double* a, int n,
+                                                  double cutoff, bool bland) {
+  const __m256d limit = _mm256_set1_pd(cutoff);
+  int enter = -1;
+  int j = 0;
+  for (; j + 4 <= n; j += 4) {
+    int mask = _mm256_movemask_pd(_mm256_cmp_pd(_mm256_loadu_pd(ratio + j), limit, _CMP_LE_OQ));
+    while (mask != 0) {
+      const int k = j + __builtin_ctz(static_cast<unsigned>(mask));
+      mask &= mask - 1;
+      if (bland) return k;
+      if (enter < 0 || a[k] < a[enter]) enter = k;
+    }
+  }
+  return DualEnterDefault(ratio, a, j, n, cutoff, bland, enter);
+}
+#endif
+
+int DualEnter(const double* ratio, const double* a, int n, double cutoff, bool bland) {
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) return DualEnterAvx2(ratio, a, n, cutoff, bland);
+#endif
+  return DualEnterDefault(ratio, a, 0, n, cutoff, bland, -1);
+}
+
+double DualRatios(const double* a, const double* d, int n, double pivot_tol, double* ratio) {
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) return DualRatiosAvx2(a, d, n, pivot_tol, ratio);
+#endif
+  return DualRatiosDefault(a, d, n, pivot_tol, ratio);
+}
+
+// d -= step * row over n entries.
+__attribute__((target_clones("avx2", "default"))) void SubtractScaled(double* __restrict d,
+                                                                      const double* __restrict row,
+                                                                      int n, double step) {
+  for (int j = 0; j < n; ++j) d[j] -= step * row[j];
+}
+
 }  // namespace
+
+// out_j = a_j^T r for the n structural columns.
+void DenseSimplex::TimesAt(const double* r, double* out) const {
+  if (m_ == 6) {
+    RowTimesA6(At_.data(), r, n_, out);
+  } else if (m_ == 7) {
+    RowTimesA7(At_.data(), r, n_, out);
+  } else {
+    Eigen::Map<Eigen::VectorXd>(out, n_).noalias() = At_ * Eigen::Map<const Eigen::VectorXd>(r, m_);
+  }
+}
 
 // row_ = e_r^T B^-1 [A | D].
 void DenseSimplex::ComputeRow(int row) {
   SmallVector r = Binv_.row(row).transpose();
-  if (m_ == 6) {
-    RowTimesA<6>(At_.data(), r.data(), n_, row_.data());
-  } else if (m_ == 7) {
-    RowTimesA<7>(At_.data(), r.data(), n_, row_.data());
-  } else {
-    row_.head(n_).noalias() = At_ * r;
-  }
+  TimesAt(r.data(), row_.data());
   for (int i = 0; i < m_; ++i) row_(n_ + i) = Binv_(row, i) * art_sign_(i);
 }
 
@@ -153,7 +336,7 @@ void DenseSimplex::ComputeColumn(int col) {
   if (IsArtificial(col)) {
     column_ = Binv_.col(col - n_) * art_sign_(col - n_);
   } else {
-    column_.noalias() = Binv_ * A_.col(col);
+    SmallTimes(Binv_.data(), A_.col(col).data(), m_, column_.data());
   }
 }
 
@@ -161,15 +344,12 @@ void DenseSimplex::ComputeColumn(int col) {
 void DenseSimplex::Pivot(int row, int col) {
   const double pivot = column_(row);
   const double dual_step = d_(col) / row_(col);
-  d_ -= dual_step * row_;
+  SubtractScaled(d_.data(), row_.data(), n_ + m_, dual_step);
   d_(col) = 0.0;
   const double primal_step = x_(row) / pivot;
-  x_ -= primal_step * column_;
+  for (int i = 0; i < m_; ++i) x_(i) -= primal_step * column_(i);
   x_(row) = primal_step;
-  Binv_.row(row) /= pivot;
-  for (int i = 0; i < m_; ++i) {
-    if (i != row && column_(i) != 0.0) Binv_.row(i) -= column_(i) * Binv_.row(row);
-  }
+  UpdateInverse(Binv_.data(), column_.data(), row, pivot, m_);
   basis_[row] = col;
   ++pivots_;
   ++pivots_since_refactor_;
@@ -183,12 +363,13 @@ void DenseSimplex::ComputeReducedCosts(bool phase_one) {
     const int j = basis_[r];
     cost_basic(r) = IsArtificial(j) ? (phase_one ? 1.0 : 0.0) : (phase_one ? 0.0 : c_(j));
   }
-  const SmallVector y = Binv_.transpose() * cost_basic;
+  SmallVector y(m_);
+  SmallTransposeTimes(Binv_.data(), cost_basic.data(), m_, y.data());
+  TimesAt(y.data(), d_.data());  // d_j = a_j^T y
   if (phase_one) {
-    d_.head(n_).noalias() = -(At_ * y);
+    d_.head(n_) = -d_.head(n_);
   } else {
-    d_.head(n_) = c_;
-    d_.head(n_).noalias() -= At_ * y;
+    d_.head(n_) = c_ - d_.head(n_);
   }
   for (int i = 0; i < m_; ++i) d_(n_ + i) = (phase_one ? 1.0 : 0.0) - art_sign_(i) * y(i);
   for (int r = 0; r < m_; ++r) d_(basis_[r]) = 0.0;
@@ -248,7 +429,9 @@ SimplexStatus DenseSimplex::DualIterate() {
         continue;
       }
       // Infeasibility scaled by the row norm of B^-1 (a cheap dual steepest edge).
-      const double score = x_(r) * x_(r) / (1e-12 + Binv_.row(r).squaredNorm());
+      double row_norm = 0.0;
+      for (int c = 0; c < m_; ++c) row_norm += Binv_(r, c) * Binv_(r, c);
+      const double score = x_(r) * x_(r) / (1e-12 + row_norm);
       if (score > best_score) {
         best_score = score;
         leave = r;
@@ -256,20 +439,11 @@ SimplexStatus DenseSimplex::DualIterate() {
     }
     if (leave < 0) return SimplexStatus::kOptimal;
     ComputeRow(leave);
-    int enter = -1;
-    double best_ratio = std::numeric_limits<double>::infinity();
-    for (int j = 0; j < n_; ++j) {
-      const double a = row_(j);
-      if (a >= -tol_.pivot) continue;
-      const double ratio = std::max(0.0, d_(j)) / -a;
-      bool take = enter < 0 || ratio < best_ratio - kTie;
-      if (!take && !bland && ratio <= best_ratio + kTie) take = -a > -row_(enter);
-      if (take) {
-        best_ratio = std::min(best_ratio, ratio);
-        enter = j;
-      }
-    }
-    if (enter < 0) return SimplexStatus::kInfeasible;
+    // Entering: the least ratio; among the ratios within kTie of it, the largest |a_j|
+    // (Bland: the first).
+    const double least = DualRatios(row_.data(), d_.data(), n_, tol_.pivot, ratio_.data());
+    if (!(least < std::numeric_limits<double>::infinity())) return SimplexStatus::kInfeasible;
+    const int enter = DualEnter(ratio_.data(), row_.data(), n_, least + kTie, bland);
     ComputeColumn(enter);
     Pivot(leave, enter);
   }
@@ -290,7 +464,7 @@ bool DenseSimplex::Refactor(const Eigen::VectorXd& b) {
   const Eigen::PartialPivLU<SmallMatrix> lu(B);
   if (!(std::abs(lu.determinant()) > 1e-14)) return false;
   Binv_ = lu.inverse();
-  x_.noalias() = Binv_ * b;
+  SmallTimes(Binv_.data(), b.data(), m_, x_.data());
   ComputeReducedCosts(false);
   pivots_since_refactor_ = 0;
   return true;
@@ -310,7 +484,7 @@ SimplexStatus DenseSimplex::WarmSolve(const Eigen::VectorXd& b) {
   if (pivots_since_refactor_ >= kRefactorEvery) {
     if (!Refactor(b)) return SimplexStatus::kIterationLimit;
   } else {
-    x_.noalias() = Binv_ * b;
+    SmallTimes(Binv_.data(), b.data(), m_, x_.data());
   }
   return DualPhase(b);
 }

@@ -95,6 +95,7 @@ class DenseSimplex {
   SimplexStatus DualPhase(const Eigen::VectorXd& b);
   bool Refactor(const Eigen::VectorXd& b);
   void ComputeReducedCosts(bool phase_one);
+  void TimesAt(const double* r, double* out) const;
   void ComputeRow(int row);
   void ComputeColumn(int col);
   SimplexStatus PrimalIterate(bool allow_artificials);
@@ -114,14 +115,16 @@ class DenseSimplex {
   int n_ = 0;
   SmallMatrix Binv_;  // B^-1; artificial column i is art_sign_(i) e_i.
   SmallVector art_sign_;
-  SmallVector x_;        // basic values B^-1 b.
-  Eigen::VectorXd d_;    // reduced costs, size n + m.
-  Eigen::VectorXd row_;  // row r of B^-1 [A | D], size n + m.
-  SmallVector column_;   // B^-1 a_j.
+  SmallVector x_;          // basic values B^-1 b.
+  Eigen::VectorXd d_;      // reduced costs, size n + m.
+  Eigen::VectorXd row_;    // row r of B^-1 [A | D], size n + m.
+  Eigen::VectorXd ratio_;  // dual ratio test, size n.
+  SmallVector column_;     // B^-1 a_j.
   std::vector<int> basis_;
-  Eigen::VectorXd zero_;        // m zeros (the right-hand side of a refactor without b).
-  bool warm_ = false;           // basis_ is an optimal, all-structural, refactored basis.
-  std::vector<int> suggested_;  // basis to try first in the next Solve; empty: none.
+  std::vector<int> saved_basis_;  // basis_ while a basis is tried (TryWarmBasis).
+  Eigen::VectorXd zero_;          // m zeros (the right-hand side of a refactor without b).
+  bool warm_ = false;             // basis_ is an optimal, all-structural, refactored basis.
+  std::vector<int> suggested_;    // basis to try first in the next Solve; empty: none.
   double objective_ = 0.0;
   int pivots_ = 0;
   int suggestions_accepted_ = 0;

@@ -6,6 +6,7 @@
 
 #include "cograsp/quality/quality.h"
 #include "dense_simplex.h"
+#include "qdistance_internal.h"
 
 namespace cograsp {
 
@@ -14,38 +15,43 @@ namespace {
 using internal::DenseSimplex;
 using internal::SimplexStatus;
 
-// Visiting order of the vertices: the longest first (it usually decides rho), then
-// always the unvisited vertex closest in direction to the last one, so that each LP
-// warm-starts from the optimal basis of a similar right-hand side.
-std::vector<Eigen::Index> WarmStartOrder(const WrenchMatrix& vertices) {
-  const Eigen::Index K = vertices.cols();
-  std::vector<Eigen::Index> order;
-  if (K == 0) return order;
-  const Eigen::VectorXd lengths = vertices.colwise().norm();
+using Vertex = Eigen::Matrix<double, 6, 1>;
+
+// Visiting order of the vertices @p candidates (indices into @p vertices): the longest
+// first (it usually decides rho), then always the unvisited vertex closest in direction to
+// the last one, so that each LP warm-starts from the optimal basis of a similar right-hand
+// side.
+std::vector<int> WarmStartOrder(const std::vector<Vertex>& vertices,
+                                const std::vector<int>& candidates) {
+  std::vector<int> order;
+  if (candidates.empty()) return order;
+  const std::size_t K = candidates.size();
+  std::vector<double> lengths(K);
+  std::size_t current = 0;
+  for (std::size_t k = 0; k < K; ++k) {
+    lengths[k] = vertices[candidates[k]].norm();
+    if (lengths[k] > lengths[current]) current = k;
+  }
   std::vector<bool> used(K, false);
-  Eigen::Index current = 0;
-  lengths.maxCoeff(&current);
-  for (Eigen::Index step = 0; step < K; ++step) {
-    order.push_back(current);
+  for (std::size_t step = 0; step < K; ++step) {
+    order.push_back(candidates[current]);
     used[current] = true;
-    Eigen::Index next = -1;
+    std::size_t next = K;
     double best = -std::numeric_limits<double>::infinity();
-    for (Eigen::Index k = 0; k < K; ++k) {
+    for (std::size_t k = 0; k < K; ++k) {
       if (used[k]) continue;
-      const double cosine = vertices.col(k).dot(vertices.col(current)) /
-                            std::max(1e-300, lengths(k) * lengths(current));
+      const double cosine = vertices[candidates[k]].dot(vertices[candidates[current]]) /
+                            std::max(1e-300, lengths[k] * lengths[current]);
       if (cosine > best) {
         best = cosine;
         next = k;
       }
     }
-    if (next < 0) break;
+    if (next == K) break;
     current = next;
   }
   return order;
 }
-
-using Vertex = Eigen::Matrix<double, 6, 1>;
 
 }  // namespace
 
@@ -69,11 +75,19 @@ namespace internal {
 struct QDistanceState {
   WrenchMatrix wrenches;
   std::unique_ptr<DenseSimplex> simplex;
-  std::vector<Vertex> solved;    // distinct vertices solved for `wrenches`...
-  std::vector<double> gauges;    // ...and their gauges.
+  std::vector<Vertex> solved;    // distinct vertices met for `wrenches`...
+  std::vector<double> gauges;    // ...their gauges (exact) or upper bounds on them...
+  std::vector<char> exact;       // ...and which of the two (1: exact gauge, 0: bound).
   bool not_closure = false;      // some vertex LP of `wrenches` was infeasible.
   std::vector<int> first_basis;  // optimal basis of the first LP of the last set.
   std::vector<BasisEntry> pool;  // optimal bases of the LPs solved for `wrenches`.
+  // Upper bounds: the gauge LP over a subset S of the columns of `wrenches` (S: the columns
+  // of the pool's bases when it was made, and the extreme wrench along each +-e_i).
+  std::unique_ptr<DenseSimplex> bound_simplex;
+  std::size_t bound_pool_size = 0;     // pool size when bound_simplex was made.
+  std::vector<int> bound_index;        // column j of `wrenches` -> its index in S, or -1.
+  std::vector<BasisEntry> bound_pool;  // optimal bases of the bound LPs (indices into S).
+  bool skip_by_bounds = true;          // false: every vertex LP is solved (for tests).
   // RhoPair: the shared hand, its own simplex, the vertices solved for it and their bases.
   WrenchMatrix hand;
   std::unique_ptr<DenseSimplex> hand_simplex;
@@ -115,12 +129,127 @@ const BasisEntry* ChooseStart(const Vertex& q, const std::vector<BasisEntry>& po
   return nullptr;
 }
 
+// Vertices at least this fraction of the longest vertex of their task are solved first
+// and always exactly; the shorter ones (the background vertices of a standard task) are
+// solved only if an upper bound on their gauge cannot show that they do not decide rho.
+constexpr double kLeadingFraction = 0.5;
+// A vertex is skipped when its upper bound is below the largest exact gauge of each of its
+// tasks by at least this relative margin (so LP rounding cannot change rho).
+constexpr double kBoundMargin = 1e-6;
+// A bound LP is tried only if the lower bound q^T y of the kept bases is below this
+// fraction of the gauge to beat (else the vertex is likely to matter: it is solved).
+constexpr double kTryBoundBelow = 0.5;
+
+// Marks, for each i, the wrenches with the largest and the smallest i-th coordinate.
+void MarkAxisExtremes(const WrenchMatrix& wrenches, std::vector<char>* marks) {
+  if (wrenches.cols() == 0) return;
+  Eigen::Index top[6] = {0, 0, 0, 0, 0, 0};
+  Eigen::Index bottom[6] = {0, 0, 0, 0, 0, 0};
+  for (Eigen::Index j = 1; j < wrenches.cols(); ++j) {
+    for (int i = 0; i < 6; ++i) {
+      if (wrenches(i, j) > wrenches(i, top[i])) top[i] = j;
+      if (wrenches(i, j) < wrenches(i, bottom[i])) bottom[i] = j;
+    }
+  }
+  for (int i = 0; i < 6; ++i) {
+    (*marks)[top[i]] = 1;
+    (*marks)[bottom[i]] = 1;
+  }
+}
+
+// Makes the bound LP's simplex over S = the columns of the pool's bases and, for each i,
+// the wrenches with the largest and the smallest i-th coordinate.
+void MakeBoundSimplex(const WrenchMatrix& wrenches, QDistanceState* state) {
+  std::vector<char> in_subset(wrenches.cols(), 0);
+  for (const BasisEntry& entry : state->pool) {
+    for (const int j : entry.basis) in_subset[j] = 1;
+  }
+  MarkAxisExtremes(wrenches, &in_subset);
+  std::vector<Eigen::Index> columns;
+  state->bound_index.assign(wrenches.cols(), -1);
+  for (Eigen::Index j = 0; j < wrenches.cols(); ++j) {
+    if (in_subset[j]) {
+      state->bound_index[j] = static_cast<int>(columns.size());
+      columns.push_back(j);
+    }
+  }
+  state->bound_pool.clear();
+  Eigen::MatrixXd subset(6, static_cast<Eigen::Index>(columns.size()));
+  for (std::size_t k = 0; k < columns.size(); ++k) subset.col(k) = wrenches.col(columns[k]);
+  if (state->bound_simplex != nullptr) state->pivots_before += state->bound_simplex->pivots();
+  state->bound_simplex =
+      std::make_unique<DenseSimplex>(subset, Eigen::VectorXd::Ones(subset.cols()));
+  state->bound_pool_size = state->pool.size();
+}
+
+// An upper bound on gauge_{co W}(q): the gauge over the subset S (fewer columns, so a larger
+// or equal minimum); +inf if q is outside the cone of S. A finite bound also shows that q
+// is inside the cone of W.
+double GaugeUpperBound(const WrenchMatrix& wrenches, const Vertex& q, QDistanceState* state) {
+  if (state->bound_simplex == nullptr || state->bound_pool_size != state->pool.size()) {
+    MakeBoundSimplex(wrenches, state);
+  }
+  ++state->stats.bound_lps;
+  DenseSimplex* simplex = state->bound_simplex.get();
+  // Start from the dual feasible basis with the largest lower bound q^T y: the simplex's
+  // own, one of the earlier bound LPs, or one of the pool (its columns are all in S, and
+  // a basis dual feasible for W is dual feasible for the fewer columns of S).
+  double best_value = simplex->has_basis() ? q.dot(simplex->duals().head<6>())
+                                           : -std::numeric_limits<double>::infinity();
+  const BasisEntry* best = nullptr;
+  bool best_in_pool = false;
+  for (const BasisEntry& entry : state->bound_pool) {
+    const double value = q.dot(entry.duals);
+    if (value > best_value + 1e-12 * (1.0 + std::abs(value))) {
+      best_value = value;
+      best = &entry;
+    }
+  }
+  for (const BasisEntry& entry : state->pool) {
+    const double value = q.dot(entry.duals);
+    if (value > best_value + 1e-12 * (1.0 + std::abs(value))) {
+      best_value = value;
+      best = &entry;
+      best_in_pool = true;
+    }
+  }
+  if (best != nullptr) {
+    if (best_in_pool) {
+      std::vector<int> basis(best->basis.size());
+      for (std::size_t r = 0; r < basis.size(); ++r) basis[r] = state->bound_index[best->basis[r]];
+      simplex->TryWarmBasis(basis, best->inverse);
+    } else {
+      simplex->TryWarmBasis(best->basis, best->inverse);
+    }
+  }
+  if (simplex->Solve(q) != SimplexStatus::kOptimal) return std::numeric_limits<double>::infinity();
+  if (simplex->has_basis() && state->bound_pool.size() < kPoolSize) {
+    state->bound_pool.push_back(
+        {simplex->basis(), simplex->basis_inverse(), simplex->duals().head<6>(), false});
+  }
+  return simplex->objective();
+}
+
+// The largest lower bound q^T y on gauge(q) from the duals y of the kept optimal bases (each
+// dual feasible for every right-hand side: W^T y <= 1).
+double GaugeLowerBound(const Vertex& q, const QDistanceState& state) {
+  double bound = 0.0;
+  for (const BasisEntry& entry : state.pool) bound = std::max(bound, q.dot(entry.duals));
+  return bound;
+}
+
 // t_k = max{t : t q_k in co(W)} = 1 / gauge_{co W}(q_k) when 0 is inside co(W), and
-// gauge(q) = min{1^T lambda : W lambda = q, lambda >= 0}. All these LPs share W and the
-// costs, so each one warm-starts (dual simplex) from the previous optimal basis. Some q_k
-// outside the cone of W (LP infeasible) means 0 is not inside co(W): rho = 0 for every task.
-// Distinct vertices are solved once across tasks (the background vertices are shared), and
-// once across calls on the same wrench set (they stay in @p state).
+// gauge(q) = min{1^T lambda : W lambda = q, lambda >= 0}; rho = 1 / max_k gauge(q_k). All
+// these LPs share W and the costs, so each one warm-starts (dual simplex) from the previous
+// optimal basis. Some q_k outside the cone of W (LP infeasible) means 0 is not inside co(W):
+// rho = 0 for every task. Distinct vertices are solved once across tasks (the background
+// vertices are shared), and once across calls on the same wrench set (they stay in @p state).
+//
+// Only the largest gauge of each task matters. The long vertices of each task are solved
+// first; then a shorter vertex whose gauge has an upper bound (GaugeUpperBound) below the
+// largest exact gauge of each of its tasks cannot change rho and needs no LP. The bound is
+// finite only if the vertex is inside the cone of W, so closure is still decided exactly:
+// every vertex is either solved (an infeasible LP gives rho = 0) or shown inside the cone.
 std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
                                const std::vector<const WrenchMatrix*>& task_vertices,
                                QDistanceState* state,
@@ -139,7 +268,10 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
     state->wrenches = wrenches;
     state->solved.clear();
     state->gauges.clear();
+    state->exact.clear();
     state->pool.clear();
+    if (state->bound_simplex != nullptr) state->pivots_before += state->bound_simplex->pivots();
+    state->bound_simplex.reset();
     state->not_closure = false;
   }
   if (state->not_closure) return rho;
@@ -160,50 +292,110 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
       } else if (static_cast<std::size_t>(index) < first_new) {
         ++state->stats.cached;
       }
-      members[t].push_back(index);
+      if (std::find(members[t].begin(), members[t].end(), index) == members[t].end()) {
+        members[t].push_back(index);
+      }
     }
   }
-  const std::size_t num_new = state->solved.size() - first_new;
   if (state->solved.empty()) return rho;
-  state->gauges.resize(state->solved.size(), 0.0);
-  if (num_new > 0) {
-    WrenchMatrix fresh(6, static_cast<Eigen::Index>(num_new));
-    for (std::size_t u = 0; u < num_new; ++u) fresh.col(u) = state->solved[first_new + u];
-    bool first_lp = first_new == 0;
-    const bool suggest = first_lp && !same_set && !state->first_basis.empty() && extra.empty();
-    if (suggest) {
-      state->simplex->SuggestBasis(state->first_basis);
-      ++state->stats.suggested_bases;
+  const std::size_t total = state->solved.size();
+  state->gauges.resize(total, std::numeric_limits<double>::infinity());
+  state->exact.resize(total, 0);
+  // Leading vertices: not exact yet and at least kLeadingFraction of the longest vertex of
+  // one of their tasks (every vertex not exact yet, when skipping is off).
+  std::vector<char> leading(total, 0);
+  std::vector<char> needed(total, 0);  // some task of this call has it, not exact yet.
+  for (std::size_t t = 0; t < task_vertices.size(); ++t) {
+    double longest = 0.0;
+    for (const int u : members[t]) longest = std::max(longest, state->solved[u].norm());
+    for (const int u : members[t]) {
+      if (state->exact[u]) continue;
+      needed[u] = 1;
+      if (!state->skip_by_bounds || state->solved[u].norm() >= kLeadingFraction * longest) {
+        leading[u] = 1;
+      }
     }
-    for (const Eigen::Index k : WarmStartOrder(fresh)) {
-      ++state->stats.lps;
-      const Vertex q = fresh.col(k);
-      if (!(first_lp && suggest)) {
-        const BasisEntry* start = ChooseStart(q, state->pool, extra, state->simplex.get());
-        if (start != nullptr && start->from_hand) ++state->stats.hand_starts;
-      }
-      if (state->simplex->Solve(q) != SimplexStatus::kOptimal) {
-        state->not_closure = true;
-        return rho;
-      }
-      state->gauges[first_new + k] = state->simplex->objective();
-      if (state->simplex->has_basis()) {
-        if (first_lp) state->first_basis = state->simplex->basis();
-        if (state->pool.size() < kPoolSize) {
-          state->pool.push_back({state->simplex->basis(), state->simplex->basis_inverse(),
-                                 state->simplex->duals().head<6>(), false});
-        }
-      }
-      first_lp = false;
+  }
+  bool first_lp = first_new == 0;
+  const bool suggest = first_lp && !same_set && !state->first_basis.empty() && extra.empty();
+  if (suggest) {
+    state->simplex->SuggestBasis(state->first_basis);
+    ++state->stats.suggested_bases;
+  }
+  // Solves vertex u's LP exactly; false if it is infeasible (not closure).
+  auto solve = [&](int u) {
+    ++state->stats.lps;
+    const Vertex& q = state->solved[u];
+    if (!(first_lp && suggest)) {
+      const BasisEntry* start = ChooseStart(q, state->pool, extra, state->simplex.get());
+      if (start != nullptr && start->from_hand) ++state->stats.hand_starts;
     }
+    if (state->simplex->Solve(q) != SimplexStatus::kOptimal) {
+      state->not_closure = true;
+      return false;
+    }
+    state->gauges[u] = state->simplex->objective();
+    state->exact[u] = 1;
+    if (state->simplex->has_basis()) {
+      if (first_lp) state->first_basis = state->simplex->basis();
+      if (state->pool.size() < kPoolSize) {
+        state->pool.push_back({state->simplex->basis(), state->simplex->basis_inverse(),
+                               state->simplex->duals().head<6>(), false});
+      }
+    }
+    first_lp = false;
+    return true;
+  };
+  std::vector<int> candidates;
+  for (std::size_t u = 0; u < total; ++u) {
+    if (leading[u]) candidates.push_back(static_cast<int>(u));
+  }
+  for (const int u : WarmStartOrder(state->solved, candidates)) {
+    if (!solve(u)) return rho;
+  }
+  // The other vertices: the largest exact gauge of each task so far is the one to beat.
+  candidates.clear();
+  for (std::size_t u = 0; u < total; ++u) {
+    if (needed[u] && !leading[u]) candidates.push_back(static_cast<int>(u));
+  }
+  auto to_beat = [&](int u) {
+    double least = std::numeric_limits<double>::infinity();
+    for (std::size_t t = 0; t < task_vertices.size(); ++t) {
+      if (std::find(members[t].begin(), members[t].end(), u) == members[t].end()) continue;
+      double largest = 0.0;
+      for (const int v : members[t]) {
+        if (state->exact[v]) largest = std::max(largest, state->gauges[v]);
+      }
+      least = std::min(least, largest);
+    }
+    return least;
+  };
+  for (const int u : WarmStartOrder(state->solved, candidates)) {
+    const double beat = to_beat(u) / (1.0 + kBoundMargin);
+    const Vertex& q = state->solved[u];
+    bool skip = false;
+    if (beat > 0.0) {
+      if (state->gauges[u] <= beat) {
+        skip = true;  // its bound from an earlier call suffices
+      } else if (GaugeLowerBound(q, *state) < kTryBoundBelow * beat) {
+        const double bound = GaugeUpperBound(wrenches, q, state);
+        state->gauges[u] = std::min(state->gauges[u], bound);
+        skip = bound <= beat;
+      }
+    }
+    if (skip) {
+      ++state->stats.skipped;
+      continue;
+    }
+    if (!solve(u)) return rho;
   }
   // rho below the closure tolerance (relative to the wrench scale) is no closure.
-  const double scale = wrenches.colwise().norm().maxCoeff();
+  const double scale = std::sqrt(wrenches.colwise().squaredNorm().maxCoeff());
   for (std::size_t t = 0; t < task_vertices.size(); ++t) {
     double max_gauge = 0.0;
     double max_length = 0.0;
     for (const int u : members[t]) {
-      max_gauge = std::max(max_gauge, state->gauges[u]);
+      if (state->exact[u]) max_gauge = std::max(max_gauge, state->gauges[u]);
       max_length = std::max(max_length, state->solved[u].norm());
     }
     if (!(max_gauge > 0.0)) continue;
@@ -309,6 +501,17 @@ std::vector<double> QDistanceSolver::RhoPair(const WrenchMatrix& shared, const W
   return RhoOfTasks(UniteWrenches(shared, other), vertices, state_.get(), starts);
 }
 
+namespace internal {
+
+std::vector<double> TaskRhoAllVertices(const WrenchMatrix& wrenches,
+                                       const std::vector<Task>& tasks) {
+  QDistanceState state;
+  state.skip_by_bounds = false;
+  return RhoOfTasks(wrenches, VerticesOf(tasks), &state);
+}
+
+}  // namespace internal
+
 TaskQuality QDistanceSolver::Evaluate(const WrenchMatrix& wrenches, const Task& task) {
   TaskQuality quality;
   quality.rho = Rho(wrenches, task);
@@ -322,7 +525,8 @@ QDistanceSolver::Stats QDistanceSolver::stats() const {
   if (state_ == nullptr) return Stats();
   Stats stats = state_->stats;
   const DenseSimplex* simplex = state_->simplex.get();
-  stats.pivots = state_->pivots_before + (simplex != nullptr ? simplex->pivots() : 0);
+  stats.pivots = state_->pivots_before + (simplex != nullptr ? simplex->pivots() : 0) +
+                 (state_->bound_simplex != nullptr ? state_->bound_simplex->pivots() : 0);
   stats.accepted_bases =
       state_->accepted_before + (simplex != nullptr ? simplex->suggestions_accepted() : 0);
   return stats;

@@ -69,8 +69,10 @@ class QDistanceSolver {
     long cached = 0;           ///< vertex gauges taken from the previous calls' results.
     long suggested_bases = 0;  ///< new wrench sets offered the previous set's basis...
     long accepted_bases = 0;   ///< ...and those where it was feasible (no cold start).
-    long pivots = 0;           ///< simplex pivots, all LPs.
+    long pivots = 0;           ///< simplex pivots, all LPs (the bound LPs too).
     long hand_starts = 0;      ///< RhoPair LPs started from a basis of the shared hand.
+    long skipped = 0;          ///< vertices whose LP an upper bound on their gauge made needless...
+    long bound_lps = 0;        ///< ...and the small LPs solved for such bounds.
   };
 
   QDistanceSolver();
