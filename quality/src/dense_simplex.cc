@@ -288,12 +288,17 @@ __attribute__((target("avx2"))) int DualEnterAvx2(const double* ratio, const dou
 }
 #endif
 
-int DualEnter(const double* ratio, const double* a, int n, double cutoff, bool bland) {
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx2) return DualEnterAvx2(ratio, a, n, cutoff, bland);
-#endif
-  return DualEnterDefault(ratio, a, 0, n, cutoff, bland, -1);
+// d -= step * row over n entries.
+__attribute__((target_clones("avx2", "default"))) void SubtractScaled(double* __restrict d,
+                                                                      const double* __restrict row,
+                                                                      int n, double step) {
+  for (int j = 0; j < n; ++j) d[j] -= step * row[j];
+}
+
+}  // namespace
+
+void TransposeTimes6(const double* at, const double* r, int n, double* out) {
+  RowTimesA6(at, r, n, out);
 }
 
 double DualRatios(const double* a, const double* d, int n, double pivot_tol, double* ratio) {
@@ -304,14 +309,13 @@ double DualRatios(const double* a, const double* d, int n, double pivot_tol, dou
   return DualRatiosDefault(a, d, n, pivot_tol, ratio);
 }
 
-// d -= step * row over n entries.
-__attribute__((target_clones("avx2", "default"))) void SubtractScaled(double* __restrict d,
-                                                                      const double* __restrict row,
-                                                                      int n, double step) {
-  for (int j = 0; j < n; ++j) d[j] -= step * row[j];
+int DualEnter(const double* ratio, const double* a, int n, double cutoff, bool bland) {
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) return DualEnterAvx2(ratio, a, n, cutoff, bland);
+#endif
+  return DualEnterDefault(ratio, a, 0, n, cutoff, bland, -1);
 }
-
-}  // namespace
 
 // out_j = a_j^T r for the n structural columns.
 void DenseSimplex::TimesAt(const double* r, double* out) const {

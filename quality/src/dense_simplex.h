@@ -19,6 +19,19 @@ struct SimplexTolerances {
 /// Outcome of one solve.
 enum class SimplexStatus { kOptimal, kInfeasible, kUnbounded, kIterationLimit };
 
+/// out_j = sum_i at(j, i) r_i for j < n, @p at column-major n x 6 (A^T of a 6-row A): one
+/// vectorised pass (avx2 clone where the CPU has it).
+void TransposeTimes6(const double* at, const double* r, int n, double* out);
+
+/// The dual simplex ratio test over n columns: ratio_j = max(0, d_j) / -a_j where
+/// a_j < -pivot_tol, +inf elsewhere, written to @p ratio; returns the least ratio.
+/// Branch-free (AVX2 where the CPU has it; the same values either way).
+double DualRatios(const double* a, const double* d, int n, double pivot_tol, double* ratio);
+
+/// The entering column after DualRatios: among the columns with ratio <= cutoff, the one with
+/// the most negative a_j (Bland: the first); -1 if none.
+int DualEnter(const double* ratio, const double* a, int n, double cutoff, bool bland);
+
 /// Revised simplex with an explicit basis inverse (m <= 8 rows). Solve(b) cold-starts with a
 /// two-phase primal simplex; a later Solve(b') on the same A, c warm-starts from the last
 /// optimal basis with the dual simplex (the basis stays dual feasible because only b

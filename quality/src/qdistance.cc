@@ -66,6 +66,13 @@ struct BasisEntry {
   bool from_hand = false;  // a basis of the shared hand alone (RhoPair)
 };
 
+// A basis of the bound LP over the column subset S (indices into S), its inverse and duals.
+struct BoundBasis {
+  int basis[6] = {0, 0, 0, 0, 0, 0};
+  Eigen::Matrix<double, 6, 6> inverse;
+  Vertex duals;
+};
+
 }  // namespace internal
 
 namespace internal {
@@ -83,11 +90,15 @@ struct QDistanceState {
   std::vector<BasisEntry> pool;  // optimal bases of the LPs solved for `wrenches`.
   // Upper bounds: the gauge LP over a subset S of the columns of `wrenches` (S: the columns
   // of the pool's bases when it was made, and the extreme wrench along each +-e_i).
-  std::unique_ptr<DenseSimplex> bound_simplex;
-  std::size_t bound_pool_size = 0;     // pool size when bound_simplex was made.
+  Eigen::Matrix<double, Eigen::Dynamic, 6> bound_columns;  // S^T (a row per column of S)
+  bool bound_made = false;                                 // S made for `wrenches`...
+  std::size_t bound_pool_size = 0;                         // ...from a pool of this size.
   std::vector<int> bound_index;        // column j of `wrenches` -> its index in S, or -1.
-  std::vector<BasisEntry> bound_pool;  // optimal bases of the bound LPs (indices into S).
-  bool skip_by_bounds = true;          // false: every vertex LP is solved (for tests).
+  std::vector<BoundBasis> bound_pool;  // optimal bases of the bound LPs (indices into S).
+  Eigen::VectorXd bound_reduced;       // scratch of the bound LPs: reduced costs...
+  Eigen::VectorXd bound_row;           // ...a row of B^-1 S and its ratios.
+  Eigen::VectorXd bound_ratio;
+  bool skip_by_bounds = true;  // false: every vertex LP is solved (for tests).
   // RhoPair: the shared hand, its own simplex, the vertices solved for it and their bases.
   WrenchMatrix hand;
   std::unique_ptr<DenseSimplex> hand_simplex;
@@ -103,6 +114,7 @@ struct QDistanceState {
 namespace {
 
 using internal::BasisEntry;
+using internal::BoundBasis;
 using internal::QDistanceState;
 
 // Bases kept per wrench set: one per distinct vertex of the standard tasks and more.
@@ -157,77 +169,148 @@ void MarkAxisExtremes(const WrenchMatrix& wrenches, std::vector<char>* marks) {
   }
 }
 
-// Makes the bound LP's simplex over S = the columns of the pool's bases and, for each i,
-// the wrenches with the largest and the smallest i-th coordinate.
-void MakeBoundSimplex(const WrenchMatrix& wrenches, QDistanceState* state) {
+// Makes S = the columns of the pool's bases and, for each i, the wrenches with the largest
+// and the smallest i-th coordinate; forgets the bases of S made before.
+void MakeBoundSubset(const WrenchMatrix& wrenches, QDistanceState* state) {
   std::vector<char> in_subset(wrenches.cols(), 0);
   for (const BasisEntry& entry : state->pool) {
     for (const int j : entry.basis) in_subset[j] = 1;
   }
   MarkAxisExtremes(wrenches, &in_subset);
-  std::vector<Eigen::Index> columns;
   state->bound_index.assign(wrenches.cols(), -1);
+  int count = 0;
   for (Eigen::Index j = 0; j < wrenches.cols(); ++j) {
-    if (in_subset[j]) {
-      state->bound_index[j] = static_cast<int>(columns.size());
-      columns.push_back(j);
+    if (in_subset[j]) state->bound_index[j] = count++;
+  }
+  state->bound_columns.resize(count, 6);
+  for (Eigen::Index j = 0; j < wrenches.cols(); ++j) {
+    if (state->bound_index[j] >= 0) {
+      state->bound_columns.row(state->bound_index[j]) = wrenches.col(j).transpose();
     }
   }
+  state->bound_ratio.resize(count);
   state->bound_pool.clear();
-  Eigen::MatrixXd subset(6, static_cast<Eigen::Index>(columns.size()));
-  for (std::size_t k = 0; k < columns.size(); ++k) subset.col(k) = wrenches.col(columns[k]);
-  if (state->bound_simplex != nullptr) state->pivots_before += state->bound_simplex->pivots();
-  state->bound_simplex =
-      std::make_unique<DenseSimplex>(subset, Eigen::VectorXd::Ones(subset.cols()));
   state->bound_pool_size = state->pool.size();
+  state->bound_made = true;
+}
+
+// gauge over the columns S of @p columns: min 1^T x s.t. S x = q, x >= 0, by the dual
+// simplex from the dual feasible basis @p basis (indices into S, with its inverse), which
+// becomes the optimal one. +inf if q is outside the cone of S, or if the solve does not
+// end cleanly (at most kMaxPivots pivots, a small residual): the caller then solves the
+// vertex's own LP, so a failure here costs time, never a wrong value.
+double BoundDualSimplex(const Eigen::Matrix<double, Eigen::Dynamic, 6>& columns_t, const Vertex& q,
+                        BoundBasis* basis, Eigen::VectorXd* reduced, Eigen::VectorXd* row,
+                        Eigen::VectorXd* ratio, long* pivots) {
+  constexpr int kMaxPivots = 60;
+  constexpr double kTol = 1e-9;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const Eigen::Index n = columns_t.rows();
+  Eigen::Matrix<double, 6, 6>& inverse = basis->inverse;
+  Vertex x = inverse * q;
+  const Vertex y = inverse.transpose() * Vertex::Ones();
+  reduced->resize(n);
+  row->resize(n);
+  internal::TransposeTimes6(columns_t.data(), y.data(), static_cast<int>(n), reduced->data());
+  reduced->array() = 1.0 - reduced->array();
+  for (int iteration = 0;; ++iteration) {
+    // Leaving: the most infeasible row, scaled by the norm of its row of B^-1.
+    int leave = -1;
+    double best_score = 0.0;
+    for (int r = 0; r < 6; ++r) {
+      if (x(r) >= -kTol) continue;
+      const double score = x(r) * x(r) / (1e-12 + inverse.row(r).squaredNorm());
+      if (score > best_score) {
+        best_score = score;
+        leave = r;
+      }
+    }
+    if (leave < 0) break;
+    if (iteration == kMaxPivots) return kInf;
+    const Vertex inverse_row = inverse.row(leave).transpose();
+    internal::TransposeTimes6(columns_t.data(), inverse_row.data(), static_cast<int>(n),
+                              row->data());
+    const int size = static_cast<int>(n);
+    const double least =
+        internal::DualRatios(row->data(), reduced->data(), size, kTol, ratio->data());
+    if (!(least < kInf)) return kInf;  // q outside the cone of S
+    const int enter = internal::DualEnter(ratio->data(), row->data(), size, least + 1e-12, false);
+    const Vertex column = inverse * columns_t.row(enter).transpose();
+    const double pivot = column(leave);
+    if (std::abs(pivot) < kTol) return kInf;
+    *reduced -= ((*reduced)(enter) / (*row)(enter)) * *row;
+    (*reduced)(enter) = 0.0;
+    const double step = x(leave) / pivot;
+    x -= step * column;
+    x(leave) = step;
+    inverse.row(leave) /= pivot;
+    for (int i = 0; i < 6; ++i) {
+      if (i != leave) inverse.row(i) -= column(i) * inverse.row(leave);
+    }
+    basis->basis[leave] = enter;
+    ++*pivots;
+  }
+  Vertex residual = q;
+  double objective = 0.0;
+  for (int r = 0; r < 6; ++r) {
+    residual -= columns_t.row(basis->basis[r]).transpose() * x(r);
+    objective += std::max(0.0, x(r));
+  }
+  if (residual.lpNorm<Eigen::Infinity>() > 1e-10 * (1.0 + q.lpNorm<Eigen::Infinity>())) {
+    return kInf;
+  }
+  basis->duals = inverse.transpose() * Vertex::Ones();
+  return objective;
 }
 
 // An upper bound on gauge_{co W}(q): the gauge over the subset S (fewer columns, so a larger
 // or equal minimum); +inf if q is outside the cone of S. A finite bound also shows that q
 // is inside the cone of W.
 double GaugeUpperBound(const WrenchMatrix& wrenches, const Vertex& q, QDistanceState* state) {
-  if (state->bound_simplex == nullptr || state->bound_pool_size != state->pool.size()) {
-    MakeBoundSimplex(wrenches, state);
+  if (!state->bound_made || state->bound_pool_size != state->pool.size()) {
+    MakeBoundSubset(wrenches, state);
   }
   ++state->stats.bound_lps;
-  DenseSimplex* simplex = state->bound_simplex.get();
-  // Start from the dual feasible basis with the largest lower bound q^T y: the simplex's
-  // own, one of the earlier bound LPs, or one of the pool (its columns are all in S, and
-  // a basis dual feasible for W is dual feasible for the fewer columns of S).
-  double best_value = simplex->has_basis() ? q.dot(simplex->duals().head<6>())
-                                           : -std::numeric_limits<double>::infinity();
-  const BasisEntry* best = nullptr;
-  bool best_in_pool = false;
-  for (const BasisEntry& entry : state->bound_pool) {
+  // Start from the dual feasible basis with the largest lower bound q^T y: one of the earlier
+  // bound LPs, or one of the pool (its columns are all in S, and a basis dual feasible for W
+  // is dual feasible for the fewer columns of S).
+  double best_value = -std::numeric_limits<double>::infinity();
+  const BoundBasis* best_bound = nullptr;
+  const BasisEntry* best_pool = nullptr;
+  for (const BoundBasis& entry : state->bound_pool) {
     const double value = q.dot(entry.duals);
-    if (value > best_value + 1e-12 * (1.0 + std::abs(value))) {
+    if (value > best_value) {
       best_value = value;
-      best = &entry;
+      best_bound = &entry;
     }
   }
   for (const BasisEntry& entry : state->pool) {
     const double value = q.dot(entry.duals);
     if (value > best_value + 1e-12 * (1.0 + std::abs(value))) {
       best_value = value;
-      best = &entry;
-      best_in_pool = true;
+      best_pool = &entry;
     }
   }
-  if (best != nullptr) {
-    if (best_in_pool) {
-      std::vector<int> basis(best->basis.size());
-      for (std::size_t r = 0; r < basis.size(); ++r) basis[r] = state->bound_index[best->basis[r]];
-      simplex->TryWarmBasis(basis, best->inverse);
-    } else {
-      simplex->TryWarmBasis(best->basis, best->inverse);
+  BoundBasis start;
+  if (best_pool != nullptr) {
+    if (best_pool->basis.size() != 6 || best_pool->inverse.rows() != 6) {
+      return std::numeric_limits<double>::infinity();
     }
+    for (int r = 0; r < 6; ++r) start.basis[r] = state->bound_index[best_pool->basis[r]];
+    start.inverse = best_pool->inverse;
+  } else if (best_bound != nullptr) {
+    start = *best_bound;
+  } else {
+    return std::numeric_limits<double>::infinity();
   }
-  if (simplex->Solve(q) != SimplexStatus::kOptimal) return std::numeric_limits<double>::infinity();
-  if (simplex->has_basis() && state->bound_pool.size() < kPoolSize) {
-    state->bound_pool.push_back(
-        {simplex->basis(), simplex->basis_inverse(), simplex->duals().head<6>(), false});
+  long pivots = 0;
+  const double bound = BoundDualSimplex(state->bound_columns, q, &start, &state->bound_reduced,
+                                        &state->bound_row, &state->bound_ratio, &pivots);
+  state->pivots_before += pivots;
+  if (bound < std::numeric_limits<double>::infinity() && state->bound_pool.size() < kPoolSize) {
+    state->bound_pool.push_back(start);
   }
-  return simplex->objective();
+  return bound;
 }
 
 // The largest lower bound q^T y on gauge(q) from the duals y of the kept optimal bases (each
@@ -270,8 +353,7 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
     state->gauges.clear();
     state->exact.clear();
     state->pool.clear();
-    if (state->bound_simplex != nullptr) state->pivots_before += state->bound_simplex->pivots();
-    state->bound_simplex.reset();
+    state->bound_made = false;
     state->not_closure = false;
   }
   if (state->not_closure) return rho;
@@ -525,8 +607,7 @@ QDistanceSolver::Stats QDistanceSolver::stats() const {
   if (state_ == nullptr) return Stats();
   Stats stats = state_->stats;
   const DenseSimplex* simplex = state_->simplex.get();
-  stats.pivots = state_->pivots_before + (simplex != nullptr ? simplex->pivots() : 0) +
-                 (state_->bound_simplex != nullptr ? state_->bound_simplex->pivots() : 0);
+  stats.pivots = state_->pivots_before + (simplex != nullptr ? simplex->pivots() : 0);
   stats.accepted_bases =
       state_->accepted_before + (simplex != nullptr ? simplex->suggestions_accepted() : 0);
   return stats;
