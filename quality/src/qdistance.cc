@@ -190,6 +190,7 @@ void MakeBoundSubset(const WrenchMatrix& wrenches, QDistanceState* state) {
   }
   state->bound_ratio.resize(count);
   state->bound_pool.clear();
+  state->bound_pool.reserve(kPoolSize);
   state->bound_pool_size = state->pool.size();
   state->bound_made = true;
 }
@@ -217,9 +218,11 @@ double BoundDualSimplex(const Eigen::Matrix<double, Eigen::Dynamic, 6>& columns_
     // Leaving: the most infeasible row, scaled by the norm of its row of B^-1.
     int leave = -1;
     double best_score = 0.0;
+    if (!(x.minCoeff() < -kTol)) break;
+    const Vertex row_norms = inverse.cwiseAbs2().rowwise().sum();
     for (int r = 0; r < 6; ++r) {
       if (x(r) >= -kTol) continue;
-      const double score = x(r) * x(r) / (1e-12 + inverse.row(r).squaredNorm());
+      const double score = x(r) * x(r) / (1e-12 + row_norms(r));
       if (score > best_score) {
         best_score = score;
         leave = r;
@@ -243,9 +246,10 @@ double BoundDualSimplex(const Eigen::Matrix<double, Eigen::Dynamic, 6>& columns_
     const double step = x(leave) / pivot;
     x -= step * column;
     x(leave) = step;
-    inverse.row(leave) /= pivot;
-    for (int i = 0; i < 6; ++i) {
-      if (i != leave) inverse.row(i) -= column(i) * inverse.row(leave);
+    for (int c = 0; c < 6; ++c) {  // column by column: contiguous
+      const double scaled = inverse(leave, c) / pivot;
+      inverse.col(c) -= column * scaled;
+      inverse(leave, c) = scaled;
     }
     basis->basis[leave] = enter;
     ++*pivots;
