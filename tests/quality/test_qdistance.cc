@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "cograsp/quality/quality.h"
+#include "qdistance_internal.h"
 #include "quality_test_util.h"
 
 namespace cograsp {
@@ -289,6 +290,160 @@ TEST(QDistanceSolver, TasksOfOneGraspEqualTheColdSolveAndClp) {
   EXPECT_GT(non_closures, 12);
   // The background vertices are shared: most of the later tasks' vertices were cached.
   EXPECT_GT(one_by_one.stats().cached, one_by_one.stats().lps);
+}
+
+// Contacts in pairs on the +-y faces of a 0.25 x 0.1 x 0.1 box, spread along x (as two
+// hands' finger pads give): structured, many coplanar wrenches.
+WrenchMatrix BoxPairWrenches(int num_contacts) {
+  std::vector<Contact> contacts;
+  for (int i = 0; i < num_contacts; ++i) {
+    Contact c;
+    const double side = i % 2 == 0 ? 1.0 : -1.0;
+    const double x = -0.11 + 0.22 * (i / 2) / std::max(1, num_contacts / 2 - 1);
+    c.position = Eigen::Vector3d(x, 0.05 * side, i % 4 < 2 ? 0.047 : 0.02);
+    c.normal = Eigen::Vector3d(0, -side, 0);
+    c.friction = 0.4;
+    contacts.push_back(c);
+  }
+  return PrimitiveWrenches(contacts, Frame(0.1436));
+}
+
+// A force-closure grasp of @p contacts random sphere contacts with row @p axis of its
+// wrenches scaled by @p factor: co(W) thin along e_axis, so that the background vertex
+// +-delta e_axis has the largest gauge and decides rho.
+WrenchMatrix ThinAlong(int axis, double factor, int contacts, std::mt19937_64* rng) {
+  while (true) {
+    WrenchMatrix w = RandomGraspWrenches(contacts, rng);
+    if (!(TaskRhoLp(w, Standard()[3]) > 0.0)) continue;
+    w.row(axis) *= factor;
+    return w;
+  }
+}
+
+// The vertices of @p task longer than its background (the ones that usually decide rho).
+Task LongVerticesOnly(const Task& task) {
+  const double longest = task.vertices.colwise().norm().maxCoeff();
+  std::vector<Eigen::Index> keep;
+  for (Eigen::Index k = 0; k < task.vertices.cols(); ++k) {
+    if (task.vertices.col(k).norm() > 0.5 * longest) keep.push_back(k);
+  }
+  Task only{task.name + "_long", WrenchMatrix(6, static_cast<Eigen::Index>(keep.size()))};
+  for (std::size_t k = 0; k < keep.size(); ++k) only.vertices.col(k) = task.vertices.col(keep[k]);
+  return only;
+}
+
+// rho by Clp from the gauge LPs min{1^T lambda : W lambda = q_k, lambda >= 0} (the LP form
+// this library solves): 1 / max_k gauge, 0 if some q_k is outside the cone of W. (On the
+// box-pair sets Clp is no reference: its ray-shooting LPs of ClpRho are not proven optimal
+// and its gauges come out up to 14 % too large, where our LPs and the full qhull hull agree
+// to 1e-9; those sets are checked against the hull.)
+double ClpRhoByGauges(const WrenchMatrix& w, const Task& task) {
+  double largest = 0.0;
+  for (Eigen::Index k = 0; k < task.vertices.cols(); ++k) {
+    double gauge = 0.0;
+    bool infeasible = false;
+    const Eigen::VectorXd q = task.vertices.col(k);
+    if (!test::ClpSolveEquality(w, q, Eigen::VectorXd::Ones(w.cols()), &gauge, &infeasible)) {
+      return infeasible ? 0.0 : std::numeric_limits<double>::quiet_NaN();
+    }
+    largest = std::max(largest, gauge);
+  }
+  return largest > 0.0 ? 1.0 / largest : 0.0;
+}
+
+// rho with vertices skipped by upper bounds (TaskRhoLp, QDistanceSolver) equals rho with every
+// vertex LP solved (internal::TaskRhoAllVertices) and Clp, on random grasps (small and of
+// two-hand size), repeated wrenches, box grids and box pairs, sets without closure, the
+// origin on the boundary, too few wrenches, sets thin along one axis (a background vertex
+// decides), for every standard task, a custom task, and all tasks in one call.
+TEST(TaskRhoLp, SkippingVerticesEqualsSolvingAllAndClp) {
+  TaskLibrary tasks = Standard();
+  WrenchMatrix custom_vertices(6, 3);
+  custom_vertices << 0.3, -0.2, 0.0,  //
+      1.0, 0.8, 0.5,                  //
+      0.4, -0.6, 0.9,                 //
+      0.0, 0.7, -0.3,                 //
+      0.2, 0.0, 0.6,                  //
+      -0.5, 0.3, 0.8;
+  tasks.push_back(MakeCustomTask("custom", custom_vertices, 0.2));
+  std::vector<WrenchCase> cases = WarmStartCases();
+  std::mt19937_64 rng(53);
+  for (int trial = 0; trial < 6; ++trial) {
+    cases.push_back({"random14_" + std::to_string(trial), RandomGraspWrenches(14, &rng)});
+  }
+  cases.push_back({"box_pairs_6", BoxPairWrenches(6)});
+  cases.push_back({"box_pairs_14", BoxPairWrenches(14)});
+  cases.push_back({"box_pairs_14_twice", UniteWrenches(BoxPairWrenches(14), BoxPairWrenches(14))});
+  for (int axis = 0; axis < 6; ++axis) {
+    cases.push_back({"thin_" + std::to_string(axis), ThinAlong(axis, 0.02, 10, &rng)});
+  }
+  QDistanceSolver solver;
+  int closures = 0;
+  int non_closures = 0;
+  for (const WrenchCase& c : cases) {
+    const std::vector<double> all = internal::TaskRhoAllVertices(c.wrenches, tasks);
+    const std::vector<double> together = TaskRhoLp(c.wrenches, tasks);
+    ASSERT_EQ(all.size(), tasks.size());
+    ASSERT_EQ(together.size(), tasks.size());
+    for (std::size_t t = 0; t < tasks.size(); ++t) {
+      const std::string what = c.name + " " + tasks[t].name;
+      const double one = TaskRhoLp(c.wrenches, tasks[t]);
+      ExpectSameRho(one, all[t], c.wrenches, what);
+      ExpectSameRho(together[t], all[t], c.wrenches, what + " (all tasks at once)");
+      ExpectSameRho(solver.Rho(c.wrenches, tasks[t]), all[t], c.wrenches, what + " (solver)");
+      if (c.name.rfind("box_pairs", 0) == 0) {
+        const double hull = TaskRhoFromHull(ComputeHullFacets(c.wrenches), tasks[t]);
+        EXPECT_LT(RelativeDifference(one, hull), 1e-9) << what;
+      } else if (c.wrenches.cols() >= 7) {
+        EXPECT_LE(std::abs(one - ClpRhoByGauges(c.wrenches, tasks[t])), 1e-9 * std::max(1.0, one))
+            << what;
+      }
+      closures += one > 0.0;
+      non_closures += one == 0.0;
+    }
+  }
+  EXPECT_GT(closures, 100);
+  EXPECT_GT(non_closures, 20);
+  // Vertices were skipped (by a bound LP, or by a bound kept from an earlier task).
+  const QDistanceSolver::Stats stats = solver.stats();
+  EXPECT_GT(stats.skipped, stats.lps / 2);
+  EXPECT_GT(stats.bound_lps, 0);
+}
+
+// T4 on grasps thin along fx, fz or tau_z (the axes its long vertices e_fy +- e_tx +- e_ty do
+// not touch): the background vertex along that axis decides rho (rho is below what the long
+// vertices alone give), so it must not be skipped; skipping it would give the long vertices'
+// value. On general grasps the background vertices are skipped.
+TEST(TaskRhoLp, ABackgroundVertexThatDecidesIsSolved) {
+  const Task t4 = Standard()[3];
+  const Task long_only = LongVerticesOnly(t4);
+  ASSERT_EQ(long_only.vertices.cols(), 4);
+  std::mt19937_64 rng(59);
+  for (const int axis : {0, 2, 5}) {
+    for (const double factor : {0.005, 0.02}) {
+      const WrenchMatrix w = ThinAlong(axis, factor, 12, &rng);
+      const std::string what = "axis " + std::to_string(axis) + " x" + std::to_string(factor);
+      QDistanceSolver solver;
+      const double rho = solver.Rho(w, t4);
+      const double clp = ClpRhoByGauges(w, t4);
+      ASSERT_GT(clp, 0.0) << what;
+      EXPECT_LE(std::abs(rho - clp), 1e-9 * std::max(1.0, clp)) << what;
+      ExpectSameRho(rho, internal::TaskRhoAllVertices(w, {t4})[0], w, what);
+      // A background vertex decides: the long vertices alone allow a larger rho.
+      EXPECT_GT(ClpRhoByGauges(w, long_only), 1.5 * clp) << what;
+      EXPECT_GT(solver.stats().lps, 4) << what;  // more than the four long vertices solved
+    }
+  }
+  // A general grasp: only the four long vertices are solved, the 12 background skipped.
+  std::mt19937_64 rng_general(61);
+  for (int trial = 0; trial < 5; ++trial) {
+    const WrenchMatrix w = RandomGraspWrenches(14, &rng_general);
+    QDistanceSolver solver;
+    const double rho = solver.Rho(w, t4);
+    if (!(rho > 0.0)) continue;
+    EXPECT_EQ(solver.stats().lps + solver.stats().skipped, 16) << trial;
+    EXPECT_GE(solver.stats().skipped, 10) << trial;
+  }
 }
 
 TEST(QDistanceSolver, PairsSharingOneHandEqualTheColdSolve) {
