@@ -41,7 +41,10 @@ struct TaskQuality {
 /// @throws std::runtime_error only if qhull fails even joggled on a full-rank set.
 EpsilonResult ComputeEpsilon(const WrenchMatrix& wrenches);
 
-/// rho_Q by the LP route: one ray-shooting LP per vertex of Q, rho = min_k t_k.
+/// rho_Q by the LP route: rho = min_k t_k = 1 / max_k gauge_{co W}(q_k), one gauge LP per
+/// vertex of Q, except the vertices whose gauge an upper bound (the LP over a few columns of
+/// W) shows to be below the largest one: they cannot change rho and are skipped. The value
+/// is the one of solving every vertex (exact; closure decided as before).
 double TaskRhoLp(const WrenchMatrix& wrenches, const Task& task);
 
 /// rho_Q for several tasks at once (LP route): each distinct vertex among the tasks is
