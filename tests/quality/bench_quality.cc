@@ -52,17 +52,7 @@ WrenchMatrix SphereGrasp(int num_contacts) {
 WrenchMatrix BoxGrasp(int num_contacts) {
   WrenchFrame frame;
   frame.max_radius = 0.1436;
-  std::vector<Contact> contacts;
-  for (int i = 0; i < num_contacts; ++i) {
-    Contact c;
-    const double side = i % 2 == 0 ? 1.0 : -1.0;
-    const double x = -0.11 + 0.22 * (i / 2) / std::max(1, num_contacts / 2 - 1);
-    c.position = Eigen::Vector3d(x, 0.05 * side, i % 4 < 2 ? 0.047 : 0.02);
-    c.normal = Eigen::Vector3d(0, -side, 0);
-    c.friction = 0.4;
-    contacts.push_back(c);
-  }
-  return PrimitiveWrenches(contacts, frame);
+  return PrimitiveWrenches(test::BoxPairContacts(num_contacts), frame);
 }
 
 const TaskLibrary& Tasks() {

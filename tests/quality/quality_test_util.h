@@ -49,6 +49,22 @@ inline std::vector<Contact> RandomSphereContacts(int num_contacts, std::mt19937_
   return contacts;
 }
 
+/// Two hands on a 0.25 x 0.1 x 0.1 box: pairs of contacts on the +-y faces spread along x
+/// (as finger pads give), mu 0.4: a structured set with many coplanar wrenches.
+inline std::vector<Contact> BoxPairContacts(int num_contacts) {
+  std::vector<Contact> contacts;
+  for (int i = 0; i < num_contacts; ++i) {
+    Contact c;
+    const double side = i % 2 == 0 ? 1.0 : -1.0;
+    const double x = -0.11 + 0.22 * (i / 2) / std::max(1, num_contacts / 2 - 1);
+    c.position = Eigen::Vector3d(x, 0.05 * side, i % 4 < 2 ? 0.047 : 0.02);
+    c.normal = Eigen::Vector3d(0, -side, 0);
+    c.friction = 0.4;
+    contacts.push_back(c);
+  }
+  return contacts;
+}
+
 /// Primitive wrenches of random sphere contacts (centre 0, R_max 0.1).
 inline WrenchMatrix RandomGraspWrenches(int num_contacts, std::mt19937_64* rng) {
   WrenchFrame frame;

@@ -14,6 +14,7 @@
 namespace cograsp {
 namespace {
 
+using test::BoxPairContacts;
 using test::BruteForceEpsilon;
 using test::ClpRayT;
 using test::CrossPolytope;
@@ -342,21 +343,6 @@ std::vector<Contact> AxisContacts() {
 std::vector<Contact> CosphericalContacts(int num_contacts, std::mt19937_64* rng) {
   std::vector<Contact> contacts = test::RandomSphereContacts(num_contacts, rng);
   for (Contact& c : contacts) c.normal = -c.position.normalized();
-  return contacts;
-}
-
-// Two hands on a 0.25 x 0.1 x 0.1 box: pairs of contacts on the +-y faces spread along x.
-std::vector<Contact> BoxPairContacts(int num_contacts) {
-  std::vector<Contact> contacts;
-  for (int i = 0; i < num_contacts; ++i) {
-    Contact c;
-    const double side = i % 2 == 0 ? 1.0 : -1.0;
-    const double x = -0.11 + 0.22 * (i / 2) / std::max(1, num_contacts / 2 - 1);
-    c.position = Eigen::Vector3d(x, 0.05 * side, i % 4 < 2 ? 0.047 : 0.02);
-    c.normal = Eigen::Vector3d(0, -side, 0);
-    c.friction = 0.4;
-    contacts.push_back(c);
-  }
   return contacts;
 }
 

@@ -292,20 +292,9 @@ TEST(QDistanceSolver, TasksOfOneGraspEqualTheColdSolveAndClp) {
   EXPECT_GT(one_by_one.stats().cached, one_by_one.stats().lps);
 }
 
-// Contacts in pairs on the +-y faces of a 0.25 x 0.1 x 0.1 box, spread along x (as two
-// hands' finger pads give): structured, many coplanar wrenches.
+// The box-pair contacts' wrenches (R_max 0.1436, as in the benchmark).
 WrenchMatrix BoxPairWrenches(int num_contacts) {
-  std::vector<Contact> contacts;
-  for (int i = 0; i < num_contacts; ++i) {
-    Contact c;
-    const double side = i % 2 == 0 ? 1.0 : -1.0;
-    const double x = -0.11 + 0.22 * (i / 2) / std::max(1, num_contacts / 2 - 1);
-    c.position = Eigen::Vector3d(x, 0.05 * side, i % 4 < 2 ? 0.047 : 0.02);
-    c.normal = Eigen::Vector3d(0, -side, 0);
-    c.friction = 0.4;
-    contacts.push_back(c);
-  }
-  return PrimitiveWrenches(contacts, Frame(0.1436));
+  return PrimitiveWrenches(test::BoxPairContacts(num_contacts), Frame(0.1436));
 }
 
 // A force-closure grasp of @p contacts random sphere contacts with row @p axis of its
