@@ -285,7 +285,9 @@ TEST_F(EngineTest, MonteCarloDeMatchesFullRollouts) {
     o.seed = c.seed;
     const ExpectationChoice got = ChooseByExpectation(q, c.later, o);
     EXPECT_EQ(got.index, c.index) << c.later << " " << c.seed;
-    EXPECT_EQ(got.expected_quality, c.estimate) << c.later << " " << c.seed;
+    // The estimate is a mean of rho values; rho's LPs round in the last bits (1e-13
+    // relative between simplex versions), so it is compared to 1e-12 relative.
+    EXPECT_NEAR(got.expected_quality, c.estimate, 1e-12 * c.estimate) << c.later << " " << c.seed;
   }
 }
 
