@@ -8,6 +8,10 @@
 
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
 #include <immintrin.h>
+// An AVX2 version beside the portable one, chosen at load time by the CPU (no -march).
+#define COGRASP_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define COGRASP_AVX2_CLONES
 #endif
 
 namespace cograsp {
@@ -207,13 +211,11 @@ inline __attribute__((always_inline)) void RowTimesAImpl(const double* at, const
   }
 }
 
-__attribute__((target_clones("avx2", "default"))) void RowTimesA6(const double* at, const double* r,
-                                                                  int n, double* out) {
+COGRASP_AVX2_CLONES void RowTimesA6(const double* at, const double* r, int n, double* out) {
   RowTimesAImpl<6>(at, r, n, out);
 }
 
-__attribute__((target_clones("avx2", "default"))) void RowTimesA7(const double* at, const double* r,
-                                                                  int n, double* out) {
+COGRASP_AVX2_CLONES void RowTimesA7(const double* at, const double* r, int n, double* out) {
   RowTimesAImpl<7>(at, r, n, out);
 }
 
@@ -289,9 +291,8 @@ __attribute__((target("avx2"))) int DualEnterAvx2(const double* ratio, const dou
 #endif
 
 // d -= step * row over n entries.
-__attribute__((target_clones("avx2", "default"))) void SubtractScaled(double* __restrict d,
-                                                                      const double* __restrict row,
-                                                                      int n, double step) {
+COGRASP_AVX2_CLONES void SubtractScaled(double* __restrict d, const double* __restrict row, int n,
+                                        double step) {
   for (int j = 0; j < n; ++j) d[j] -= step * row[j];
 }
 
