@@ -19,6 +19,19 @@ struct SimplexTolerances {
 /// Outcome of one solve.
 enum class SimplexStatus { kOptimal, kInfeasible, kUnbounded, kIterationLimit };
 
+/// out_j = sum_i at(j, i) r_i for j < n, @p at column-major n x 6 (A^T of a 6-row A): one
+/// vectorised pass (avx2 clone where the CPU has it).
+void TransposeTimes6(const double* at, const double* r, int n, double* out);
+
+/// The dual simplex ratio test over n columns: ratio_j = max(0, d_j) / -a_j where
+/// a_j < -pivot_tol, +inf elsewhere, written to @p ratio; returns the least ratio.
+/// Branch-free (AVX2 where the CPU has it; the same values either way).
+double DualRatios(const double* a, const double* d, int n, double pivot_tol, double* ratio);
+
+/// The entering column after DualRatios: among the columns with ratio <= cutoff, the one with
+/// the most negative a_j (Bland: the first); -1 if none.
+int DualEnter(const double* ratio, const double* a, int n, double cutoff, bool bland);
+
 /// Revised simplex with an explicit basis inverse (m <= 8 rows). Solve(b) cold-starts with a
 /// two-phase primal simplex; a later Solve(b') on the same A, c warm-starts from the last
 /// optimal basis with the dual simplex (the basis stays dual feasible because only b
@@ -95,6 +108,7 @@ class DenseSimplex {
   SimplexStatus DualPhase(const Eigen::VectorXd& b);
   bool Refactor(const Eigen::VectorXd& b);
   void ComputeReducedCosts(bool phase_one);
+  void TimesAt(const double* r, double* out) const;
   void ComputeRow(int row);
   void ComputeColumn(int col);
   SimplexStatus PrimalIterate(bool allow_artificials);
@@ -114,14 +128,16 @@ class DenseSimplex {
   int n_ = 0;
   SmallMatrix Binv_;  // B^-1; artificial column i is art_sign_(i) e_i.
   SmallVector art_sign_;
-  SmallVector x_;        // basic values B^-1 b.
-  Eigen::VectorXd d_;    // reduced costs, size n + m.
-  Eigen::VectorXd row_;  // row r of B^-1 [A | D], size n + m.
-  SmallVector column_;   // B^-1 a_j.
+  SmallVector x_;          // basic values B^-1 b.
+  Eigen::VectorXd d_;      // reduced costs, size n + m.
+  Eigen::VectorXd row_;    // row r of B^-1 [A | D], size n + m.
+  Eigen::VectorXd ratio_;  // dual ratio test, size n.
+  SmallVector column_;     // B^-1 a_j.
   std::vector<int> basis_;
-  Eigen::VectorXd zero_;        // m zeros (the right-hand side of a refactor without b).
-  bool warm_ = false;           // basis_ is an optimal, all-structural, refactored basis.
-  std::vector<int> suggested_;  // basis to try first in the next Solve; empty: none.
+  std::vector<int> saved_basis_;  // basis_ while a basis is tried (TryWarmBasis).
+  Eigen::VectorXd zero_;          // m zeros (the right-hand side of a refactor without b).
+  bool warm_ = false;             // basis_ is an optimal, all-structural, refactored basis.
+  std::vector<int> suggested_;    // basis to try first in the next Solve; empty: none.
   double objective_ = 0.0;
   int pivots_ = 0;
   int suggestions_accepted_ = 0;

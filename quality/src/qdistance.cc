@@ -6,6 +6,7 @@
 
 #include "cograsp/quality/quality.h"
 #include "dense_simplex.h"
+#include "qdistance_internal.h"
 
 namespace cograsp {
 
@@ -14,38 +15,43 @@ namespace {
 using internal::DenseSimplex;
 using internal::SimplexStatus;
 
-// Visiting order of the vertices: the longest first (it usually decides rho), then
-// always the unvisited vertex closest in direction to the last one, so that each LP
-// warm-starts from the optimal basis of a similar right-hand side.
-std::vector<Eigen::Index> WarmStartOrder(const WrenchMatrix& vertices) {
-  const Eigen::Index K = vertices.cols();
-  std::vector<Eigen::Index> order;
-  if (K == 0) return order;
-  const Eigen::VectorXd lengths = vertices.colwise().norm();
+using Vertex = Eigen::Matrix<double, 6, 1>;
+
+// Visiting order of the vertices @p candidates (indices into @p vertices): the longest
+// first (it usually decides rho), then always the unvisited vertex closest in direction to
+// the last one, so that each LP warm-starts from the optimal basis of a similar right-hand
+// side.
+std::vector<int> WarmStartOrder(const std::vector<Vertex>& vertices,
+                                const std::vector<int>& candidates) {
+  std::vector<int> order;
+  if (candidates.empty()) return order;
+  const std::size_t K = candidates.size();
+  std::vector<double> lengths(K);
+  std::size_t current = 0;
+  for (std::size_t k = 0; k < K; ++k) {
+    lengths[k] = vertices[candidates[k]].norm();
+    if (lengths[k] > lengths[current]) current = k;
+  }
   std::vector<bool> used(K, false);
-  Eigen::Index current = 0;
-  lengths.maxCoeff(&current);
-  for (Eigen::Index step = 0; step < K; ++step) {
-    order.push_back(current);
+  for (std::size_t step = 0; step < K; ++step) {
+    order.push_back(candidates[current]);
     used[current] = true;
-    Eigen::Index next = -1;
+    std::size_t next = K;
     double best = -std::numeric_limits<double>::infinity();
-    for (Eigen::Index k = 0; k < K; ++k) {
+    for (std::size_t k = 0; k < K; ++k) {
       if (used[k]) continue;
-      const double cosine = vertices.col(k).dot(vertices.col(current)) /
-                            std::max(1e-300, lengths(k) * lengths(current));
+      const double cosine = vertices[candidates[k]].dot(vertices[candidates[current]]) /
+                            std::max(1e-300, lengths[k] * lengths[current]);
       if (cosine > best) {
         best = cosine;
         next = k;
       }
     }
-    if (next < 0) break;
+    if (next == K) break;
     current = next;
   }
   return order;
 }
-
-using Vertex = Eigen::Matrix<double, 6, 1>;
 
 }  // namespace
 
@@ -60,6 +66,13 @@ struct BasisEntry {
   bool from_hand = false;  // a basis of the shared hand alone (RhoPair)
 };
 
+// A basis of the bound LP over the column subset S (indices into S), its inverse and duals.
+struct BoundBasis {
+  int basis[6] = {0, 0, 0, 0, 0, 0};
+  Eigen::Matrix<double, 6, 6> inverse;
+  Vertex duals;
+};
+
 }  // namespace internal
 
 namespace internal {
@@ -69,11 +82,23 @@ namespace internal {
 struct QDistanceState {
   WrenchMatrix wrenches;
   std::unique_ptr<DenseSimplex> simplex;
-  std::vector<Vertex> solved;    // distinct vertices solved for `wrenches`...
-  std::vector<double> gauges;    // ...and their gauges.
+  std::vector<Vertex> solved;    // distinct vertices met for `wrenches`...
+  std::vector<double> gauges;    // ...their gauges (exact) or upper bounds on them...
+  std::vector<char> exact;       // ...and which of the two (1: exact gauge, 0: bound).
   bool not_closure = false;      // some vertex LP of `wrenches` was infeasible.
   std::vector<int> first_basis;  // optimal basis of the first LP of the last set.
   std::vector<BasisEntry> pool;  // optimal bases of the LPs solved for `wrenches`.
+  // Upper bounds: the gauge LP over a subset S of the columns of `wrenches` (S: the columns
+  // of the pool's bases when it was made, and the extreme wrench along each +-e_i).
+  Eigen::Matrix<double, Eigen::Dynamic, 6> bound_columns;  // S^T (a row per column of S)
+  bool bound_made = false;                                 // S made for `wrenches`...
+  std::size_t bound_pool_size = 0;                         // ...from a pool of this size.
+  std::vector<int> bound_index;        // column j of `wrenches` -> its index in S, or -1.
+  std::vector<BoundBasis> bound_pool;  // optimal bases of the bound LPs (indices into S).
+  Eigen::VectorXd bound_reduced;       // scratch of the bound LPs: reduced costs...
+  Eigen::VectorXd bound_row;           // ...a row of B^-1 S and its ratios.
+  Eigen::VectorXd bound_ratio;
+  bool skip_by_bounds = true;  // false: every vertex LP is solved (for tests).
   // RhoPair: the shared hand, its own simplex, the vertices solved for it and their bases.
   WrenchMatrix hand;
   std::unique_ptr<DenseSimplex> hand_simplex;
@@ -89,6 +114,7 @@ struct QDistanceState {
 namespace {
 
 using internal::BasisEntry;
+using internal::BoundBasis;
 using internal::QDistanceState;
 
 // Bases kept per wrench set: one per distinct vertex of the standard tasks and more.
@@ -115,12 +141,202 @@ const BasisEntry* ChooseStart(const Vertex& q, const std::vector<BasisEntry>& po
   return nullptr;
 }
 
+// Vertices at least this fraction of the longest vertex of their task are solved first
+// and always exactly; the shorter ones (the background vertices of a standard task) are
+// solved only if an upper bound on their gauge cannot show that they do not decide rho.
+constexpr double kLeadingFraction = 0.5;
+// A vertex is skipped when its upper bound is below the largest exact gauge of each of its
+// tasks by at least this relative margin (so LP rounding cannot change rho).
+constexpr double kBoundMargin = 1e-6;
+// A bound LP is tried only if the lower bound q^T y of the kept bases is below this
+// fraction of the gauge to beat (else the vertex is likely to matter: it is solved).
+constexpr double kTryBoundBelow = 0.5;
+
+// Marks, for each i, the wrenches with the largest and the smallest i-th coordinate.
+void MarkAxisExtremes(const WrenchMatrix& wrenches, std::vector<char>* marks) {
+  if (wrenches.cols() == 0) return;
+  Eigen::Index top[6] = {0, 0, 0, 0, 0, 0};
+  Eigen::Index bottom[6] = {0, 0, 0, 0, 0, 0};
+  for (Eigen::Index j = 1; j < wrenches.cols(); ++j) {
+    for (int i = 0; i < 6; ++i) {
+      if (wrenches(i, j) > wrenches(i, top[i])) top[i] = j;
+      if (wrenches(i, j) < wrenches(i, bottom[i])) bottom[i] = j;
+    }
+  }
+  for (int i = 0; i < 6; ++i) {
+    (*marks)[top[i]] = 1;
+    (*marks)[bottom[i]] = 1;
+  }
+}
+
+// Makes S = the columns of the pool's bases and, for each i, the wrenches with the largest
+// and the smallest i-th coordinate; forgets the bases of S made before.
+void MakeBoundSubset(const WrenchMatrix& wrenches, QDistanceState* state) {
+  std::vector<char> in_subset(wrenches.cols(), 0);
+  for (const BasisEntry& entry : state->pool) {
+    for (const int j : entry.basis) in_subset[j] = 1;
+  }
+  MarkAxisExtremes(wrenches, &in_subset);
+  state->bound_index.assign(wrenches.cols(), -1);
+  int count = 0;
+  for (Eigen::Index j = 0; j < wrenches.cols(); ++j) {
+    if (in_subset[j]) state->bound_index[j] = count++;
+  }
+  state->bound_columns.resize(count, 6);
+  for (Eigen::Index j = 0; j < wrenches.cols(); ++j) {
+    if (state->bound_index[j] >= 0) {
+      state->bound_columns.row(state->bound_index[j]) = wrenches.col(j).transpose();
+    }
+  }
+  state->bound_ratio.resize(count);
+  state->bound_pool.clear();
+  state->bound_pool.reserve(kPoolSize);
+  state->bound_pool_size = state->pool.size();
+  state->bound_made = true;
+}
+
+// gauge over the columns S of @p columns: min 1^T x s.t. S x = q, x >= 0, by the dual
+// simplex from the dual feasible basis @p basis (indices into S, with its inverse), which
+// becomes the optimal one. +inf if q is outside the cone of S, or if the solve does not
+// end cleanly (at most kMaxPivots pivots, a small residual): the caller then solves the
+// vertex's own LP, so a failure here costs time, never a wrong value.
+double BoundDualSimplex(const Eigen::Matrix<double, Eigen::Dynamic, 6>& columns_t, const Vertex& q,
+                        BoundBasis* basis, Eigen::VectorXd* reduced, Eigen::VectorXd* row,
+                        Eigen::VectorXd* ratio, long* pivots) {
+  constexpr int kMaxPivots = 60;
+  constexpr double kTol = 1e-9;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const Eigen::Index n = columns_t.rows();
+  Eigen::Matrix<double, 6, 6>& inverse = basis->inverse;
+  Vertex x = inverse * q;
+  const Vertex y = inverse.transpose() * Vertex::Ones();
+  reduced->resize(n);
+  row->resize(n);
+  internal::TransposeTimes6(columns_t.data(), y.data(), static_cast<int>(n), reduced->data());
+  reduced->array() = 1.0 - reduced->array();
+  for (int iteration = 0;; ++iteration) {
+    // Leaving: the most infeasible row, scaled by the norm of its row of B^-1.
+    int leave = -1;
+    double best_score = 0.0;
+    if (!(x.minCoeff() < -kTol)) break;
+    const Vertex row_norms = inverse.cwiseAbs2().rowwise().sum();
+    for (int r = 0; r < 6; ++r) {
+      if (x(r) >= -kTol) continue;
+      const double score = x(r) * x(r) / (1e-12 + row_norms(r));
+      if (score > best_score) {
+        best_score = score;
+        leave = r;
+      }
+    }
+    if (leave < 0) break;
+    if (iteration == kMaxPivots) return kInf;
+    const Vertex inverse_row = inverse.row(leave).transpose();
+    internal::TransposeTimes6(columns_t.data(), inverse_row.data(), static_cast<int>(n),
+                              row->data());
+    const int size = static_cast<int>(n);
+    const double least =
+        internal::DualRatios(row->data(), reduced->data(), size, kTol, ratio->data());
+    if (!(least < kInf)) return kInf;  // q outside the cone of S
+    const int enter = internal::DualEnter(ratio->data(), row->data(), size, least + 1e-12, false);
+    const Vertex column = inverse * columns_t.row(enter).transpose();
+    const double pivot = column(leave);
+    if (std::abs(pivot) < kTol) return kInf;
+    *reduced -= ((*reduced)(enter) / (*row)(enter)) * *row;
+    (*reduced)(enter) = 0.0;
+    const double step = x(leave) / pivot;
+    x -= step * column;
+    x(leave) = step;
+    for (int c = 0; c < 6; ++c) {  // column by column: contiguous
+      const double scaled = inverse(leave, c) / pivot;
+      inverse.col(c) -= column * scaled;
+      inverse(leave, c) = scaled;
+    }
+    basis->basis[leave] = enter;
+    ++*pivots;
+  }
+  Vertex residual = q;
+  double objective = 0.0;
+  for (int r = 0; r < 6; ++r) {
+    residual -= columns_t.row(basis->basis[r]).transpose() * x(r);
+    objective += std::max(0.0, x(r));
+  }
+  if (residual.lpNorm<Eigen::Infinity>() > 1e-10 * (1.0 + q.lpNorm<Eigen::Infinity>())) {
+    return kInf;
+  }
+  basis->duals = inverse.transpose() * Vertex::Ones();
+  return objective;
+}
+
+// An upper bound on gauge_{co W}(q): the gauge over the subset S (fewer columns, so a larger
+// or equal minimum); +inf if q is outside the cone of S. A finite bound also shows that q
+// is inside the cone of W.
+double GaugeUpperBound(const WrenchMatrix& wrenches, const Vertex& q, QDistanceState* state) {
+  if (!state->bound_made || state->bound_pool_size != state->pool.size()) {
+    MakeBoundSubset(wrenches, state);
+  }
+  ++state->stats.bound_lps;
+  // Start from the dual feasible basis with the largest lower bound q^T y: one of the earlier
+  // bound LPs, or one of the pool (its columns are all in S, and a basis dual feasible for W
+  // is dual feasible for the fewer columns of S).
+  double best_value = -std::numeric_limits<double>::infinity();
+  const BoundBasis* best_bound = nullptr;
+  const BasisEntry* best_pool = nullptr;
+  for (const BoundBasis& entry : state->bound_pool) {
+    const double value = q.dot(entry.duals);
+    if (value > best_value) {
+      best_value = value;
+      best_bound = &entry;
+    }
+  }
+  for (const BasisEntry& entry : state->pool) {
+    const double value = q.dot(entry.duals);
+    if (value > best_value + 1e-12 * (1.0 + std::abs(value))) {
+      best_value = value;
+      best_pool = &entry;
+    }
+  }
+  BoundBasis start;
+  if (best_pool != nullptr) {
+    if (best_pool->basis.size() != 6 || best_pool->inverse.rows() != 6) {
+      return std::numeric_limits<double>::infinity();
+    }
+    for (int r = 0; r < 6; ++r) start.basis[r] = state->bound_index[best_pool->basis[r]];
+    start.inverse = best_pool->inverse;
+  } else if (best_bound != nullptr) {
+    start = *best_bound;
+  } else {
+    return std::numeric_limits<double>::infinity();
+  }
+  long pivots = 0;
+  const double bound = BoundDualSimplex(state->bound_columns, q, &start, &state->bound_reduced,
+                                        &state->bound_row, &state->bound_ratio, &pivots);
+  state->pivots_before += pivots;
+  if (bound < std::numeric_limits<double>::infinity() && state->bound_pool.size() < kPoolSize) {
+    state->bound_pool.push_back(start);
+  }
+  return bound;
+}
+
+// The largest lower bound q^T y on gauge(q) from the duals y of the kept optimal bases (each
+// dual feasible for every right-hand side: W^T y <= 1).
+double GaugeLowerBound(const Vertex& q, const QDistanceState& state) {
+  double bound = 0.0;
+  for (const BasisEntry& entry : state.pool) bound = std::max(bound, q.dot(entry.duals));
+  return bound;
+}
+
 // t_k = max{t : t q_k in co(W)} = 1 / gauge_{co W}(q_k) when 0 is inside co(W), and
-// gauge(q) = min{1^T lambda : W lambda = q, lambda >= 0}. All these LPs share W and the
-// costs, so each one warm-starts (dual simplex) from the previous optimal basis. Some q_k
-// outside the cone of W (LP infeasible) means 0 is not inside co(W): rho = 0 for every task.
-// Distinct vertices are solved once across tasks (the background vertices are shared), and
-// once across calls on the same wrench set (they stay in @p state).
+// gauge(q) = min{1^T lambda : W lambda = q, lambda >= 0}; rho = 1 / max_k gauge(q_k). All
+// these LPs share W and the costs, so each one warm-starts (dual simplex) from the previous
+// optimal basis. Some q_k outside the cone of W (LP infeasible) means 0 is not inside co(W):
+// rho = 0 for every task. Distinct vertices are solved once across tasks (the background
+// vertices are shared), and once across calls on the same wrench set (they stay in @p state).
+//
+// Only the largest gauge of each task matters. The long vertices of each task are solved
+// first; then a shorter vertex whose gauge has an upper bound (GaugeUpperBound) below the
+// largest exact gauge of each of its tasks cannot change rho and needs no LP. The bound is
+// finite only if the vertex is inside the cone of W, so closure is still decided exactly:
+// every vertex is either solved (an infeasible LP gives rho = 0) or shown inside the cone.
 std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
                                const std::vector<const WrenchMatrix*>& task_vertices,
                                QDistanceState* state,
@@ -139,7 +355,9 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
     state->wrenches = wrenches;
     state->solved.clear();
     state->gauges.clear();
+    state->exact.clear();
     state->pool.clear();
+    state->bound_made = false;
     state->not_closure = false;
   }
   if (state->not_closure) return rho;
@@ -160,50 +378,110 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
       } else if (static_cast<std::size_t>(index) < first_new) {
         ++state->stats.cached;
       }
-      members[t].push_back(index);
+      if (std::find(members[t].begin(), members[t].end(), index) == members[t].end()) {
+        members[t].push_back(index);
+      }
     }
   }
-  const std::size_t num_new = state->solved.size() - first_new;
   if (state->solved.empty()) return rho;
-  state->gauges.resize(state->solved.size(), 0.0);
-  if (num_new > 0) {
-    WrenchMatrix fresh(6, static_cast<Eigen::Index>(num_new));
-    for (std::size_t u = 0; u < num_new; ++u) fresh.col(u) = state->solved[first_new + u];
-    bool first_lp = first_new == 0;
-    const bool suggest = first_lp && !same_set && !state->first_basis.empty() && extra.empty();
-    if (suggest) {
-      state->simplex->SuggestBasis(state->first_basis);
-      ++state->stats.suggested_bases;
+  const std::size_t total = state->solved.size();
+  state->gauges.resize(total, std::numeric_limits<double>::infinity());
+  state->exact.resize(total, 0);
+  // Leading vertices: not exact yet and at least kLeadingFraction of the longest vertex of
+  // one of their tasks (every vertex not exact yet, when skipping is off).
+  std::vector<char> leading(total, 0);
+  std::vector<char> needed(total, 0);  // some task of this call has it, not exact yet.
+  for (std::size_t t = 0; t < task_vertices.size(); ++t) {
+    double longest = 0.0;
+    for (const int u : members[t]) longest = std::max(longest, state->solved[u].norm());
+    for (const int u : members[t]) {
+      if (state->exact[u]) continue;
+      needed[u] = 1;
+      if (!state->skip_by_bounds || state->solved[u].norm() >= kLeadingFraction * longest) {
+        leading[u] = 1;
+      }
     }
-    for (const Eigen::Index k : WarmStartOrder(fresh)) {
-      ++state->stats.lps;
-      const Vertex q = fresh.col(k);
-      if (!(first_lp && suggest)) {
-        const BasisEntry* start = ChooseStart(q, state->pool, extra, state->simplex.get());
-        if (start != nullptr && start->from_hand) ++state->stats.hand_starts;
-      }
-      if (state->simplex->Solve(q) != SimplexStatus::kOptimal) {
-        state->not_closure = true;
-        return rho;
-      }
-      state->gauges[first_new + k] = state->simplex->objective();
-      if (state->simplex->has_basis()) {
-        if (first_lp) state->first_basis = state->simplex->basis();
-        if (state->pool.size() < kPoolSize) {
-          state->pool.push_back({state->simplex->basis(), state->simplex->basis_inverse(),
-                                 state->simplex->duals().head<6>(), false});
-        }
-      }
-      first_lp = false;
+  }
+  bool first_lp = first_new == 0;
+  const bool suggest = first_lp && !same_set && !state->first_basis.empty() && extra.empty();
+  if (suggest) {
+    state->simplex->SuggestBasis(state->first_basis);
+    ++state->stats.suggested_bases;
+  }
+  // Solves vertex u's LP exactly; false if it is infeasible (not closure).
+  auto solve = [&](int u) {
+    ++state->stats.lps;
+    const Vertex& q = state->solved[u];
+    if (!(first_lp && suggest)) {
+      const BasisEntry* start = ChooseStart(q, state->pool, extra, state->simplex.get());
+      if (start != nullptr && start->from_hand) ++state->stats.hand_starts;
     }
+    if (state->simplex->Solve(q) != SimplexStatus::kOptimal) {
+      state->not_closure = true;
+      return false;
+    }
+    state->gauges[u] = state->simplex->objective();
+    state->exact[u] = 1;
+    if (state->simplex->has_basis()) {
+      if (first_lp) state->first_basis = state->simplex->basis();
+      if (state->pool.size() < kPoolSize) {
+        state->pool.push_back({state->simplex->basis(), state->simplex->basis_inverse(),
+                               state->simplex->duals().head<6>(), false});
+      }
+    }
+    first_lp = false;
+    return true;
+  };
+  std::vector<int> candidates;
+  for (std::size_t u = 0; u < total; ++u) {
+    if (leading[u]) candidates.push_back(static_cast<int>(u));
+  }
+  for (const int u : WarmStartOrder(state->solved, candidates)) {
+    if (!solve(u)) return rho;
+  }
+  // The other vertices: the largest exact gauge of each task so far is the one to beat.
+  candidates.clear();
+  for (std::size_t u = 0; u < total; ++u) {
+    if (needed[u] && !leading[u]) candidates.push_back(static_cast<int>(u));
+  }
+  auto to_beat = [&](int u) {
+    double least = std::numeric_limits<double>::infinity();
+    for (std::size_t t = 0; t < task_vertices.size(); ++t) {
+      if (std::find(members[t].begin(), members[t].end(), u) == members[t].end()) continue;
+      double largest = 0.0;
+      for (const int v : members[t]) {
+        if (state->exact[v]) largest = std::max(largest, state->gauges[v]);
+      }
+      least = std::min(least, largest);
+    }
+    return least;
+  };
+  for (const int u : WarmStartOrder(state->solved, candidates)) {
+    const double beat = to_beat(u) / (1.0 + kBoundMargin);
+    const Vertex& q = state->solved[u];
+    bool skip = false;
+    if (beat > 0.0) {
+      if (state->gauges[u] <= beat) {
+        skip = true;  // its bound from an earlier call suffices
+      } else if (GaugeLowerBound(q, *state) < kTryBoundBelow * beat) {
+        const double bound = GaugeUpperBound(wrenches, q, state);
+        state->gauges[u] = std::min(state->gauges[u], bound);
+        skip = bound <= beat;
+      }
+    }
+    if (skip) {
+      ++state->stats.skipped;
+      continue;
+    }
+    if (!solve(u)) return rho;
   }
   // rho below the closure tolerance (relative to the wrench scale) is no closure.
-  const double scale = wrenches.colwise().norm().maxCoeff();
+  const double scale = std::sqrt(wrenches.colwise().squaredNorm().maxCoeff());
   for (std::size_t t = 0; t < task_vertices.size(); ++t) {
     double max_gauge = 0.0;
     double max_length = 0.0;
     for (const int u : members[t]) {
-      max_gauge = std::max(max_gauge, state->gauges[u]);
+      if (state->exact[u]) max_gauge = std::max(max_gauge, state->gauges[u]);
       max_length = std::max(max_length, state->solved[u].norm());
     }
     if (!(max_gauge > 0.0)) continue;
@@ -308,6 +586,17 @@ std::vector<double> QDistanceSolver::RhoPair(const WrenchMatrix& shared, const W
   const std::vector<const BasisEntry*> starts = HandStarts(shared, other, vertices, state_.get());
   return RhoOfTasks(UniteWrenches(shared, other), vertices, state_.get(), starts);
 }
+
+namespace internal {
+
+std::vector<double> TaskRhoAllVertices(const WrenchMatrix& wrenches,
+                                       const std::vector<Task>& tasks) {
+  QDistanceState state;
+  state.skip_by_bounds = false;
+  return RhoOfTasks(wrenches, VerticesOf(tasks), &state);
+}
+
+}  // namespace internal
 
 TaskQuality QDistanceSolver::Evaluate(const WrenchMatrix& wrenches, const Task& task) {
   TaskQuality quality;

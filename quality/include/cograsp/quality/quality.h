@@ -41,7 +41,10 @@ struct TaskQuality {
 /// @throws std::runtime_error only if qhull fails even joggled on a full-rank set.
 EpsilonResult ComputeEpsilon(const WrenchMatrix& wrenches);
 
-/// rho_Q by the LP route: one ray-shooting LP per vertex of Q, rho = min_k t_k.
+/// rho_Q by the LP route: rho = min_k t_k = 1 / max_k gauge_{co W}(q_k), one gauge LP per
+/// vertex of Q, except the vertices whose gauge an upper bound (the LP over a few columns of
+/// W) shows to be below the largest one: they cannot change rho and are skipped. The value
+/// is the one of solving every vertex (exact; closure decided as before).
 double TaskRhoLp(const WrenchMatrix& wrenches, const Task& task);
 
 /// rho_Q for several tasks at once (LP route): each distinct vertex among the tasks is
@@ -69,8 +72,10 @@ class QDistanceSolver {
     long cached = 0;           ///< vertex gauges taken from the previous calls' results.
     long suggested_bases = 0;  ///< new wrench sets offered the previous set's basis...
     long accepted_bases = 0;   ///< ...and those where it was feasible (no cold start).
-    long pivots = 0;           ///< simplex pivots, all LPs.
+    long pivots = 0;           ///< simplex pivots, all LPs (the bound LPs too).
     long hand_starts = 0;      ///< RhoPair LPs started from a basis of the shared hand.
+    long skipped = 0;          ///< vertices whose LP an upper bound on their gauge made needless...
+    long bound_lps = 0;        ///< ...and the small LPs solved for such bounds.
   };
 
   QDistanceSolver();
