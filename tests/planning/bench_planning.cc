@@ -185,7 +185,7 @@ void BM_TeamDeDecision(benchmark::State& state) {
   BeamFixture& f = Beam();
   const int m = static_cast<int>(state.range(0));
   const HypothesisSet set = TopOf(f.set, static_cast<int>(state.range(1)));
-  long evaluated = 0;
+  long evaluated = 0, bounded = 0;
   ExpectationChoice choice;
   const double cpu0 = ProcessCpuSeconds();
   for (auto _ : state) {
@@ -197,9 +197,11 @@ void BM_TeamDeDecision(benchmark::State& state) {
     o.seed = 1;
     choice = ChooseByExpectation(oracle, m - 1, o);
     evaluated = oracle.evaluated();
+    bounded = oracle.vertex_bounded();
     benchmark::DoNotOptimize(choice);
   }
   state.counters["evaluated"] = static_cast<double>(evaluated);
+  state.counters["lp_bounds"] = static_cast<double>(bounded);
   state.counters["index"] = choice.index;
   state.counters["estimate"] = choice.expected_quality;
   state.counters["error_bound"] = choice.error_bound;

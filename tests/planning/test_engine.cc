@@ -1,6 +1,7 @@
 // The pair engine on real hypotheses (box, Barrett): bounds are upper bounds,
 // pruned searches equal brute force, and the observation model's statistics.
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include "cograsp/planning/observation.h"
 #include "cograsp/planning/preplan_cache.h"
 #include "cograsp/planning/preplanner.h"
+#include "de_reference.h"
 
 namespace cograsp {
 namespace {
@@ -287,6 +289,75 @@ TEST_F(EngineTest, MonteCarloDeMatchesFullRollouts) {
     EXPECT_EQ(got.index, c.index) << c.later << " " << c.seed;
     EXPECT_EQ(got.expected_quality, c.estimate) << c.later << " " << c.seed;
   }
+}
+
+// Agent 1's DE decision with two and three later agents on real hypotheses (box,
+// T3, whose vertex bounds the lazy rankings use): the same choice and estimate, to
+// the last bit, as the plain computation (every completion of every rollout's
+// prefix evaluated and sorted), on a pool of one thread and of two; and the same
+// evaluations and vertex bounds on both pools (the search does not depend on timing).
+TEST_F(EngineTest, DeDecisionEqualsPlainRolloutsOnOneAndTwoThreads) {
+  struct Case {
+    int agents;
+    std::size_t n;
+    double ps;
+    int samples;
+    std::uint64_t seed;
+  };
+  const Case cases[] = {{3, 24, 0.5, 32, 1},
+                        {3, 16, 0.3, 24, 5},
+                        {3, 20, 0.8, 16, 8},
+                        {4, 12, 0.5, 16, 3},
+                        {4, 10, 0.7, 12, 9}};
+  WorkerPool one(1);
+  for (const Case& c : cases) {
+    const HypothesisSet set = Truncated(*set_a_, c.n);
+    ExpectationOptions o;
+    o.model = FutureModel::kGeometric;
+    o.success_probability = c.ps;
+    o.monte_carlo_samples = c.samples;
+    o.seed = c.seed;
+    OwnHandOracle plain(&set, {}, *task_, pool_.get());
+    const testing_de::ReferenceDe want = testing_de::BruteForceDe(plain, c.agents - 1, o);
+    long evaluated[2] = {0, 0}, bounded[2] = {0, 0};
+    for (WorkerPool* pool : {&one, pool_.get()}) {
+      const int p = pool == &one ? 0 : 1;
+      OwnHandOracle q(&set, {}, *task_, pool);
+      const ExpectationChoice got = ChooseByExpectation(q, c.agents - 1, o);
+      EXPECT_EQ(got.index, want.index) << c.agents << " agents, seed " << c.seed << ", pool " << p;
+      EXPECT_EQ(got.expected_quality, want.rho) << c.agents << " agents, seed " << c.seed;
+      EXPECT_LT(q.evaluated(), plain.evaluated()) << c.agents << " agents, seed " << c.seed;
+      evaluated[p] = q.evaluated();
+      bounded[p] = q.vertex_bounded();
+    }
+    EXPECT_EQ(evaluated[0], evaluated[1]) << c.agents << " agents, seed " << c.seed;
+    EXPECT_EQ(bounded[0], bounded[1]) << c.agents << " agents, seed " << c.seed;
+    EXPECT_GT(bounded[0], 0) << c.agents << " agents, seed " << c.seed;
+  }
+}
+
+TEST_F(EngineTest, VertexBoundsAreUpperBounds) {
+  OwnHandOracle q(set_a_.get(), {}, *task_, pool_.get());
+  std::vector<Tuple> tuples;
+  for (int i = 0; i < 12; ++i) {
+    for (int j = i + 1; j < 12; ++j) tuples.push_back({i, j});
+  }
+  const std::vector<double> bounds = q.VertexUpperBounds(tuples);
+  int tight = 0;
+  for (std::size_t k = 0; k < tuples.size(); ++k) {
+    const double rho = q.Evaluate(tuples[k]).rho;
+    EXPECT_GE(bounds[k], rho) << tuples[k][0] << " " << tuples[k][1];
+    EXPECT_LE(bounds[k], q.UpperBound(tuples[k])) << tuples[k][0] << " " << tuples[k][1];
+    tight += rho > 0.0 && bounds[k] <= rho * (1.0 + 2.0 * GraspMetric::kRefinedSlack);
+  }
+  // T3's load vertices (e_fy +- e_tau_z) decide rho for most of these pairs.
+  EXPECT_GT(tight, static_cast<int>(tuples.size()) / 2);
+  // A key bounded once is not bounded again; an evaluated key gives its value.
+  const long bounded = q.vertex_bounded();
+  EXPECT_EQ(q.VertexUpperBounds({{1, 0}}).front(), q.Evaluate({0, 1}).rho);
+  EXPECT_EQ(q.vertex_bounded(), bounded);
+  EXPECT_EQ(GraspMetric().VertexUpperBound(set_a_->items[0].wrenches),
+            std::numeric_limits<double>::infinity());
 }
 
 TEST_F(EngineTest, ContextJoinsEveryEvaluation) {

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "cograsp/planning/strategy.h"
+#include "de_reference.h"
 
 namespace cograsp {
 namespace {
@@ -395,78 +396,33 @@ INSTANTIATE_TEST_SUITE_P(
 namespace cograsp {
 namespace {
 
-// DE with two or more later agents, computed the plain way: every rollout in full,
-// each later agent's ranking by evaluating and sorting every completion (RanksAbove,
-// then the lower index). The draws follow the documented rule: one mt19937_64
-// seeded with the seed; per rollout, per later agent, a geometric rank with
-// success probability P_S (0 when P_S = 1); a rank >= N fails (value 0).
-struct ReferenceDe {
-  int index = -1;
-  double rho = 0.0;
-  double signed_quality = 0.0;
-  long evaluations = 0;
-};
+using testing_de::BruteForceDe;
+using testing_de::ReferenceDe;
 
-ReferenceDe BruteForceDe(const JointQualityOracle& oracle, int later, const ExpectationOptions& o) {
-  std::mt19937_64 rng(o.seed);
-  std::vector<std::vector<int>> draws(static_cast<std::size_t>(o.monte_carlo_samples));
-  for (auto& d : draws) {
-    for (int l = 0; l < later; ++l) {
-      if (o.success_probability >= 1.0) {
-        d.push_back(0);
-      } else {
-        std::geometric_distribution<int> rank(o.success_probability);
-        d.push_back(rank(rng));
-      }
-    }
+// PairwiseOracle with looser table bounds (the value's sum plus 0.4 per entry, so
+// they separate little, as on the beam) and vertex bounds between the value and
+// them that depend on the tuple only: the lazy rankings' vertex-bound step has
+// something to do, and its bounds are sometimes loose and sometimes exact.
+class LooseOracle : public PairwiseOracle {
+ public:
+  using PairwiseOracle::PairwiseOracle;
+  double UpperBound(const Tuple& t) const override {
+    return PairwiseOracle::UpperBound(t) + 0.4 * static_cast<double>(t.size());
   }
-  ReferenceDe best;
-  for (int i = 0; i < oracle.SlotSize(0); ++i) {
-    double rho = 0.0, signed_quality = 0.0;
-    for (const auto& d : draws) {
-      Tuple prefix{i};
-      JointQuality last;
-      bool failed = false;
-      for (int rank : d) {
-        const int n = oracle.SlotSize(static_cast<int>(prefix.size()));
-        if (rank >= n) {
-          failed = true;
-          break;
-        }
-        std::vector<std::pair<JointQuality, int>> all;
-        for (int j = 0; j < n; ++j) {
-          Tuple t = prefix;
-          t.push_back(j);
-          all.emplace_back(oracle.Evaluate(t), j);
-          ++best.evaluations;
-        }
-        std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) {
-          if (a.first.rho != b.first.rho) return a.first.rho > b.first.rho;
-          if (a.first.signed_quality != b.first.signed_quality) {
-            return a.first.signed_quality > b.first.signed_quality;
-          }
-          return a.second < b.second;
-        });
-        prefix.push_back(all[static_cast<std::size_t>(rank)].second);
-        last = all[static_cast<std::size_t>(rank)].first;
-      }
-      if (failed) continue;
-      rho += last.rho;
-      signed_quality += last.status == JointStatus::kCollision ? 0.0 : last.signed_quality;
-    }
-    const double s = static_cast<double>(draws.size());
-    rho /= s;
-    signed_quality /= s;
-    const bool better = best.index < 0 || rho > best.rho ||
-                        (rho == best.rho && signed_quality > best.signed_quality);
-    if (better) {
-      best.index = i;
-      best.rho = rho;
-      best.signed_quality = signed_quality;
-    }
+  double UpperBoundOfCompletions(const Tuple& prefix, int total) const override {
+    return PairwiseOracle::UpperBoundOfCompletions(prefix, total) + 0.4 * total;
   }
-  return best;
-}
+  std::vector<double> VertexUpperBounds(const std::vector<Tuple>& tuples) const override {
+    std::vector<double> out;
+    for (const Tuple& t : tuples) {
+      int key = 0;
+      for (int i : t) key += i;
+      const double gap = UpperBound(t) - Value(t).rho;
+      out.push_back(Value(t).rho + gap * static_cast<double>(key % 3) / 4.0);
+    }
+    return out;
+  }
+};
 
 struct DeCase {
   const char* name;
@@ -494,15 +450,20 @@ TEST_P(DeMonteCarlo, EqualsBruteForceRollouts) {
   const ReferenceDe want = BruteForceDe(plain, c.slots - 1, o);
   for (bool prune : {true, false}) {
     for (int batch : {64, 1}) {
-      PairwiseOracle q(c.slots, c.n, c.infeasible, c.threshold, c.seed, c.interchangeable);
-      o.search.prune = prune;
-      o.search.batch = batch;
-      const ExpectationChoice got = ChooseByExpectation(q, c.slots - 1, o);
-      EXPECT_EQ(got.index, want.index) << c.name << " prune " << prune << " batch " << batch;
-      EXPECT_EQ(got.expected_quality, want.rho) << c.name << " prune " << prune;
-      EXPECT_FALSE(got.exact);
-      EXPECT_EQ(got.samples, c.samples);
-      EXPECT_LE(q.evaluations, want.evaluations) << c.name;
+      for (bool loose : {false, true}) {
+        PairwiseOracle tight(c.slots, c.n, c.infeasible, c.threshold, c.seed, c.interchangeable);
+        LooseOracle vague(c.slots, c.n, c.infeasible, c.threshold, c.seed, c.interchangeable);
+        PairwiseOracle& q = loose ? vague : tight;
+        o.search.prune = prune;
+        o.search.batch = batch;
+        const ExpectationChoice got = ChooseByExpectation(q, c.slots - 1, o);
+        EXPECT_EQ(got.index, want.index)
+            << c.name << " prune " << prune << " batch " << batch << " loose " << loose;
+        EXPECT_EQ(got.expected_quality, want.rho) << c.name << " prune " << prune;
+        EXPECT_FALSE(got.exact);
+        EXPECT_EQ(got.samples, c.samples);
+        EXPECT_LE(q.evaluations, want.evaluations) << c.name;
+      }
     }
   }
 }

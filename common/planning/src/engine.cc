@@ -129,6 +129,58 @@ std::vector<double> CachedOracle::TighterUpperBounds(const std::vector<Tuple>& t
   return out;
 }
 
+std::vector<double> CachedOracle::VertexUpperBounds(const std::vector<Tuple>& tuples) const {
+  if (!metric_.has_vertex_bound()) return JointQualityOracle::VertexUpperBounds(tuples);
+  std::vector<double> out(tuples.size());
+  std::vector<Tuple> keys(tuples.size());
+  std::vector<int> missing;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (std::size_t k = 0; k < tuples.size(); ++k) {
+      keys[k] = Key(tuples[k]);
+      const auto value = cache_.find(keys[k]);
+      if (value != cache_.end()) {
+        out[k] = value->second.rho;
+        continue;
+      }
+      const auto bound = vertex_bounds_.find(keys[k]);
+      if (bound != vertex_bounds_.end()) {
+        out[k] = bound->second;
+      } else {
+        missing.push_back(static_cast<int>(k));
+      }
+    }
+  }
+  auto bound = [&](int m) {
+    const std::size_t k = static_cast<std::size_t>(missing[static_cast<std::size_t>(m)]);
+    std::vector<const Hand*> hands;
+    std::vector<const Hypothesis*> grasps;
+    Entries(keys[k], &hands, &grasps);
+    int columns = 0;
+    for (const Hypothesis* g : grasps) columns += static_cast<int>(g->wrenches.cols());
+    WrenchMatrix united(6, columns);
+    SupportTable h = grasps.front()->support;
+    int at = 0;
+    for (const Hypothesis* g : grasps) {
+      united.middleCols(at, g->wrenches.cols()) = g->wrenches;
+      at += static_cast<int>(g->wrenches.cols());
+      h = h.cwiseMax(g->support);
+    }
+    out[k] = std::min(metric_.UpperBound(h), metric_.VertexUpperBound(united));
+  };
+  if (pool_ && missing.size() > 1) {
+    pool_->ParallelFor(static_cast<int>(missing.size()), bound);
+  } else {
+    for (int m = 0; m < static_cast<int>(missing.size()); ++m) bound(m);
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (int m : missing) {
+    const std::size_t k = static_cast<std::size_t>(m);
+    if (vertex_bounds_.emplace(keys[k], out[k]).second) ++vertex_bounded_;
+  }
+  return out;
+}
+
 namespace {
 
 // True when two sets hold the same hypotheses for the same hand, so that every

@@ -145,10 +145,17 @@ bool RankedBefore(const std::pair<JointQuality, int>& a, const std::pair<JointQu
 // is the rank-th best of all of them (RankedBefore), exactly, from as few
 // evaluations as the bounds allow. A completion whose pair with a prefix entry the
 // oracle reports incompatible is a collision, known without evaluation. The others
-// are evaluated a few at a time in decreasing order of the oracle's bounds
-// (UpperBoundsOfNext), until every unevaluated one is bounded below the rank-th
-// best known. Every rollout through the same prefix asks the same object, so each
-// completion is evaluated at most once per decision. (Refined bounds,
+// are taken in decreasing order of their bounds, starting from the oracle's table
+// bounds (UpperBoundsOfNext), until every unevaluated one is bounded below the
+// rank-th best known: the first of them whose bound is still only the table's gets,
+// with the next ones (kTightenBatch in all, in parallel), the oracle's vertex bound
+// (VertexUpperBounds: one LP of Q's vertices, near the value, for a fraction of an
+// evaluation) and is put back in order; the first that holds a vertex bound is
+// evaluated, with the next ones that hold one (kRankingBatch in all). Every rollout
+// through the same prefix asks the same object, so each completion is bounded and
+// evaluated at most once per decision. Which completions are bounded or evaluated
+// depends only on values and bounds, never on timing, so the rankings (and the
+// evaluation counts) are the same for every thread count. (Refined bounds,
 // TighterUpperBounds, are not used here: on the team benchmark they cost as much
 // as the evaluations they would save.)
 class LazyRanking {
@@ -163,6 +170,7 @@ class LazyRanking {
     } else {
       bound_.assign(static_cast<std::size_t>(n_), std::numeric_limits<double>::infinity());
     }
+    tightened_.assign(static_cast<std::size_t>(n_), !search_.prune);
     for (int j = 0; j < n_; ++j) {
       bool fits = true;
       for (int a = 0; a < slot && fits; ++a) {
@@ -221,17 +229,38 @@ class LazyRanking {
                      [&](int a, int b) { return bound_[Index(a)] > bound_[Index(b)]; });
   }
 
-  // Evaluates the next few unevaluated completions in bound order.
+  // The next step in bound order: when the first unevaluated completion has only
+  // its table bound, vertex bounds for it and the next completions without one;
+  // else the exact values of it and the next completions that hold a vertex bound.
   void EvaluateNext() {
-    const std::size_t count =
-        std::min(pending_.size(),
-                 static_cast<std::size_t>(std::max(1, std::min(search_.batch, kRankingBatch))));
-    std::vector<Tuple> batch;
-    for (std::size_t k = 0; k < count; ++k) {
+    const auto completion = [&](int j) {
       Tuple t = prefix_;
-      t.push_back(pending_[k]);
-      batch.push_back(std::move(t));
+      t.push_back(j);
+      return t;
+    };
+    if (!tightened_[Index(pending_.front())]) {
+      std::vector<int> chosen;
+      for (int j : pending_) {
+        if (chosen.size() >= static_cast<std::size_t>(kTightenBatch)) break;
+        if (!tightened_[Index(j)]) chosen.push_back(j);
+      }
+      std::vector<Tuple> batch;
+      for (int j : chosen) batch.push_back(completion(j));
+      const std::vector<double> bounds = oracle_.VertexUpperBounds(batch);
+      for (std::size_t k = 0; k < chosen.size(); ++k) {
+        const std::size_t j = Index(chosen[k]);
+        bound_[j] = std::min(bound_[j], bounds[k]);
+        tightened_[j] = true;
+      }
+      SortPending();
+      return;
     }
+    const std::size_t limit =
+        static_cast<std::size_t>(std::max(1, std::min(search_.batch, kRankingBatch)));
+    std::size_t count = 0;
+    while (count < pending_.size() && count < limit && tightened_[Index(pending_[count])]) ++count;
+    std::vector<Tuple> batch;
+    for (std::size_t k = 0; k < count; ++k) batch.push_back(completion(pending_[k]));
     const std::vector<JointQuality> values = oracle_.EvaluateBatch(batch);
     *evaluations_ += static_cast<long>(batch.size());
     for (std::size_t k = 0; k < count; ++k) Insert(values[k], pending_[k]);
@@ -241,6 +270,8 @@ class LazyRanking {
   // Completions evaluated together: enough for two cores, few enough that a
   // ranking stops soon after its rank is known.
   static constexpr int kRankingBatch = 4;
+  // Completions given vertex bounds together (each costs a fraction of an evaluation).
+  static constexpr int kTightenBatch = 16;
 
   const JointQualityOracle& oracle_;
   Tuple prefix_;
@@ -248,6 +279,7 @@ class LazyRanking {
   long* evaluations_;
   int n_ = 0;
   std::vector<double> bound_;                        // per completion.
+  std::vector<bool> tightened_;                      // bound_ holds a vertex bound.
   std::vector<int> pending_;                         // unevaluated, in bound order.
   std::vector<std::pair<JointQuality, int>> known_;  // evaluated or known, RankedBefore.
 };

@@ -62,6 +62,13 @@ std::vector<double> JointQualityOracle::TighterUpperBounds(const std::vector<Tup
   return out;
 }
 
+std::vector<double> JointQualityOracle::VertexUpperBounds(const std::vector<Tuple>& tuples) const {
+  std::vector<double> out;
+  out.reserve(tuples.size());
+  for (const Tuple& t : tuples) out.push_back(UpperBound(t));
+  return out;
+}
+
 bool JointQualityOracle::Interchangeable(int slot_a, int slot_b) const { return slot_a == slot_b; }
 
 DenseOracle::DenseOracle(std::vector<JointQuality> single)

@@ -46,9 +46,7 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> MakeDirections() {
   return m;
 }
 
-Task UnitCrossPolytope() {
-  return MakeCustomTask("L1", WrenchMatrix(6, 0), 1.0);
-}
+Task UnitCrossPolytope() { return MakeCustomTask("L1", WrenchMatrix(6, 0), 1.0); }
 
 }  // namespace
 
@@ -59,11 +57,24 @@ const Eigen::Matrix<double, 6, Eigen::Dynamic>& GraspMetric::Directions() {
 
 GraspMetric::GraspMetric() : name_("NTS"), is_epsilon_(true), task_(UnitCrossPolytope()) {}
 
-GraspMetric::GraspMetric(Task task)
-    : name_(task.name), is_epsilon_(false), task_(std::move(task)) {
+GraspMetric::GraspMetric(Task task) : name_(task.name), is_epsilon_(false), task_(std::move(task)) {
   const Eigen::VectorXd h_q = SupportFunction(task_.vertices, Directions());
   inverse_h_q_ = h_q.cwiseInverse();  // h_Q(u) > 0 since 0 is interior to Q.
   directions_dot_q_ = Directions().transpose() * task_.vertices;
+  // The load vertices: the farthest from the origin, unless that is every vertex.
+  const Eigen::VectorXd lengths = task_.vertices.colwise().norm();
+  const double longest = lengths.size() > 0 ? lengths.maxCoeff() : 0.0;
+  std::vector<Eigen::Index> load;
+  for (Eigen::Index k = 0; k < lengths.size(); ++k) {
+    if (longest > 0.0 && lengths[k] >= longest * (1.0 - 1e-9)) load.push_back(k);
+  }
+  if (static_cast<Eigen::Index>(load.size()) < task_.vertices.cols()) {
+    load_task_.name = task_.name + "/load";
+    load_task_.vertices.resize(6, static_cast<Eigen::Index>(load.size()));
+    for (std::size_t v = 0; v < load.size(); ++v) {
+      load_task_.vertices.col(static_cast<Eigen::Index>(v)) = task_.vertices.col(load[v]);
+    }
+  }
 }
 
 JointQuality GraspMetric::Evaluate(const WrenchMatrix& wrenches) const {
@@ -203,6 +214,14 @@ double GraspMetric::RefinedUpperBound(const WrenchMatrix& w, const SupportTable&
   if (refined >= table_bound) return table_bound;
   if (found) *found = best_direction;
   return refined;
+}
+
+double GraspMetric::VertexUpperBound(const WrenchMatrix& w) const {
+  const double none = std::numeric_limits<double>::infinity();
+  if (!has_vertex_bound() || w.cols() == 0) return none;
+  const double t = TaskRhoLp(w, load_task_);
+  if (!(t > 0.0) || !std::isfinite(t)) return none;
+  return t * (1.0 + kRefinedSlack);
 }
 
 GraspMetric MakeMetric(const std::string& metric, const std::string& tasks_path) {

@@ -34,8 +34,16 @@ class CachedOracle : public JointQualityOracle {
   std::vector<double> TighterUpperBounds(const std::vector<Tuple>& tuples,
                                          double target) const final;
 
+  /// The table bound of each tuple's united support tables, lowered to
+  /// GraspMetric::VertexUpperBound of its united wrenches (context included), in
+  /// parallel on the pool. Each key's bound is computed once and kept (tuples with one
+  /// key get one bound); a key already evaluated exactly gets its value.
+  std::vector<double> VertexUpperBounds(const std::vector<Tuple>& tuples) const final;
+
   /// Distinct joint grasps evaluated exactly so far.
   long evaluated() const { return evaluated_.load(); }
+  /// Distinct joint grasps bounded by VertexUpperBounds' LP so far.
+  long vertex_bounded() const { return vertex_bounded_.load(); }
 
  protected:
   /// The canonical cache key of @p tuple (e.g. sorted when slots are interchangeable).
@@ -63,8 +71,10 @@ class CachedOracle : public JointQualityOracle {
   mutable std::mutex mutex_;
   mutable std::map<Tuple, JointQuality> cache_;
   static constexpr std::size_t kBoundHints = 8;
-  mutable std::vector<BoundDirection> hints_;  // guarded by mutex_.
+  mutable std::vector<BoundDirection> hints_;      // guarded by mutex_.
+  mutable std::map<Tuple, double> vertex_bounds_;  // guarded by mutex_.
   mutable std::atomic<long> evaluated_{0};
+  mutable std::atomic<long> vertex_bounded_{0};
 };
 
 /// The referee's oracle (complete information): slot s indexes agent s's

@@ -71,6 +71,13 @@ class JointQualityOracle {
   virtual std::vector<double> TighterUpperBounds(const std::vector<Tuple>& tuples,
                                                  double target) const;
 
+  /// Upper bounds on Evaluate(t).rho of each tuple, each at most UpperBound(t), from
+  /// part of the exact computation (for a task: one vertex LP of Q, see
+  /// GraspMetric::VertexUpperBound), so usually close to the value for a fraction of
+  /// Evaluate's cost. A pure function of each tuple (the same value whatever the
+  /// batch or the thread count). The default returns UpperBound of each.
+  virtual std::vector<double> VertexUpperBounds(const std::vector<Tuple>& tuples) const;
+
   /// True when slots @p slot_a and @p slot_b are interchangeable: they range over
   /// the same hypotheses, and Evaluate gives exactly the same value to two tuples
   /// that differ only by a permutation of the entries of interchangeable slots.

@@ -72,6 +72,20 @@ class GraspMetric {
                            double target, const std::vector<BoundDirection>& hints = {},
                            BoundDirection* found = nullptr) const;
 
+  /// An exact upper bound on Evaluate(W).rho from the LPs of part of Q's vertices:
+  /// rho = min_k t_k over every vertex q_k of Q, t_k = max{t : t q_k in co W}, so the
+  /// minimum over any subset bounds it. The subset is the vertices farthest from the
+  /// origin (a standard task's load vertices f + sum_a s_a tau e_a): they decide rho
+  /// unless a background vertex +-delta e_i does, and then the value is rho itself up
+  /// to round-off. One TaskRhoLp of those vertices (T4: 4 of 16 LPs, about 0.4 of
+  /// Evaluate's time on the beam), raised by kRefinedSlack relative (round-off between
+  /// two LP runs). +infinity (no information) for epsilon, when every vertex is a
+  /// load vertex (the LPs would be Evaluate's), and when the LP gives no positive value.
+  double VertexUpperBound(const WrenchMatrix& wrenches) const;
+
+  /// True when VertexUpperBound can return a finite bound (a task metric).
+  bool has_vertex_bound() const { return load_task_.vertices.cols() > 0; }
+
   /// Relative slack added to RefinedUpperBound's value.
   static constexpr double kRefinedSlack = 1e-7;
 
@@ -81,9 +95,10 @@ class GraspMetric {
  private:
   std::string name_;
   bool is_epsilon_ = true;
-  Task task_;          // the task, or the L1 ball for epsilon's signed value.
-  Eigen::VectorXd inverse_h_q_;  // 1 / h_Q(u) (tasks only).
+  Task task_;                         // the task, or the L1 ball for epsilon's signed value.
+  Eigen::VectorXd inverse_h_q_;       // 1 / h_Q(u) (tasks only).
   Eigen::MatrixXd directions_dot_q_;  // u_d^T q_k (directions x vertices; tasks only).
+  Task load_task_;                    // the vertices of Q farthest from the origin (tasks only).
 };
 
 /// The metric a trial names ("NTS" or a task of the library at @p tasks_path).
