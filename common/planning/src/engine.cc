@@ -1,13 +1,41 @@
 #include "cograsp/planning/engine.h"
 
 #include <algorithm>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 
 namespace cograsp {
+namespace {
+
+// The wrenches of @p grasps side by side, in their order; with @p support, also the
+// element-wise max of their support tables.
+WrenchMatrix Unite(const std::vector<const Hypothesis*>& grasps, SupportTable* support = nullptr) {
+  int columns = 0;
+  for (const Hypothesis* g : grasps) columns += static_cast<int>(g->wrenches.cols());
+  WrenchMatrix united(6, columns);
+  if (support) *support = grasps.front()->support;
+  int at = 0;
+  for (const Hypothesis* g : grasps) {
+    united.middleCols(at, g->wrenches.cols()) = g->wrenches;
+    at += static_cast<int>(g->wrenches.cols());
+    if (support) *support = support->cwiseMax(g->support);
+  }
+  return united;
+}
+
+}  // namespace
 
 CachedOracle::CachedOracle(const GraspMetric& metric, WorkerPool* pool)
     : metric_(metric), pool_(pool) {}
+
+void CachedOracle::ForEach(std::size_t n, const std::function<void(int)>& body) const {
+  if (pool_ && n > 1) {
+    pool_->ParallelFor(static_cast<int>(n), body);
+  } else {
+    for (int m = 0; m < static_cast<int>(n); ++m) body(m);
+  }
+}
 
 JointQuality CachedOracle::Compute(const Tuple& tuple) const {
   std::vector<const Hand*> hands;
@@ -22,15 +50,7 @@ JointQuality CachedOracle::Compute(const Tuple& tuple) const {
       }
     }
   }
-  int columns = 0;
-  for (const Hypothesis* g : grasps) columns += static_cast<int>(g->wrenches.cols());
-  WrenchMatrix united(6, columns);
-  int at = 0;
-  for (const Hypothesis* g : grasps) {
-    united.middleCols(at, g->wrenches.cols()) = g->wrenches;
-    at += static_cast<int>(g->wrenches.cols());
-  }
-  return metric_.Evaluate(united);
+  return metric_.Evaluate(Unite(grasps));
 }
 
 double CachedOracle::BoundOf(const std::vector<const Hypothesis*>& grasps,
@@ -64,11 +84,7 @@ std::vector<JointQuality> CachedOracle::EvaluateBatch(const std::vector<Tuple>& 
     const std::size_t k = static_cast<std::size_t>(missing[static_cast<std::size_t>(m)]);
     out[k] = Compute(keys[k]);
   };
-  if (pool_ && missing.size() > 1) {
-    pool_->ParallelFor(static_cast<int>(missing.size()), compute);
-  } else {
-    for (int m = 0; m < static_cast<int>(missing.size()); ++m) compute(m);
-  }
+  ForEach(missing.size(), compute);
   std::lock_guard<std::mutex> lock(mutex_);
   for (int m : missing) {
     const std::size_t k = static_cast<std::size_t>(m);
@@ -90,24 +106,12 @@ std::vector<double> CachedOracle::TighterUpperBounds(const std::vector<Tuple>& t
     std::vector<const Hand*> hands;
     std::vector<const Hypothesis*> grasps;
     Entries(tuples[static_cast<std::size_t>(k)], &hands, &grasps);
-    int columns = 0;
-    for (const Hypothesis* g : grasps) columns += static_cast<int>(g->wrenches.cols());
-    WrenchMatrix united(6, columns);
-    SupportTable h = grasps.front()->support;
-    int at = 0;
-    for (const Hypothesis* g : grasps) {
-      united.middleCols(at, g->wrenches.cols()) = g->wrenches;
-      at += static_cast<int>(g->wrenches.cols());
-      h = h.cwiseMax(g->support);
-    }
+    SupportTable h;
+    const WrenchMatrix united = Unite(grasps, &h);
     out[static_cast<std::size_t>(k)] =
         metric_.RefinedUpperBound(united, h, target, hints, &found[static_cast<std::size_t>(k)]);
   };
-  if (pool_ && tuples.size() > 1) {
-    pool_->ParallelFor(static_cast<int>(tuples.size()), bound);
-  } else {
-    for (int k = 0; k < static_cast<int>(tuples.size()); ++k) bound(k);
-  }
+  ForEach(tuples.size(), bound);
   // The newest directions that bounded below the target come first.
   std::vector<BoundDirection> next;
   for (std::size_t k = tuples.size(); k-- > 0 && next.size() < kBoundHints;) {
@@ -156,23 +160,11 @@ std::vector<double> CachedOracle::VertexUpperBounds(const std::vector<Tuple>& tu
     std::vector<const Hand*> hands;
     std::vector<const Hypothesis*> grasps;
     Entries(keys[k], &hands, &grasps);
-    int columns = 0;
-    for (const Hypothesis* g : grasps) columns += static_cast<int>(g->wrenches.cols());
-    WrenchMatrix united(6, columns);
-    SupportTable h = grasps.front()->support;
-    int at = 0;
-    for (const Hypothesis* g : grasps) {
-      united.middleCols(at, g->wrenches.cols()) = g->wrenches;
-      at += static_cast<int>(g->wrenches.cols());
-      h = h.cwiseMax(g->support);
-    }
+    SupportTable h;
+    const WrenchMatrix united = Unite(grasps, &h);
     out[k] = std::min(metric_.UpperBound(h), metric_.VertexUpperBound(united));
   };
-  if (pool_ && missing.size() > 1) {
-    pool_->ParallelFor(static_cast<int>(missing.size()), bound);
-  } else {
-    for (int m = 0; m < static_cast<int>(missing.size()); ++m) bound(m);
-  }
+  ForEach(missing.size(), bound);
   std::lock_guard<std::mutex> lock(mutex_);
   for (int m : missing) {
     const std::size_t k = static_cast<std::size_t>(m);

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -65,6 +66,8 @@ class CachedOracle : public JointQualityOracle {
 
   const GraspMetric& metric_;
   WorkerPool* pool() const { return pool_; }
+  /// body(m) for m in [0, n): on the pool when there is one and n > 1, else in order.
+  void ForEach(std::size_t n, const std::function<void(int)>& body) const;
 
  private:
   WorkerPool* pool_;
