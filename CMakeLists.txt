@@ -54,6 +54,19 @@ if(COGRASP_LLD)
   endif()
 endif()
 
+# Unity builds (CMake UNITY_BUILD): each target's sources are compiled up to 16 at
+# a time as one file, so the headers they share (Eigen, nlohmann/json, Fast DDS)
+# are parsed and their inline functions compiled and instrumented once per batch
+# instead of once per file (docs/build_speed.md). OFF by default, so that a
+# normal build (the demo's, a developer's) compiles every file alone and a missing
+# #include shows; run_tests.sh turns it on for its two instrumented trees and
+# keeps its Release tree file by file.
+option(COGRASP_UNITY_BUILD "Compile each target's sources in batches (CMake UNITY_BUILD)" OFF)
+if(COGRASP_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(CograspHelpers)
 

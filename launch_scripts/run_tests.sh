@@ -25,9 +25,10 @@ bash "$root/launch_scripts/setup.sh" --tests --fuzz --no-build
 echo "== builds: Release, and beside it ASan+UBSan and libFuzzer (${SECONDS} s so far)" >&2
 # Debug keeps assertions (Eigen's index checks among them); -O1 -g1 is the usual
 # sanitizer setting: it compiles in about 60 % of the time of -O2 -g and the
-# tests run as fast.
+# tests run as fast. COGRASP_UNITY_BUILD: the libraries' sources compiled in
+# batches (docs/build_speed.md); the Release tree compiles every file alone.
 cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
-  -DCOGRASP_SANITIZE=ON -DCOGRASP_BUILD_DDS=ON -DCOGRASP_BUILD_BENCHMARKS=OFF \
+  -DCOGRASP_UNITY_BUILD=ON -DCOGRASP_SANITIZE=ON -DCOGRASP_BUILD_DDS=ON -DCOGRASP_BUILD_BENCHMARKS=OFF \
   -DCOGRASP_BUILD_PYTHON=OFF -DCOGRASP_BUILD_VIEWER=OFF >/dev/null
 asan_log="$root/build-asan/build.log"
 nice -n 19 cmake --build "$root/build-asan" -j"$jobs" --target cograsp_unit_tests cograsp_sanitizer_dds \

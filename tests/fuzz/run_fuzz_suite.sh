@@ -28,7 +28,7 @@ opt="${COGRASP_FUZZ_OPT:--O0}"
 start=$(date +%s)
 bash "$root/launch_scripts/setup.sh" --fuzz --no-build
 CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Debug \
-  -DCOGRASP_FUZZ=ON -DCOGRASP_FUZZ_OPT="$opt" -DCOGRASP_BUILD_BENCHMARKS=OFF \
+  -DCOGRASP_FUZZ=ON -DCOGRASP_FUZZ_OPT="$opt" -DCOGRASP_UNITY_BUILD=ON -DCOGRASP_BUILD_BENCHMARKS=OFF \
   -DCOGRASP_BUILD_PYTHON=OFF -DCOGRASP_BUILD_VIEWER=OFF >"$build.configure.log" 2>&1 ||
   { cat "$build.configure.log" >&2; exit 1; }
 cmake --build "$build" -j"$jobs" --target "${targets[@]}" >"$build.build.log" 2>&1 ||

@@ -144,10 +144,16 @@ inline double BruteForceEpsilon(const WrenchMatrix& W) {
   double best = std::numeric_limits<double>::infinity();
   bool any_facet = false;
   while (true) {
-    Eigen::MatrixXd diffs(5, 6);
+    // The five edge vectors from the first pick, padded with a zero row to a square
+    // fixed-size matrix: same singular values (and one more, 0) and the same null
+    // vector, and a square fixed-size JacobiSVD needs no QR preconditioner (a
+    // dynamic-size JacobiSVD<MatrixXd> instantiates two, which cost about 25 s of
+    // compile time in the sanitizer tree).
+    Eigen::Matrix<double, 6, 6> diffs = Eigen::Matrix<double, 6, 6>::Zero();
     for (int r = 0; r < 5; ++r) diffs.row(r) = (W.col(pick[r + 1]) - W.col(pick[0])).transpose();
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(diffs, Eigen::ComputeFullV);
-    const Eigen::VectorXd sigma = svd.singularValues();
+    const Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>, Eigen::NoQRPreconditioner> svd(
+        diffs, Eigen::ComputeFullV);
+    const Eigen::Matrix<double, 6, 1> sigma = svd.singularValues();
     if (sigma(4) > 1e-9 * sigma(0)) {
       const Eigen::VectorXd normal = svd.matrixV().col(5);
       double offset = normal.dot(W.col(pick[0]));

@@ -17,7 +17,7 @@ namespace {
 
 const std::vector<std::string> kTasks = {"T1", "T2", "T3", "T4", "T5", "T6"};
 const std::set<std::string> kTaskKeys = {"T1", "T2", "T3", "T4", "T5", "T6", "avg"};
-const std::set<std::string> kMethods = {"DI", "DA", "DE"};
+const std::set<std::string> kMethodKeys = {"DI", "DA", "DE"};
 const std::set<std::string> kApproaches = {"GO", "DI", "DA", "DE"};
 
 // {T1: %, ..., avg: %} at @p key.
@@ -114,9 +114,9 @@ PaperReference ParsePaperReference(const std::string& yaml_text, const std::stri
   ref.table4 = Objects<std::map<std::string, std::map<std::string, double>>>(
       r, root, "table4", [&](const YAML::Node& n, const std::string& key) {
         r.RequireMap(n, key);
-        r.CheckKeys(n, key, kMethods);
+        r.CheckKeys(n, key, kMethodKeys);
         std::map<std::string, std::map<std::string, double>> methods;
-        for (const auto& m : kMethods) {
+        for (const auto& m : kMethodKeys) {
           if (n[m]) methods[m] = TaskValues(r, n[m], JoinKey(key, m));
         }
         return methods;

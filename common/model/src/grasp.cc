@@ -15,7 +15,7 @@ namespace {
 using Eigen::Isometry3d;
 using Eigen::Vector3d;
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
 
 // A touching link whose distance shrinks by less than this over a probe step slides
 // along (or turns away from) the surface rather than pushing into it (m).
@@ -51,7 +51,7 @@ class DofCloser {
       const double remaining = std::abs(dof_.closed - value);
       if (active.empty() || remaining < 1e-12) return;
       const std::vector<Isometry3d> X_OL = hand_.LinkPoses(state_);
-      double safe_step = kInfinity;
+      double safe_step = kUnbounded;
       bool froze = false;
       for (int l : active) {
         const double d = LinkObjectDistance(hand_.links()[l], X_OL[l], object_, false).distance;
@@ -158,7 +158,7 @@ class DofCloser {
   double MinActiveDistance(const Eigen::VectorXd& q) const {
     HandState trial{state_.X_OP, q};
     const std::vector<Isometry3d> X_OL = hand_.LinkPoses(trial);
-    double best = kInfinity;
+    double best = kUnbounded;
     for (int l : ActiveLinks()) {
       best = std::min(best,
                       LinkObjectDistance(hand_.links()[l], X_OL[l], object_, false).distance);
@@ -204,7 +204,7 @@ std::vector<SurfacePoint> ExtremePoints(const std::vector<SurfacePoint>& region,
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(covariance);
   const Vector3d e1 = eig.eigenvectors().col(2), e2 = eig.eigenvectors().col(1);
-  double lo1 = kInfinity, hi1 = -kInfinity, lo2 = kInfinity, hi2 = -kInfinity;
+  double lo1 = kUnbounded, hi1 = -kUnbounded, lo2 = kUnbounded, hi2 = -kUnbounded;
   for (const SurfacePoint& p : region) {
     const double u = (p.position - mean).dot(e1), v = (p.position - mean).dot(e2);
     lo1 = std::min(lo1, u);
