@@ -54,18 +54,15 @@ if(COGRASP_LLD)
   endif()
 endif()
 
-# Unity builds (CMake UNITY_BUILD): each target's sources are compiled up to 16 at
-# a time as one file, so the headers they share (Eigen, nlohmann/json, Fast DDS)
-# are parsed and their inline functions compiled and instrumented once per batch
-# instead of once per file (docs/build_speed.md). OFF by default, so that a
-# normal build (the demo's, a developer's) compiles every file alone and a missing
-# #include shows; run_tests.sh turns it on for its two instrumented trees and
-# keeps its Release tree file by file.
-option(COGRASP_UNITY_BUILD "Compile each target's sources in batches (CMake UNITY_BUILD)" OFF)
-if(COGRASP_UNITY_BUILD)
-  set(CMAKE_UNITY_BUILD ON)
-  set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)
-endif()
+# Unity builds (CMake UNITY_BUILD) of the libraries: each library's sources are
+# compiled up to 16 at a time as one file, so the headers they share (Eigen,
+# nlohmann/json, Fast DDS) are parsed, and their inline functions compiled and
+# instrumented, once per batch instead of once per file (docs/build_speed.md).
+# Programs and tests (one source each, mostly) compile as before. OFF by default,
+# so that a normal build (the demo's, a developer's) compiles every file alone
+# and a missing #include shows; run_tests.sh turns it on for its two
+# instrumented trees and keeps its Release tree file by file.
+option(COGRASP_UNITY_BUILD "Compile each library's sources in batches (CMake UNITY_BUILD)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(CograspHelpers)
@@ -127,6 +124,10 @@ endif()
 enable_testing()
 include(GoogleTest)
 add_subdirectory(tests)
+
+if(COGRASP_UNITY_BUILD)
+  cograsp_unity_libraries(${CMAKE_CURRENT_SOURCE_DIR})
+endif()
 
 # `cmake --build B --target cograsp_programs` builds the command-line programs
 # only (what launch_scripts/demo.sh runs), not the tests and benchmarks.

@@ -57,3 +57,23 @@ function(cograsp_benchmark name)
   target_compile_definitions(${name} PRIVATE COGRASP_SOURCE_DIR="${COGRASP_SOURCE_DIR}")
   cograsp_warnings(${name})
 endfunction()
+
+# cograsp_unity_libraries(DIR): UNITY_BUILD (batches of 16) on every library target
+# with more than one source defined in DIR and below (COGRASP_UNITY_BUILD). A source
+# whose file-local names clash with another's in its library is kept out of the
+# batches with the SKIP_UNITY_BUILD_INCLUSION source property.
+function(cograsp_unity_libraries dir)
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(target ${targets})
+    get_target_property(type ${target} TYPE)
+    get_target_property(sources ${target} SOURCES)
+    list(LENGTH sources count)
+    if(type MATCHES "^(STATIC|SHARED|OBJECT)_LIBRARY$" AND count GREATER 1)
+      set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
+    endif()
+  endforeach()
+  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  foreach(subdir ${subdirs})
+    cograsp_unity_libraries(${subdir})
+  endforeach()
+endfunction()
