@@ -88,7 +88,8 @@ class Hand {
  public:
   /// Identifier (the YAML's `name`).
   const std::string& name() const { return name_; }
-  /// FNV-1a 64 of the URDF bytes followed by the YAML bytes, as 16 hex digits.
+  /// FNV-1a 64 of the URDF bytes (and, when links have meshes, of the meshes as
+  /// loaded) followed by the YAML bytes, as 16 hex digits.
   const std::string& checksum() const { return checksum_; }
   /// Coulomb friction coefficient of the fingers' surfaces.
   double friction() const { return friction_; }
