@@ -105,8 +105,7 @@ void AgentNode::PublishStatus(msg::AgentState state, const std::string& trial_id
   s.trial_id(trial_id);
   s.attempt(attempt);
   s.started_ms(started_ms_);
-  const dds::WriterHandle self = status_writer_->handle();
-  std::copy(self.begin(), self.begin() + s.participant().size(), s.participant().begin());
+  s.participant(wire::ParticipantOf(status_writer_->handle()));
   s.report(report);
   s.message(message);
   if (!status_writer_->Write(s)) Log("warning: status not published");

@@ -375,13 +375,13 @@ Problem SampleLedger::Admit(const msg::TrialResult& m) {
                    std::to_string(m.attempt()));
 }
 
-namespace {
-
 std::array<std::uint8_t, 12> ParticipantOf(const dds::WriterHandle& writer) {
   std::array<std::uint8_t, 12> prefix{};
   std::copy(writer.begin(), writer.begin() + 12, prefix.begin());
   return prefix;
 }
+
+namespace {
 
 std::string Hex(const std::array<std::uint8_t, 12>& prefix) {
   std::string text;
@@ -411,11 +411,9 @@ Problem SampleLedger::FromAgent(const std::string& agent_id,
 
 Problem SampleLedger::Admit(const msg::AgentStatus& m, const dds::WriterHandle& writer) {
   const ParticipantId sender = ParticipantOf(writer);
-  ParticipantId named{};
-  std::copy(m.participant().begin(), m.participant().end(), named.begin());
-  if (named != sender) {
-    return "sender: a status naming participant " + Hex(named) + " came from participant " +
-           Hex(sender);
+  if (m.participant() != sender) {
+    return "sender: a status naming participant " + Hex(m.participant()) +
+           " came from participant " + Hex(sender);
   }
   const auto [process, fresh] =
       processes_[m.agent_id()].emplace(static_cast<std::int64_t>(m.started_ms()), sender);

@@ -159,6 +159,10 @@ class SampleLedger {
   std::map<std::tuple<std::string, std::int64_t, std::string, std::uint32_t>, int> furthest_;
 };
 
+/// The GUID prefix (the participant) of @p writer, as AgentStatus.participant
+/// holds it.
+std::array<std::uint8_t, 12> ParticipantOf(const dds::WriterHandle& writer);
+
 /// The one log line of a dropped sample:
 /// "dropped a sample on TOPIC claiming sender 'SENDER': REASON" (the claimed
 /// id is shortened to 64 characters and non-printable bytes are escaped).
