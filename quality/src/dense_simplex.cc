@@ -381,11 +381,20 @@ void DenseSimplex::ComputeReducedCosts(bool phase_one) {
 }
 
 // Primal simplex from a primal feasible basis. Artificial columns may enter only in
-// phase 1 (allow_artificials).
+// phase 1 (allow_artificials; phase 1 also ends as soon as no artificial is basic, its
+// objective then being 0). The reduced costs are updated at each pivot and drift; before
+// an answer (optimal, unbounded) rests on them they are recomputed from B^-1, and the
+// iteration goes on if the fresh ones disagree.
 SimplexStatus DenseSimplex::PrimalIterate(bool allow_artificials) {
   const int limit = 50 * (n_ + m_) + 100;
   const int cols = allow_artificials ? n_ + m_ : n_;
+  bool fresh = false;  // d_ recomputed since the last pivot
   while (iterations_ < limit) {
+    if (allow_artificials) {
+      bool artificial_basic = false;
+      for (int r = 0; r < m_ && !artificial_basic; ++r) artificial_basic = IsArtificial(basis_[r]);
+      if (!artificial_basic) return SimplexStatus::kOptimal;
+    }
     const bool bland = iterations_ >= kBlandAfter;
     int enter = -1;
     double best = -tol_.optimality;
@@ -396,7 +405,12 @@ SimplexStatus DenseSimplex::PrimalIterate(bool allow_artificials) {
         best = d_(j);
       }
     }
-    if (enter < 0) return SimplexStatus::kOptimal;
+    if (enter < 0) {
+      if (fresh) return SimplexStatus::kOptimal;
+      ComputeReducedCosts(allow_artificials);
+      fresh = true;
+      continue;
+    }
     ComputeColumn(enter);
     int leave = -1;
     double best_ratio = std::numeric_limits<double>::infinity();
@@ -413,9 +427,15 @@ SimplexStatus DenseSimplex::PrimalIterate(bool allow_artificials) {
         leave = r;
       }
     }
-    if (leave < 0) return SimplexStatus::kUnbounded;
+    if (leave < 0) {
+      if (fresh) return SimplexStatus::kUnbounded;
+      ComputeReducedCosts(allow_artificials);
+      fresh = true;
+      continue;
+    }
     ComputeRow(leave);
     Pivot(leave, enter);
+    fresh = false;
   }
   return SimplexStatus::kIterationLimit;
 }
