@@ -160,6 +160,7 @@ bool DenseSimplex::AcceptIfDualFeasible(const std::vector<int>& basis, const Sma
     Binv_ = old_binv;
     warm_ = old_warm;
     pivots_since_refactor_ = old_since;
+    fresh_costs_ = -1;
     if (warm_) ComputeReducedCosts(false);
     return false;
   }
@@ -356,6 +357,7 @@ void DenseSimplex::Pivot(int row, int col) {
   x_(row) = primal_step;
   UpdateInverse(Binv_.data(), column_.data(), row, pivot, m_);
   basis_[row] = col;
+  fresh_costs_ = -1;
   ++pivots_;
   ++pivots_since_refactor_;
   ++iterations_;
@@ -378,6 +380,7 @@ void DenseSimplex::ComputeReducedCosts(bool phase_one) {
   }
   for (int i = 0; i < m_; ++i) d_(n_ + i) = (phase_one ? 1.0 : 0.0) - art_sign_(i) * y(i);
   for (int r = 0; r < m_; ++r) d_(basis_[r]) = 0.0;
+  fresh_costs_ = phase_one ? 1 : 0;
 }
 
 // Primal simplex from a primal feasible basis. Artificial columns may enter only in
@@ -388,7 +391,7 @@ void DenseSimplex::ComputeReducedCosts(bool phase_one) {
 SimplexStatus DenseSimplex::PrimalIterate(bool allow_artificials) {
   const int limit = 50 * (n_ + m_) + 100;
   const int cols = allow_artificials ? n_ + m_ : n_;
-  bool fresh = false;  // d_ recomputed since the last pivot
+  bool fresh = fresh_costs_ == (allow_artificials ? 1 : 0);  // d_ recomputed since the last pivot
   while (iterations_ < limit) {
     if (allow_artificials) {
       bool artificial_basic = false;
@@ -486,9 +489,16 @@ bool DenseSimplex::Refactor(const Eigen::VectorXd& b) {
       B.col(r) = A_.col(j);
     }
   }
-  const Eigen::PartialPivLU<SmallMatrix> lu(B);
-  if (!(std::abs(lu.determinant()) > 1e-14)) return false;
-  Binv_ = lu.inverse();
+  if (m_ == 6) {  // fixed size: unrolled, no dynamic-size dispatch
+    const Eigen::Matrix<double, 6, 6> fixed = B;
+    const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu(fixed);
+    if (!(std::abs(lu.determinant()) > 1e-14)) return false;
+    Binv_ = lu.inverse();
+  } else {
+    const Eigen::PartialPivLU<SmallMatrix> lu(B);
+    if (!(std::abs(lu.determinant()) > 1e-14)) return false;
+    Binv_ = lu.inverse();
+  }
   SmallTimes(Binv_.data(), b.data(), m_, x_.data());
   ComputeReducedCosts(false);
   pivots_since_refactor_ = 0;

@@ -143,6 +143,7 @@ class DenseSimplex {
   int suggestions_accepted_ = 0;
   int iterations_ = 0;  // in the current solve.
   int pivots_since_refactor_ = 0;
+  int fresh_costs_ = -1;  // d_ as recomputed for phase 1 (1) or 2 (0), no pivot since; -1: updated
 };
 
 }  // namespace internal

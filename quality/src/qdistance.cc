@@ -99,6 +99,7 @@ struct QDistanceState {
   Eigen::VectorXd bound_row;           // ...a row of B^-1 S and its ratios.
   Eigen::VectorXd bound_ratio;
   bool skip_by_bounds = true;  // false: every vertex LP is solved (for tests).
+  long derived = 0;            // bounds that sufficed without an LP (sublinearity).
   // RhoPair: the shared hand, its own simplex, the vertices solved for it and their bases.
   WrenchMatrix hand;
   std::unique_ptr<DenseSimplex> hand_simplex;
@@ -444,20 +445,132 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
   for (std::size_t u = 0; u < total; ++u) {
     if (needed[u] && !leading[u]) candidates.push_back(static_cast<int>(u));
   }
-  auto to_beat = [&](int u) {
-    double least = std::numeric_limits<double>::infinity();
-    for (std::size_t t = 0; t < task_vertices.size(); ++t) {
-      if (std::find(members[t].begin(), members[t].end(), u) == members[t].end()) continue;
-      double largest = 0.0;
+  const std::size_t num_tasks = task_vertices.size();
+  std::vector<char> member_of(num_tasks * total, 0);  // [t * total + u]: task t has vertex u
+  for (std::size_t t = 0; t < num_tasks; ++t) {
+    for (const int v : members[t]) member_of[t * total + v] = 1;
+  }
+  auto in_task = [&](std::size_t t, int u) { return member_of[t * total + u] != 0; };
+  const std::vector<int> order = WarmStartOrder(state->solved, candidates);
+  std::vector<char> done(order.size(), 0);
+  // The gauge to beat of each candidate: the least over its tasks of their largest exact
+  // gauge (it changes only when a vertex is solved exactly).
+  std::vector<double> beats(order.size());
+  std::vector<double> largest(num_tasks);
+  auto update_beats = [&]() {
+    for (std::size_t t = 0; t < num_tasks; ++t) {
+      largest[t] = 0.0;
       for (const int v : members[t]) {
-        if (state->exact[v]) largest = std::max(largest, state->gauges[v]);
+        if (state->exact[v]) largest[t] = std::max(largest[t], state->gauges[v]);
       }
-      least = std::min(least, largest);
     }
-    return least;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      double least = std::numeric_limits<double>::infinity();
+      for (std::size_t t = 0; t < num_tasks; ++t) {
+        if (in_task(t, order[i])) least = std::min(least, largest[t]);
+      }
+      beats[i] = least / (1.0 + kBoundMargin);
+    }
   };
-  for (const int u : WarmStartOrder(state->solved, candidates)) {
-    const double beat = to_beat(u) / (1.0 + kBoundMargin);
+  update_beats();
+  // gauge is sublinear and positively homogeneous: q = t m + r with t > 0, m the mean of some
+  // vertices v_k and r a vertex (or 0) gives gauge(q) <= t mean_k gauge(v_k) + gauge(r). With
+  // m the mean of a task's exact vertices, or of two of them, and r a vertex with a known
+  // bound, this bounds a vertex without an LP (for the standard tasks: the background vertex
+  // along their force, then the ones along their torque axes from the opposite force one).
+  struct Mean {
+    Vertex unit;    // m / |m|
+    double length;  // |m|
+    double gauge;   // mean of the gauges
+    std::size_t task;
+  };
+  std::vector<Mean> means;
+  if (state->skip_by_bounds && !order.empty()) {
+    std::vector<int> exact;
+    for (std::size_t t = 0; t < num_tasks; ++t) {
+      exact.clear();
+      for (const int v : members[t]) {
+        if (state->exact[v]) exact.push_back(v);
+      }
+      auto add = [&](const Vertex& sum, double gauge_sum, int count) {
+        const double length = sum.norm() / count;
+        if (length > 0.0) means.push_back({sum / (count * length), length, gauge_sum / count, t});
+      };
+      if (exact.size() >= 2) {
+        Vertex sum = Vertex::Zero();
+        double gauge_sum = 0.0;
+        for (const int v : exact) {
+          sum += state->solved[v];
+          gauge_sum += state->gauges[v];
+        }
+        add(sum, gauge_sum, static_cast<int>(exact.size()));
+      }
+      if (exact.size() >= 3 && exact.size() <= 8) {
+        for (std::size_t a = 0; a < exact.size(); ++a) {
+          for (std::size_t b = a + 1; b < exact.size(); ++b) {
+            add(state->solved[exact[a]] + state->solved[exact[b]],
+                state->gauges[exact[a]] + state->gauges[exact[b]], 2);
+          }
+        }
+      }
+    }
+  }
+  // projections[i * M + k] = q_{order[i]}^T unit_k (M means), for a quick parallelism test.
+  const std::size_t num_means = means.size();
+  std::vector<double> projections(order.size() * num_means);
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    for (std::size_t k = 0; k < num_means; ++k) {
+      projections[i * num_means + k] = state->solved[order[i]].dot(means[k].unit);
+    }
+  }
+  // The bound on gauge(q) for candidate i from q - r = t m, r candidate j (or 0 if j < 0).
+  auto derived_bound = [&](std::size_t i, int j) {
+    double bound = std::numeric_limits<double>::infinity();
+    const int u = order[i];
+    const int r = j < 0 ? -1 : order[j];
+    const double rest = j < 0 ? 0.0 : state->gauges[r];
+    if (!std::isfinite(rest)) return bound;
+    const Vertex& q = state->solved[u];
+    const double d2 = j < 0 ? q.squaredNorm() : (q - state->solved[r]).squaredNorm();
+    for (std::size_t k = 0; k < num_means; ++k) {
+      const double along =
+          projections[i * num_means + k] - (j < 0 ? 0.0 : projections[j * num_means + k]);
+      if (!(along > 0.0) || along * along < (1.0 - 1e-9) * d2) continue;  // not parallel
+      const Mean& mean = means[k];
+      if (!in_task(mean.task, u) || (r >= 0 && !in_task(mean.task, r))) continue;
+      const Vertex d = r < 0 ? q : Vertex(q - state->solved[r]);
+      if ((d - along * mean.unit).squaredNorm() > 1e-24 * d2) continue;
+      bound = std::min(bound, (along / mean.length) * mean.gauge + rest);
+    }
+    return bound * (1.0 + kBoundMargin);
+  };
+  // Marks the remaining candidates whose derived bound (from candidate j's bound, or from 0
+  // if j < 0) suffices as skipped, and derives from those in turn.
+  auto skip_derived = [&](int first) {
+    if (means.empty()) return;
+    std::vector<int> sources = {first};
+    while (!sources.empty()) {
+      const int j = sources.back();
+      sources.pop_back();
+      for (std::size_t i = 0; i < order.size(); ++i) {
+        if (done[i] || static_cast<int>(i) == j || !(beats[i] > 0.0)) continue;
+        const int u = order[i];
+        state->gauges[u] = std::min(state->gauges[u], derived_bound(i, j));
+        if (state->gauges[u] <= beats[i]) {
+          done[i] = 1;
+          ++state->stats.skipped;
+          ++state->derived;
+          sources.push_back(static_cast<int>(i));
+        }
+      }
+    }
+  };
+  skip_derived(-1);
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    if (done[i]) continue;
+    done[i] = 1;
+    const int u = order[i];
+    const double beat = beats[i];
     const Vertex& q = state->solved[u];
     bool skip = false;
     if (beat > 0.0) {
@@ -471,9 +584,12 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
     }
     if (skip) {
       ++state->stats.skipped;
+      skip_derived(static_cast<int>(i));
       continue;
     }
     if (!solve(u)) return rho;
+    update_beats();
+    skip_derived(static_cast<int>(i));
   }
   // rho below the closure tolerance (relative to the wrench scale) is no closure.
   const double scale = std::sqrt(wrenches.colwise().squaredNorm().maxCoeff());
@@ -594,6 +710,18 @@ std::vector<double> TaskRhoAllVertices(const WrenchMatrix& wrenches,
   QDistanceState state;
   state.skip_by_bounds = false;
   return RhoOfTasks(wrenches, VerticesOf(tasks), &state);
+}
+
+VertexGauges TaskVertexGauges(const WrenchMatrix& wrenches, const std::vector<Task>& tasks) {
+  QDistanceState state;
+  RhoOfTasks(wrenches, VerticesOf(tasks), &state);
+  VertexGauges result;
+  result.vertices = state.solved;
+  result.gauges = state.gauges;
+  result.exact = state.exact;
+  result.derived = state.derived;
+  result.bound_lps = state.stats.bound_lps;
+  return result;
 }
 
 }  // namespace internal

@@ -436,6 +436,65 @@ TEST(TaskRhoLp, ABackgroundVertexThatDecidesIsSolved) {
   }
 }
 
+// Every gauge TaskRhoLp keeps for a vertex it did not solve is an upper bound on the exact
+// gauge (each vertex LP solved on its own, cold): the bound LPs' and the bounds derived
+// without an LP from the exact gauges (q = t m + r, gauge sublinear). On random grasps, box
+// pairs and sets thin along each axis, for the standard tasks one by one and all at once, and
+// a custom task; most of T4's background vertices on general grasps are bounded without an LP.
+TEST(TaskRhoLp, EveryKeptBoundIsAboveTheExactGauge) {
+  TaskLibrary tasks = Standard();
+  WrenchMatrix custom_vertices(6, 4);
+  custom_vertices << 0.3, -0.2, 0.0, 0.1,  //
+      1.0, 0.8, 0.5, 0.9,                  //
+      0.4, -0.6, 0.9, 0.0,                 //
+      0.0, 0.7, -0.3, 0.2,                 //
+      0.2, 0.0, 0.6, -0.4,                 //
+      -0.5, 0.3, 0.8, 0.1;
+  tasks.push_back(MakeCustomTask("custom", custom_vertices, 0.2));
+  std::vector<WrenchCase> cases;
+  std::mt19937_64 rng(67);
+  for (int trial = 0; trial < 12; ++trial) {
+    cases.push_back({"random14_" + std::to_string(trial), RandomGraspWrenches(14, &rng)});
+    cases.push_back({"random7_" + std::to_string(trial), RandomGraspWrenches(7, &rng)});
+  }
+  cases.push_back({"box_pairs_14", BoxPairWrenches(14)});
+  cases.push_back({"box_pairs_8", BoxPairWrenches(8)});
+  for (int axis = 0; axis < 6; ++axis) {
+    cases.push_back({"thin_" + std::to_string(axis), ThinAlong(axis, 0.05, 10, &rng)});
+  }
+  long derived = 0;
+  long bounds = 0;
+  long t4_derived = 0;
+  int t4_closures = 0;
+  for (const WrenchCase& c : cases) {
+    std::vector<std::vector<Task>> calls = {tasks};
+    for (const Task& task : tasks) calls.push_back({task});
+    for (const std::vector<Task>& call : calls) {
+      const internal::VertexGauges kept = internal::TaskVertexGauges(c.wrenches, call);
+      const std::string what = c.name + " " + (call.size() == 1 ? call[0].name : "all");
+      derived += kept.derived;
+      if (call.size() == 1 && call[0].name == "T4" && TaskRhoLp(c.wrenches, call[0]) > 0.0) {
+        t4_derived += kept.derived;
+        ++t4_closures;
+      }
+      for (std::size_t u = 0; u < kept.vertices.size(); ++u) {
+        if (kept.exact[u] || !std::isfinite(kept.gauges[u])) continue;
+        ++bounds;
+        internal::DenseSimplex simplex(c.wrenches, Eigen::VectorXd::Ones(c.wrenches.cols()));
+        ASSERT_EQ(simplex.Solve(kept.vertices[u]), internal::SimplexStatus::kOptimal)
+            << what << " vertex " << u;
+        EXPECT_GE(kept.gauges[u], simplex.objective() * (1.0 - 1e-9)) << what << " vertex " << u;
+      }
+    }
+  }
+  EXPECT_GT(bounds, 500);
+  EXPECT_GT(derived, 100);
+  // T4 on force-closure grasps: +e_fy from the four long vertices, and +-e_tx, +-e_ty from
+  // them and -e_fy, usually.
+  ASSERT_GT(t4_closures, 10);
+  EXPECT_GT(t4_derived, 3 * t4_closures);
+}
+
 TEST(QDistanceSolver, PairsSharingOneHandEqualTheColdSolve) {
   // A row of pairs: one hand's wrenches first, the other hand's varying (its size too, so
   // that some suggested bases name columns that do not exist).
