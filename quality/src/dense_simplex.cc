@@ -92,12 +92,17 @@ inline void UpdateInverse(double* binv, const double* column, int row, double pi
 
 DenseSimplex::DenseSimplex(const Eigen::MatrixXd& A, const Eigen::VectorXd& c,
                            SimplexTolerances tolerances)
-    : A_(A),
-      At_(A.transpose()),
-      c_(c),
-      tol_(tolerances),
-      m_(static_cast<int>(A.rows())),
-      n_(static_cast<int>(A.cols())) {
+    : tol_(tolerances) {
+  Reset(A, c);
+}
+
+void DenseSimplex::Reset(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                         const Eigen::Ref<const Eigen::VectorXd>& c) {
+  A_ = A;
+  At_ = A.transpose();
+  c_ = c;
+  m_ = static_cast<int>(A.rows());
+  n_ = static_cast<int>(A.cols());
   Binv_.resize(m_, m_);
   art_sign_ = SmallVector::Ones(m_);
   x_.resize(m_);
@@ -106,7 +111,15 @@ DenseSimplex::DenseSimplex(const Eigen::MatrixXd& A, const Eigen::VectorXd& c,
   ratio_.resize(n_);
   column_.resize(m_);
   basis_.assign(m_, 0);
-  zero_ = Eigen::VectorXd::Zero(m_);
+  zero_.setZero(m_);
+  warm_ = false;
+  suggested_.clear();
+  objective_ = 0.0;
+  pivots_ = 0;
+  suggestions_accepted_ = 0;
+  iterations_ = 0;
+  pivots_since_refactor_ = 0;
+  fresh_costs_ = -1;
 }
 
 Eigen::VectorXd DenseSimplex::solution() const {

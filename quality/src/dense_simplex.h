@@ -49,6 +49,11 @@ class DenseSimplex {
   DenseSimplex(const Eigen::MatrixXd& A, const Eigen::VectorXd& c,
                SimplexTolerances tolerances = {});
 
+  /// As a new object for @p A and @p c (the tolerances kept), reusing the memory.
+  /// @pre 1 <= A.rows() <= 8; c.size() == A.cols().
+  void Reset(const Eigen::Ref<const Eigen::MatrixXd>& A,
+             const Eigen::Ref<const Eigen::VectorXd>& c);
+
   /// Solves for the right-hand side @p b (size A.rows()).
   SimplexStatus Solve(const Eigen::VectorXd& b);
 

@@ -100,6 +100,8 @@ struct QDistanceState {
   Eigen::VectorXd bound_ratio;
   bool skip_by_bounds = true;  // false: every vertex LP is solved (for tests).
   long derived = 0;            // bounds that sufficed without an LP (sublinearity).
+  bool has_set = false;        // `wrenches` and `simplex` hold a set (else both are memory).
+  Eigen::VectorXd ones;        // the costs: 1 per wrench.
   // RhoPair: the shared hand, its own simplex, the vertices solved for it and their bases.
   WrenchMatrix hand;
   std::unique_ptr<DenseSimplex> hand_simplex;
@@ -344,15 +346,20 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
                                const std::vector<const BasisEntry*>& extra = {}) {
   std::vector<double> rho(task_vertices.size(), 0.0);
   if (wrenches.cols() < 7) return rho;
-  const bool same_set = state->simplex != nullptr && state->wrenches.cols() == wrenches.cols() &&
-                        state->wrenches == wrenches;
+  const bool same_set = state->has_set && state->simplex != nullptr &&
+                        state->wrenches.cols() == wrenches.cols() && state->wrenches == wrenches;
   if (!same_set) {
+    state->ones.setOnes(wrenches.cols());
     if (state->simplex != nullptr) {
-      state->pivots_before += state->simplex->pivots();
-      state->accepted_before += state->simplex->suggestions_accepted();
+      if (state->has_set) {
+        state->pivots_before += state->simplex->pivots();
+        state->accepted_before += state->simplex->suggestions_accepted();
+      }
+      state->simplex->Reset(wrenches, state->ones);
+    } else {
+      state->simplex = std::make_unique<DenseSimplex>(wrenches, state->ones);
     }
-    state->simplex =
-        std::make_unique<DenseSimplex>(wrenches, Eigen::VectorXd::Ones(wrenches.cols()));
+    state->has_set = true;
     state->wrenches = wrenches;
     state->solved.clear();
     state->gauges.clear();
@@ -660,14 +667,25 @@ std::vector<const WrenchMatrix*> VerticesOf(const std::vector<Task>& tasks) {
 
 }  // namespace
 
+// The state of a stateless call: each thread's own, forgotten before each call (no result
+// carries over), its memory kept.
+QDistanceState& FreshScratchState() {
+  thread_local QDistanceState state;
+  state.has_set = false;  // the next call starts a new set (RhoOfTasks clears its results)
+  state.first_basis.clear();
+  state.stats = QDistanceSolver::Stats();
+  state.pivots_before = 0;
+  state.accepted_before = 0;
+  state.derived = 0;
+  return state;
+}
+
 double TaskRhoLp(const WrenchMatrix& wrenches, const Task& task) {
-  QDistanceState state;
-  return RhoOfTasks(wrenches, {&task.vertices}, &state)[0];
+  return RhoOfTasks(wrenches, {&task.vertices}, &FreshScratchState())[0];
 }
 
 std::vector<double> TaskRhoLp(const WrenchMatrix& wrenches, const std::vector<Task>& tasks) {
-  QDistanceState state;
-  return RhoOfTasks(wrenches, VerticesOf(tasks), &state);
+  return RhoOfTasks(wrenches, VerticesOf(tasks), &FreshScratchState());
 }
 
 QDistanceSolver::QDistanceSolver() : state_(std::make_unique<QDistanceState>()) {}

@@ -133,6 +133,35 @@ TEST(DenseSimplex, SuggestedBasisOfARelatedLpMatchesClp) {
   EXPECT_GT(from_suggestion, 10);
 }
 
+// An object Reset to another LP (other size, after warm solves of the first) solves it as a
+// new object does: the same status, objective and pivots, for warm solves after it too.
+TEST(DenseSimplex, ResetEqualsANewObject) {
+  std::mt19937_64 rng(71);
+  const WrenchMatrix first = test::RandomGraspWrenches(9, &rng);
+  const WrenchMatrix second = test::RandomGraspWrenches(14, &rng);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::vector<Eigen::VectorXd> rhs;
+  for (int k = 0; k < 6; ++k) {
+    Eigen::VectorXd b(6);
+    for (int i = 0; i < 6; ++i) b(i) = gauss(rng);
+    rhs.push_back(b);
+  }
+  DenseSimplex reused(first, Eigen::VectorXd::Ones(first.cols()));
+  for (const Eigen::VectorXd& b : rhs) reused.Solve(b);
+  reused.Reset(second, Eigen::VectorXd::Ones(second.cols()));
+  EXPECT_FALSE(reused.has_basis());
+  EXPECT_EQ(reused.pivots(), 0);
+  DenseSimplex fresh(second, Eigen::VectorXd::Ones(second.cols()));
+  for (const Eigen::VectorXd& b : rhs) {
+    const SimplexStatus status = fresh.Solve(b);
+    EXPECT_EQ(reused.Solve(b), status);
+    if (status == SimplexStatus::kOptimal) {
+      EXPECT_EQ(reused.objective(), fresh.objective());
+    }
+    EXPECT_EQ(reused.pivots(), fresh.pivots());
+  }
+}
+
 TEST(DenseSimplex, BealeCyclingExample) {
   // Beale's example (cycles under textbook Dantzig pricing from the slack basis).
   Eigen::MatrixXd A(3, 7);

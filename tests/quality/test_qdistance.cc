@@ -495,6 +495,26 @@ TEST(TaskRhoLp, EveryKeptBoundIsAboveTheExactGauge) {
   EXPECT_GT(t4_derived, 3 * t4_closures);
 }
 
+// TaskRhoLp keeps memory between calls but no results: a set evaluated after others gives
+// what it gave first, to the bit (the other sets of other sizes, closure or not).
+TEST(TaskRhoLp, NoResultCarriesOverBetweenCalls) {
+  const TaskLibrary tasks = Standard();
+  std::mt19937_64 rng(73);
+  std::vector<WrenchMatrix> sets;
+  for (int k = 0; k < 8; ++k) sets.push_back(RandomGraspWrenches(4 + k, &rng));
+  sets.push_back(BoxPairWrenches(14));
+  std::vector<std::vector<double>> first;
+  for (const WrenchMatrix& w : sets) first.push_back(TaskRhoLp(w, tasks));
+  for (int round = 0; round < 2; ++round) {
+    for (std::size_t k = sets.size(); k-- > 0;) {
+      EXPECT_EQ(TaskRhoLp(sets[k], tasks), first[k]) << k;
+      for (std::size_t t = 0; t < tasks.size(); ++t) {
+        EXPECT_EQ(TaskRhoLp(sets[k], tasks[t]), TaskRhoLp(sets[k], tasks[t])) << k;
+      }
+    }
+  }
+}
+
 TEST(QDistanceSolver, PairsSharingOneHandEqualTheColdSolve) {
   // A row of pairs: one hand's wrenches first, the other hand's varying (its size too, so
   // that some suggested bases name columns that do not exist).
