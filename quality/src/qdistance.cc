@@ -160,10 +160,19 @@ void MarkAxisExtremes(const WrenchMatrix& wrenches, std::vector<char>* marks) {
   if (wrenches.cols() == 0) return;
   Eigen::Index top[6] = {0, 0, 0, 0, 0, 0};
   Eigen::Index bottom[6] = {0, 0, 0, 0, 0, 0};
+  Vertex high = wrenches.col(0);
+  Vertex low = high;
   for (Eigen::Index j = 1; j < wrenches.cols(); ++j) {
     for (int i = 0; i < 6; ++i) {
-      if (wrenches(i, j) > wrenches(i, top[i])) top[i] = j;
-      if (wrenches(i, j) < wrenches(i, bottom[i])) bottom[i] = j;
+      const double value = wrenches(i, j);
+      if (value > high(i)) {
+        high(i) = value;
+        top[i] = j;
+      }
+      if (value < low(i)) {
+        low(i) = value;
+        bottom[i] = j;
+      }
     }
   }
   for (int i = 0; i < 6; ++i) {
