@@ -92,12 +92,17 @@ inline void UpdateInverse(double* binv, const double* column, int row, double pi
 
 DenseSimplex::DenseSimplex(const Eigen::MatrixXd& A, const Eigen::VectorXd& c,
                            SimplexTolerances tolerances)
-    : A_(A),
-      At_(A.transpose()),
-      c_(c),
-      tol_(tolerances),
-      m_(static_cast<int>(A.rows())),
-      n_(static_cast<int>(A.cols())) {
+    : tol_(tolerances) {
+  Reset(A, c);
+}
+
+void DenseSimplex::Reset(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                         const Eigen::Ref<const Eigen::VectorXd>& c) {
+  A_ = A;
+  At_ = A.transpose();
+  c_ = c;
+  m_ = static_cast<int>(A.rows());
+  n_ = static_cast<int>(A.cols());
   Binv_.resize(m_, m_);
   art_sign_ = SmallVector::Ones(m_);
   x_.resize(m_);
@@ -106,7 +111,15 @@ DenseSimplex::DenseSimplex(const Eigen::MatrixXd& A, const Eigen::VectorXd& c,
   ratio_.resize(n_);
   column_.resize(m_);
   basis_.assign(m_, 0);
-  zero_ = Eigen::VectorXd::Zero(m_);
+  zero_.setZero(m_);
+  warm_ = false;
+  suggested_.clear();
+  objective_ = 0.0;
+  pivots_ = 0;
+  suggestions_accepted_ = 0;
+  iterations_ = 0;
+  pivots_since_refactor_ = 0;
+  fresh_costs_ = -1;
 }
 
 Eigen::VectorXd DenseSimplex::solution() const {
@@ -160,6 +173,7 @@ bool DenseSimplex::AcceptIfDualFeasible(const std::vector<int>& basis, const Sma
     Binv_ = old_binv;
     warm_ = old_warm;
     pivots_since_refactor_ = old_since;
+    fresh_costs_ = -1;
     if (warm_) ComputeReducedCosts(false);
     return false;
   }
@@ -356,6 +370,7 @@ void DenseSimplex::Pivot(int row, int col) {
   x_(row) = primal_step;
   UpdateInverse(Binv_.data(), column_.data(), row, pivot, m_);
   basis_[row] = col;
+  fresh_costs_ = -1;
   ++pivots_;
   ++pivots_since_refactor_;
   ++iterations_;
@@ -378,14 +393,24 @@ void DenseSimplex::ComputeReducedCosts(bool phase_one) {
   }
   for (int i = 0; i < m_; ++i) d_(n_ + i) = (phase_one ? 1.0 : 0.0) - art_sign_(i) * y(i);
   for (int r = 0; r < m_; ++r) d_(basis_[r]) = 0.0;
+  fresh_costs_ = phase_one ? 1 : 0;
 }
 
 // Primal simplex from a primal feasible basis. Artificial columns may enter only in
-// phase 1 (allow_artificials).
+// phase 1 (allow_artificials; phase 1 also ends as soon as no artificial is basic, its
+// objective then being 0). The reduced costs are updated at each pivot and drift; before
+// an answer (optimal, unbounded) rests on them they are recomputed from B^-1, and the
+// iteration goes on if the fresh ones disagree.
 SimplexStatus DenseSimplex::PrimalIterate(bool allow_artificials) {
   const int limit = 50 * (n_ + m_) + 100;
   const int cols = allow_artificials ? n_ + m_ : n_;
+  bool fresh = fresh_costs_ == (allow_artificials ? 1 : 0);  // d_ recomputed since the last pivot
   while (iterations_ < limit) {
+    if (allow_artificials) {
+      bool artificial_basic = false;
+      for (int r = 0; r < m_ && !artificial_basic; ++r) artificial_basic = IsArtificial(basis_[r]);
+      if (!artificial_basic) return SimplexStatus::kOptimal;
+    }
     const bool bland = iterations_ >= kBlandAfter;
     int enter = -1;
     double best = -tol_.optimality;
@@ -396,7 +421,12 @@ SimplexStatus DenseSimplex::PrimalIterate(bool allow_artificials) {
         best = d_(j);
       }
     }
-    if (enter < 0) return SimplexStatus::kOptimal;
+    if (enter < 0) {
+      if (fresh) return SimplexStatus::kOptimal;
+      ComputeReducedCosts(allow_artificials);
+      fresh = true;
+      continue;
+    }
     ComputeColumn(enter);
     int leave = -1;
     double best_ratio = std::numeric_limits<double>::infinity();
@@ -413,9 +443,15 @@ SimplexStatus DenseSimplex::PrimalIterate(bool allow_artificials) {
         leave = r;
       }
     }
-    if (leave < 0) return SimplexStatus::kUnbounded;
+    if (leave < 0) {
+      if (fresh) return SimplexStatus::kUnbounded;
+      ComputeReducedCosts(allow_artificials);
+      fresh = true;
+      continue;
+    }
     ComputeRow(leave);
     Pivot(leave, enter);
+    fresh = false;
   }
   return SimplexStatus::kIterationLimit;
 }
@@ -466,9 +502,16 @@ bool DenseSimplex::Refactor(const Eigen::VectorXd& b) {
       B.col(r) = A_.col(j);
     }
   }
-  const Eigen::PartialPivLU<SmallMatrix> lu(B);
-  if (!(std::abs(lu.determinant()) > 1e-14)) return false;
-  Binv_ = lu.inverse();
+  if (m_ == 6) {  // fixed size: unrolled, no dynamic-size dispatch
+    const Eigen::Matrix<double, 6, 6> fixed = B;
+    const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu(fixed);
+    if (!(std::abs(lu.determinant()) > 1e-14)) return false;
+    Binv_ = lu.inverse();
+  } else {
+    const Eigen::PartialPivLU<SmallMatrix> lu(B);
+    if (!(std::abs(lu.determinant()) > 1e-14)) return false;
+    Binv_ = lu.inverse();
+  }
   SmallTimes(Binv_.data(), b.data(), m_, x_.data());
   ComputeReducedCosts(false);
   pivots_since_refactor_ = 0;

@@ -49,6 +49,11 @@ class DenseSimplex {
   DenseSimplex(const Eigen::MatrixXd& A, const Eigen::VectorXd& c,
                SimplexTolerances tolerances = {});
 
+  /// As a new object for @p A and @p c (the tolerances kept), reusing the memory.
+  /// @pre 1 <= A.rows() <= 8; c.size() == A.cols().
+  void Reset(const Eigen::Ref<const Eigen::MatrixXd>& A,
+             const Eigen::Ref<const Eigen::VectorXd>& c);
+
   /// Solves for the right-hand side @p b (size A.rows()).
   SimplexStatus Solve(const Eigen::VectorXd& b);
 
@@ -143,6 +148,7 @@ class DenseSimplex {
   int suggestions_accepted_ = 0;
   int iterations_ = 0;  // in the current solve.
   int pivots_since_refactor_ = 0;
+  int fresh_costs_ = -1;  // d_ as recomputed for phase 1 (1) or 2 (0), no pivot since; -1: updated
 };
 
 }  // namespace internal

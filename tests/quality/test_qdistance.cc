@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "cograsp/quality/quality.h"
+#include "dense_simplex.h"
 #include "qdistance_internal.h"
 #include "quality_test_util.h"
 
@@ -435,6 +436,85 @@ TEST(TaskRhoLp, ABackgroundVertexThatDecidesIsSolved) {
   }
 }
 
+// Every gauge TaskRhoLp keeps for a vertex it did not solve is an upper bound on the exact
+// gauge (each vertex LP solved on its own, cold): the bound LPs' and the bounds derived
+// without an LP from the exact gauges (q = t m + r, gauge sublinear). On random grasps, box
+// pairs and sets thin along each axis, for the standard tasks one by one and all at once, and
+// a custom task; most of T4's background vertices on general grasps are bounded without an LP.
+TEST(TaskRhoLp, EveryKeptBoundIsAboveTheExactGauge) {
+  TaskLibrary tasks = Standard();
+  WrenchMatrix custom_vertices(6, 4);
+  custom_vertices << 0.3, -0.2, 0.0, 0.1,  //
+      1.0, 0.8, 0.5, 0.9,                  //
+      0.4, -0.6, 0.9, 0.0,                 //
+      0.0, 0.7, -0.3, 0.2,                 //
+      0.2, 0.0, 0.6, -0.4,                 //
+      -0.5, 0.3, 0.8, 0.1;
+  tasks.push_back(MakeCustomTask("custom", custom_vertices, 0.2));
+  std::vector<WrenchCase> cases;
+  std::mt19937_64 rng(67);
+  for (int trial = 0; trial < 12; ++trial) {
+    cases.push_back({"random14_" + std::to_string(trial), RandomGraspWrenches(14, &rng)});
+    cases.push_back({"random7_" + std::to_string(trial), RandomGraspWrenches(7, &rng)});
+  }
+  cases.push_back({"box_pairs_14", BoxPairWrenches(14)});
+  cases.push_back({"box_pairs_8", BoxPairWrenches(8)});
+  for (int axis = 0; axis < 6; ++axis) {
+    cases.push_back({"thin_" + std::to_string(axis), ThinAlong(axis, 0.05, 10, &rng)});
+  }
+  long derived = 0;
+  long bounds = 0;
+  long t4_derived = 0;
+  int t4_closures = 0;
+  for (const WrenchCase& c : cases) {
+    std::vector<std::vector<Task>> calls = {tasks};
+    for (const Task& task : tasks) calls.push_back({task});
+    for (const std::vector<Task>& call : calls) {
+      const internal::VertexGauges kept = internal::TaskVertexGauges(c.wrenches, call);
+      const std::string what = c.name + " " + (call.size() == 1 ? call[0].name : "all");
+      derived += kept.derived;
+      if (call.size() == 1 && call[0].name == "T4" && TaskRhoLp(c.wrenches, call[0]) > 0.0) {
+        t4_derived += kept.derived;
+        ++t4_closures;
+      }
+      for (std::size_t u = 0; u < kept.vertices.size(); ++u) {
+        if (kept.exact[u] || !std::isfinite(kept.gauges[u])) continue;
+        ++bounds;
+        internal::DenseSimplex simplex(c.wrenches, Eigen::VectorXd::Ones(c.wrenches.cols()));
+        ASSERT_EQ(simplex.Solve(kept.vertices[u]), internal::SimplexStatus::kOptimal)
+            << what << " vertex " << u;
+        EXPECT_GE(kept.gauges[u], simplex.objective() * (1.0 - 1e-9)) << what << " vertex " << u;
+      }
+    }
+  }
+  EXPECT_GT(bounds, 500);
+  EXPECT_GT(derived, 100);
+  // T4 on force-closure grasps: +e_fy from the four long vertices, and +-e_tx, +-e_ty from
+  // them and -e_fy, usually.
+  ASSERT_GT(t4_closures, 10);
+  EXPECT_GT(t4_derived, 3 * t4_closures);
+}
+
+// TaskRhoLp keeps memory between calls but no results: a set evaluated after others gives
+// what it gave first, to the bit (the other sets of other sizes, closure or not).
+TEST(TaskRhoLp, NoResultCarriesOverBetweenCalls) {
+  const TaskLibrary tasks = Standard();
+  std::mt19937_64 rng(73);
+  std::vector<WrenchMatrix> sets;
+  for (int k = 0; k < 8; ++k) sets.push_back(RandomGraspWrenches(4 + k, &rng));
+  sets.push_back(BoxPairWrenches(14));
+  std::vector<std::vector<double>> first;
+  for (const WrenchMatrix& w : sets) first.push_back(TaskRhoLp(w, tasks));
+  for (int round = 0; round < 2; ++round) {
+    for (std::size_t k = sets.size(); k-- > 0;) {
+      EXPECT_EQ(TaskRhoLp(sets[k], tasks), first[k]) << k;
+      for (std::size_t t = 0; t < tasks.size(); ++t) {
+        EXPECT_EQ(TaskRhoLp(sets[k], tasks[t]), TaskRhoLp(sets[k], tasks[t])) << k;
+      }
+    }
+  }
+}
+
 TEST(QDistanceSolver, PairsSharingOneHandEqualTheColdSolve) {
   // A row of pairs: one hand's wrenches first, the other hand's varying (its size too, so
   // that some suggested bases name columns that do not exist).
@@ -534,6 +614,192 @@ TEST(TaskRhoLp, ConcurrentCallsGiveTheSameResults) {
   t2.join();
   EXPECT_EQ(a, serial);
   EXPECT_EQ(b, serial);
+}
+
+// Contacts of eight Barrett BH8-280 hypotheses on the 1.20 m beam (config/objects/beam.yaml,
+// the primitive pre-planner, 100 hypotheses, as bench_planning's teams use them): hypothesis
+// index, position and inward normal; friction 0.4, 8 cone edges, frame centre 0, R_max
+// 0.60415229867972864.
+struct BeamContact {
+  int hypothesis;
+  double position[3];
+  double normal[3];
+};
+const BeamContact kBeamContacts[] = {
+    {1,
+     {0.085000000000157394, 0.050000000000000003, -0.050000000000000003},
+     {0, -0.70710678118654746, 0.70710678118654746}},
+    {1, {0.084999999999749498, -0.034012565271277384, -0.050000000000000003}, {0, 0, 1}},
+    {1, {0.064999999999748037, -0.034012565271179469, -0.050000000000000003}, {0, 0, 1}},
+    {1,
+     {0.1229508196719864, 0.050000000000000003, -0.050000000000000003},
+     {0, -0.70710678118654746, 0.70710678118654746}},
+    {1, {0.13500000000026208, -0.034012565271189878, -0.050000000000000003}, {0, 0, 1}},
+    {1, {0.11500000000026328, -0.034012565271287348, -0.050000000000000003}, {0, 0, 1}},
+    {1,
+     {0.08999999999990127, 0.050000000000000003, 0.050000000000000003},
+     {0, -0.70710678118654746, -0.70710678118654746}},
+    {1, {0.10999999999948953, -0.034012565271253931, 0.050000000000000003}, {0, 0, -1}},
+    {1, {0.089999999999492764, -0.034012565271156404, 0.050000000000000003}, {0, 0, -1}},
+    {32,
+     {-0.16723323070724083, -0.050000000000000003, 0.050000000000000003},
+     {0, 0.70710678118654746, -0.70710678118654746}},
+    {32, {-0.16500000000025261, 0.034012565271274164, 0.050000000000000003}, {0, 0, -1}},
+    {32, {-0.18500000000025268, 0.034012565271176604, 0.050000000000000003}, {0, 0, -1}},
+    {32,
+     {-0.13500000000014722, -0.050000000000000003, 0.050000000000000003},
+     {0, 0.70710678118654746, -0.70710678118654746}},
+    {32, {-0.11499999999973692, 0.034012565271195103, 0.050000000000000003}, {0, 0, -1}},
+    {32, {-0.13499999999973694, 0.03401256527129267, 0.050000000000000003}, {0, 0, -1}},
+    {32,
+     {-0.15243890044025626, -0.050000000000000003, -0.050000000000000003},
+     {0, 0.70710678118654746, 0.70710678118654746}},
+    {32, {-0.14000000000051027, 0.034012565271250156, -0.050000000000000003}, {0, 0, 1}},
+    {32, {-0.16000000000051023, 0.034012565271152213, -0.050000000000000003}, {0, 0, 1}},
+    {55,
+     {0.078668408637024179, 0.050000000000000003, 0.050000000000000003},
+     {0, -0.70710678118654746, -0.70710678118654746}},
+    {55, {0.084999999999746861, 0.050000000000000003, -0.034012565271269737}, {0, -1, 0}},
+    {55, {0.064999999999745484, 0.050000000000000003, -0.034012565271171823}, {0, -1, 0}},
+    {55,
+     {0.114999999999853, 0.050000000000000003, 0.050000000000000003},
+     {0, -0.70710678118654746, -0.70710678118654746}},
+    {55, {0.13500000000026202, 0.050000000000000003, -0.034012565271195276}, {0, -1, 0}},
+    {55, {0.11500000000026053, 0.050000000000000003, -0.034012565271293191}, {0, -1, 0}},
+    {55,
+     {0.089999999999901381, -0.050000000000000003, 0.050000000000000003},
+     {0, 0.70710678118654746, -0.70710678118654746}},
+    {55, {0.10999999999948953, -0.050000000000000003, -0.034012565271253931}, {0, 1, 0}},
+    {55, {0.089999999999492764, -0.050000000000000003, -0.034012565271156404}, {0, 1, 0}},
+    {4,
+     {0.014999999999842584, -0.050000000000000003, -0.050000000000000003},
+     {0, 0.70710678118654746, 0.70710678118654746}},
+    {4, {0.035000000000252718, 0.034012565271179629, -0.050000000000000003}, {0, 0, 1}},
+    {4, {0.0150000000002527, 0.034012565271277183, -0.050000000000000003}, {0, 0, 1}},
+    {4,
+     {-0.01969224710068973, -0.050000000000000003, -0.050000000000000003},
+     {0, 0.70710678118654746, 0.70710678118654746}},
+    {4, {-0.015000000000263025, 0.034012565271263263, -0.050000000000000003}, {0, 0, 1}},
+    {4, {-0.035000000000263154, 0.034012565271165703, -0.050000000000000003}, {0, 0, 1}},
+    {4,
+     {0.0048979168337041079, -0.050000000000000003, 0.050000000000000003},
+     {0, 0.70710678118654746, -0.70710678118654746}},
+    {4, {0.010000000000510045, 0.034012565271149701, 0.050000000000000003}, {0, 0, -1}},
+    {4, {-0.0099999999994898614, 0.034012565271247651, 0.050000000000000003}, {0, 0, -1}},
+    {33,
+     {0.16723323070724105, 0.050000000000000003, -0.050000000000000003},
+     {0, -0.70710678118654746, 0.70710678118654746}},
+    {33, {0.18500000000025257, 0.050000000000000003, 0.034012565271176971}, {0, -1, 0}},
+    {33, {0.16500000000025272, 0.050000000000000003, 0.034012565271274518}, {0, -1, 0}},
+    {33,
+     {0.13500000000014711, 0.050000000000000003, -0.050000000000000003},
+     {0, -0.70710678118654746, 0.70710678118654746}},
+    {33, {0.134999999999737, 0.050000000000000003, 0.034012565271284524}, {0, -1, 0}},
+    {33, {0.11499999999973698, 0.050000000000000003, 0.034012565271186963}, {0, -1, 0}},
+    {33,
+     {0.15243890044025687, -0.050000000000000003, -0.050000000000000003},
+     {0, 0.70710678118654746, 0.70710678118654746}},
+    {33, {0.16000000000051018, -0.050000000000000003, 0.034012565271148695}, {0, 1, 0}},
+    {33, {0.14000000000051016, -0.050000000000000003, 0.034012565271246617}, {0, 1, 0}},
+    {47,
+     {0.12784873650588247, -0.050000000000000003, -0.050000000000000003},
+     {0, 0.70710678118654746, 0.70710678118654746}},
+    {47, {0.13499999999974732, -0.050000000000000003, 0.034012565271245437}, {0, 1, 0}},
+    {47, {0.11499999999974742, -0.050000000000000003, 0.034012565271147883}, {0, 1, 0}},
+    {47,
+     {0.16499999999985271, -0.050000000000000003, -0.050000000000000003},
+     {0, 0.70710678118654746, 0.70710678118654746}},
+    {47, {0.18500000000026295, -0.050000000000000003, 0.034012565271195089}, {0, 1, 0}},
+    {47, {0.16500000000026294, -0.050000000000000003, 0.034012565271292636}, {0, 1, 0}},
+    {47,
+     {0.14754098360646017, 0.050000000000000003, -0.050000000000000003},
+     {0, -0.70710678118654746, 0.70710678118654746}},
+    {47, {0.15999999999948983, 0.050000000000000003, 0.034012565271252009}, {0, -1, 0}},
+    {47, {0.13999999999948998, 0.050000000000000003, 0.034012565271154073}, {0, -1, 0}},
+    {90,
+     {0.22131147540999108, -0.050000000000000003, -0.050000000000000003},
+     {0, 0.70710678118654746, 0.70710678118654746}},
+    {90, {0.23499999999974741, -0.050000000000000003, 0.034012565271252751}, {0, 1, 0}},
+    {90, {0.21499999999974728, -0.050000000000000003, 0.034012565271155197}, {0, 1, 0}},
+    {90,
+     {0.26499999999985291, -0.050000000000000003, -0.050000000000000003},
+     {0, 0.70710678118654746, 0.70710678118654746}},
+    {90, {0.28500000000026304, -0.050000000000000003, 0.034012565271195082}, {0, 1, 0}},
+    {90, {0.26500000000026314, -0.050000000000000003, 0.034012565271292643}, {0, 1, 0}},
+    {90,
+     {0.23999999999990129, 0.050000000000000003, -0.050000000000000003},
+     {0, -0.70710678118654746, 0.70710678118654746}},
+    {90, {0.25999999999948986, 0.050000000000000003, 0.034012565271251682}, {0, -1, 0}},
+    {90, {0.23999999999948995, 0.050000000000000003, 0.03401256527115374}, {0, -1, 0}},
+    {92,
+     {-0.31499999999984241, 0.050000000000000003, 0.050000000000000003},
+     {0, -0.70710678118654746, -0.70710678118654746}},
+    {92, {-0.31500000000025202, 0.050000000000000003, -0.034012565271276614}, {0, -1, 0}},
+    {92, {-0.33500000000025265, 0.050000000000000003, -0.03401256527117949}, {0, -1, 0}},
+    {92,
+     {-0.28500000000014714, 0.050000000000000003, 0.050000000000000003},
+     {0, -0.70710678118654746, -0.70710678118654746}},
+    {92, {-0.26499999999973645, 0.050000000000000003, -0.034012565271189468}, {0, -1, 0}},
+    {92, {-0.28499999999973635, 0.050000000000000003, -0.034012565271286641}, {0, -1, 0}},
+    {92,
+     {-0.31000000000009886, -0.050000000000000003, 0.050000000000000003},
+     {0, 0.70710678118654746, -0.70710678118654746}},
+    {92, {-0.29000000000051507, -0.050000000000000003, -0.034012565271254708}, {0, 1, 0}},
+    {92, {-0.31000000000051298, -0.050000000000000003, -0.034012565271156467}, {0, 1, 0}},
+};
+
+WrenchMatrix BeamTeamWrenches(const std::vector<int>& hypotheses) {
+  WrenchFrame frame;
+  frame.max_radius = 0.60415229867972864;
+  std::vector<Contact> contacts;
+  for (const int h : hypotheses) {
+    for (const BeamContact& b : kBeamContacts) {
+      if (b.hypothesis != h) continue;
+      Contact c;
+      c.position = Eigen::Vector3d(b.position[0], b.position[1], b.position[2]);
+      c.normal = Eigen::Vector3d(b.normal[0], b.normal[1], b.normal[2]);
+      c.friction = 0.4;
+      contacts.push_back(c);
+    }
+  }
+  return PrimitiveWrenches(contacts, frame);
+}
+
+// Triples of beam hypotheses (216 wrenches, force closure) and a background vertex of T4
+// whose gauge LP, solved cold, once ended "unbounded" in phase 1 (reduced costs drifted by
+// 1e-3 over 16 pivots; no artificial was basic any more), so that TaskRhoLp of the one-vertex
+// task gave 0. Every vertex of T4, alone, must give the hull's value; the full task too (to
+// 1e-7: on these sets of many coplanar wrenches qhull's merged facets are off by up to 6e-9).
+TEST(TaskRhoLp, ColdOneVertexTasksOnBeamTriplesMatchTheHull) {
+  struct Case {
+    std::vector<int> hypotheses;
+    int vertex;  // the vertex of T4 that failed
+  };
+  const Case cases[] = {{{1, 32, 55}, 0}, {{4, 33, 92}, 5}, {{4, 47, 92}, 5}, {{4, 90, 92}, 5}};
+  const Task t4 = Standard()[3];
+  for (const Case& c : cases) {
+    const WrenchMatrix w = BeamTeamWrenches(c.hypotheses);
+    const std::string what = "beam " + std::to_string(c.hypotheses[0]) + " " +
+                             std::to_string(c.hypotheses[1]) + " " +
+                             std::to_string(c.hypotheses[2]);
+    ASSERT_EQ(w.cols(), 216) << what;
+    const HullFacets hull = ComputeHullFacets(w);
+    const double full = TaskRhoLp(w, t4);
+    ASSERT_GT(full, 0.0) << what;
+    EXPECT_LT(RelativeDifference(full, TaskRhoFromHull(hull, t4)), 1e-7) << what;
+    {
+      internal::DenseSimplex simplex(w, Eigen::VectorXd::Ones(w.cols()));
+      EXPECT_EQ(simplex.Solve(t4.vertices.col(c.vertex)), internal::SimplexStatus::kOptimal)
+          << what;
+    }
+    for (Eigen::Index k = 0; k < t4.vertices.cols(); ++k) {
+      const Task one{"one", t4.vertices.col(k)};
+      const double single = TaskRhoLp(w, one);
+      EXPECT_GE(single, full * (1.0 - 1e-12)) << what << " vertex " << k;
+      EXPECT_LT(RelativeDifference(single, TaskRhoFromHull(hull, one)), 1e-7)
+          << what << " vertex " << k;
+    }
+  }
 }
 
 }  // namespace
