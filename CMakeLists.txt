@@ -31,7 +31,9 @@ if(COGRASP_SANITIZE)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=${COGRASP_UBSAN_OFF})
   # GCC 12 reports a false -Wmaybe-uninitialized when copying structs that hold
   # std::optional<Eigen::Vector3d> (cograsp::Contact) at the sanitizer's -O1.
-  add_compile_options(-Wno-maybe-uninitialized)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 if(COGRASP_FUZZ)
@@ -60,8 +62,8 @@ endif()
 # instrumented, once per batch instead of once per file (docs/build_speed.md).
 # Programs and tests (one source each, mostly) compile as before. OFF by default,
 # so that a normal build (the demo's, a developer's) compiles every file alone
-# and a missing #include shows; run_tests.sh turns it on for its two
-# instrumented trees and keeps its Release tree file by file.
+# and a missing #include shows there; run_tests.sh turns it on for its three
+# trees (setup.sh --unity for the Release tree).
 option(COGRASP_UNITY_BUILD "Compile each library's sources in batches (CMake UNITY_BUILD)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

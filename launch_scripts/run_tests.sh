@@ -2,10 +2,10 @@
 # The whole test suite, printing the seconds elapsed at each stage:
 #   1. setup.sh --tests --fuzz --no-build: packages;
 #   2. the three builds at once: the Release tree in build/ (setup.sh --tests
-#      --no-unit-tests --no-benchmarks: the programs, the Python module, the viewer
+#      --no-unit-tests --no-benchmarks --unity: the programs, the Python module, the viewer
 #      and every test that is not a unit test) at normal priority, and at the
-#      lowest CPU priority the ASan+UBSan tree in build-asan/ (the unit tests and
-#      the programs of the asan_dds cases below) and the fuzz stage's clang-14
+#      lowest CPU priority the clang-14 ASan+UBSan tree in build-asan/ (the unit
+#      tests and the programs of the asan_dds cases below) and the fuzz stage's clang-14
 #      libFuzzer tree (4.): the two instrumented builds take the CPU the Release
 #      build leaves idle (links, fastddsgen, npm ci) and then the CPU the
 #      process-level tests of 3. leave idle while they wait on DDS;
@@ -26,8 +26,17 @@ echo "== builds: Release, and beside it ASan+UBSan and libFuzzer (${SECONDS} s s
 # Debug keeps assertions (Eigen's index checks among them); -O1 -g1 is the usual
 # sanitizer setting: it compiles in about 60 % of the time of -O2 -g and the
 # tests run as fast. COGRASP_UNITY_BUILD: the libraries' sources compiled in
-# batches (docs/build_speed.md); the Release tree compiles every file alone.
-cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
+# batches, here as in the Release tree (docs/build_speed.md). clang-14 (installed
+# for the fuzz stage) compiles this tree in less CPU time than GCC
+# (docs/build_speed.md); the Release tree stays GCC, so our code builds under
+# -Werror with both compilers. A tree configured with another compiler is
+# configured afresh (CMake keeps a tree's first compiler).
+if [ -f "$root/build-asan/CMakeCache.txt" ] &&
+   ! grep -q '^CMAKE_CXX_COMPILER:[A-Z]*=.*clang++-14$' "$root/build-asan/CMakeCache.txt"; then
+  rm -rf "$root/build-asan"
+fi
+CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=Debug \
+  -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DCMAKE_C_FLAGS_DEBUG="-O1 -g1" \
   -DCOGRASP_UNITY_BUILD=ON -DCOGRASP_SANITIZE=ON -DCOGRASP_BUILD_DDS=ON -DCOGRASP_BUILD_BENCHMARKS=OFF \
   -DCOGRASP_BUILD_PYTHON=OFF -DCOGRASP_BUILD_VIEWER=OFF >/dev/null
 asan_log="$root/build-asan/build.log"
@@ -38,7 +47,7 @@ fuzz_log="$root/build-fuzz-suite.log"
 nice -n 19 bash "$root/tests/fuzz/run_fuzz_suite.sh" "$root/build-fuzz-suite" >"$fuzz_log" 2>&1 &
 fuzz_stage=$!
 release=0
-bash "$root/launch_scripts/setup.sh" --tests --fuzz --no-unit-tests --no-benchmarks || release=$?
+bash "$root/launch_scripts/setup.sh" --tests --fuzz --no-unit-tests --no-benchmarks --unity || release=$?
 if [ "$release" != 0 ]; then
   echo "== Release build failed (${SECONDS} s)" >&2
   wait "$asan_build" "$fuzz_stage" || true

@@ -10,18 +10,22 @@
 #                 its sanitizer tree (cmake -DCOGRASP_UNIT_TESTS=OFF)
 #     --no-benchmarks  leave out the benchmark programs, which no test runs
 #                 (cmake -DCOGRASP_BUILD_BENCHMARKS=OFF)
+#     --unity     compile each library's sources in batches (cmake
+#                 -DCOGRASP_UNITY_BUILD=ON; docs/build_speed.md): the test suite's
+#                 Release tree. Without it the tree keeps its setting (OFF when new)
 #     --no-build  install packages only
 #     --target T  build target T only (repeatable)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
-tests=0 fuzz=0 build=1 unit=ON bench=ON targets=()
+tests=0 fuzz=0 build=1 unit=ON bench=ON unity=() targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --tests) tests=1 ;;
     --fuzz) fuzz=1 ;;
     --no-unit-tests) unit=OFF ;;
     --no-benchmarks) bench=OFF ;;
+    --unity) unity=(-DCOGRASP_UNITY_BUILD=ON) ;;
     --no-build) build=0 ;;
     --target) targets+=("$2"); shift ;;
     *) echo "setup.sh: unknown option $1" >&2; exit 2 ;;
@@ -73,7 +77,7 @@ fi
 [ "$build" = 0 ] && exit 0
 
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DCOGRASP_UNIT_TESTS="$unit" \
-  -DCOGRASP_BUILD_BENCHMARKS="$bench" >/dev/null
+  -DCOGRASP_BUILD_BENCHMARKS="$bench" "${unity[@]}" >/dev/null
 if [ ${#targets[@]} -gt 0 ]; then
   cmake --build "$root/build" -j"$(nproc)" --target "${targets[@]}"
 elif [ "$tests" = 1 ]; then
