@@ -98,11 +98,19 @@ DenseSimplex::DenseSimplex(const Eigen::MatrixXd& A, const Eigen::VectorXd& c,
 
 void DenseSimplex::Reset(const Eigen::Ref<const Eigen::MatrixXd>& A,
                          const Eigen::Ref<const Eigen::VectorXd>& c) {
-  A_ = A;
-  At_ = A.transpose();
-  c_ = c;
   m_ = static_cast<int>(A.rows());
   n_ = static_cast<int>(A.cols());
+  A_.resize(m_, n_);  // no reallocation when the size is unchanged
+  At_.resize(n_, m_);
+  for (int j = 0; j < n_; ++j) {  // plain loops: cheaper than Eigen's strided transpose copy
+    const double* source = A.col(j).data();
+    double* column = A_.col(j).data();
+    for (int i = 0; i < m_; ++i) {
+      column[i] = source[i];
+      At_(j, i) = source[i];
+    }
+  }
+  c_ = c;
   Binv_.resize(m_, m_);
   art_sign_ = SmallVector::Ones(m_);
   x_.resize(m_);

@@ -21,21 +21,26 @@ using Vertex = Eigen::Matrix<double, 6, 1>;
 // first (it usually decides rho), then always the unvisited vertex closest in direction to
 // the last one, so that each LP warm-starts from the optimal basis of a similar right-hand
 // side.
-std::vector<int> WarmStartOrder(const std::vector<Vertex>& vertices,
-                                const std::vector<int>& candidates) {
-  std::vector<int> order;
-  if (candidates.empty()) return order;
+// @p order receives the order; @p lengths and @p used are scratch (kept for their memory).
+void WarmStartOrder(const std::vector<Vertex>& vertices, const std::vector<int>& candidates,
+                    std::vector<int>* order_out, std::vector<double>* lengths_scratch,
+                    std::vector<char>* used_scratch) {
+  std::vector<int>& order = *order_out;
+  order.clear();
+  if (candidates.empty()) return;
   const std::size_t K = candidates.size();
-  std::vector<double> lengths(K);
+  std::vector<double>& lengths = *lengths_scratch;
+  lengths.resize(K);
   std::size_t current = 0;
   for (std::size_t k = 0; k < K; ++k) {
     lengths[k] = vertices[candidates[k]].norm();
     if (lengths[k] > lengths[current]) current = k;
   }
-  std::vector<bool> used(K, false);
+  std::vector<char>& used = *used_scratch;
+  used.assign(K, 0);
   for (std::size_t step = 0; step < K; ++step) {
     order.push_back(candidates[current]);
-    used[current] = true;
+    used[current] = 1;
     std::size_t next = K;
     double best = -std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < K; ++k) {
@@ -50,7 +55,6 @@ std::vector<int> WarmStartOrder(const std::vector<Vertex>& vertices,
     if (next == K) break;
     current = next;
   }
-  return order;
 }
 
 }  // namespace
@@ -76,6 +80,14 @@ struct BoundBasis {
 }  // namespace internal
 
 namespace internal {
+
+// A mean m of some exact vertices of one task, for bounds without an LP (RhoOfTasks).
+struct DerivedMean {
+  Vertex unit;    // m / |m|
+  double length;  // |m|
+  double gauge;   // mean of the gauges
+  std::size_t task;
+};
 
 // The solver's memory: the wrench set of the last call, its simplex (warm), the gauges of
 // the vertices solved for it, and the optimal basis of its first LP.
@@ -107,6 +119,14 @@ struct QDistanceState {
   std::unique_ptr<DenseSimplex> hand_simplex;
   std::vector<Vertex> hand_solved;
   std::vector<BasisEntry> hand_pool;
+  // Scratch of RhoOfTasks, kept for its memory only (every call overwrites it).
+  struct Scratch {
+    std::vector<std::vector<int>> members;
+    std::vector<char> leading, needed, member_of, done, used;
+    std::vector<int> candidates, order, exact, sources;
+    std::vector<double> beats, largest, projections, lengths;
+    std::vector<DerivedMean> means;
+  } scratch;
   long pivots_before = 0;    // pivots of the simplex objects already discarded...
   long accepted_before = 0;  // ...and their accepted suggested bases.
   QDistanceSolver::Stats stats;
@@ -379,7 +399,10 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
   }
   if (state->not_closure) return rho;
   // Distinct nonzero vertices, indices into state->solved; the new ones are appended.
-  std::vector<std::vector<int>> members(task_vertices.size());
+  QDistanceState::Scratch& scratch = state->scratch;
+  std::vector<std::vector<int>>& members = scratch.members;
+  if (members.size() < task_vertices.size()) members.resize(task_vertices.size());
+  for (std::size_t t = 0; t < task_vertices.size(); ++t) members[t].clear();
   const std::size_t first_new = state->solved.size();
   for (std::size_t t = 0; t < task_vertices.size(); ++t) {
     const WrenchMatrix& vertices = *task_vertices[t];
@@ -406,8 +429,10 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
   state->exact.resize(total, 0);
   // Leading vertices: not exact yet and at least kLeadingFraction of the longest vertex of
   // one of their tasks (every vertex not exact yet, when skipping is off).
-  std::vector<char> leading(total, 0);
-  std::vector<char> needed(total, 0);  // some task of this call has it, not exact yet.
+  std::vector<char>& leading = scratch.leading;
+  leading.assign(total, 0);
+  std::vector<char>& needed = scratch.needed;  // some task of this call has it, not exact yet.
+  needed.assign(total, 0);
   for (std::size_t t = 0; t < task_vertices.size(); ++t) {
     double longest = 0.0;
     for (const int u : members[t]) longest = std::max(longest, state->solved[u].norm());
@@ -449,11 +474,14 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
     first_lp = false;
     return true;
   };
-  std::vector<int> candidates;
+  std::vector<int>& candidates = scratch.candidates;
+  candidates.clear();
   for (std::size_t u = 0; u < total; ++u) {
     if (leading[u]) candidates.push_back(static_cast<int>(u));
   }
-  for (const int u : WarmStartOrder(state->solved, candidates)) {
+  std::vector<int>& order = scratch.order;
+  WarmStartOrder(state->solved, candidates, &order, &scratch.lengths, &scratch.used);
+  for (const int u : order) {
     if (!solve(u)) return rho;
   }
   // The other vertices: the largest exact gauge of each task so far is the one to beat.
@@ -462,17 +490,21 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
     if (needed[u] && !leading[u]) candidates.push_back(static_cast<int>(u));
   }
   const std::size_t num_tasks = task_vertices.size();
-  std::vector<char> member_of(num_tasks * total, 0);  // [t * total + u]: task t has vertex u
+  std::vector<char>& member_of = scratch.member_of;  // [t * total + u]: task t has vertex u
+  member_of.assign(num_tasks * total, 0);
   for (std::size_t t = 0; t < num_tasks; ++t) {
     for (const int v : members[t]) member_of[t * total + v] = 1;
   }
   auto in_task = [&](std::size_t t, int u) { return member_of[t * total + u] != 0; };
-  const std::vector<int> order = WarmStartOrder(state->solved, candidates);
-  std::vector<char> done(order.size(), 0);
+  WarmStartOrder(state->solved, candidates, &order, &scratch.lengths, &scratch.used);
+  std::vector<char>& done = scratch.done;
+  done.assign(order.size(), 0);
   // The gauge to beat of each candidate: the least over its tasks of their largest exact
   // gauge (it changes only when a vertex is solved exactly).
-  std::vector<double> beats(order.size());
-  std::vector<double> largest(num_tasks);
+  std::vector<double>& beats = scratch.beats;
+  beats.resize(order.size());
+  std::vector<double>& largest = scratch.largest;
+  largest.resize(num_tasks);
   auto update_beats = [&]() {
     for (std::size_t t = 0; t < num_tasks; ++t) {
       largest[t] = 0.0;
@@ -494,15 +526,11 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
   // m the mean of a task's exact vertices, or of two of them, and r a vertex with a known
   // bound, this bounds a vertex without an LP (for the standard tasks: the background vertex
   // along their force, then the ones along their torque axes from the opposite force one).
-  struct Mean {
-    Vertex unit;    // m / |m|
-    double length;  // |m|
-    double gauge;   // mean of the gauges
-    std::size_t task;
-  };
-  std::vector<Mean> means;
+  using Mean = internal::DerivedMean;
+  std::vector<Mean>& means = scratch.means;
+  means.clear();
   if (state->skip_by_bounds && !order.empty()) {
-    std::vector<int> exact;
+    std::vector<int>& exact = scratch.exact;
     for (std::size_t t = 0; t < num_tasks; ++t) {
       exact.clear();
       for (const int v : members[t]) {
@@ -533,7 +561,8 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
   }
   // projections[i * M + k] = q_{order[i]}^T unit_k (M means), for a quick parallelism test.
   const std::size_t num_means = means.size();
-  std::vector<double> projections(order.size() * num_means);
+  std::vector<double>& projections = scratch.projections;
+  projections.resize(order.size() * num_means);
   for (std::size_t i = 0; i < order.size(); ++i) {
     for (std::size_t k = 0; k < num_means; ++k) {
       projections[i * num_means + k] = state->solved[order[i]].dot(means[k].unit);
@@ -564,7 +593,8 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
   // if j < 0) suffices as skipped, and derives from those in turn.
   auto skip_derived = [&](int first) {
     if (means.empty()) return;
-    std::vector<int> sources = {first};
+    std::vector<int>& sources = scratch.sources;
+    sources.assign(1, first);
     while (!sources.empty()) {
       const int j = sources.back();
       sources.pop_back();
