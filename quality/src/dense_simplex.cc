@@ -312,6 +312,57 @@ __attribute__((target("avx2"))) int DualEnterAvx2(const double* ratio, const dou
 }
 #endif
 
+// Primal pricing over d_begin..d_{n-1}: the first j with the least d_j among those below
+// best (Dantzig), or the first j with d_j < best (Bland); else @p enter. NaNs never enter.
+int PrimalEnterDefault(const double* d, int begin, int n, bool bland, int enter, double best) {
+  for (int j = begin; j < n; ++j) {
+    if (d[j] < best) {
+      if (bland) return j;
+      enter = j;
+      best = d[j];
+    }
+  }
+  return enter;
+}
+
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+// As PrimalEnterDefault (the same column): the least value four columns at a time, then the
+// first column that has it.
+__attribute__((target("avx2"))) int PrimalEnterAvx2(const double* d, int n, double tol,
+                                                    bool bland) {
+  const int blocks = n / 4 * 4;
+  if (bland) {
+    const __m256d limit = _mm256_set1_pd(-tol);
+    for (int j = 0; j < blocks; j += 4) {
+      const int mask =
+          _mm256_movemask_pd(_mm256_cmp_pd(_mm256_loadu_pd(d + j), limit, _CMP_LT_OQ));
+      if (mask != 0) return j + __builtin_ctz(static_cast<unsigned>(mask));
+    }
+    return PrimalEnterDefault(d, blocks, n, true, -1, -tol);
+  }
+  __m256d least4 = _mm256_set1_pd(-tol);
+  for (int j = 0; j < blocks; j += 4) {
+    least4 = _mm256_min_pd(_mm256_loadu_pd(d + j), least4);  // a NaN lane keeps least4
+  }
+  double lanes[4];
+  _mm256_storeu_pd(lanes, least4);
+  double least = -tol;
+  for (const double lane : lanes) least = lane < least ? lane : least;
+  for (int j = blocks; j < n; ++j) least = d[j] < least ? d[j] : least;
+  if (!(least < -tol)) return -1;
+  const __m256d target = _mm256_set1_pd(least);
+  for (int j = 0; j < blocks; j += 4) {
+    const int mask =
+        _mm256_movemask_pd(_mm256_cmp_pd(_mm256_loadu_pd(d + j), target, _CMP_EQ_OQ));
+    if (mask != 0) return j + __builtin_ctz(static_cast<unsigned>(mask));
+  }
+  for (int j = blocks; j < n; ++j) {
+    if (d[j] == least) return j;
+  }
+  return -1;
+}
+#endif
+
 // d -= step * row over n entries.
 COGRASP_AVX2_CLONES void SubtractScaled(double* __restrict d, const double* __restrict row, int n,
                                         double step) {
@@ -330,6 +381,14 @@ double DualRatios(const double* a, const double* d, int n, double pivot_tol, dou
   if (avx2) return DualRatiosAvx2(a, d, n, pivot_tol, ratio);
 #endif
   return DualRatiosDefault(a, d, n, pivot_tol, ratio);
+}
+
+int PrimalEnter(const double* d, int n, double tol, bool bland) {
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) return PrimalEnterAvx2(d, n, tol, bland);
+#endif
+  return PrimalEnterDefault(d, 0, n, bland, -1, -tol);
 }
 
 int DualEnter(const double* ratio, const double* a, int n, double cutoff, bool bland) {
@@ -420,15 +479,7 @@ SimplexStatus DenseSimplex::PrimalIterate(bool allow_artificials) {
       if (!artificial_basic) return SimplexStatus::kOptimal;
     }
     const bool bland = iterations_ >= kBlandAfter;
-    int enter = -1;
-    double best = -tol_.optimality;
-    for (int j = 0; j < cols; ++j) {
-      if (d_(j) < best) {
-        enter = j;
-        if (bland) break;
-        best = d_(j);
-      }
-    }
+    const int enter = PrimalEnter(d_.data(), cols, tol_.optimality, bland);
     if (enter < 0) {
       if (fresh) return SimplexStatus::kOptimal;
       ComputeReducedCosts(allow_artificials);

@@ -28,6 +28,10 @@ void TransposeTimes6(const double* at, const double* r, int n, double* out);
 /// Branch-free (AVX2 where the CPU has it; the same values either way).
 double DualRatios(const double* a, const double* d, int n, double pivot_tol, double* ratio);
 
+/// Primal pricing over d_0..d_{n-1}: the first j with the least d_j among those below
+/// -tol (Dantzig), or the first j with d_j < -tol (Bland); -1 if none (AVX2 where the CPU
+/// has it; the same column either way).
+int PrimalEnter(const double* d, int n, double tol, bool bland);
 /// The entering column after DualRatios: among the columns with ratio <= cutoff, the one with
 /// the most negative a_j (Bland: the first); -1 if none.
 int DualEnter(const double* ratio, const double* a, int n, double cutoff, bool bland);
