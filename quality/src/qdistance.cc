@@ -250,11 +250,11 @@ double BoundDualSimplex(const Eigen::Matrix<double, Eigen::Dynamic, 6>& columns_
     // Leaving: the most infeasible row, scaled by the norm of its row of B^-1.
     int leave = -1;
     double best_score = 0.0;
-    if (!(x.minCoeff() < -kTol)) break;
-    const Vertex row_norms = inverse.cwiseAbs2().rowwise().sum();
     for (int r = 0; r < 6; ++r) {
       if (x(r) >= -kTol) continue;
-      const double score = x(r) * x(r) / (1e-12 + row_norms(r));
+      double row_norm = 0.0;  // only for the infeasible rows
+      for (int c = 0; c < 6; ++c) row_norm += inverse(r, c) * inverse(r, c);
+      const double score = x(r) * x(r) / (1e-12 + row_norm);
       if (score > best_score) {
         best_score = score;
         leave = r;
