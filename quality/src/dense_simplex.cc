@@ -334,8 +334,7 @@ __attribute__((target("avx2"))) int PrimalEnterAvx2(const double* d, int n, doub
   if (bland) {
     const __m256d limit = _mm256_set1_pd(-tol);
     for (int j = 0; j < blocks; j += 4) {
-      const int mask =
-          _mm256_movemask_pd(_mm256_cmp_pd(_mm256_loadu_pd(d + j), limit, _CMP_LT_OQ));
+      const int mask = _mm256_movemask_pd(_mm256_cmp_pd(_mm256_loadu_pd(d + j), limit, _CMP_LT_OQ));
       if (mask != 0) return j + __builtin_ctz(static_cast<unsigned>(mask));
     }
     return PrimalEnterDefault(d, blocks, n, true, -1, -tol);
@@ -352,8 +351,7 @@ __attribute__((target("avx2"))) int PrimalEnterAvx2(const double* d, int n, doub
   if (!(least < -tol)) return -1;
   const __m256d target = _mm256_set1_pd(least);
   for (int j = 0; j < blocks; j += 4) {
-    const int mask =
-        _mm256_movemask_pd(_mm256_cmp_pd(_mm256_loadu_pd(d + j), target, _CMP_EQ_OQ));
+    const int mask = _mm256_movemask_pd(_mm256_cmp_pd(_mm256_loadu_pd(d + j), target, _CMP_EQ_OQ));
     if (mask != 0) return j + __builtin_ctz(static_cast<unsigned>(mask));
   }
   for (int j = blocks; j < n; ++j) {

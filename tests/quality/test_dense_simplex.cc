@@ -1,6 +1,8 @@
 #include "dense_simplex.h"
 
+#include <limits>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -162,12 +164,40 @@ TEST(DenseSimplex, ResetEqualsANewObject) {
   }
 }
 
+// The primal pricing rule, against a plain scan: Dantzig takes the first column with the
+// least reduced cost below -tol, Bland the first below -tol; none (-1) if all are above.
+// Ties, NaNs and lengths that are not a multiple of four included.
+TEST(DenseSimplex, PrimalEnterIsTheFirstLeastReducedCost) {
+  std::mt19937_64 rng(77);
+  std::uniform_int_distribution<int> pick(0, 5);
+  const double tol = 1e-9;
+  const double values[6] = {-2.0, -1.0, -1e-10, 0.0, 3.0, std::numeric_limits<double>::quiet_NaN()};
+  int dantzig_found = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const int n = 1 + trial % 23;
+    std::vector<double> d(n);
+    for (double& value : d) value = values[pick(rng)];
+    int expected = -1;
+    int expected_bland = -1;
+    double best = -tol;
+    for (int j = 0; j < n; ++j) {
+      if (d[j] < -tol && expected_bland < 0) expected_bland = j;
+      if (d[j] < best) {
+        best = d[j];
+        expected = j;
+      }
+    }
+    ASSERT_EQ(PrimalEnter(d.data(), n, tol, false), expected) << "trial " << trial;
+    ASSERT_EQ(PrimalEnter(d.data(), n, tol, true), expected_bland) << "trial " << trial;
+    if (expected >= 0 && expected != expected_bland) ++dantzig_found;
+  }
+  EXPECT_GT(dantzig_found, 100);  // the two rules differ often enough to be told apart
+}
+
 TEST(DenseSimplex, BealeCyclingExample) {
   // Beale's example (cycles under textbook Dantzig pricing from the slack basis).
   Eigen::MatrixXd A(3, 7);
-  A << 1, 0, 0, 0.25, -8, -1, 9,
-       0, 1, 0, 0.5, -12, -0.5, 3,
-       0, 0, 1, 0, 0, 1, 0;
+  A << 1, 0, 0, 0.25, -8, -1, 9, 0, 1, 0, 0.5, -12, -0.5, 3, 0, 0, 1, 0, 0, 1, 0;
   Eigen::VectorXd b(3);
   b << 0, 0, 1;
   Eigen::VectorXd c(7);
@@ -182,8 +212,7 @@ TEST(DenseSimplex, BealeCyclingExample) {
 
 TEST(DenseSimplex, InfeasibleUnboundedAndRedundantRows) {
   Eigen::MatrixXd A(2, 3);
-  A << 1, 1, 1,
-       1, 1, 1;  // redundant rows
+  A << 1, 1, 1, 1, 1, 1;  // redundant rows
   Eigen::VectorXd c(3);
   c << 1, 2, 3;
   DenseSimplex consistent(A, c);
