@@ -88,6 +88,21 @@ inline void UpdateInverse(double* binv, const double* column, int row, double pi
     entries[row] = scaled;
   }
 }
+
+// a (m x n, column stride @p stride) into copy (m x n, packed) and transpose (n x m):
+// plain loops, cheaper than Eigen's strided transpose copy; unrolled for M = 6.
+template <int M>
+void CopyAndTranspose(const double* a, Eigen::Index stride, int n, double* copy, double* transpose,
+                      int m = M) {
+  if (M != Eigen::Dynamic) m = M;
+  for (int j = 0; j < n; ++j) {
+    const double* source = a + j * stride;
+    for (int i = 0; i < (M != Eigen::Dynamic ? M : m); ++i) {
+      copy[j * m + i] = source[i];
+      transpose[i * n + j] = source[i];
+    }
+  }
+}
 }  // namespace
 
 DenseSimplex::DenseSimplex(const Eigen::MatrixXd& A, const Eigen::VectorXd& c,
@@ -102,13 +117,10 @@ void DenseSimplex::Reset(const Eigen::Ref<const Eigen::MatrixXd>& A,
   n_ = static_cast<int>(A.cols());
   A_.resize(m_, n_);  // no reallocation when the size is unchanged
   At_.resize(n_, m_);
-  for (int j = 0; j < n_; ++j) {  // plain loops: cheaper than Eigen's strided transpose copy
-    const double* source = A.col(j).data();
-    double* column = A_.col(j).data();
-    for (int i = 0; i < m_; ++i) {
-      column[i] = source[i];
-      At_(j, i) = source[i];
-    }
+  if (m_ == 6) {
+    CopyAndTranspose<6>(A.data(), A.outerStride(), n_, A_.data(), At_.data());
+  } else {
+    CopyAndTranspose<Eigen::Dynamic>(A.data(), A.outerStride(), n_, A_.data(), At_.data(), m_);
   }
   c_ = c;
   Binv_.resize(m_, m_);
