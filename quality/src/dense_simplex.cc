@@ -91,13 +91,14 @@ inline void UpdateInverse(double* binv, const double* column, int row, double pi
 
 // a (m x n, column stride @p stride) into copy (m x n, packed) and transpose (n x m):
 // plain loops, cheaper than Eigen's strided transpose copy; unrolled for M = 6.
+// @p m is used only when M is Eigen::Dynamic.
 template <int M>
 void CopyAndTranspose(const double* a, Eigen::Index stride, int n, double* copy, double* transpose,
                       int m = M) {
-  if (M != Eigen::Dynamic) m = M;
+  if (M != Eigen::Dynamic) m = M;  // a compile-time bound for the fixed size
   for (int j = 0; j < n; ++j) {
     const double* source = a + j * stride;
-    for (int i = 0; i < (M != Eigen::Dynamic ? M : m); ++i) {
+    for (int i = 0; i < m; ++i) {
       copy[j * m + i] = source[i];
       transpose[i * n + j] = source[i];
     }
@@ -571,16 +572,16 @@ bool DenseSimplex::Refactor(const Eigen::VectorXd& b) {
       B.col(r) = A_.col(j);
     }
   }
-  if (m_ == 6) {  // fixed size: unrolled, no dynamic-size dispatch
-    const Eigen::Matrix<double, 6, 6> fixed = B;
-    const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu(fixed);
+  // B^-1 unless B is singular; fixed size for m = 6 (unrolled, no dynamic-size dispatch).
+  auto invert = [this](const auto& lu) {
     if (!(std::abs(lu.determinant()) > 1e-14)) return false;
     Binv_ = lu.inverse();
-  } else {
-    const Eigen::PartialPivLU<SmallMatrix> lu(B);
-    if (!(std::abs(lu.determinant()) > 1e-14)) return false;
-    Binv_ = lu.inverse();
-  }
+    return true;
+  };
+  using Fixed = Eigen::Matrix<double, 6, 6>;
+  const bool regular = m_ == 6 ? invert(Eigen::PartialPivLU<Fixed>(Fixed(B)))
+                               : invert(Eigen::PartialPivLU<SmallMatrix>(B));
+  if (!regular) return false;
   SmallTimes(Binv_.data(), b.data(), m_, x_.data());
   ComputeReducedCosts(false);
   pivots_since_refactor_ = 0;

@@ -576,14 +576,14 @@ std::vector<double> RhoOfTasks(const WrenchMatrix& wrenches,
     const double rest = j < 0 ? 0.0 : state->gauges[r];
     if (!std::isfinite(rest)) return bound;
     const Vertex& q = state->solved[u];
-    const double d2 = j < 0 ? q.squaredNorm() : (q - state->solved[r]).squaredNorm();
+    const Vertex d = r < 0 ? q : Vertex(q - state->solved[r]);
+    const double d2 = d.squaredNorm();
     for (std::size_t k = 0; k < num_means; ++k) {
       const double along =
           projections[i * num_means + k] - (j < 0 ? 0.0 : projections[j * num_means + k]);
       if (!(along > 0.0) || along * along < (1.0 - 1e-9) * d2) continue;  // not parallel
       const Mean& mean = means[k];
       if (!in_task(mean.task, u) || (r >= 0 && !in_task(mean.task, r))) continue;
-      const Vertex d = r < 0 ? q : Vertex(q - state->solved[r]);
       if ((d - along * mean.unit).squaredNorm() > 1e-24 * d2) continue;
       bound = std::min(bound, (along / mean.length) * mean.gauge + rest);
     }
