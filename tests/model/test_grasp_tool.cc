@@ -154,7 +154,7 @@ TEST(GraspTool, LogLevelDebugAddsLinesOnStderrOnly) {
                                   " --pose '0 0 0.15 0 1 0 0' --log-level debug",
                               &err);
   ASSERT_EQ(run.exit_code, 0);
-  EXPECT_NO_THROW(static_cast<void>(nlohmann::json::parse(run.out)));
+  EXPECT_TRUE(nlohmann::json::accept(run.out)) << run.out;
   EXPECT_EQ(err.rfind("cograsp-grasp: ", 0), 0u) << err;
   EXPECT_NE(err.find("contacts"), std::string::npos) << err;
 }
