@@ -150,7 +150,7 @@ class Spy {
 // @p keystore when given; results in DIR/out, log DIR/run_trial.log; its exit code
 // (empty on time-out).
 std::optional<int> RunTrialScript(const std::string& dir, int domain, const std::string& keystore,
-                   const std::string& trial) {
+                                  const std::string& trial) {
   std::vector<std::string> argv{"bash",        kRunTrial,  "--out",
                                 dir + "/out",  "--domain", std::to_string(domain),
                                 "--transport", "udp"};
@@ -161,6 +161,20 @@ std::optional<int> RunTrialScript(const std::string& dir, int domain, const std:
   options.own_group = true;
   options.env = {{"COGRASP_BUILD", COGRASP_BUILD_DIR}};
   return RunToEnd(argv, options, seconds(240), SIGTERM, seconds(5));
+}
+
+// What a failed run leaves to read: run_trial.sh's log (the referee's lines
+// among it) and each process's log under DIR/out/logs.
+std::string TrialLogs(const std::string& dir) {
+  std::string text = ReadFile(dir + "/run_trial.log");
+  std::vector<std::filesystem::path> logs;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(dir + "/out/logs", error)) {
+    if (entry.path().extension() == ".log") logs.push_back(entry.path());
+  }
+  std::sort(logs.begin(), logs.end());
+  for (const auto& log : logs) text += "--- " + log.string() + "\n" + ReadFile(log.string());
+  return text;
 }
 
 bool Contains(const std::string& haystack, const std::string& needle) {
@@ -208,7 +222,7 @@ TEST(Security, SecureTrialGivesThePlanAnswerAndOutsidersSeeNothing) {
   const std::string trial = scratch.Write("trial.yaml", TrialText(trial_id));
   // run_trial.sh makes the keystore (referee, a1, a2) since it is missing.
   const CapturedRun run = RunCaptured(dir, trial, 201, keystore, foreign);
-  ASSERT_EQ(run.code, 0) << ReadFile(dir + "/run_trial.log");
+  ASSERT_EQ(run.code, 0) << TrialLogs(dir);
   ASSERT_TRUE(std::filesystem::exists(keystore + "/enclaves/a2/permissions.p7s"));
   ExpectSameAnswer(run.result, InProcess(dir, trial));
   // Outsiders neither matched nor read anything; what they injected changed
@@ -301,7 +315,7 @@ TEST(Security, ACycloneOutsiderReadsAndInjectsNothing) {
   const std::string trial_id = "cyclone-secure";
   const std::string trial = scratch.Write("secure.yaml", TrialText(trial_id));
   const CycloneRun secure = RunWithCycloneSpy(dir, trial, 207, keystore, trial_id, trial_id);
-  ASSERT_EQ(secure.code, 0) << ReadFile(dir + "/run_trial.log");
+  ASSERT_EQ(secure.code, 0) << TrialLogs(dir);
   EXPECT_EQ(secure.spy, "read 0 matched 0");
   ExpectSameAnswer(secure.result, InProcess(dir, trial));
 }
@@ -510,6 +524,10 @@ TEST(Security, MakeKeystoreIsIdempotentAndExtends) {
 
 // The live view under DDS Security: its own read-only enclave "watch" sees the
 // agents, their hypotheses and the result of a secure trial, and publishes nothing.
+// The agents start first and the referee only once the watch has seen both:
+// the watch is live, so an agent it matched only after the trial's end (its
+// handshakes with three participants can take seconds on a loaded machine)
+// would be missing from what it saw.
 TEST(Security, TheWatchSeesASecureTrialWithItsReadOnlyEnclave) {
   const test::ScratchDir scratch("cograsp_security_watch");
   const std::string dir = scratch.path();
@@ -519,43 +537,79 @@ TEST(Security, TheWatchSeesASecureTrialWithItsReadOnlyEnclave) {
   EXPECT_FALSE(Contains(permissions, "<publish>"));
   EXPECT_FALSE(Contains(permissions, "executed_grasp"));
   const std::string trial = scratch.Write("trial.yaml", TrialText("watched-trial"));
-  const int domain = 213;
+  const std::string domain = "213";
   ChildOptions watch_options;
   watch_options.log_path = dir + "/watch.log";
-  ChildProcess watch(
-      {COGRASP_WATCH, "--security", keystore, "--domain", std::to_string(domain), "--port", "0"},
-      watch_options);
+  ChildProcess watch({COGRASP_WATCH, "--security", keystore, "--domain", domain, "--port", "0"},
+                     watch_options);
   ASSERT_TRUE(watch.WaitForLog("http://127.0.0.1:", seconds(30))) << watch.Log();
   const std::string log = watch.Log();
   const std::size_t at = log.find("http://127.0.0.1:");
   const std::string url = log.substr(at, log.find('\n', at) - at);
-  ASSERT_EQ(RunLogged({"bash", kRunTrial, "--out", dir + "/out", "--domain", std::to_string(domain),
-                       "--security", keystore, trial},
-                      dir + "/run_trial.log", seconds(240)),
-            0)
-      << ReadFile(dir + "/run_trial.log");
-  // The result is published last; give the watch's reader a moment to take it.
+  const auto state_now = [&] {
+    std::string state;
+    if (RunLogged({"curl", "-s", "-o", dir + "/state.json", url + "state"}, dir + "/curl.log",
+                  seconds(10)) == 0) {
+      state = ReadFile(dir + "/state.json");
+    }
+    return state;
+  };
+  const auto statuses_of = [](const std::string& state) {
+    std::set<std::string> agents;
+    if (state.empty()) return agents;
+    for (const auto& e : nlohmann::json::parse(state)) {
+      if (e["type"] == "status") agents.insert(e["agent_id"].get<std::string>());
+    }
+    return agents;
+  };
+  std::vector<std::unique_ptr<ChildProcess>> agents;
+  for (const std::string id : {"a1", "a2"}) {
+    ChildOptions options;
+    options.log_path = dir + "/agent-" + id + ".log";
+    agents.push_back(std::make_unique<ChildProcess>(
+        std::vector<std::string>{COGRASP_AGENT, "--id", id, "--hand", kBarrett, "--domain", domain,
+                                 "--security", keystore},
+        options));
+  }
+  const std::set<std::string> both{"a1", "a2"};
   std::string state;
+  for (int attempt = 0; attempt < 300 && statuses_of(state) != both; ++attempt) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    state = state_now();
+  }
+  ASSERT_EQ(statuses_of(state), both) << state << "\n--- watch\n" << watch.Log();
+  const std::string results_dir = dir + "/out";
+  ChildOptions referee_options;
+  referee_options.log_path = dir + "/referee.log";
+  ASSERT_EQ(RunToEnd({COGRASP_REFEREE, "--trial", trial, "--results", results_dir, "--domain",
+                      domain, "--security", keystore},
+                     referee_options, seconds(240), SIGTERM, seconds(5)),
+            0)
+      << ReadFile(dir + "/referee.log") << "--- a1\n"
+      << agents[0]->Log() << "--- a2\n"
+      << agents[1]->Log() << "--- watch\n"
+      << watch.Log();
+  // The result is published last; give the watch's reader a moment to take it.
   for (int attempt = 0; attempt < 50 && !Contains(state, "\"result\""); ++attempt) {
-    ASSERT_EQ(RunLogged({"curl", "-s", "-o", dir + "/state.json", url + "state"}, dir + "/curl.log",
-                        seconds(10)),
-              0);
-    state = ReadFile(dir + "/state.json");
+    state = state_now();
     if (!Contains(state, "\"result\"")) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  for (auto& agent : agents) {
+    agent->Signal(SIGTERM);
+    EXPECT_EQ(agent->Wait(seconds(30)), 0) << agent->Log();
   }
   watch.Signal(SIGTERM);
   EXPECT_TRUE(watch.Wait(seconds(30)).has_value());
   const nlohmann::json events = nlohmann::json::parse(state);
-  std::set<std::string> agents, hypotheses;
+  std::set<std::string> hypotheses;
   int results = 0;
   for (const auto& e : events) {
-    if (e["type"] == "status") agents.insert(e["agent_id"].get<std::string>());
     if (e["type"] == "hypotheses") hypotheses.insert(e["agent_id"].get<std::string>());
     if (e["type"] == "result" && e["trial_id"] == "watched-trial") ++results;
     EXPECT_NE(e["type"], "executed");  // not readable with the watch's permissions
   }
-  EXPECT_EQ(agents, (std::set<std::string>{"a1", "a2"}));
-  EXPECT_EQ(hypotheses, (std::set<std::string>{"a1", "a2"}));
+  EXPECT_EQ(statuses_of(state), both);
+  EXPECT_EQ(hypotheses, both);
   EXPECT_EQ(results, 1) << state;
 }
 
