@@ -15,15 +15,15 @@
 #include <thread>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <httplib.h>
-#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
-#include "cograsp/dds/security.h"
 #include "cograsp/dds/participant.h"
 #include "cograsp/dds/qos.h"
 #include "cograsp/dds/reader.h"
+#include "cograsp/dds/security.h"
 #include "cograsp/dds/shutdown.h"
 #include "cograsp/dds/waitset.h"
 #include "cograsp/logging/cli.h"
@@ -52,7 +52,8 @@ class EventLog {
     std::unique_lock<std::mutex> lock(mutex_);
     changed_.wait_for(lock, timeout, [&] { return events_.size() > from || closed_; });
     if (from >= events_.size()) return {};
-    return std::vector<std::string>(events_.begin() + static_cast<std::ptrdiff_t>(from), events_.end());
+    return std::vector<std::string>(events_.begin() + static_cast<std::ptrdiff_t>(from),
+                                    events_.end());
   }
   std::string All() {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -81,8 +82,8 @@ class EventLog {
 };
 
 const char* StateName(int state) {
-  static const char* kNames[] = {"starting", "idle", "preplanning", "ready", "postplanning",
-                                 "executed", "failed", "shutdown"};
+  static const char* kNames[] = {"starting",     "idle",     "preplanning", "ready",
+                                 "postplanning", "executed", "failed",      "shutdown"};
   return state >= 0 && state < 8 ? kNames[state] : "unknown";
 }
 
@@ -90,6 +91,12 @@ json Pose(const msg::Pose& pose) {
   return {pose.position()[0],    pose.position()[1],    pose.position()[2],   pose.orientation()[0],
           pose.orientation()[1], pose.orientation()[2], pose.orientation()[3]};
 }
+
+// A DDS Security handshake pending this long is taken as stalled: Fast DDS
+// 2.9.1 sometimes leaves one pending for good, and only a new participant
+// starts it afresh (docs/security.md). At most kMaxRejoins new participants.
+constexpr std::chrono::milliseconds kHandshakeStall{6000};
+constexpr int kMaxRejoins = 3;
 
 // The DDS side: every reader, drained into the log whenever anything arrives.
 class Watcher {
@@ -101,8 +108,8 @@ class Watcher {
         hypotheses_(participant_, dds::ReliableQos()),
         // Under DDS Security only the referee may read the executed grasps.
         executed_(options.security.enabled() ? nullptr
-                                        : std::make_unique<dds::Reader<msg::ExecutedGrasp>>(
-                                              participant_, dds::ReliableQos())),
+                                             : std::make_unique<dds::Reader<msg::ExecutedGrasp>>(
+                                                   participant_, dds::ReliableQos())),
         observations_(participant_, dds::ReliableQos()),
         results_(participant_, dds::ResultQos()),
         news_(participant_, status_, spec_, hypotheses_, observations_, results_),
@@ -113,24 +120,36 @@ class Watcher {
 
   void Interrupt() { participant_.Interrupt(); }
 
-  // Until interrupted: take everything, wait for news (at most a second).
-  void Run() {
+  // Until interrupted (empty result) or, with DDS Security, until a handshake
+  // with a cograsp participant has been pending for kHandshakeStall (their
+  // names): take everything, wait for news (at most a second).
+  // Stalls are looked for only when @p may_rejoin.
+  std::vector<std::string> Run(bool may_rejoin) {
     while (!participant_.interrupted()) {
       Drain();
       news_.Wait(std::chrono::milliseconds(1000));
+      if (!may_rejoin || participant_.interrupted()) continue;
+      std::vector<std::string> stalled =
+          participant_.StalledHandshakes(kHandshakeStall, "cograsp-");
+      if (!stalled.empty()) return stalled;
     }
+    return {};
   }
 
  private:
   void Drain() {
     for (auto& s : status_.TakeAll()) {
       const msg::AgentStatus& m = s.data;
-      log_->Add({{"type", "status"}, {"agent_id", m.agent_id()}, {"hand", m.hand_id()},
-                 {"state", StateName(static_cast<int>(m.state()))}, {"trial_id", m.trial_id()}});
+      log_->Add({{"type", "status"},
+                 {"agent_id", m.agent_id()},
+                 {"hand", m.hand_id()},
+                 {"state", StateName(static_cast<int>(m.state()))},
+                 {"trial_id", m.trial_id()}});
     }
     while (auto lost = status_.TakeWriterLost()) {
       if (lost->last_sample) {
-        log_->Add({{"type", "lost"}, {"agent_id", lost->last_sample->agent_id()},
+        log_->Add({{"type", "lost"},
+                   {"agent_id", lost->last_sample->agent_id()},
                    {"trial_id", lost->last_sample->trial_id()}});
       }
     }
@@ -141,24 +160,36 @@ class Watcher {
       const msg::Hypotheses& m = s.data;
       json poses = json::array();
       for (const msg::Hypothesis& h : m.hypotheses()) poses.push_back(Pose(h.pose_op()));
-      log_->Add({{"type", "hypotheses"}, {"agent_id", m.agent_id()}, {"trial_id", m.trial_id()},
-                 {"count", m.hypotheses().size()}, {"poses", poses}});
+      log_->Add({{"type", "hypotheses"},
+                 {"agent_id", m.agent_id()},
+                 {"trial_id", m.trial_id()},
+                 {"count", m.hypotheses().size()},
+                 {"poses", poses}});
     }
     for (auto& s : executed_ ? executed_->TakeAll() : decltype(executed_->TakeAll()){}) {
       const msg::ExecutedGrasp& m = s.data;
-      log_->Add({{"type", "executed"}, {"agent_id", m.agent_id()}, {"trial_id", m.trial_id()},
-                 {"index", m.hypothesis_index()}, {"pose", Pose(m.pose_op())}});
+      log_->Add({{"type", "executed"},
+                 {"agent_id", m.agent_id()},
+                 {"trial_id", m.trial_id()},
+                 {"index", m.hypothesis_index()},
+                 {"pose", Pose(m.pose_op())}});
     }
     for (auto& s : observations_.TakeAll()) {
       const msg::Observation& m = s.data;
-      log_->Add({{"type", "observation"}, {"trial_id", m.trial_id()},
-                 {"observed", m.observed_agent()}, {"recipient", m.recipient()},
+      log_->Add({{"type", "observation"},
+                 {"trial_id", m.trial_id()},
+                 {"observed", m.observed_agent()},
+                 {"recipient", m.recipient()},
                  {"pose", Pose(m.pose_op())}});
     }
     for (auto& s : results_.TakeAll()) {
       const msg::TrialResult& m = s.data;
-      log_->Add({{"type", "result"}, {"trial_id", m.trial_id()}, {"status", m.status()},
-                 {"reason", m.reason()}, {"agent_ids", m.agent_ids()}, {"choices", m.choices()},
+      log_->Add({{"type", "result"},
+                 {"trial_id", m.trial_id()},
+                 {"status", m.status()},
+                 {"reason", m.reason()},
+                 {"agent_ids", m.agent_ids()},
+                 {"choices", m.choices()},
                  {"go_choices", m.go_choices()}});
     }
   }
@@ -207,7 +238,10 @@ int main(int argc, char** argv) {
     options.transport = cograsp::dds::ParseTransport(transport);
     options.name = "cograsp-watch";
     cograsp::EventLog log;
-    cograsp::Watcher watcher(options, std::chrono::milliseconds(static_cast<long>(lease_s * 1000)), &log);
+    const std::chrono::milliseconds lease(static_cast<long>(lease_s * 1000));
+    // The current watcher; replaced when it reports a stalled handshake.
+    std::mutex watcher_mutex;
+    auto watcher = std::make_unique<cograsp::Watcher>(options, lease, &log);
 
     httplib::Server server;
     server.Get("/", [](const httplib::Request&, httplib::Response& res) {
@@ -221,18 +255,18 @@ int main(int argc, char** argv) {
     server.Get("/events", [&](const httplib::Request&, httplib::Response& res) {
       res.set_header("Cache-Control", "no-cache");
       auto next = std::make_shared<std::size_t>(0);
-      res.set_chunked_content_provider(
-          "text/event-stream", [&log, next](std::size_t, httplib::DataSink& sink) {
-            if (log.closed()) {
-              sink.done();
-              return true;
-            }
-            const std::vector<std::string> events = log.Since(*next, std::chrono::milliseconds(1000));
-            std::string chunk = events.empty() ? ": keep-alive\n\n" : "";
-            for (const std::string& e : events) chunk += "data: " + e + "\n\n";
-            *next += events.size();
-            return sink.write(chunk.data(), chunk.size());
-          });
+      res.set_chunked_content_provider("text/event-stream", [&log, next](std::size_t,
+                                                                         httplib::DataSink& sink) {
+        if (log.closed()) {
+          sink.done();
+          return true;
+        }
+        const std::vector<std::string> events = log.Since(*next, std::chrono::milliseconds(1000));
+        std::string chunk = events.empty() ? ": keep-alive\n\n" : "";
+        for (const std::string& e : events) chunk += "data: " + e + "\n\n";
+        *next += events.size();
+        return sink.write(chunk.data(), chunk.size());
+      });
     });
     const int bound = port == 0 ? server.bind_to_any_port("127.0.0.1") : port;
     if (port != 0 && !server.bind_to_port("127.0.0.1", port)) {
@@ -248,11 +282,27 @@ int main(int argc, char** argv) {
     spdlog::info("watching DDS domain {} at http://127.0.0.1:{}/", domain, bound);
     std::thread http([&server] { server.listen_after_bind(); });
     auto stop = shutdown.OnRequest([&] {
-      watcher.Interrupt();
+      {
+        std::lock_guard<std::mutex> lock(watcher_mutex);
+        watcher->Interrupt();
+      }
       log.Close();
       server.stop();
     });
-    watcher.Run();
+    for (int rejoins = 0;; ++rejoins) {
+      const std::vector<std::string> stalled = watcher->Run(rejoins < cograsp::kMaxRejoins);
+      if (stalled.empty()) break;
+      std::string names;
+      for (const std::string& name : stalled) names += (names.empty() ? "" : ", ") + name;
+      spdlog::info(
+          "DDS Security handshake with {} pending for {} s; rejoining the domain as a "
+          "new participant ({} of {})",
+          names, cograsp::kHandshakeStall.count() / 1000, rejoins + 1, cograsp::kMaxRejoins);
+      std::lock_guard<std::mutex> lock(watcher_mutex);
+      watcher.reset();
+      watcher = std::make_unique<cograsp::Watcher>(options, lease, &log);
+      if (shutdown.requested()) watcher->Interrupt();  // a signal during the swap
+    }
     log.Close();
     server.stop();
     http.join();

@@ -9,7 +9,8 @@ add_library(cograsp_dds
   src/qos.cc
   src/shutdown.cc
   src/pose.cc
-  src/security.cc)
+  src/security.cc
+  src/handshakes.cc)
 target_include_directories(cograsp_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cograsp_dds PUBLIC cograsp_messages fastrtps fastcdr Eigen3::Eigen Threads::Threads
   PRIVATE OpenSSL::Crypto)

@@ -522,6 +522,31 @@ TEST(Security, MakeKeystoreIsIdempotentAndExtends) {
   EXPECT_EQ(RunLogged({"bash", kMakeKeystore, ks, "../escape"}, scratch.path() + "/3.log"), 2);
 }
 
+// The referee's repair of a stalled handshake (docs/security.md): with
+// COGRASP_TEST_REJOIN its first check finds a stall, so it leaves the domain
+// and joins it as a new participant during the discovery phase; the agents
+// authenticate it afresh and the trial gives cograsp-plan's answer.
+TEST(Security, TheRefereeRejoinsWhenAHandshakeStalls) {
+  const test::ScratchDir scratch("cograsp_security_rejoin");
+  const std::string dir = scratch.path();
+  const std::string keystore = dir + "/keystore";
+  MakeKeystore(keystore, {"referee", "a1", "a2"}, dir + "/keystore.log");
+  const std::string trial = scratch.Write("trial.yaml", TrialText("rejoined-trial"));
+  ChildOptions options;
+  options.log_path = dir + "/run_trial.log";
+  options.own_group = true;
+  options.env = {{"COGRASP_BUILD", COGRASP_BUILD_DIR}, {"COGRASP_TEST_REJOIN", "1"}};
+  ASSERT_EQ(RunToEnd({"bash", kRunTrial, "--out", dir + "/out", "--domain", "209", "--security",
+                      keystore, trial},
+                     options, seconds(240), SIGTERM, seconds(5)),
+            0)
+      << TrialLogs(dir);
+  const std::string log = ReadFile(dir + "/out/logs/referee.log");
+  EXPECT_TRUE(Contains(log, "rejoining the domain as a new participant (1 of 3)")) << log;
+  EXPECT_FALSE(Contains(log, "(2 of 3)")) << log;
+  ExpectSameAnswer(ReadJson(dir + "/out/rejoined-trial/result.json"), InProcess(dir, trial));
+}
+
 // The live view under DDS Security: its own read-only enclave "watch" sees the
 // agents, their hypotheses and the result of a secure trial, and publishes nothing.
 // The agents start first and the referee only once the watch has seen both:

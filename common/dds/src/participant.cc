@@ -1,17 +1,15 @@
 #include "cograsp/dds/participant.h"
 
-#include <cstdlib>
-#include <iostream>
 #include <stdexcept>
 
+#include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
+#include <fastdds/rtps/reader/ReaderDiscoveryInfo.h>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/log/Log.hpp>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
-#include <fastdds/rtps/reader/ReaderDiscoveryInfo.h>
-#include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
-#include <fastrtps/xmlparser/XMLProfileManager.h>
 
 namespace cograsp {
 namespace dds {
@@ -66,9 +64,9 @@ ParticipantCore::ParticipantCore(const ParticipantOptions& options) : options_(o
   ApplySecurity(options.security, qos);
   // The listener only records remote writers' partitions (for
   // WriterPublishesAs); every other callback stays with the endpoints.
-  participant_ = factory->create_participant(
-      static_cast<fdds::DomainId_t>(options.domain_id), qos,
-      options.security.enabled() ? this : nullptr, fdds::StatusMask::none());
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(options.domain_id), qos,
+                                             options.security.enabled() ? this : nullptr,
+                                             fdds::StatusMask::none());
   if (participant_ == nullptr) {
     throw std::runtime_error(
         "dds: cannot create a participant on domain " + std::to_string(options.domain_id) +
@@ -122,6 +120,56 @@ void ParticipantCore::on_publisher_discovery(fdds::DomainParticipant* /*particip
   writers_changed_.notify_all();
 }
 
+namespace {
+
+ParticipantKey KeyOf(const eprosima::fastrtps::rtps::GUID_t& guid) {
+  ParticipantKey key{};
+  for (std::size_t i = 0; i < key.size(); ++i) key[i] = guid.guidPrefix.value[i];
+  return key;
+}
+
+}  // namespace
+
+void ParticipantCore::on_participant_discovery(
+    fdds::DomainParticipant* /*participant*/,
+    eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) {
+  using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERY_STATUS;
+  const ParticipantKey key = KeyOf(info.info.m_guid);
+  std::lock_guard<std::mutex> lock(handshakes_mutex_);
+  switch (info.status) {
+    case Status::DISCOVERED_PARTICIPANT:
+      handshakes_.Discovered(key, info.info.m_participantName.to_string(),
+                             HandshakeTable::Clock::now());
+      break;
+    case Status::REMOVED_PARTICIPANT:
+    case Status::DROPPED_PARTICIPANT:
+      handshakes_.Removed(key);
+      break;
+    default:
+      break;
+  }
+}
+
+void ParticipantCore::onParticipantAuthentication(
+    fdds::DomainParticipant* /*participant*/,
+    eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) {
+  using Status = eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::AUTHENTICATION_STATUS;
+  const ParticipantKey key = KeyOf(info.guid);
+  std::lock_guard<std::mutex> lock(handshakes_mutex_);
+  if (info.status == Status::AUTHORIZED_PARTICIPANT) {
+    handshakes_.Authorized(key);
+  } else {
+    handshakes_.Refused(key);
+  }
+}
+
+std::vector<std::string> ParticipantCore::StalledHandshakes(std::chrono::milliseconds age,
+                                                            const std::string& prefix) const {
+  if (!secure()) return {};
+  std::lock_guard<std::mutex> lock(handshakes_mutex_);
+  return handshakes_.Stalled(HandshakeTable::Clock::now(), age, prefix);
+}
+
 bool ParticipantCore::WriterPublishesAs(const std::array<std::uint8_t, 16>& writer,
                                         const std::string& id,
                                         std::chrono::milliseconds timeout) const {
@@ -132,9 +180,8 @@ bool ParticipantCore::WriterPublishesAs(const std::array<std::uint8_t, 16>& writ
   for (std::size_t i = 0; i < own.size; ++i) local = local && writer[i] == own.value[i];
   if (local) return id == options_.security.enclave;
   std::unique_lock<std::mutex> lock(writers_mutex_);
-  writers_changed_.wait_for(lock, timeout, [&] {
-    return writer_partitions_.count(writer) > 0 || interrupted();
-  });
+  writers_changed_.wait_for(lock, timeout,
+                            [&] { return writer_partitions_.count(writer) > 0 || interrupted(); });
   auto it = writer_partitions_.find(writer);
   if (it == writer_partitions_.end()) return false;
   // Exactly one partition, the claimed id: a wildcard partition would be
@@ -142,8 +189,7 @@ bool ParticipantCore::WriterPublishesAs(const std::array<std::uint8_t, 16>& writ
   return it->second.size() == 1 && it->second.front() == id;
 }
 
-fdds::Topic* ParticipantCore::AcquireTopic(const std::string& name,
-                                           const fdds::TypeSupport& type) {
+fdds::Topic* ParticipantCore::AcquireTopic(const std::string& name, const fdds::TypeSupport& type) {
   std::lock_guard<std::mutex> lock(topics_mutex_);
   TopicUse& use = topics_[name];
   if (use.topic == nullptr) {

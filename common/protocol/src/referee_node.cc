@@ -2,15 +2,16 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 
-#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
 
-#include "cograsp/planning/trial_session.h"
 #include "cograsp/planning/referee.h"
+#include "cograsp/planning/trial_session.h"
 #include "cograsp/planning/worker_pool.h"
 #include "node_timing.h"
 #include "referee_replay.h"
@@ -28,6 +29,13 @@ constexpr milliseconds kReportGrace{2000};
 // At the end of a run, how long at most the referee waits for the agents to
 // acknowledge the last result (they do not need it; it ends once acknowledged).
 constexpr milliseconds kResultAckGrace{300};
+// A DDS Security handshake with an agent pending this long is taken as stalled
+// (handshakes take well under 2 s, up to about 5 s on a loaded 2-core machine);
+// the discovery phase looks for one every kStallCheck and rejoins the domain at
+// most kMaxRejoins times.
+constexpr milliseconds kHandshakeStall{6000};
+constexpr milliseconds kStallCheck{1000};
+constexpr int kMaxRejoins = 3;
 
 // The first agent of @p spec (turn order) that @p have has no entry for, or "".
 template <class Map>
@@ -78,16 +86,16 @@ struct RefereeNode::Live {
   const Object* object = nullptr;
   const std::vector<Hand>* hands = nullptr;
   const GraspMetric* metric = nullptr;
-  WorkerPool* pool = nullptr;                              // rebuilds and GO.
+  WorkerPool* pool = nullptr;  // rebuilds and GO.
   Clock::time_point start;
   std::map<std::string, dds::WriterHandle> status_writer;  // agent id -> its status writer.
   std::map<std::string, msg::AgentStatus> status;          // latest, this trial or idle.
   std::map<std::string, msg::Hypotheses> hypotheses;
   std::map<std::string, double> hypotheses_latency;
-  std::map<std::string, HypothesisSet> sets;              // rebuilt with the true hands.
+  std::map<std::string, HypothesisSet> sets;  // rebuilt with the true hands.
   std::map<std::string, msg::ExecutedGrasp> executed;
   std::map<std::string, double> executed_latency;
-  std::map<std::string, msg::DecisionReport> reports;      // of the EXECUTED statuses.
+  std::map<std::string, msg::DecisionReport> reports;  // of the EXECUTED statuses.
   std::string abort_reason;
   wire::TrialContext context;  // what samples of this trial must match (wire_check.h).
 
@@ -95,8 +103,8 @@ struct RefereeNode::Live {
 
   // What the replay page draws; valid while this Live and the trial are.
   RefereeTrace Trace() const {
-    RefereeTrace t{&trial->spec, object, hands, metric, pool, {}, {}, {}, hypotheses_latency,
-                   executed_latency};
+    RefereeTrace t{&trial->spec,       object,          hands, metric, pool, {}, {}, {},
+                   hypotheses_latency, executed_latency};
     for (const auto& [id, set] : sets) t.sets[id] = &set;
     for (const auto& [id, e] : executed) t.executed[id] = static_cast<int>(e.hypothesis_index());
     // The last state of this trial; an agent back to IDLE after its turn has
@@ -115,7 +123,7 @@ std::vector<LoadedTrial> LoadTrials(const std::vector<std::string>& paths) {
   std::vector<LoadedTrial> trials;
   std::set<std::string> ids;
   std::map<std::string, std::shared_ptr<const Object>> objects;  // by path
-  std::map<std::string, Hand> hands;                              // by path
+  std::map<std::string, Hand> hands;                             // by path
   for (const std::string& path : paths) {
     LoadedTrial t;
     t.spec = LoadTrial(path);
@@ -148,13 +156,21 @@ std::vector<LoadedTrial> LoadTrials(const std::vector<std::string>& paths) {
 }
 
 std::set<std::string> RecordedTrials(const std::string& results_jsonl) {
-  return ResultsJournal(results_jsonl, [](const std::string& w) {
-           spdlog::warn("{}", w);
-         }).done_ids();
+  return ResultsJournal(results_jsonl, [](const std::string& w) { spdlog::warn("{}", w); })
+      .done_ids();
 }
 
 RefereeNode::RefereeNode(RefereeOptions options, dds::ShutdownSignal* shutdown)
-    : options_(std::move(options)), shutdown_(shutdown), pool_(options_.threads) {
+    : options_(std::move(options)),
+      shutdown_(shutdown),
+      pool_(options_.threads),
+      test_rejoin_(std::getenv("COGRASP_TEST_REJOIN") != nullptr) {
+  JoinDomain();
+}
+
+RefereeNode::~RefereeNode() { LeaveDomain(); }
+
+void RefereeNode::JoinDomain() {
   dds::ParticipantOptions p;
   p.domain_id = options_.domain;
   p.transport = options_.transport;
@@ -162,8 +178,7 @@ RefereeNode::RefereeNode(RefereeOptions options, dds::ShutdownSignal* shutdown)
   participant_ = std::make_unique<dds::Participant>(p);
   interrupt_on_signal_ = shutdown_->OnRequest([this] { participant_->Interrupt(); });
   spec_writer_ = std::make_unique<dds::Writer<msg::TrialSpec>>(*participant_, dds::TrialSpecQos());
-  result_writer_ =
-      std::make_unique<dds::Writer<msg::TrialResult>>(*participant_, dds::ResultQos());
+  result_writer_ = std::make_unique<dds::Writer<msg::TrialResult>>(*participant_, dds::ResultQos());
   status_reader_ = std::make_unique<dds::Reader<msg::AgentStatus>>(*participant_,
                                                                    dds::StatusQos(options_.lease));
   hypotheses_reader_ =
@@ -176,7 +191,8 @@ RefereeNode::RefereeNode(RefereeOptions options, dds::ShutdownSignal* shutdown)
   news_->AttachLosses(*status_reader_);
 }
 
-RefereeNode::~RefereeNode() {
+// The wait set, readers and writers first, then the participant.
+void RefereeNode::LeaveDomain() {
   news_.reset();
   executed_reader_.reset();
   hypotheses_reader_.reset();
@@ -187,13 +203,43 @@ RefereeNode::~RefereeNode() {
   participant_.reset();
 }
 
-void RefereeNode::Log(const std::string& line) const {
-  spdlog::info("{}", line);
+// Agents whose DDS Security handshake with this participant has been pending
+// for kHandshakeStall: Fast DDS 2.9.1 sometimes leaves a handshake between two
+// participants pending for good (seen on about 1 in 100 secure start-ups of a
+// loaded machine; docs/security.md), and only a new participant starts one
+// afresh. Empty unless a rejoin is allowed: security on, no trial announced
+// yet, fewer than kMaxRejoins so far.
+// COGRASP_TEST_REJOIN: one rejoin once an agent is present, before any
+// announcement, so that the rejoin path runs on demand.
+bool RefereeNode::ForcedRejoinDue() const {
+  return test_rejoin_ && rejoins_ == 0 && !announced_ && !present_.empty();
 }
 
-bool RefereeNode::Stopping() const {
-  return participant_->interrupted() || shutdown_->requested();
+std::vector<std::string> RefereeNode::StalledAgents() const {
+  if (!participant_->secure() || announced_ || rejoins_ >= kMaxRejoins) return {};
+  if (ForcedRejoinDue()) return {"(COGRASP_TEST_REJOIN)"};
+  return participant_->StalledHandshakes(kHandshakeStall, "cograsp-agent-");
 }
+
+// A new participant with new readers and writers; what the old ones heard is
+// forgotten (the agents' statuses are transient-local: the new reader gets
+// them again).
+void RefereeNode::Rejoin(const std::vector<std::string>& stalled) {
+  ++rejoins_;
+  std::string names;
+  for (const std::string& name : stalled) names += (names.empty() ? "" : ", ") + name;
+  Log("DDS Security handshake with " + names + " pending for " +
+      std::to_string(kHandshakeStall.count() / 1000) + " s; rejoining the domain as a new " +
+      "participant (" + std::to_string(rejoins_) + " of " + std::to_string(kMaxRejoins) + ")");
+  LeaveDomain();
+  present_.clear();
+  ledger_ = wire::SampleLedger();
+  JoinDomain();
+}
+
+void RefereeNode::Log(const std::string& line) const { spdlog::info("{}", line); }
+
+bool RefereeNode::Stopping() const { return participant_->interrupted() || shutdown_->requested(); }
 
 // One status of an agent of the trial (not SHUTDOWN): sets live->abort_reason
 // on a failed, duplicate or mismatched agent; keeps EXECUTED reports.
@@ -269,8 +315,9 @@ bool RefereeNode::Watch(Live* live) {
   const auto log = [this](const std::string& line) { Log(line); };
   for (auto& sample : status_reader_->TakeAll()) {
     const msg::AgentStatus& s = sample.data;
-    if (!wire::Accept(s, log, [&] { return wire::CheckSample(s); },
-                      [&] { return ledger_.Admit(s, sample.meta.writer); })) {
+    if (!wire::Accept(
+            s, log, [&] { return wire::CheckSample(s); },
+            [&] { return ledger_.Admit(s, sample.meta.writer); })) {
       continue;
     }
     if (s.state() == msg::AGENT_SHUTDOWN) {
@@ -283,10 +330,11 @@ bool RefereeNode::Watch(Live* live) {
   while (auto lost = status_reader_->TakeWriterLost()) NoteLoss(live, *lost);
   for (auto& sample : hypotheses_reader_->TakeAll()) {
     const msg::Hypotheses& h = sample.data;
-    if (!wire::Accept(h, log, [&] { return wire::CheckSample(h); },
-                      [&] { return wire::CheckForTrial(h, live->context); },
-                      [&] { return ledger_.FromAgent(h.agent_id(), sample.meta.writer); },
-                      [&] { return ledger_.Admit(h); })) {
+    if (!wire::Accept(
+            h, log, [&] { return wire::CheckSample(h); },
+            [&] { return wire::CheckForTrial(h, live->context); },
+            [&] { return ledger_.FromAgent(h.agent_id(), sample.meta.writer); },
+            [&] { return ledger_.Admit(h); })) {
       continue;
     }
     live->hypotheses_latency[h.agent_id()] = LatencySeconds(sample.meta);
@@ -298,10 +346,11 @@ bool RefereeNode::Watch(Live* live) {
       const auto it = live->hypotheses.find(e.agent_id());
       return it == live->hypotheses.end() ? -1L : static_cast<long>(it->second.hypotheses().size());
     };
-    if (!wire::Accept(e, log, [&] { return wire::CheckSample(e); },
-                      [&] { return wire::CheckForTrial(e, live->context, received()); },
-                      [&] { return ledger_.FromAgent(e.agent_id(), sample.meta.writer); },
-                      [&] { return ledger_.Admit(e); })) {
+    if (!wire::Accept(
+            e, log, [&] { return wire::CheckSample(e); },
+            [&] { return wire::CheckForTrial(e, live->context, received()); },
+            [&] { return ledger_.FromAgent(e.agent_id(), sample.meta.writer); },
+            [&] { return ledger_.Admit(e); })) {
       continue;
     }
     live->executed_latency[e.agent_id()] = LatencySeconds(sample.meta);
@@ -351,17 +400,30 @@ bool RefereeNode::Announce(Live* live, TrialRecord* record) {
     for (const auto& [writer, status] : present->second) NoteStatus(live, writer, status);
   }
   const double discovery = spec.timeouts.discovery;
-  if (!Await(live, [&] { return FirstMissing(spec, present_).empty(); },
-             After(live->start, discovery), [&] {
-               return "agent " + FirstMissing(spec, present_) + " did not appear within " +
-                      std::to_string(discovery) + " s";
-             })) {
-    return false;
+  const Clock::time_point deadline = After(live->start, discovery);
+  // With a rejoin allowed, the wait ends every kStallCheck to look for stalled
+  // handshakes (they wake no wait); a check's end is no time-out.
+  for (;;) {
+    const bool checks = participant_->secure() && !announced_ && rejoins_ < kMaxRejoins;
+    const Clock::time_point until =
+        checks ? std::min(deadline, Clock::now() + kStallCheck) : deadline;
+    if (Await(
+            live, [&] { return FirstMissing(spec, present_).empty() && !ForcedRejoinDue(); }, until,
+            [&]() -> std::string {
+              if (Clock::now() < deadline) return {};
+              return "agent " + FirstMissing(spec, present_) + " did not appear within " +
+                     std::to_string(discovery) + " s";
+            })) {
+      break;
+    }
+    if (!live->abort_reason.empty()) return false;
+    const std::vector<std::string> stalled = StalledAgents();
+    if (!stalled.empty()) Rejoin(stalled);
   }
-  if (!spec_writer_->Write(
-          ToTrialSpecMessage(spec, live->attempt, *live->object, *live->hands))) {
+  if (!spec_writer_->Write(ToTrialSpecMessage(spec, live->attempt, *live->object, *live->hands))) {
     Log("warning: trial spec not published");
   }
+  announced_ = true;
   record->extra["discovery_seconds"] = Seconds(Clock::now() - live->start);
   Log("trial " + spec.id + ": announced to " + std::to_string(spec.agents.size()) + " agents");
   return true;
@@ -373,20 +435,23 @@ bool RefereeNode::Announce(Live* live, TrialRecord* record) {
 bool RefereeNode::FollowTrial(Live* live) {
   const TrialSpec& spec = live->trial->spec;
   const auto& to = spec.timeouts;
-  bool ok = Await(live, [&] { return FirstMissing(spec, live->hypotheses).empty(); },
-                  After(live->start, to.discovery + to.preplan), [&] {
-                    return "agent " + FirstMissing(spec, live->hypotheses) +
-                           " sent no hypotheses within " +
-                           std::to_string(to.discovery + to.preplan) + " s";
-                  });
+  bool ok = Await(
+      live, [&] { return FirstMissing(spec, live->hypotheses).empty(); },
+      After(live->start, to.discovery + to.preplan),
+      [&] {
+        return "agent " + FirstMissing(spec, live->hypotheses) + " sent no hypotheses within " +
+               std::to_string(to.discovery + to.preplan) + " s";
+      });
   for (std::size_t k = 0; ok && k < spec.agents.size(); ++k) {
     const std::string& id = spec.agents[k].id;
-    ok = Await(live, [&] { return live->executed.count(id) > 0; }, After(Clock::now(), to.turn),
-               [&] { return "agent " + id + " missed its turn (" + std::to_string(to.turn) + " s)"; });
+    ok = Await(
+        live, [&] { return live->executed.count(id) > 0; }, After(Clock::now(), to.turn),
+        [&] { return "agent " + id + " missed its turn (" + std::to_string(to.turn) + " s)"; });
   }
   if (ok) {
-    Await(live, [&] { return live->reports.size() == spec.agents.size(); },
-          Clock::now() + kReportGrace, [] { return std::string(); });
+    Await(
+        live, [&] { return live->reports.size() == spec.agents.size(); },
+        Clock::now() + kReportGrace, [] { return std::string(); });
     live->abort_reason.clear();
   }
   return ok;
@@ -462,11 +527,11 @@ TrialRecord RefereeNode::RunTrial(const LoadedTrial& trial) {
     a.decision.samples = reported ? static_cast<int>(report->second.monte_carlo_samples()) : 0;
     a.candidates = reported ? static_cast<int>(report->second.candidates()) : 0;
     const bool observed = reported && report->second.has_observation_latency();
-    latencies[id] = {{"hypotheses_s", live.hypotheses_latency[id]},
-                     {"executed_s", live.executed_latency[id]},
-                     {"observation_s", observed
-                                           ? nlohmann::json(report->second.observation_latency_s())
-                                           : nlohmann::json(nullptr)}};
+    latencies[id] = {
+        {"hypotheses_s", live.hypotheses_latency[id]},
+        {"executed_s", live.executed_latency[id]},
+        {"observation_s", observed ? nlohmann::json(report->second.observation_latency_s())
+                                   : nlohmann::json(nullptr)}};
   }
   record.extra["latencies"] = latencies;
   record.seconds = Seconds(Clock::now() - live.start);
@@ -524,13 +589,15 @@ int RefereeNode::Run(const std::vector<LoadedTrial>& trials) {
     }
     // After result.json and results.jsonl: a page that fails is only a warning.
     const std::string page = options_.results_dir + "/" + record.trial + "/replay.html";
-    if (WriteRefereeReplay(page, last_->Trace(), record, [this](const std::string& w) { Log(w); })) {
+    if (WriteRefereeReplay(page, last_->Trace(), record,
+                           [this](const std::string& w) { Log(w); })) {
       Log("trial " + trial.spec.id + ": replay page " + page);
     }
     last_.reset();
   }
   if (!result_writer_->WaitForAcknowledgments(kResultAckGrace)) {
-    Log("the last result was not acknowledged by every agent within 0.3 s (the agents do not need it)");
+    Log("the last result was not acknowledged by every agent within 0.3 s (the agents do not need "
+        "it)");
   }
   PrintSummary(records, std::cout);
   return code;

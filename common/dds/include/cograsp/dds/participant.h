@@ -21,6 +21,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "cograsp/dds/handshakes.h"
 #include "cograsp/dds/security.h"
 
 namespace cograsp {
@@ -73,8 +74,8 @@ class ParticipantCore : private eprosima::fastdds::dds::DomainParticipantListene
 
   /// Registers `type` (once per type name) and returns the topic `name`,
   /// creating it on first use; every call must be paired with ReleaseTopic.
-  eprosima::fastdds::dds::Topic* AcquireTopic(
-      const std::string& name, const eprosima::fastdds::dds::TypeSupport& type);
+  eprosima::fastdds::dds::Topic* AcquireTopic(const std::string& name,
+                                              const eprosima::fastdds::dds::TypeSupport& type);
   /// Drops one use of topic `name`; deletes it when unused.
   void ReleaseTopic(const std::string& name);
 
@@ -97,6 +98,12 @@ class ParticipantCore : private eprosima::fastdds::dds::DomainParticipantListene
   bool WriterPublishesAs(const std::array<std::uint8_t, 16>& writer, const std::string& id,
                          std::chrono::milliseconds timeout) const;
 
+  /// With security on: the announced names (starting with @p prefix) of the
+  /// remote participants discovered at least @p age ago whose handshake has
+  /// neither succeeded nor been refused. Empty when security is off.
+  std::vector<std::string> StalledHandshakes(std::chrono::milliseconds age,
+                                             const std::string& prefix) const;
+
   /// The options this participant was made with.
   const ParticipantOptions& options() const { return options_; }
   /// The Fast DDS participant.
@@ -114,6 +121,11 @@ class ParticipantCore : private eprosima::fastdds::dds::DomainParticipantListene
 
   void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
+  void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+  void onParticipantAuthentication(
+      eprosima::fastdds::dds::DomainParticipant* participant,
+      eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
 
   ParticipantOptions options_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
@@ -127,6 +139,8 @@ class ParticipantCore : private eprosima::fastdds::dds::DomainParticipantListene
   // Partitions of every remote writer discovered, kept after it leaves
   // (guarded by writers_mutex_).
   std::map<std::array<std::uint8_t, 16>, std::vector<std::string>> writer_partitions_;
+  mutable std::mutex handshakes_mutex_;
+  HandshakeTable handshakes_;  // guarded by handshakes_mutex_
 };
 
 }  // namespace internal
@@ -154,6 +168,13 @@ class Participant {
   void Interrupt() { core_->Interrupt(); }
   /// True once Interrupt() was called.
   bool interrupted() const { return core_->interrupted(); }
+  /// See internal::ParticipantCore::StalledHandshakes.
+  std::vector<std::string> StalledHandshakes(std::chrono::milliseconds age,
+                                             const std::string& prefix) const {
+    return core_->StalledHandshakes(age, prefix);
+  }
+  /// True when this participant runs DDS Security.
+  bool secure() const { return core_->secure(); }
   /// The Fast DDS participant (for inspection; do not delete it).
   eprosima::fastdds::dds::DomainParticipant& native() const { return *core_->participant(); }
   /// Shared core, used by Writer and Reader.

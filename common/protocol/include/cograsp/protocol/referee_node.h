@@ -6,8 +6,8 @@
 #include <chrono>
 #include <functional>
 #include <map>
-#include <ostream>
 #include <memory>
+#include <ostream>
 #include <set>
 #include <string>
 #include <vector>
@@ -31,12 +31,12 @@ namespace cograsp {
 
 /// How a referee process is configured (its command line).
 struct RefereeOptions {
-  std::vector<std::string> trial_paths;        ///< trial files, run in order.
-  std::string results_dir;                     ///< DIR/<trial id>/result.json, DIR/results.jsonl.
-  int domain = 0;                              ///< DDS domain id.
-  dds::Transport transport = dds::Transport::kDefault;  ///< default | udp.
+  std::vector<std::string> trial_paths;  ///< trial files, run in order.
+  std::string results_dir;               ///< DIR/<trial id>/result.json, DIR/results.jsonl.
+  int domain = 0;                        ///< DDS domain id.
+  dds::Transport transport = dds::Transport::kDefault;         ///< default | udp.
   std::chrono::milliseconds lease = dds::kDefaultStatusLease;  ///< agents' liveliness lease.
-  int threads = 0;                             ///< worker threads for GO (0: all cores).
+  int threads = 0;  ///< worker threads for GO (0: all cores).
 };
 
 /// Exit codes of cograsp-referee.
@@ -80,6 +80,11 @@ class RefereeNode {
 
   void Log(const std::string& line) const;
   bool Stopping() const;
+  void JoinDomain();
+  void LeaveDomain();
+  bool ForcedRejoinDue() const;
+  std::vector<std::string> StalledAgents() const;
+  void Rejoin(const std::vector<std::string>& stalled);
   TrialRecord RunTrial(const LoadedTrial& trial);
   bool Announce(Live* live, TrialRecord* record);
   bool FollowTrial(Live* live);
@@ -95,8 +100,8 @@ class RefereeNode {
 
   RefereeOptions options_;
   dds::ShutdownSignal* shutdown_;
-  TrialCache cache_;       // metrics and GO, shared by the trials of this run.
-  WorkerPool pool_;        // rebuilds of hypotheses and GO.
+  TrialCache cache_;  // metrics and GO, shared by the trials of this run.
+  WorkerPool pool_;   // rebuilds of hypotheses and GO.
   std::unique_ptr<dds::Participant> participant_;
   dds::ShutdownSignal::Registration interrupt_on_signal_;
   std::unique_ptr<dds::Writer<msg::TrialSpec>> spec_writer_;
@@ -113,6 +118,11 @@ class RefereeNode {
   // Samples accepted so far: refuses duplicates and statuses out of order.
   wire::SampleLedger ledger_;
   std::unique_ptr<Live> last_;  // the last trial run, until its replay page is written.
+  // Rejoins of the domain so far (see StalledAgents), and whether a trial was
+  // announced: only before the first announcement may the referee rejoin.
+  int rejoins_ = 0;
+  bool announced_ = false;
+  bool test_rejoin_ = false;  // COGRASP_TEST_REJOIN (see ForcedRejoinDue)
 };
 
 }  // namespace cograsp

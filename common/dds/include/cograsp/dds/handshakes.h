@@ -1,0 +1,54 @@
+#pragma once
+/// @file
+/// The DDS Security handshakes of one participant with the remote participants
+/// it discovered, for telling a stalled handshake from a slow or refused one.
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace cograsp {
+namespace dds {
+
+/// A remote participant's GUID prefix.
+using ParticipantKey = std::array<std::uint8_t, 12>;
+
+/// What a participant knows of its handshake with each remote participant:
+/// discovered (with its announced name and when), then authorised or refused,
+/// until it leaves. Fast DDS 2.9 reports the discovery of a secure remote
+/// participant before its handshake; a handshake that neither succeeds nor is
+/// refused stays pending. Not thread-safe (the participant guards it).
+class HandshakeTable {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  /// A remote participant announced itself as @p name; its handshake starts.
+  /// Nothing changes for a participant already known (a repeated announcement).
+  void Discovered(const ParticipantKey& peer, const std::string& name, Clock::time_point at);
+  /// The handshake with @p peer succeeded (also before its discovery is known).
+  void Authorized(const ParticipantKey& peer);
+  /// The handshake with @p peer failed: it is not allowed in.
+  void Refused(const ParticipantKey& peer);
+  /// @p peer left (removed or dropped): forgotten.
+  void Removed(const ParticipantKey& peer);
+  /// Names of the peers whose name starts with @p prefix, discovered at
+  /// @p now - @p age or earlier, whose handshake is still pending; sorted.
+  std::vector<std::string> Stalled(Clock::time_point now, Clock::duration age,
+                                   const std::string& prefix) const;
+
+ private:
+  enum class State { kPending, kAuthorized, kRefused };
+  struct Peer {
+    std::string name;
+    Clock::time_point discovered;
+    bool known = false;  // discovered (else only its handshake's end is known)
+    State state = State::kPending;
+  };
+  std::map<ParticipantKey, Peer> peers_;
+};
+
+}  // namespace dds
+}  // namespace cograsp
