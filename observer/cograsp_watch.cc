@@ -95,8 +95,8 @@ json Pose(const msg::Pose& pose) {
 // A DDS Security handshake pending this long is taken as stalled: Fast DDS
 // 2.9.1 sometimes leaves one pending for good, and only a new participant
 // starts it afresh (docs/security.md). At most kMaxRejoins new participants.
-constexpr std::chrono::milliseconds kHandshakeStall{6000};
-constexpr int kMaxRejoins = 3;
+constexpr std::chrono::milliseconds kHandshakeStall{8000};
+constexpr int kMaxRejoins = 2;
 
 // The DDS side: every reader, drained into the log whenever anything arrives.
 class Watcher {

@@ -48,7 +48,7 @@ std::string TrialText(const std::string& id) {
          "  preplanner: {kind: trajectory, rings: 2, samples_per_ring: 6, rolls: 2}\n"
          "  monte_carlo_samples: 8\n"
          "  observation: {model: pose, sigma_position: 0.005, sigma_rotation_deg: 2.0}\n"
-         "  timeouts: {discovery: 20, preplan: 60, turn: 30}\n  agents:\n"
+         "  timeouts: {discovery: 40, preplan: 60, turn: 30}\n  agents:\n"
          "    - {id: a1, hand: " +
          kBarrett + "}\n    - {id: a2, hand: " + kBarrett + "}\n";
 }
@@ -542,8 +542,8 @@ TEST(Security, TheRefereeRejoinsWhenAHandshakeStalls) {
             0)
       << TrialLogs(dir);
   const std::string log = ReadFile(dir + "/out/logs/referee.log");
-  EXPECT_TRUE(Contains(log, "rejoining the domain as a new participant (1 of 3)")) << log;
-  EXPECT_FALSE(Contains(log, "(2 of 3)")) << log;
+  EXPECT_TRUE(Contains(log, "rejoining the domain as a new participant (1 of 2)")) << log;
+  EXPECT_FALSE(Contains(log, "(2 of 2)")) << log;
   ExpectSameAnswer(ReadJson(dir + "/out/rejoined-trial/result.json"), InProcess(dir, trial));
 }
 

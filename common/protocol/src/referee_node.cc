@@ -30,12 +30,13 @@ constexpr milliseconds kReportGrace{2000};
 // acknowledge the last result (they do not need it; it ends once acknowledged).
 constexpr milliseconds kResultAckGrace{300};
 // A DDS Security handshake with an agent pending this long is taken as stalled
-// (handshakes take well under 2 s, up to about 5 s on a loaded 2-core machine);
+// (handshakes take well under 2 s, up to about 5 s on a loaded 2-core machine;
+// a slow one taken for a stall costs a rejoin, a few seconds);
 // the discovery phase looks for one every kStallCheck and rejoins the domain at
 // most kMaxRejoins times.
-constexpr milliseconds kHandshakeStall{6000};
+constexpr milliseconds kHandshakeStall{8000};
 constexpr milliseconds kStallCheck{1000};
-constexpr int kMaxRejoins = 3;
+constexpr int kMaxRejoins = 2;
 
 // The first agent of @p spec (turn order) that @p have has no entry for, or "".
 template <class Map>
@@ -417,8 +418,9 @@ bool RefereeNode::Announce(Live* live, TrialRecord* record) {
       break;
     }
     if (!live->abort_reason.empty()) return false;
+    // A rejoin needs time for the new handshakes: not in the last kHandshakeStall.
     const std::vector<std::string> stalled = StalledAgents();
-    if (!stalled.empty()) Rejoin(stalled);
+    if (!stalled.empty() && deadline - Clock::now() > kHandshakeStall) Rejoin(stalled);
   }
   if (!spec_writer_->Write(ToTrialSpecMessage(spec, live->attempt, *live->object, *live->hands))) {
     Log("warning: trial spec not published");
