@@ -802,6 +802,38 @@ QDistanceSolver::Stats QDistanceSolver::stats() const {
   return stats;
 }
 
+std::vector<VertexGauge> SolveVertexGauges(const WrenchMatrix& wrenches,
+                                           const WrenchMatrix& vertices,
+                                           const std::vector<std::array<int, 6>>& starts) {
+  std::vector<VertexGauge> out(static_cast<std::size_t>(vertices.cols()));
+  if (wrenches.cols() < 6) return out;
+  // Each thread's solver, kept for its memory only (Reset forgets the previous set).
+  thread_local std::unique_ptr<DenseSimplex> simplex;
+  thread_local Eigen::VectorXd ones;
+  ones.setOnes(wrenches.cols());
+  if (simplex == nullptr) {
+    simplex = std::make_unique<DenseSimplex>(wrenches, ones);
+  } else {
+    simplex->Reset(wrenches, ones);
+  }
+  std::vector<int> start(6);
+  for (Eigen::Index k = 0; k < vertices.cols(); ++k) {
+    const std::size_t v = static_cast<std::size_t>(k);
+    if (v < starts.size() && starts[v][0] >= 0) {
+      start.assign(starts[v].begin(), starts[v].end());
+      simplex->SuggestBasis(start);
+    }
+    const Eigen::VectorXd q = vertices.col(k);
+    if (simplex->Solve(q) != SimplexStatus::kOptimal || !simplex->has_basis()) continue;
+    VertexGauge& g = out[v];
+    g.optimal = true;
+    g.gauge = simplex->objective();
+    std::copy(simplex->basis().begin(), simplex->basis().end(), g.basis.begin());
+    g.duals = simplex->duals().head<6>();
+  }
+  return out;
+}
+
 // min 1^T mu s.t. W lambda - Q mu = 0, 1^T lambda = 1, lambda, mu >= 0 (DESIGN §4.3).
 double TaskDistancePlus(const WrenchMatrix& wrenches, const Task& task) {
   const Eigen::Index n = wrenches.cols();

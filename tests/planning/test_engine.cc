@@ -362,6 +362,38 @@ TEST_F(EngineTest, VertexBoundsAreUpperBounds) {
             std::numeric_limits<double>::infinity());
 }
 
+// Triples bounded after the pairs they contain start their LPs from the pairs' optimal bases
+// (and pairs from their single hypotheses'): the same bounds as solved cold, to round-off.
+TEST_F(EngineTest, VertexBoundsStartedFromSubTuplesEqualTheColdOnes) {
+  const int n = 10;
+  std::vector<Tuple> pairs, triples;
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      pairs.push_back({j, i});
+      for (int k = j + 1; k < n; ++k) triples.push_back({k, i, j});
+    }
+  }
+  OwnHandOracle cold(set_a_.get(), {}, *task_, pool_.get());
+  OwnHandOracle started(set_a_.get(), {}, *task_, pool_.get());
+  const std::vector<double> want = cold.VertexUpperBounds(triples);
+  started.VertexUpperBounds(pairs);
+  const std::vector<double> got = started.VertexUpperBounds(triples);
+  EXPECT_EQ(started.vertex_bounded(), static_cast<long>(pairs.size() + triples.size()));
+  int tight = 0, feasible = 0;
+  for (std::size_t k = 0; k < triples.size(); ++k) {
+    const std::string what = std::to_string(triples[k][0]) + " " + std::to_string(triples[k][1]) +
+                             " " + std::to_string(triples[k][2]);
+    EXPECT_LE(std::abs(got[k] - want[k]), 1e-9 * want[k]) << what;
+    const JointQuality value = cold.Evaluate(triples[k]);
+    EXPECT_GE(got[k], value.rho) << what;
+    EXPECT_LE(got[k], started.UpperBound(triples[k])) << what;
+    if (value.status == JointStatus::kCollision) continue;
+    ++feasible;
+    tight += value.rho > 0.0 && got[k] <= value.rho * (1.0 + 2.0 * GraspMetric::kRefinedSlack);
+  }
+  EXPECT_GT(tight, feasible / 2);
+}
+
 TEST_F(EngineTest, ContextJoinsEveryEvaluation) {
   // With hypothesis 0 as observed context, a 1-tuple {j} is the pair (0, j).
   OwnHandOracle pair(set_a_.get(), {}, *task_, nullptr);

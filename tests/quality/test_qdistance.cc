@@ -802,5 +802,73 @@ TEST(TaskRhoLp, ColdOneVertexTasksOnBeamTriplesMatchTheHull) {
   }
 }
 
+// The optimum of SolveVertexGauges for wrench set @p w and vertex @p q is a basis: distinct
+// columns, x = B^-1 q >= 0 with 1^T x = gauge, duals y with y^T q = gauge and W^T y <= 1.
+void ExpectOptimalBasis(const WrenchMatrix& w, const Eigen::Matrix<double, 6, 1>& q,
+                        const VertexGauge& g, const std::string& what) {
+  ASSERT_TRUE(g.optimal) << what;
+  Eigen::Matrix<double, 6, 6> b;
+  for (int r = 0; r < 6; ++r) {
+    ASSERT_GE(g.basis[r], 0) << what;
+    ASSERT_LT(g.basis[r], w.cols()) << what;
+    for (int u = 0; u < r; ++u) ASSERT_NE(g.basis[u], g.basis[r]) << what;
+    b.col(r) = w.col(g.basis[r]);
+  }
+  const Eigen::Matrix<double, 6, 1> x = b.fullPivLu().solve(q);
+  EXPECT_GE(x.minCoeff(), -1e-9) << what;
+  EXPECT_NEAR(x.sum(), g.gauge, 1e-9 * g.gauge) << what;
+  EXPECT_NEAR(g.duals.dot(q), g.gauge, 1e-9 * g.gauge) << what;
+  EXPECT_LE((w.transpose() * g.duals).maxCoeff(), 1.0 + 1e-9) << what;
+}
+
+// A triple's vertex LPs started from the optimal bases of a pair it contains (primal
+// feasible: the added columns start at 0) give the cold gauges, and so does a start that
+// is neither primal nor dual feasible (it falls back). Beam hypotheses, T4.
+TEST(SolveVertexGauges, StartsFromASubsetsBasesGiveTheColdGauges) {
+  const Task t4 = Standard()[3];
+  const int triples[][3] = {{1, 32, 55}, {4, 33, 92}, {4, 47, 92}, {90, 92, 4}};
+  int started = 0;
+  for (const auto& t : triples) {
+    const std::string what =
+        "beam " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]);
+    const WrenchMatrix pair = BeamTeamWrenches({t[0], t[1]});
+    const WrenchMatrix triple = UniteWrenches(pair, BeamTeamWrenches({t[2]}));
+    const std::vector<VertexGauge> of_pair = SolveVertexGauges(pair, t4.vertices, {});
+    const std::vector<VertexGauge> cold = SolveVertexGauges(triple, t4.vertices, {});
+    std::vector<std::array<int, 6>> starts(t4.vertices.cols(), {{-1, -1, -1, -1, -1, -1}});
+    std::vector<std::array<int, 6>> bad = starts;
+    ASSERT_EQ(of_pair.size(), static_cast<std::size_t>(t4.vertices.cols()));
+    for (Eigen::Index k = 0; k < t4.vertices.cols(); ++k) {
+      const std::string at = what + " vertex " + std::to_string(k);
+      const Eigen::Matrix<double, 6, 1> q = t4.vertices.col(k);
+      const Task one{"one", t4.vertices.col(k)};
+      // Each gauge is the one-vertex task's (TaskRhoLp = 1 / gauge).
+      ExpectOptimalBasis(pair, q, of_pair[k], at + " (pair)");
+      EXPECT_LT(RelativeDifference(1.0 / of_pair[k].gauge, TaskRhoLp(pair, one)), 1e-9) << at;
+      ExpectOptimalBasis(triple, q, cold[k], at + " (triple, cold)");
+      EXPECT_LT(RelativeDifference(1.0 / cold[k].gauge, TaskRhoLp(triple, one)), 1e-9) << at;
+      // More columns: a gauge no larger (the pair's basis is primal feasible).
+      EXPECT_LE(cold[k].gauge, of_pair[k].gauge * (1.0 + 1e-12)) << at;
+      starts[k] = of_pair[k].basis;  // the pair's columns come first in the triple
+      started += of_pair[k].optimal;
+      bad[k] = {{0, 1, 2, 3, 4, 5}};  // one contact's wrenches: not a feasible basis
+    }
+    for (const auto* s : {&starts, &bad}) {
+      const std::vector<VertexGauge> warm = SolveVertexGauges(triple, t4.vertices, *s);
+      for (Eigen::Index k = 0; k < t4.vertices.cols(); ++k) {
+        const std::string at =
+            what + " vertex " + std::to_string(k) + (s == &bad ? " (bad start)" : " (started)");
+        ExpectOptimalBasis(triple, t4.vertices.col(k), warm[k], at);
+        EXPECT_LT(RelativeDifference(warm[k].gauge, cold[k].gauge), 1e-9) << at;
+      }
+    }
+  }
+  EXPECT_EQ(started, 4 * 16);
+  // Fewer than 6 wrenches: no LP.
+  const std::vector<VertexGauge> none =
+      SolveVertexGauges(WrenchMatrix::Identity(6, 5), t4.vertices, {});
+  for (const VertexGauge& g : none) EXPECT_FALSE(g.optimal);
+}
+
 }  // namespace
 }  // namespace cograsp

@@ -133,11 +133,83 @@ std::vector<double> CachedOracle::TighterUpperBounds(const std::vector<Tuple>& t
   return out;
 }
 
+std::vector<Tuple> CachedOracle::SubKeys(const Tuple& key) const {
+  std::vector<Tuple> subs;
+  if (key.size() < 2) return subs;
+  // Entry e can go when the slots after it are interchangeable (the later entries move
+  // up one slot): every entry in an own-hand oracle, the last one always.
+  std::size_t first = key.size() - 1;
+  while (first > 0 && Interchangeable(static_cast<int>(first) - 1, static_cast<int>(first)))
+    --first;
+  for (std::size_t e = first; e < key.size(); ++e) {
+    if (e > first && key[e] == key[e - 1]) continue;  // the same sub-key as entry e - 1
+    Tuple sub = key;
+    sub.erase(sub.begin() + static_cast<std::ptrdiff_t>(e));
+    subs.push_back(Key(sub));
+  }
+  return subs;
+}
+
+double CachedOracle::BoundWithStarts(const Tuple& key,
+                                     const std::vector<const std::vector<KeptGauge>*>& known,
+                                     std::vector<KeptGauge>* keep) const {
+  std::vector<const Hand*> hands;
+  std::vector<const Hypothesis*> grasps;
+  Entries(key, &hands, &grasps);
+  SupportTable h;
+  const WrenchMatrix united = Unite(grasps, &h);
+  std::vector<int> offset(grasps.size(), 0);
+  for (std::size_t a = 1; a < grasps.size(); ++a) {
+    offset[a] = offset[a - 1] + static_cast<int>(grasps[a - 1]->wrenches.cols());
+  }
+  const int vertices = static_cast<int>(metric_.load_vertices().cols());
+  // Vertex v starts from the sub-key's optimum with the least gauge (the nearest one): its
+  // basis stays primal feasible with the added columns.
+  std::vector<std::array<int, 6>> starts;
+  if (!known.empty()) starts.assign(static_cast<std::size_t>(vertices), {{-1, -1, -1, -1, -1, -1}});
+  for (int v = 0; v < vertices && !known.empty(); ++v) {
+    const KeptGauge* best = nullptr;
+    for (const std::vector<KeptGauge>* sub : known) {
+      const KeptGauge& g = (*sub)[static_cast<std::size_t>(v)];
+      if (g.optimal && (best == nullptr || g.gauge < best->gauge)) best = &g;
+    }
+    if (best == nullptr) continue;
+    std::array<int, 6> start{};
+    bool mapped = true;
+    for (int r = 0; r < 6 && mapped; ++r) {
+      const auto a = std::find(grasps.begin(), grasps.end(), best->columns[r].first);
+      mapped = a != grasps.end();
+      if (mapped)
+        start[r] = offset[static_cast<std::size_t>(a - grasps.begin())] + best->columns[r].second;
+    }
+    if (mapped) starts[static_cast<std::size_t>(v)] = start;
+  }
+  std::vector<VertexGauge> gauges;
+  const double bound = metric_.VertexUpperBound(united, starts, &gauges);
+  keep->clear();
+  if (static_cast<int>(gauges.size()) != vertices) return std::min(metric_.UpperBound(h), bound);
+  keep->resize(gauges.size());
+  for (std::size_t v = 0; v < gauges.size(); ++v) {
+    (*keep)[v].optimal = gauges[v].optimal;
+    (*keep)[v].gauge = gauges[v].gauge;
+    if (!gauges[v].optimal) continue;
+    for (int r = 0; r < 6; ++r) {
+      const int column = gauges[v].basis[static_cast<std::size_t>(r)];
+      std::size_t a = 0;
+      while (a + 1 < grasps.size() && offset[a + 1] <= column) ++a;
+      (*keep)[v].columns[static_cast<std::size_t>(r)] = {grasps[a], column - offset[a]};
+    }
+  }
+  return std::min(metric_.UpperBound(h), bound);
+}
+
 std::vector<double> CachedOracle::VertexUpperBounds(const std::vector<Tuple>& tuples) const {
   if (!metric_.has_vertex_bound()) return JointQualityOracle::VertexUpperBounds(tuples);
   std::vector<double> out(tuples.size());
   std::vector<Tuple> keys(tuples.size());
   std::vector<int> missing;
+  std::vector<std::vector<Tuple>> subs;  // per missing key
+  std::vector<Tuple> singles;            // sub-keys of one entry with no optima kept yet
   {
     std::lock_guard<std::mutex> lock(mutex_);
     for (std::size_t k = 0; k < tuples.size(); ++k) {
@@ -150,25 +222,51 @@ std::vector<double> CachedOracle::VertexUpperBounds(const std::vector<Tuple>& tu
       const auto bound = vertex_bounds_.find(keys[k]);
       if (bound != vertex_bounds_.end()) {
         out[k] = bound->second;
-      } else {
-        missing.push_back(static_cast<int>(k));
+        continue;
+      }
+      missing.push_back(static_cast<int>(k));
+      subs.push_back(SubKeys(keys[k]));
+      for (const Tuple& sub : subs.back()) {
+        if (sub.size() == 1 && vertex_gauges_.count(sub) == 0 &&
+            std::find(singles.begin(), singles.end(), sub) == singles.end()) {
+          singles.push_back(sub);
+        }
       }
     }
   }
-  auto bound = [&](int m) {
-    const std::size_t k = static_cast<std::size_t>(missing[static_cast<std::size_t>(m)]);
-    std::vector<const Hand*> hands;
-    std::vector<const Hypothesis*> grasps;
-    Entries(keys[k], &hands, &grasps);
-    SupportTable h;
-    const WrenchMatrix united = Unite(grasps, &h);
-    out[k] = std::min(metric_.UpperBound(h), metric_.VertexUpperBound(united));
-  };
-  ForEach(missing.size(), bound);
+  // The one-entry sub-keys' own LPs (cold; one hypothesis's wrenches, with the context).
+  std::vector<std::vector<KeptGauge>> single_gauges(singles.size());
+  ForEach(singles.size(), [&](int m) {
+    const std::size_t s = static_cast<std::size_t>(m);
+    BoundWithStarts(singles[s], {}, &single_gauges[s]);
+  });
+  // Per missing key, the optima of its sub-keys, all known before the batch, so that the
+  // bound of a key does not depend on the batch or the thread count.
+  std::vector<std::vector<const std::vector<KeptGauge>*>> known(missing.size());
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (std::size_t s = 0; s < singles.size(); ++s) {
+      if (!single_gauges[s].empty())
+        vertex_gauges_.emplace(singles[s], std::move(single_gauges[s]));
+    }
+    for (std::size_t m = 0; m < missing.size(); ++m) {
+      for (const Tuple& sub : subs[m]) {
+        const auto kept = vertex_gauges_.find(sub);
+        if (kept != vertex_gauges_.end()) known[m].push_back(&kept->second);
+      }
+    }
+  }
+  std::vector<std::vector<KeptGauge>> found(missing.size());
+  ForEach(missing.size(), [&](int m) {
+    const std::size_t i = static_cast<std::size_t>(m);
+    out[static_cast<std::size_t>(missing[i])] =
+        BoundWithStarts(keys[static_cast<std::size_t>(missing[i])], known[i], &found[i]);
+  });
   std::lock_guard<std::mutex> lock(mutex_);
-  for (int m : missing) {
-    const std::size_t k = static_cast<std::size_t>(m);
+  for (std::size_t m = 0; m < missing.size(); ++m) {
+    const std::size_t k = static_cast<std::size_t>(missing[m]);
     if (vertex_bounds_.emplace(keys[k], out[k]).second) ++vertex_bounded_;
+    if (!found[m].empty()) vertex_gauges_.emplace(keys[k], std::move(found[m]));
   }
   return out;
 }

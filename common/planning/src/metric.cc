@@ -224,6 +224,23 @@ double GraspMetric::VertexUpperBound(const WrenchMatrix& w) const {
   return t * (1.0 + kRefinedSlack);
 }
 
+double GraspMetric::VertexUpperBound(const WrenchMatrix& w,
+                                     const std::vector<std::array<int, 6>>& starts,
+                                     std::vector<VertexGauge>* gauges) const {
+  const double none = std::numeric_limits<double>::infinity();
+  gauges->clear();
+  if (!has_vertex_bound() || w.cols() == 0) return none;
+  *gauges = SolveVertexGauges(w, load_task_.vertices, starts);
+  double largest = 0.0;
+  for (const VertexGauge& g : *gauges) {
+    if (!g.optimal) return none;
+    largest = std::max(largest, g.gauge);
+  }
+  const double t = 1.0 / largest;
+  if (!(t > 0.0) || !std::isfinite(t)) return none;
+  return t * (1.0 + kRefinedSlack);
+}
+
 GraspMetric MakeMetric(const std::string& metric, const std::string& tasks_path) {
   if (metric == "NTS") return GraspMetric();
   const TaskLibrary library = LoadTaskLibrary(tasks_path);

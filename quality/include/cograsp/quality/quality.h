@@ -2,6 +2,7 @@
 /// @file Grasp quality: force closure, epsilon (DESIGN §4.2) and Q-distance (DESIGN §4.3).
 /// Every function is reentrant and safe to call from several threads at once.
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -115,6 +116,32 @@ class QDistanceSolver {
  private:
   std::unique_ptr<internal::QDistanceState> state_;
 };
+
+/// The optimum of one vertex LP, gauge_{co W}(q) = min{1^T x : W x = q, x >= 0} (= 1 / t for
+/// t = max{t : t q in co W}), with what a later LP over more columns can start from.
+struct VertexGauge {
+  bool optimal = false;  ///< false: q is outside the cone of W, or the LP failed.
+  double gauge = 0.0;    ///< the optimum (meaningful only when optimal).
+  /// The optimal basis (column indices of W, one per row); -1 when not optimal.
+  std::array<int, 6> basis{{-1, -1, -1, -1, -1, -1}};
+  /// Its duals y = B^-T 1: y^T q = gauge, and y^T w <= 1 for every column w of W (to the
+  /// LP's tolerance). By weak duality, for any W' and s >= max_j y^T w'_j, s > 0:
+  /// gauge_{co W'}(q) >= y^T q / s.
+  Eigen::Matrix<double, 6, 1> duals = Eigen::Matrix<double, 6, 1>::Zero();
+};
+
+/// The gauge LP of each column of @p vertices over @p wrenches, each with its optimal basis
+/// and duals. Vertex k starts from starts[k] when that is given (6 distinct column indices,
+/// none negative; for instance the optimal basis of the same vertex over a subset of the
+/// columns, which stays primal feasible when columns are added): the dual simplex if it is
+/// dual feasible, the primal simplex if it is primal feasible, else as without a start. A
+/// vertex without a start warm-starts from the previous vertex's optimal basis (the dual
+/// simplex), the first one cold. @p starts is empty (no starts) or has one entry per vertex
+/// (an entry starting with -1: none). The gauges equal TaskRhoLp's to the LP's tolerance;
+/// which basis an LP starts from changes only round-off.
+std::vector<VertexGauge> SolveVertexGauges(const WrenchMatrix& wrenches,
+                                           const WrenchMatrix& vertices,
+                                           const std::vector<std::array<int, 6>>& starts);
 
 /// d_Q^+(0, co W) by LP: 0 when 0 is in co(W).
 double TaskDistancePlus(const WrenchMatrix& wrenches, const Task& task);

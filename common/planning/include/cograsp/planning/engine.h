@@ -2,6 +2,7 @@
 /// @file The pair (tuple) engine: JointQualityOracle implementations over
 /// hypothesis sets, with cached, parallel, exactly bounded evaluation (DESIGN §4.5, §9).
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -38,7 +39,13 @@ class CachedOracle : public JointQualityOracle {
   /// The table bound of each tuple's united support tables, lowered to
   /// GraspMetric::VertexUpperBound of its united wrenches (context included), in
   /// parallel on the pool. Each key's bound is computed once and kept (tuples with one
-  /// key get one bound); a key already evaluated exactly gets its value.
+  /// key get one bound); a key already evaluated exactly gets its value. The load
+  /// vertices' optimal bases are kept per key: a key's LP for load vertex k starts from
+  /// the basis of the same vertex of a key with one entry less bounded before this call
+  /// (the one with the least gauge), which stays primal feasible with the added columns;
+  /// the one-entry keys' LPs (one hypothesis, with the context) are solved for that on
+  /// first need. Where the start comes from changes a bound only by LP round-off, and it
+  /// depends on the calls before, never on the batch or the thread count.
   std::vector<double> VertexUpperBounds(const std::vector<Tuple>& tuples) const final;
 
   /// Distinct joint grasps evaluated exactly so far.
@@ -76,6 +83,21 @@ class CachedOracle : public JointQualityOracle {
   static constexpr std::size_t kBoundHints = 8;
   mutable std::vector<BoundDirection> hints_;      // guarded by mutex_.
   mutable std::map<Tuple, double> vertex_bounds_;  // guarded by mutex_.
+  // A load vertex's optimum for a key, its basis as (hypothesis, column of its wrenches).
+  struct KeptGauge {
+    bool optimal = false;
+    double gauge = 0.0;
+    std::array<std::pair<const Hypothesis*, int>, 6> columns{};
+  };
+  // The keys with one entry less whose load-vertex optima can start @p key's LPs.
+  std::vector<Tuple> SubKeys(const Tuple& key) const;
+  // The table bound lowered to the vertex bound of @p key, each load vertex's LP started
+  // from the nearest optimum of @p known (sub-keys'); the optima go to @p keep.
+  double BoundWithStarts(const Tuple& key, const std::vector<const std::vector<KeptGauge>*>& known,
+                         std::vector<KeptGauge>* keep) const;
+  // The load vertices' optima of each key bounded (and of the one-entry sub-keys of the
+  // keys bounded), for the keys that contain it.
+  mutable std::map<Tuple, std::vector<KeptGauge>> vertex_gauges_;  // guarded by mutex_.
   mutable std::atomic<long> evaluated_{0};
   mutable std::atomic<long> vertex_bounded_{0};
 };

@@ -2,6 +2,7 @@
 /// @file The quality a trial optimises (a task's rho, or epsilon for "NTS") and
 /// its support-function upper bounds (DESIGN §9).
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -82,6 +83,17 @@ class GraspMetric {
   /// two LP runs). +infinity (no information) for epsilon, when every vertex is a
   /// load vertex (the LPs would be Evaluate's), and when the LP gives no positive value.
   double VertexUpperBound(const WrenchMatrix& wrenches) const;
+
+  /// As VertexUpperBound(W), from SolveVertexGauges over the load vertices with @p starts
+  /// (empty, or one per load vertex, in the order of load_vertices()); each load vertex's
+  /// optimum, basis and duals go to @p gauges (not null). The same bound up to the LP's
+  /// round-off, which kRefinedSlack covers; +infinity when a load vertex's LP has no optimum.
+  double VertexUpperBound(const WrenchMatrix& wrenches,
+                          const std::vector<std::array<int, 6>>& starts,
+                          std::vector<VertexGauge>* gauges) const;
+
+  /// The vertices of VertexUpperBound's LPs (6 x K; empty when has_vertex_bound() is false).
+  const WrenchMatrix& load_vertices() const { return load_task_.vertices; }
 
   /// True when VertexUpperBound can return a finite bound (a task metric).
   bool has_vertex_bound() const { return load_task_.vertices.cols() > 0; }
