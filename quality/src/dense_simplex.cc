@@ -607,6 +607,48 @@ SimplexStatus DenseSimplex::WarmSolve(const Eigen::VectorXd& b) {
   return DualPhase(b);
 }
 
+SimplexStatus DenseSimplex::SolveFrom(const std::vector<int>& basis, const SmallMatrix& inverse,
+                                      const Eigen::VectorXd& b) {
+  bool usable =
+      static_cast<int>(basis.size()) == m_ && inverse.rows() == m_ && inverse.cols() == m_;
+  for (std::size_t r = 0; r < basis.size() && usable; ++r) {
+    usable = basis[r] >= 0 && basis[r] < n_;
+    for (std::size_t u = 0; u < r && usable; ++u) usable = basis[u] != basis[r];
+  }
+  if (!usable) return Solve(b);
+  iterations_ = 0;
+  suggested_.clear();
+  warm_ = false;
+  basis_ = basis;
+  Binv_ = inverse;
+  SmallTimes(Binv_.data(), b.data(), m_, x_.data());
+  pivots_since_refactor_ = 0;
+  if (ResidualOk(b)) {  // else the inverse is not B's
+    ComputeReducedCosts(false);
+    bool dual_feasible = true;
+    for (int j = 0; j < n_ && dual_feasible; ++j) dual_feasible = d_(j) >= -tol_.optimality;
+    SimplexStatus status = SimplexStatus::kIterationLimit;
+    if (dual_feasible) {
+      status = DualPhase(b);
+    } else if (x_.minCoeff() >= -tol_.feasibility) {
+      status = PrimalIterate(false);
+      if (status == SimplexStatus::kOptimal) {
+        if (ResidualOk(b)) {
+          Finish();
+        } else {
+          status = SimplexStatus::kIterationLimit;
+        }
+      }
+    }
+    if (status == SimplexStatus::kOptimal || status == SimplexStatus::kInfeasible) {
+      ++suggestions_accepted_;
+      return status;
+    }
+  }
+  iterations_ = 0;
+  return ColdSolve(b);
+}
+
 // Starts from suggested_: kIterationLimit asks the caller for a cold start.
 SimplexStatus DenseSimplex::SuggestedSolve(const Eigen::VectorXd& b) {
   warm_ = false;

@@ -84,6 +84,16 @@ class DenseSimplex {
   bool TryWarmBasis(const std::vector<int>& basis,
                     const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 8>& inverse);
 
+  /// Solves for @p b from @p basis (size A.rows(), distinct structural columns) whose inverse
+  /// B^-1 is known (@p inverse: for instance of the same columns in another LP): no
+  /// refactorisation. The dual simplex if the basis is dual feasible, the primal simplex if
+  /// B^-1 b >= 0; a bad basis or inverse (residual |B x_B - b| too large), or one neither
+  /// primal nor dual feasible, falls back to Solve(b) without it.
+  SimplexStatus SolveFrom(
+      const std::vector<int>& basis,
+      const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 8>& inverse,
+      const Eigen::VectorXd& b);
+
   /// B^-1 of the warm basis; meaningful only while has_basis().
   const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 8>& basis_inverse() const {
     return Binv_;

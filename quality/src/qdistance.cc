@@ -804,7 +804,7 @@ QDistanceSolver::Stats QDistanceSolver::stats() const {
 
 std::vector<VertexGauge> SolveVertexGauges(const WrenchMatrix& wrenches,
                                            const WrenchMatrix& vertices,
-                                           const std::vector<std::array<int, 6>>& starts) {
+                                           const std::vector<VertexGauge>& starts) {
   std::vector<VertexGauge> out(static_cast<std::size_t>(vertices.cols()));
   if (wrenches.cols() < 6) return out;
   // Each thread's solver, kept for its memory only (Reset forgets the previous set).
@@ -819,17 +819,21 @@ std::vector<VertexGauge> SolveVertexGauges(const WrenchMatrix& wrenches,
   std::vector<int> start(6);
   for (Eigen::Index k = 0; k < vertices.cols(); ++k) {
     const std::size_t v = static_cast<std::size_t>(k);
-    if (v < starts.size() && starts[v][0] >= 0) {
-      start.assign(starts[v].begin(), starts[v].end());
-      simplex->SuggestBasis(start);
-    }
     const Eigen::VectorXd q = vertices.col(k);
-    if (simplex->Solve(q) != SimplexStatus::kOptimal || !simplex->has_basis()) continue;
+    SimplexStatus status;
+    if (v < starts.size() && starts[v].optimal) {
+      start.assign(starts[v].basis.begin(), starts[v].basis.end());
+      status = simplex->SolveFrom(start, starts[v].inverse, q);
+    } else {
+      status = simplex->Solve(q);
+    }
+    if (status != SimplexStatus::kOptimal || !simplex->has_basis()) continue;
     VertexGauge& g = out[v];
     g.optimal = true;
     g.gauge = simplex->objective();
     std::copy(simplex->basis().begin(), simplex->basis().end(), g.basis.begin());
     g.duals = simplex->duals().head<6>();
+    g.inverse = simplex->basis_inverse();
   }
   return out;
 }

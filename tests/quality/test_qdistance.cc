@@ -803,7 +803,8 @@ TEST(TaskRhoLp, ColdOneVertexTasksOnBeamTriplesMatchTheHull) {
 }
 
 // The optimum of SolveVertexGauges for wrench set @p w and vertex @p q is a basis: distinct
-// columns, x = B^-1 q >= 0 with 1^T x = gauge, duals y with y^T q = gauge and W^T y <= 1.
+// columns, x = B^-1 q >= 0 with 1^T x = gauge, duals y with y^T q = gauge and W^T y <= 1,
+// and the inverse of B.
 void ExpectOptimalBasis(const WrenchMatrix& w, const Eigen::Matrix<double, 6, 1>& q,
                         const VertexGauge& g, const std::string& what) {
   ASSERT_TRUE(g.optimal) << what;
@@ -819,6 +820,9 @@ void ExpectOptimalBasis(const WrenchMatrix& w, const Eigen::Matrix<double, 6, 1>
   EXPECT_NEAR(x.sum(), g.gauge, 1e-9 * g.gauge) << what;
   EXPECT_NEAR(g.duals.dot(q), g.gauge, 1e-9 * g.gauge) << what;
   EXPECT_LE((w.transpose() * g.duals).maxCoeff(), 1.0 + 1e-9) << what;
+  EXPECT_LT((g.inverse * b - Eigen::Matrix<double, 6, 6>::Identity()).lpNorm<Eigen::Infinity>(),
+            1e-9)
+      << what;
 }
 
 // A triple's vertex LPs started from the optimal bases of a pair it contains (primal
@@ -835,8 +839,8 @@ TEST(SolveVertexGauges, StartsFromASubsetsBasesGiveTheColdGauges) {
     const WrenchMatrix triple = UniteWrenches(pair, BeamTeamWrenches({t[2]}));
     const std::vector<VertexGauge> of_pair = SolveVertexGauges(pair, t4.vertices, {});
     const std::vector<VertexGauge> cold = SolveVertexGauges(triple, t4.vertices, {});
-    std::vector<std::array<int, 6>> starts(t4.vertices.cols(), {{-1, -1, -1, -1, -1, -1}});
-    std::vector<std::array<int, 6>> bad = starts;
+    std::vector<VertexGauge> starts(t4.vertices.cols());
+    std::vector<VertexGauge> bad = starts;
     ASSERT_EQ(of_pair.size(), static_cast<std::size_t>(t4.vertices.cols()));
     for (Eigen::Index k = 0; k < t4.vertices.cols(); ++k) {
       const std::string at = what + " vertex " + std::to_string(k);
@@ -849,9 +853,15 @@ TEST(SolveVertexGauges, StartsFromASubsetsBasesGiveTheColdGauges) {
       EXPECT_LT(RelativeDifference(1.0 / cold[k].gauge, TaskRhoLp(triple, one)), 1e-9) << at;
       // More columns: a gauge no larger (the pair's basis is primal feasible).
       EXPECT_LE(cold[k].gauge, of_pair[k].gauge * (1.0 + 1e-12)) << at;
-      starts[k] = of_pair[k].basis;  // the pair's columns come first in the triple
+      starts[k] = of_pair[k];  // the pair's columns come first in the triple: same indices
       started += of_pair[k].optimal;
-      bad[k] = {{0, 1, 2, 3, 4, 5}};  // one contact's wrenches: not a feasible basis
+      // Not a basis (one contact's wrenches) or a wrong inverse: both fall back.
+      bad[k] = of_pair[k];
+      if (k % 2 == 0) {
+        bad[k].basis = {{0, 1, 2, 3, 4, 5}};
+      } else {
+        bad[k].inverse *= 2.0;
+      }
     }
     for (const auto* s : {&starts, &bad}) {
       const std::vector<VertexGauge> warm = SolveVertexGauges(triple, t4.vertices, *s);

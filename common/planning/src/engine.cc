@@ -165,8 +165,8 @@ double CachedOracle::BoundWithStarts(const Tuple& key,
   const int vertices = static_cast<int>(metric_.load_vertices().cols());
   // Vertex v starts from the sub-key's optimum with the least gauge (the nearest one): its
   // basis stays primal feasible with the added columns.
-  std::vector<std::array<int, 6>> starts;
-  if (!known.empty()) starts.assign(static_cast<std::size_t>(vertices), {{-1, -1, -1, -1, -1, -1}});
+  std::vector<VertexGauge> starts;
+  if (!known.empty()) starts.resize(static_cast<std::size_t>(vertices));
   for (int v = 0; v < vertices && !known.empty(); ++v) {
     const KeptGauge* best = nullptr;
     for (const std::vector<KeptGauge>* sub : known) {
@@ -174,15 +174,18 @@ double CachedOracle::BoundWithStarts(const Tuple& key,
       if (g.optimal && (best == nullptr || g.gauge < best->gauge)) best = &g;
     }
     if (best == nullptr) continue;
-    std::array<int, 6> start{};
+    VertexGauge& start = starts[static_cast<std::size_t>(v)];
     bool mapped = true;
     for (int r = 0; r < 6 && mapped; ++r) {
       const auto a = std::find(grasps.begin(), grasps.end(), best->columns[r].first);
       mapped = a != grasps.end();
-      if (mapped)
-        start[r] = offset[static_cast<std::size_t>(a - grasps.begin())] + best->columns[r].second;
+      if (mapped) {
+        start.basis[static_cast<std::size_t>(r)] =
+            offset[static_cast<std::size_t>(a - grasps.begin())] + best->columns[r].second;
+      }
     }
-    if (mapped) starts[static_cast<std::size_t>(v)] = start;
+    start.optimal = mapped;
+    start.inverse = best->inverse;
   }
   std::vector<VertexGauge> gauges;
   const double bound = metric_.VertexUpperBound(united, starts, &gauges);
@@ -192,6 +195,7 @@ double CachedOracle::BoundWithStarts(const Tuple& key,
   for (std::size_t v = 0; v < gauges.size(); ++v) {
     (*keep)[v].optimal = gauges[v].optimal;
     (*keep)[v].gauge = gauges[v].gauge;
+    (*keep)[v].inverse = gauges[v].inverse;
     if (!gauges[v].optimal) continue;
     for (int r = 0; r < 6; ++r) {
       const int column = gauges[v].basis[static_cast<std::size_t>(r)];

@@ -224,8 +224,7 @@ double GraspMetric::VertexUpperBound(const WrenchMatrix& w) const {
   return t * (1.0 + kRefinedSlack);
 }
 
-double GraspMetric::VertexUpperBound(const WrenchMatrix& w,
-                                     const std::vector<std::array<int, 6>>& starts,
+double GraspMetric::VertexUpperBound(const WrenchMatrix& w, const std::vector<VertexGauge>& starts,
                                      std::vector<VertexGauge>* gauges) const {
   const double none = std::numeric_limits<double>::infinity();
   gauges->clear();

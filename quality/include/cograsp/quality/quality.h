@@ -128,20 +128,22 @@ struct VertexGauge {
   /// LP's tolerance). By weak duality, for any W' and s >= max_j y^T w'_j, s > 0:
   /// gauge_{co W'}(q) >= y^T q / s.
   Eigen::Matrix<double, 6, 1> duals = Eigen::Matrix<double, 6, 1>::Zero();
+  /// B^-1 of the optimal basis (its columns' inverse, whatever their indices).
+  Eigen::Matrix<double, 6, 6> inverse = Eigen::Matrix<double, 6, 6>::Zero();
 };
 
-/// The gauge LP of each column of @p vertices over @p wrenches, each with its optimal basis
-/// and duals. Vertex k starts from starts[k] when that is given (6 distinct column indices,
-/// none negative; for instance the optimal basis of the same vertex over a subset of the
-/// columns, which stays primal feasible when columns are added): the dual simplex if it is
-/// dual feasible, the primal simplex if it is primal feasible, else as without a start. A
-/// vertex without a start warm-starts from the previous vertex's optimal basis (the dual
-/// simplex), the first one cold. @p starts is empty (no starts) or has one entry per vertex
-/// (an entry starting with -1: none). The gauges equal TaskRhoLp's to the LP's tolerance;
+/// The gauge LP of each column of @p vertices over @p wrenches, each with its optimal basis,
+/// inverse and duals. Vertex k starts from starts[k] when that is optimal (its basis as
+/// column indices of @p wrenches and that basis's inverse; for instance the optimum of the
+/// same vertex over a subset of the columns, which stays primal feasible when columns are
+/// added): the dual simplex if it is dual feasible, the primal simplex if it is primal
+/// feasible, else as without a start. A vertex without a start warm-starts from the previous
+/// vertex's optimal basis (the dual simplex), the first one cold. @p starts is empty (no
+/// starts) or has one entry per vertex. The gauges equal TaskRhoLp's to the LP's tolerance;
 /// which basis an LP starts from changes only round-off.
 std::vector<VertexGauge> SolveVertexGauges(const WrenchMatrix& wrenches,
                                            const WrenchMatrix& vertices,
-                                           const std::vector<std::array<int, 6>>& starts);
+                                           const std::vector<VertexGauge>& starts);
 
 /// d_Q^+(0, co W) by LP: 0 when 0 is in co(W).
 double TaskDistancePlus(const WrenchMatrix& wrenches, const Task& task);

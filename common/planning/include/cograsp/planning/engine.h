@@ -88,6 +88,7 @@ class CachedOracle : public JointQualityOracle {
     bool optimal = false;
     double gauge = 0.0;
     std::array<std::pair<const Hypothesis*, int>, 6> columns{};
+    Eigen::Matrix<double, 6, 6> inverse;  // of the basis's columns
   };
   // The keys with one entry less whose load-vertex optima can start @p key's LPs.
   std::vector<Tuple> SubKeys(const Tuple& key) const;

@@ -88,8 +88,7 @@ class GraspMetric {
   /// (empty, or one per load vertex, in the order of load_vertices()); each load vertex's
   /// optimum, basis and duals go to @p gauges (not null). The same bound up to the LP's
   /// round-off, which kRefinedSlack covers; +infinity when a load vertex's LP has no optimum.
-  double VertexUpperBound(const WrenchMatrix& wrenches,
-                          const std::vector<std::array<int, 6>>& starts,
+  double VertexUpperBound(const WrenchMatrix& wrenches, const std::vector<VertexGauge>& starts,
                           std::vector<VertexGauge>* gauges) const;
 
   /// The vertices of VertexUpperBound's LPs (6 x K; empty when has_vertex_bound() is false).
