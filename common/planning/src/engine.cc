@@ -44,13 +44,24 @@ JointQuality CachedOracle::Compute(const Tuple& tuple) const {
   const std::size_t fixed = ContextEntries();
   for (std::size_t a = 0; a < grasps.size(); ++a) {
     for (std::size_t b = std::max(a + 1, fixed); b < grasps.size(); ++b) {
-      if (grasps[a] == grasps[b] ||
-          HypothesesCollide(*hands[a], *grasps[a], *hands[b], *grasps[b])) {
-        return InfeasibleQuality();
-      }
+      const bool collide =
+          a >= fixed ? !EntriesCompatible(tuple, a - fixed, b - fixed)
+                     : grasps[a] == grasps[b] ||
+                           HypothesesCollide(*hands[a], *grasps[a], *hands[b], *grasps[b]);
+      if (collide) return InfeasibleQuality();
     }
   }
   return metric_.Evaluate(Unite(grasps));
+}
+
+bool CachedOracle::EntriesCompatible(const Tuple& tuple, std::size_t a, std::size_t b) const {
+  std::vector<const Hand*> hands;
+  std::vector<const Hypothesis*> grasps;
+  Entries(tuple, &hands, &grasps);
+  const std::size_t fixed = ContextEntries();
+  const Hypothesis* x = grasps[fixed + a];
+  const Hypothesis* y = grasps[fixed + b];
+  return !(x == y || HypothesesCollide(*hands[fixed + a], *x, *hands[fixed + b], *y));
 }
 
 double CachedOracle::BoundOf(const std::vector<const Hypothesis*>& grasps,
@@ -505,6 +516,27 @@ void OwnHandOracle::Entries(const Tuple& tuple, std::vector<const Hand*>* hands,
   for (int i : tuple) {
     hands->push_back(own_->hand);
     grasps->push_back(&own_->items.at(static_cast<std::size_t>(i)));
+  }
+}
+
+bool OwnHandOracle::EntriesCompatible(const Tuple& tuple, std::size_t a, std::size_t b) const {
+  return Compatible(static_cast<int>(a), tuple[a], static_cast<int>(b), tuple[b]);
+}
+
+void OwnHandOracle::UpperBoundsOfNext(const Tuple& prefix, std::vector<double>* out) const {
+  const std::vector<Hypothesis>& next = own_->items;
+  out->resize(next.size());
+  std::vector<const Hand*> hands;
+  std::vector<const Hypothesis*> grasps;
+  Entries(prefix, &hands, &grasps);
+  if (grasps.empty()) {
+    for (std::size_t j = 0; j < next.size(); ++j) (*out)[j] = metric_.UpperBound(next[j].support);
+    return;
+  }
+  SupportTable h = grasps.front()->support;
+  for (const Hypothesis* g : grasps) h = h.cwiseMax(g->support);
+  for (std::size_t j = 0; j < next.size(); ++j) {
+    (*out)[j] = metric_.UpperBoundOfMax(h, next[j].support);
   }
 }
 

@@ -67,6 +67,10 @@ class CachedOracle : public JointQualityOracle {
   /// them is observation noise, and no choice can change it); else the metric
   /// of the union of their wrenches.
   JointQuality Compute(const Tuple& tuple) const;
+  /// False when the tuple's entries @p a and @p b (after the context) are one hypothesis
+  /// or their hands collide (HypothesesCollide); an oracle may answer from a cache of the
+  /// same test.
+  virtual bool EntriesCompatible(const Tuple& tuple, std::size_t a, std::size_t b) const;
   /// The bound of the metric for the union of @p grasps' support tables.
   double BoundOf(const std::vector<const Hypothesis*>& grasps,
                  const SupportTable* extra = nullptr) const;
@@ -161,6 +165,8 @@ class OwnHandOracle final : public CachedOracle {
                 const GraspMetric& metric, WorkerPool* pool);
   int SlotSize(int slot) const override;
   double UpperBound(const Tuple& tuple) const override;
+  /// UpperBound(prefix + {j}) for every j, from one table of the prefix and the context.
+  void UpperBoundsOfNext(const Tuple& prefix, std::vector<double>* out) const override;
   double UpperBoundOfCompletions(const Tuple& prefix, int total_slots) const override;
   /// Every two slots (the key is the sorted tuple).
   bool Interchangeable(int, int) const override { return true; }
@@ -173,6 +179,8 @@ class OwnHandOracle final : public CachedOracle {
  protected:
   Tuple Key(const Tuple& tuple) const override;
   std::size_t ContextEntries() const override { return context_.size(); }
+  /// From Compatible's cache of the pair.
+  bool EntriesCompatible(const Tuple& tuple, std::size_t a, std::size_t b) const override;
 
  private:
   void Entries(const Tuple& tuple, std::vector<const Hand*>* hands,
