@@ -394,6 +394,47 @@ TEST_F(EngineTest, VertexBoundsStartedFromSubTuplesEqualTheColdOnes) {
   EXPECT_GT(tight, feasible / 2);
 }
 
+// OwnHandOracle's one-pass table bounds of a ranking equal UpperBound of each completion
+// (with and without context), and its evaluations' collisions (from Compatible's cache)
+// are HypothesesCollide's, checked here directly.
+TEST_F(EngineTest, OwnHandBoundsOfNextAndCollisionsEqualThePlainOnes) {
+  const int n = static_cast<int>(set_a_->items.size());
+  OwnHandOracle plain(set_a_.get(), {}, *task_, nullptr);
+  OwnHandOracle context(set_a_.get(), {&set_a_->items[5]}, *task_, nullptr);
+  int collisions = 0;
+  for (const OwnHandOracle* q : {&plain, &context}) {
+    for (const Tuple& prefix : {Tuple{}, Tuple{3}, Tuple{7, 1}}) {
+      std::vector<double> next;
+      q->UpperBoundsOfNext(prefix, &next);
+      ASSERT_EQ(next.size(), static_cast<std::size_t>(n));
+      for (int j = 0; j < n; ++j) {
+        Tuple t = prefix;
+        t.push_back(j);
+        EXPECT_EQ(next[static_cast<std::size_t>(j)], q->UpperBound(t)) << j;
+      }
+    }
+  }
+  const Hand& hand = *set_a_->hand;
+  for (int i = 0; i < 8; ++i) {
+    for (int j = 0; j < 8; ++j) {
+      const bool fits = plain.Compatible(0, i, 1, j);  // fills the cache first
+      const JointQuality got = plain.Evaluate({i, j});
+      const Hypothesis& a = set_a_->items[static_cast<std::size_t>(std::min(i, j))];
+      const Hypothesis& b = set_a_->items[static_cast<std::size_t>(std::max(i, j))];
+      const bool collide = i == j || HypothesesCollide(hand, a, hand, b);
+      EXPECT_EQ(got.status == JointStatus::kCollision, collide) << i << " " << j;
+      EXPECT_EQ(fits, !collide) << i << " " << j;
+      if (!collide) {
+        WrenchMatrix w(6, a.wrenches.cols() + b.wrenches.cols());
+        w << a.wrenches, b.wrenches;
+        EXPECT_EQ(got.rho, task_->Evaluate(w).rho) << i << " " << j;
+      }
+      collisions += collide;
+    }
+  }
+  EXPECT_GE(collisions, 8);  // at least the 8 repeats (i == j)
+}
+
 TEST_F(EngineTest, ContextJoinsEveryEvaluation) {
   // With hypothesis 0 as observed context, a 1-tuple {j} is the pair (0, j).
   OwnHandOracle pair(set_a_.get(), {}, *task_, nullptr);
