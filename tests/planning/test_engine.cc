@@ -362,6 +362,79 @@ TEST_F(EngineTest, VertexBoundsAreUpperBounds) {
             std::numeric_limits<double>::infinity());
 }
 
+// Triples bounded after the pairs they contain start their LPs from the pairs' optimal bases
+// (and pairs from their single hypotheses'): the same bounds as solved cold, to round-off.
+TEST_F(EngineTest, VertexBoundsStartedFromSubTuplesEqualTheColdOnes) {
+  const int n = 10;
+  std::vector<Tuple> pairs, triples;
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      pairs.push_back({j, i});
+      for (int k = j + 1; k < n; ++k) triples.push_back({k, i, j});
+    }
+  }
+  OwnHandOracle cold(set_a_.get(), {}, *task_, pool_.get());
+  OwnHandOracle started(set_a_.get(), {}, *task_, pool_.get());
+  const std::vector<double> want = cold.VertexUpperBounds(triples);
+  started.VertexUpperBounds(pairs);
+  const std::vector<double> got = started.VertexUpperBounds(triples);
+  EXPECT_EQ(started.vertex_bounded(), static_cast<long>(pairs.size() + triples.size()));
+  int tight = 0, feasible = 0;
+  for (std::size_t k = 0; k < triples.size(); ++k) {
+    const std::string what = std::to_string(triples[k][0]) + " " + std::to_string(triples[k][1]) +
+                             " " + std::to_string(triples[k][2]);
+    EXPECT_LE(std::abs(got[k] - want[k]), 1e-9 * want[k]) << what;
+    const JointQuality value = cold.Evaluate(triples[k]);
+    EXPECT_GE(got[k], value.rho) << what;
+    EXPECT_LE(got[k], started.UpperBound(triples[k])) << what;
+    if (value.status == JointStatus::kCollision) continue;
+    ++feasible;
+    tight += value.rho > 0.0 && got[k] <= value.rho * (1.0 + 2.0 * GraspMetric::kRefinedSlack);
+  }
+  EXPECT_GT(tight, feasible / 2);
+}
+
+// OwnHandOracle's one-pass table bounds of a ranking equal UpperBound of each completion
+// (with and without context), and its evaluations' collisions (from Compatible's cache)
+// are HypothesesCollide's, checked here directly.
+TEST_F(EngineTest, OwnHandBoundsOfNextAndCollisionsEqualThePlainOnes) {
+  const int n = static_cast<int>(set_a_->items.size());
+  OwnHandOracle plain(set_a_.get(), {}, *task_, nullptr);
+  OwnHandOracle context(set_a_.get(), {&set_a_->items[5]}, *task_, nullptr);
+  int collisions = 0;
+  for (const OwnHandOracle* q : {&plain, &context}) {
+    for (const Tuple& prefix : {Tuple{}, Tuple{3}, Tuple{7, 1}}) {
+      std::vector<double> next;
+      q->UpperBoundsOfNext(prefix, &next);
+      ASSERT_EQ(next.size(), static_cast<std::size_t>(n));
+      for (int j = 0; j < n; ++j) {
+        Tuple t = prefix;
+        t.push_back(j);
+        EXPECT_EQ(next[static_cast<std::size_t>(j)], q->UpperBound(t)) << j;
+      }
+    }
+  }
+  const Hand& hand = *set_a_->hand;
+  for (int i = 0; i < 8; ++i) {
+    for (int j = 0; j < 8; ++j) {
+      const bool fits = plain.Compatible(0, i, 1, j);  // fills the cache first
+      const JointQuality got = plain.Evaluate({i, j});
+      const Hypothesis& a = set_a_->items[static_cast<std::size_t>(std::min(i, j))];
+      const Hypothesis& b = set_a_->items[static_cast<std::size_t>(std::max(i, j))];
+      const bool collide = i == j || HypothesesCollide(hand, a, hand, b);
+      EXPECT_EQ(got.status == JointStatus::kCollision, collide) << i << " " << j;
+      EXPECT_EQ(fits, !collide) << i << " " << j;
+      if (!collide) {
+        WrenchMatrix w(6, a.wrenches.cols() + b.wrenches.cols());
+        w << a.wrenches, b.wrenches;
+        EXPECT_EQ(got.rho, task_->Evaluate(w).rho) << i << " " << j;
+      }
+      collisions += collide;
+    }
+  }
+  EXPECT_GE(collisions, 8);  // at least the 8 repeats (i == j)
+}
+
 TEST_F(EngineTest, ContextJoinsEveryEvaluation) {
   // With hypothesis 0 as observed context, a 1-tuple {j} is the pair (0, j).
   OwnHandOracle pair(set_a_.get(), {}, *task_, nullptr);

@@ -2,6 +2,7 @@
 /// @file The pair (tuple) engine: JointQualityOracle implementations over
 /// hypothesis sets, with cached, parallel, exactly bounded evaluation (DESIGN §4.5, §9).
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -38,7 +39,13 @@ class CachedOracle : public JointQualityOracle {
   /// The table bound of each tuple's united support tables, lowered to
   /// GraspMetric::VertexUpperBound of its united wrenches (context included), in
   /// parallel on the pool. Each key's bound is computed once and kept (tuples with one
-  /// key get one bound); a key already evaluated exactly gets its value.
+  /// key get one bound); a key already evaluated exactly gets its value. The load
+  /// vertices' optimal bases are kept per key: a key's LP for load vertex k starts from
+  /// the basis of the same vertex of a key with one entry less bounded before this call
+  /// (the one with the least gauge), which stays primal feasible with the added columns;
+  /// the one-entry keys' LPs (one hypothesis, with the context) are solved for that on
+  /// first need. Where the start comes from changes a bound only by LP round-off, and it
+  /// depends on the calls before, never on the batch or the thread count.
   std::vector<double> VertexUpperBounds(const std::vector<Tuple>& tuples) const final;
 
   /// Distinct joint grasps evaluated exactly so far.
@@ -60,6 +67,10 @@ class CachedOracle : public JointQualityOracle {
   /// them is observation noise, and no choice can change it); else the metric
   /// of the union of their wrenches.
   JointQuality Compute(const Tuple& tuple) const;
+  /// False when the tuple's entries @p a and @p b (after the context) are one hypothesis
+  /// or their hands collide (HypothesesCollide); an oracle may answer from a cache of the
+  /// same test.
+  virtual bool EntriesCompatible(const Tuple& tuple, std::size_t a, std::size_t b) const;
   /// The bound of the metric for the union of @p grasps' support tables.
   double BoundOf(const std::vector<const Hypothesis*>& grasps,
                  const SupportTable* extra = nullptr) const;
@@ -76,6 +87,22 @@ class CachedOracle : public JointQualityOracle {
   static constexpr std::size_t kBoundHints = 8;
   mutable std::vector<BoundDirection> hints_;      // guarded by mutex_.
   mutable std::map<Tuple, double> vertex_bounds_;  // guarded by mutex_.
+  // A load vertex's optimum for a key, its basis as (hypothesis, column of its wrenches).
+  struct KeptGauge {
+    bool optimal = false;
+    double gauge = 0.0;
+    std::array<std::pair<const Hypothesis*, int>, 6> columns{};
+    Eigen::Matrix<double, 6, 6> inverse;  // of the basis's columns
+  };
+  // The keys with one entry less whose load-vertex optima can start @p key's LPs.
+  std::vector<Tuple> SubKeys(const Tuple& key) const;
+  // The table bound lowered to the vertex bound of @p key, each load vertex's LP started
+  // from the nearest optimum of @p known (sub-keys'); the optima go to @p keep.
+  double BoundWithStarts(const Tuple& key, const std::vector<const std::vector<KeptGauge>*>& known,
+                         std::vector<KeptGauge>* keep) const;
+  // The load vertices' optima of each key bounded (and of the one-entry sub-keys of the
+  // keys bounded), for the keys that contain it.
+  mutable std::map<Tuple, std::vector<KeptGauge>> vertex_gauges_;  // guarded by mutex_.
   mutable std::atomic<long> evaluated_{0};
   mutable std::atomic<long> vertex_bounded_{0};
 };
@@ -138,6 +165,8 @@ class OwnHandOracle final : public CachedOracle {
                 const GraspMetric& metric, WorkerPool* pool);
   int SlotSize(int slot) const override;
   double UpperBound(const Tuple& tuple) const override;
+  /// UpperBound(prefix + {j}) for every j, from one table of the prefix and the context.
+  void UpperBoundsOfNext(const Tuple& prefix, std::vector<double>* out) const override;
   double UpperBoundOfCompletions(const Tuple& prefix, int total_slots) const override;
   /// Every two slots (the key is the sorted tuple).
   bool Interchangeable(int, int) const override { return true; }
@@ -150,6 +179,8 @@ class OwnHandOracle final : public CachedOracle {
  protected:
   Tuple Key(const Tuple& tuple) const override;
   std::size_t ContextEntries() const override { return context_.size(); }
+  /// From Compatible's cache of the pair.
+  bool EntriesCompatible(const Tuple& tuple, std::size_t a, std::size_t b) const override;
 
  private:
   void Entries(const Tuple& tuple, std::vector<const Hand*>* hands,
