@@ -99,8 +99,11 @@ void ExpectSameAnswer(const nlohmann::json& dds, const nlohmann::json& local) {
   }
 }
 
-// A packet capture of one domain's RTPS ports (any interface), from start
-// until Stop().
+// A packet capture of what is sent to one domain's RTPS ports (any interface),
+// from start until Stop(). Destination ports only: RTPS sends only to those
+// well-known ports, while a source port is any ephemeral one, which can fall in
+// this domain's range for another domain's participant (Linux's ephemeral range,
+// 32768-60999, holds the ports of domains 102-214).
 class Capture {
  public:
   Capture(const std::string& pcap, int domain, const std::string& log) : pcap_(pcap) {
@@ -108,7 +111,8 @@ class Capture {
     ChildOptions options;
     options.log_path = log;
     process_ = std::make_unique<ChildProcess>(
-        std::vector<std::string>{"tcpdump", "-i", "any", "-U", "-n", "-w", pcap, "udp", "portrange",
+        std::vector<std::string>{"tcpdump", "-i", "any", "-U", "-n", "-w", pcap, "udp", "dst",
+                                 "portrange",
                                  std::to_string(base) + "-" + std::to_string(base + 249)},
         options);
     EXPECT_TRUE(process_->WaitForLog("listening on", seconds(30))) << process_->Log();
