@@ -92,12 +92,6 @@ json Pose(const msg::Pose& pose) {
           pose.orientation()[1], pose.orientation()[2], pose.orientation()[3]};
 }
 
-// A DDS Security handshake pending this long is taken as stalled: Fast DDS
-// 2.9.1 sometimes leaves one pending for good, and only a new participant
-// starts it afresh (docs/security.md). At most kMaxRejoins new participants.
-constexpr std::chrono::milliseconds kHandshakeStall{8000};
-constexpr int kMaxRejoins = 2;
-
 // The DDS side: every reader, drained into the log whenever anything arrives.
 class Watcher {
  public:
@@ -121,7 +115,7 @@ class Watcher {
   void Interrupt() { participant_.Interrupt(); }
 
   // Until interrupted (empty result) or, with DDS Security, until a handshake
-  // with a cograsp participant has been pending for kHandshakeStall (their
+  // with a cograsp participant has been pending for dds::kHandshakeStall (their
   // names): take everything, wait for news (at most a second).
   // Stalls are looked for only when @p may_rejoin.
   std::vector<std::string> Run(bool may_rejoin) {
@@ -130,7 +124,7 @@ class Watcher {
       news_.Wait(std::chrono::milliseconds(1000));
       if (!may_rejoin || participant_.interrupted()) continue;
       std::vector<std::string> stalled =
-          participant_.StalledHandshakes(kHandshakeStall, "cograsp-");
+          participant_.StalledHandshakes(dds::kHandshakeStall, "cograsp-");
       if (!stalled.empty()) return stalled;
     }
     return {};
@@ -290,14 +284,9 @@ int main(int argc, char** argv) {
       server.stop();
     });
     for (int rejoins = 0;; ++rejoins) {
-      const std::vector<std::string> stalled = watcher->Run(rejoins < cograsp::kMaxRejoins);
+      const std::vector<std::string> stalled = watcher->Run(rejoins < cograsp::dds::kMaxRejoins);
       if (stalled.empty()) break;
-      std::string names;
-      for (const std::string& name : stalled) names += (names.empty() ? "" : ", ") + name;
-      spdlog::info(
-          "DDS Security handshake with {} pending for {} s; rejoining the domain as a "
-          "new participant ({} of {})",
-          names, cograsp::kHandshakeStall.count() / 1000, rejoins + 1, cograsp::kMaxRejoins);
+      spdlog::info("{}", cograsp::dds::RejoinLine(stalled, rejoins + 1));
       std::lock_guard<std::mutex> lock(watcher_mutex);
       watcher.reset();
       watcher = std::make_unique<cograsp::Watcher>(options, lease, &log);

@@ -103,6 +103,12 @@ TEST(HandshakeTable, TableOfEventSequences) {
   }
 }
 
+TEST(HandshakeTable, RejoinLineNamesThePeersAndTheCount) {
+  EXPECT_EQ(RejoinLine({"cograsp-agent-a1", "cograsp-agent-a2"}, 1),
+            "DDS Security handshake with cograsp-agent-a1, cograsp-agent-a2 pending for 8 s; "
+            "rejoining the domain as a new participant (1 of 2)");
+}
+
 }  // namespace
 }  // namespace dds
 }  // namespace cograsp

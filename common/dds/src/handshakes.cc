@@ -34,5 +34,13 @@ std::vector<std::string> HandshakeTable::Stalled(Clock::time_point now, Clock::d
   return names;
 }
 
+std::string RejoinLine(const std::vector<std::string>& stalled, int rejoin) {
+  std::string names;
+  for (const std::string& name : stalled) names += (names.empty() ? "" : ", ") + name;
+  return "DDS Security handshake with " + names + " pending for " +
+         std::to_string(kHandshakeStall.count() / 1000) + " s; rejoining the domain as a new " +
+         "participant (" + std::to_string(rejoin) + " of " + std::to_string(kMaxRejoins) + ")";
+}
+
 }  // namespace dds
 }  // namespace cograsp

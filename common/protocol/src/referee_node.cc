@@ -29,14 +29,9 @@ constexpr milliseconds kReportGrace{2000};
 // At the end of a run, how long at most the referee waits for the agents to
 // acknowledge the last result (they do not need it; it ends once acknowledged).
 constexpr milliseconds kResultAckGrace{300};
-// A DDS Security handshake with an agent pending this long is taken as stalled
-// (handshakes take well under 2 s, up to about 5 s on a loaded 2-core machine;
-// a slow one taken for a stall costs a rejoin, a few seconds);
-// the discovery phase looks for one every kStallCheck and rejoins the domain at
-// most kMaxRejoins times.
-constexpr milliseconds kHandshakeStall{8000};
+// While a rejoin is allowed, the discovery phase looks for a stalled handshake
+// (dds::kHandshakeStall) this often.
 constexpr milliseconds kStallCheck{1000};
-constexpr int kMaxRejoins = 2;
 
 // The first agent of @p spec (turn order) that @p have has no entry for, or "".
 template <class Map>
@@ -204,22 +199,26 @@ void RefereeNode::LeaveDomain() {
   participant_.reset();
 }
 
-// Agents whose DDS Security handshake with this participant has been pending
-// for kHandshakeStall: Fast DDS 2.9.1 sometimes leaves a handshake between two
-// participants pending for good (seen on about 1 in 100 secure start-ups of a
-// loaded machine; docs/security.md), and only a new participant starts one
-// afresh. Empty unless a rejoin is allowed: security on, no trial announced
-// yet, fewer than kMaxRejoins so far.
 // COGRASP_TEST_REJOIN: one rejoin once an agent is present, before any
 // announcement, so that the rejoin path runs on demand.
 bool RefereeNode::ForcedRejoinDue() const {
   return test_rejoin_ && rejoins_ == 0 && !announced_ && !present_.empty();
 }
 
+// A rejoin is allowed with security on, before any trial is announced, fewer
+// than dds::kMaxRejoins times.
+bool RefereeNode::MayRejoin() const {
+  return participant_->secure() && !announced_ && rejoins_ < dds::kMaxRejoins;
+}
+
+// Agents whose DDS Security handshake with this participant has been pending
+// for dds::kHandshakeStall (Fast DDS 2.9.1 sometimes leaves one pending for
+// good; seen on about 1 in 100 secure start-ups of a loaded machine,
+// docs/security.md), when a rejoin is allowed; else empty.
 std::vector<std::string> RefereeNode::StalledAgents() const {
-  if (!participant_->secure() || announced_ || rejoins_ >= kMaxRejoins) return {};
+  if (!MayRejoin()) return {};
   if (ForcedRejoinDue()) return {"(COGRASP_TEST_REJOIN)"};
-  return participant_->StalledHandshakes(kHandshakeStall, "cograsp-agent-");
+  return participant_->StalledHandshakes(dds::kHandshakeStall, "cograsp-agent-");
 }
 
 // A new participant with new readers and writers; what the old ones heard is
@@ -227,11 +226,7 @@ std::vector<std::string> RefereeNode::StalledAgents() const {
 // them again).
 void RefereeNode::Rejoin(const std::vector<std::string>& stalled) {
   ++rejoins_;
-  std::string names;
-  for (const std::string& name : stalled) names += (names.empty() ? "" : ", ") + name;
-  Log("DDS Security handshake with " + names + " pending for " +
-      std::to_string(kHandshakeStall.count() / 1000) + " s; rejoining the domain as a new " +
-      "participant (" + std::to_string(rejoins_) + " of " + std::to_string(kMaxRejoins) + ")");
+  Log(dds::RejoinLine(stalled, rejoins_));
   LeaveDomain();
   present_.clear();
   ledger_ = wire::SampleLedger();
@@ -405,9 +400,8 @@ bool RefereeNode::Announce(Live* live, TrialRecord* record) {
   // With a rejoin allowed, the wait ends every kStallCheck to look for stalled
   // handshakes (they wake no wait); a check's end is no time-out.
   for (;;) {
-    const bool checks = participant_->secure() && !announced_ && rejoins_ < kMaxRejoins;
     const Clock::time_point until =
-        checks ? std::min(deadline, Clock::now() + kStallCheck) : deadline;
+        MayRejoin() ? std::min(deadline, Clock::now() + kStallCheck) : deadline;
     if (Await(
             live, [&] { return FirstMissing(spec, present_).empty() && !ForcedRejoinDue(); }, until,
             [&]() -> std::string {
@@ -420,7 +414,7 @@ bool RefereeNode::Announce(Live* live, TrialRecord* record) {
     if (!live->abort_reason.empty()) return false;
     // A rejoin needs time for the new handshakes: not in the last kHandshakeStall.
     const std::vector<std::string> stalled = StalledAgents();
-    if (!stalled.empty() && deadline - Clock::now() > kHandshakeStall) Rejoin(stalled);
+    if (!stalled.empty() && deadline - Clock::now() > dds::kHandshakeStall) Rejoin(stalled);
   }
   if (!spec_writer_->Write(ToTrialSpecMessage(spec, live->attempt, *live->object, *live->hands))) {
     Log("warning: trial spec not published");

@@ -16,6 +16,18 @@ namespace dds {
 /// A remote participant's GUID prefix.
 using ParticipantKey = std::array<std::uint8_t, 12>;
 
+/// A handshake pending this long is taken as stalled: Fast DDS 2.9.1 sometimes
+/// leaves one pending for good, and only a new participant starts it afresh
+/// (docs/security.md). Handshakes take well under 2 s, up to about 5 s on a
+/// loaded 2-core machine; a slow one taken for a stall costs one rejoin.
+constexpr std::chrono::milliseconds kHandshakeStall{8000};
+/// How many times a process joins the domain again as a new participant.
+constexpr int kMaxRejoins = 2;
+
+/// The one log line of a rejoin: "DDS Security handshake with NAMES pending for
+/// 8 s; rejoining the domain as a new participant (REJOIN of 2)".
+std::string RejoinLine(const std::vector<std::string>& stalled, int rejoin);
+
 /// What a participant knows of its handshake with each remote participant:
 /// discovered (with its announced name and when), then authorised or refused,
 /// until it leaves. Fast DDS 2.9 reports the discovery of a secure remote

@@ -83,6 +83,7 @@ class RefereeNode {
   void JoinDomain();
   void LeaveDomain();
   bool ForcedRejoinDue() const;
+  bool MayRejoin() const;
   std::vector<std::string> StalledAgents() const;
   void Rejoin(const std::vector<std::string>& stalled);
   TrialRecord RunTrial(const LoadedTrial& trial);
