@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 namespace cograsp {
@@ -44,24 +45,16 @@ JointQuality CachedOracle::Compute(const Tuple& tuple) const {
   const std::size_t fixed = ContextEntries();
   for (std::size_t a = 0; a < grasps.size(); ++a) {
     for (std::size_t b = std::max(a + 1, fixed); b < grasps.size(); ++b) {
+      const std::optional<bool> cached =
+          a >= fixed ? CachedCompatible(tuple, a - fixed, b - fixed) : std::nullopt;
       const bool collide =
-          a >= fixed ? !EntriesCompatible(tuple, a - fixed, b - fixed)
-                     : grasps[a] == grasps[b] ||
-                           HypothesesCollide(*hands[a], *grasps[a], *hands[b], *grasps[b]);
+          cached ? !*cached
+                 : grasps[a] == grasps[b] ||
+                       HypothesesCollide(*hands[a], *grasps[a], *hands[b], *grasps[b]);
       if (collide) return InfeasibleQuality();
     }
   }
   return metric_.Evaluate(Unite(grasps));
-}
-
-bool CachedOracle::EntriesCompatible(const Tuple& tuple, std::size_t a, std::size_t b) const {
-  std::vector<const Hand*> hands;
-  std::vector<const Hypothesis*> grasps;
-  Entries(tuple, &hands, &grasps);
-  const std::size_t fixed = ContextEntries();
-  const Hypothesis* x = grasps[fixed + a];
-  const Hypothesis* y = grasps[fixed + b];
-  return !(x == y || HypothesesCollide(*hands[fixed + a], *x, *hands[fixed + b], *y));
 }
 
 double CachedOracle::BoundOf(const std::vector<const Hypothesis*>& grasps,
@@ -519,7 +512,8 @@ void OwnHandOracle::Entries(const Tuple& tuple, std::vector<const Hand*>* hands,
   }
 }
 
-bool OwnHandOracle::EntriesCompatible(const Tuple& tuple, std::size_t a, std::size_t b) const {
+std::optional<bool> OwnHandOracle::CachedCompatible(const Tuple& tuple, std::size_t a,
+                                                    std::size_t b) const {
   return Compatible(static_cast<int>(a), tuple[a], static_cast<int>(b), tuple[b]);
 }
 

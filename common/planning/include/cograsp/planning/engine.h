@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "cograsp/planning/hypothesis.h"
@@ -67,10 +68,13 @@ class CachedOracle : public JointQualityOracle {
   /// them is observation noise, and no choice can change it); else the metric
   /// of the union of their wrenches.
   JointQuality Compute(const Tuple& tuple) const;
-  /// False when the tuple's entries @p a and @p b (after the context) are one hypothesis
-  /// or their hands collide (HypothesesCollide); an oracle may answer from a cache of the
-  /// same test.
-  virtual bool EntriesCompatible(const Tuple& tuple, std::size_t a, std::size_t b) const;
+  /// Compute's answer for the tuple's entries @p a and @p b (after the context) from an
+  /// oracle's cache of the same test (false: one hypothesis or their hands collide), or
+  /// nullopt: Compute runs HypothesesCollide on the entries it already has.
+  virtual std::optional<bool> CachedCompatible(const Tuple& /*tuple*/, std::size_t /*a*/,
+                                               std::size_t /*b*/) const {
+    return std::nullopt;
+  }
   /// The bound of the metric for the union of @p grasps' support tables.
   double BoundOf(const std::vector<const Hypothesis*>& grasps,
                  const SupportTable* extra = nullptr) const;
@@ -180,7 +184,8 @@ class OwnHandOracle final : public CachedOracle {
   Tuple Key(const Tuple& tuple) const override;
   std::size_t ContextEntries() const override { return context_.size(); }
   /// From Compatible's cache of the pair.
-  bool EntriesCompatible(const Tuple& tuple, std::size_t a, std::size_t b) const override;
+  std::optional<bool> CachedCompatible(const Tuple& tuple, std::size_t a,
+                                       std::size_t b) const override;
 
  private:
   void Entries(const Tuple& tuple, std::vector<const Hand*>* hands,
