@@ -1,8 +1,36 @@
 #include "cograsp/planning/worker_pool.h"
 
 #include <algorithm>
+#include <chrono>
 
 namespace cograsp {
+namespace {
+
+// How long a thread that has run out of work polls before it sleeps on a
+// condition variable. The loops of a search come a few microseconds apart (the
+// caller's sequential work between them); waking a sleeping thread takes tens
+// of microseconds on a virtual machine (common/planning/README.md, Threads).
+constexpr std::chrono::microseconds kSpin{50};
+
+void CpuRelax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
+// Polls @p done until it holds or kSpin has passed. Only a shortcut: callers
+// check their condition again under the mutex afterwards.
+template <class Done>
+void SpinUntil(const Done& done) {
+  const auto until = std::chrono::steady_clock::now() + kSpin;
+  for (int k = 0;; ++k) {
+    if (done()) return;
+    CpuRelax();
+    if ((k & 63) == 63 && std::chrono::steady_clock::now() > until) return;
+  }
+}
+
+}  // namespace
 
 WorkerPool::WorkerPool(int threads) {
   if (threads <= 0) threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
@@ -44,17 +72,20 @@ void WorkerPool::RunIndices() {
 void WorkerPool::WorkerLoop() {
   long seen = 0;
   for (;;) {
+    SpinUntil([&] { return published_.load(std::memory_order_acquire) != seen; });
     {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
       if (stop_) return;
       seen = generation_;
       ++active_;
+      running_.store(active_, std::memory_order_release);
     }
     RunIndices();
     {
       std::lock_guard<std::mutex> lock(mutex_);
       --active_;
+      running_.store(active_, std::memory_order_release);
     }
     done_.notify_all();
   }
@@ -80,9 +111,11 @@ void WorkerPool::ParallelFor(int n, const std::function<void(int)>& body) {
     error_ = nullptr;
     stopping_.store(false, std::memory_order_release);
     ++generation_;
+    published_.store(generation_, std::memory_order_release);
   }
   wake_.notify_all();
   RunIndices();
+  SpinUntil([&] { return running_.load(std::memory_order_acquire) == 0; });
   std::exception_ptr error;
   {
     std::unique_lock<std::mutex> lock(mutex_);

@@ -14,7 +14,9 @@ namespace cograsp {
 /// calling thread takes part. The first exception thrown by the body ends the
 /// loop: indices not yet started are skipped, and ParallelFor rethrows it once
 /// the running ones have returned. The bodies still running when that happens
-/// can see it through Stopping() and end early.
+/// can see it through Stopping() and end early. A thread out of work polls for
+/// 50 µs before it sleeps, so loops that follow each other closely do not wait
+/// for wake-ups.
 class WorkerPool {
  public:
   /// @p threads total threads including the caller; 0 = hardware concurrency.
@@ -46,6 +48,10 @@ class WorkerPool {
   bool stop_ = false;
   std::exception_ptr error_;
   std::atomic<bool> stopping_{false};
+  // Copies of generation_ and active_, written under mutex_, that threads poll
+  // before they wait on wake_ / done_ (a new loop often starts within microseconds).
+  std::atomic<long> published_{0};
+  std::atomic<int> running_{0};
 };
 
 }  // namespace cograsp
