@@ -106,6 +106,17 @@ option(COGRASP_BUILD_PYTHON "Build the Python module (python/)" ${pybind11_FOUND
 # (libraries find config files through common/config's search path).
 set(COGRASP_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+# Programs find config/ by walking up from their own folder to one that holds
+# config/tasks.yaml or share/cograsp/config/tasks.yaml (common/config). A build
+# tree inside the source tree finds the source tree's; one outside it gets
+# share/cograsp/config, a link to the source tree's config/, so its programs
+# and tests find the shipped files as an installed tree's would.
+file(RELATIVE_PATH _cograsp_build_in_source ${COGRASP_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+if(_cograsp_build_in_source MATCHES "^\\.\\.(/|$)" OR IS_ABSOLUTE "${_cograsp_build_in_source}")
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/cograsp)
+  file(CREATE_LINK ${COGRASP_SOURCE_DIR}/config ${CMAKE_BINARY_DIR}/share/cograsp/config SYMBOLIC)
+endif()
+
 add_subdirectory(common/config)
 add_subdirectory(common/logging)
 add_subdirectory(quality)

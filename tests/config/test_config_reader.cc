@@ -158,7 +158,8 @@ TEST(ConfigPath, EnvironmentFoldersComeFirst) {
 }
 
 TEST(ConfigPath, ProjectFolderIsFoundFromTheExecutable) {
-  // The test runs from the build tree inside the source tree, which holds config/.
+  // The test runs from a build tree inside the source tree, which holds config/, or
+  // outside it, where CMake links share/cograsp/config to the source tree's.
   ::unsetenv("COGRASP_CONFIG_PATH");
   const std::string tasks = FindConfigFile("config/tasks.yaml");
   ASSERT_FALSE(tasks.empty());

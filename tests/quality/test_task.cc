@@ -1,6 +1,7 @@
 #include "cograsp/quality/task.h"
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <stdexcept>
@@ -160,7 +161,8 @@ TEST_F(TaskFileTest, ErrorsNameFileAndField) {
 
 TEST(DefaultTaskLibraryPath, EnvironmentOverridesRepositoryFile) {
   ::unsetenv("COGRASP_TASKS");
-  EXPECT_EQ(DefaultTaskLibraryPath(), std::string(COGRASP_SOURCE_DIR) + "/config/tasks.yaml");
+  EXPECT_TRUE(std::filesystem::equivalent(DefaultTaskLibraryPath(),
+                                          std::string(COGRASP_SOURCE_DIR) + "/config/tasks.yaml"));
   ::setenv("COGRASP_TASKS", "/tmp/other.yaml", 1);
   EXPECT_EQ(DefaultTaskLibraryPath(), "/tmp/other.yaml");
   ::unsetenv("COGRASP_TASKS");
