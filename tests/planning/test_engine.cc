@@ -519,6 +519,23 @@ TEST(Observation, NoiseHasTheStatedSpread) {
   EXPECT_NEAR(abs_angle / n, s * std::sqrt(2.0 / M_PI), s * 0.03);
 }
 
+// The position noise is three N(0, sigma^2) draws, z first, then y, then x,
+// whichever compiler built the program (a draw order left to the compiler gave
+// GCC and clang builds other observations, hence other choices, from one seed).
+TEST(Observation, DrawOrderIsFixedWhateverTheCompiler) {
+  ObservationSpec noise;
+  noise.sigma_position = 0.5;
+  noise.sigma_rotation_deg = 0.0;
+  std::mt19937_64 rng(7), reference(7);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const double first = n(reference);
+  const double second = n(reference);
+  const double third = n(reference);
+  const Eigen::Isometry3d seen = SampleObservedPose(Eigen::Isometry3d::Identity(), noise, &rng);
+  EXPECT_EQ(seen.translation(), Eigen::Vector3d(0.5 * third, 0.5 * second, 0.5 * first));
+  EXPECT_NE(first, third);
+}
+
 TEST(Observation, StreamsDependOnObservedAndRecipient) {
   EXPECT_EQ(ObservationStream(1, 0, 1)(), ObservationStream(1, 0, 1)());
   EXPECT_NE(ObservationStream(1, 0, 1)(), ObservationStream(1, 0, 2)());

@@ -7,11 +7,23 @@
 namespace cograsp {
 namespace {
 
+// Three N(0, 1) draws, taken in one fixed order: z first, then y, then x. (The
+// order in which a constructor's arguments are evaluated is unspecified: GCC
+// takes them right to left, clang left to right, so drawing inside one call
+// would give each compiler's programs other observations from the same seed.
+// z-y-x is the order every record so far was computed with, by GCC builds.)
+Eigen::Vector3d StandardNormal3(std::normal_distribution<double>* n, std::mt19937_64* rng) {
+  const double z = (*n)(*rng);
+  const double y = (*n)(*rng);
+  const double x = (*n)(*rng);
+  return Eigen::Vector3d(x, y, z);
+}
+
 // A unit vector uniformly distributed on the sphere.
 Eigen::Vector3d UniformAxis(std::mt19937_64* rng) {
   std::normal_distribution<double> n(0.0, 1.0);
   for (;;) {
-    const Eigen::Vector3d v(n(*rng), n(*rng), n(*rng));
+    const Eigen::Vector3d v = StandardNormal3(&n, rng);
     const double norm = v.norm();
     if (norm > 1e-12) return v / norm;
   }
@@ -21,8 +33,7 @@ Eigen::Vector3d UniformAxis(std::mt19937_64* rng) {
 // but the draws are still taken so that streams stay aligned).
 Eigen::Vector3d GaussianVector(double sigma, std::mt19937_64* rng) {
   std::normal_distribution<double> n(0.0, 1.0);
-  const Eigen::Vector3d v(n(*rng), n(*rng), n(*rng));
-  return sigma * v;
+  return sigma * StandardNormal3(&n, rng);
 }
 
 }  // namespace
@@ -35,9 +46,8 @@ Eigen::Isometry3d SampleObservedPose(const Eigen::Isometry3d& X_OP_true,
   const double angle = n(*rng) * noise.sigma_rotation_deg * M_PI / 180.0;
   Eigen::Isometry3d X_OP = Eigen::Isometry3d::Identity();
   const Eigen::Quaterniond R_true(X_OP_true.rotation());
-  X_OP.linear() = (Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis)) * R_true)
-                      .normalized()
-                      .toRotationMatrix();
+  X_OP.linear() =
+      (Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis)) * R_true).normalized().toRotationMatrix();
   X_OP.translation() = X_OP_true.translation() + dp;
   return X_OP;
 }
