@@ -121,7 +121,7 @@ class Watcher {
   std::vector<std::string> Run(bool may_rejoin) {
     while (!participant_.interrupted()) {
       Drain();
-      news_.Wait(std::chrono::milliseconds(1000));
+      news_.Wait(dds::kStallCheck);
       if (!may_rejoin || participant_.interrupted()) continue;
       std::vector<std::string> stalled =
           participant_.StalledHandshakes(dds::kHandshakeStall, "cograsp-");

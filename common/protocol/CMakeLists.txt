@@ -4,6 +4,7 @@
 add_library(cograsp_protocol
   src/agent_node.cc
   src/convert.cc
+  src/hearing.cc
   src/referee_node.cc
   src/referee_replay.cc
   src/wire_check.cc

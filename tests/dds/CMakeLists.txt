@@ -47,5 +47,8 @@ cograsp_gtest(test_referee_resume SOURCES test_referee_resume.cc
 # What the agent and referee accept from the wire (no DDS participants).
 cograsp_gtest(test_wire_check SOURCES test_wire_check.cc LIBS cograsp_protocol)
 
+# Which agents hear which (no DDS participants).
+cograsp_gtest(test_hearing SOURCES test_hearing.cc LIBS cograsp_protocol)
+
 # The handshake table that tells a stalled DDS Security handshake (no DDS participants).
 cograsp_gtest(test_handshakes SOURCES test_handshakes.cc LIBS cograsp_dds)

@@ -97,8 +97,13 @@ TEST(DdsMessages, AgentStatusRoundTrip) {
   status.attempt(1);
   status.started_ms(1765872000123);
   status.message("hand file differs from the trial");
+  msg::HeardParticipant heard;
+  heard.participant({1, 15, 1, 2, 3, 4, 5, 6, 7, 8, 9, 255});
+  status.heard({heard, msg::HeardParticipant()});
   EXPECT_EQ(RoundTrip(status), status);
   EXPECT_EQ(RoundTrip(status).state(), msg::AGENT_FAILED);
+  ASSERT_EQ(RoundTrip(status).heard().size(), 2u);
+  EXPECT_EQ(RoundTrip(status).heard()[0].participant()[11], 255);
   EXPECT_EQ(RoundTrip(status).started_ms(), 1765872000123);
   msg::DecisionReport report;
   report.choice(17);

@@ -362,7 +362,10 @@ TEST(WireCheck, SequencesOverTheLimitsAreRefused) {
   ExpectTable<msg::AgentStatus>(
       ValidStatus(),
       {{"long message", [](auto& m) { m.message(std::string(wire::kMaxText + 1, 'm')); },
-        "message: 4097 bytes (limit 4096)"}},
+        "message: 4097 bytes (limit 4096)"},
+       {"heard at the limit", [](auto& m) { m.heard().resize(wire::kMaxHeard); }, ""},
+       {"heard over", [](auto& m) { m.heard().resize(wire::kMaxHeard + 1); },
+        "heard: 257 entries (limit 256)"}},
       kCheckStatus);
   ExpectTable<msg::TrialResult>(
       ValidResult(),

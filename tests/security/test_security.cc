@@ -551,6 +551,39 @@ TEST(Security, TheRefereeRejoinsWhenAHandshakeStalls) {
   ExpectSameAnswer(ReadJson(dir + "/out/rejoined-trial/result.json"), InProcess(dir, trial));
 }
 
+// An agent's repair of a stalled handshake with another agent (docs/security.md):
+// with COGRASP_TEST_STALL=a2, a2 drops every sample of a1's participant, as if
+// their handshake had stalled, and takes it for a stalled handshake 8 s after
+// a1's first status. The referee announces the trial only once each agent hears
+// the other, so a2 rejoins as a new participant before the announcement and
+// the trial gives cograsp-plan's answer. Without that wait the referee would
+// announce at once, and a2 would serve the trial deaf to a1 and miss its turn.
+TEST(Security, AnAgentRejoinsWhenItsHandshakeWithAnotherStalls) {
+  const test::ScratchDir scratch("cograsp_security_agent_rejoin");
+  const std::string dir = scratch.path();
+  const std::string keystore = dir + "/keystore";
+  MakeKeystore(keystore, {"referee", "a1", "a2"}, dir + "/keystore.log");
+  const std::string trial = scratch.Write("trial.yaml", TrialText("agent-rejoined-trial"));
+  ChildOptions options;
+  options.log_path = dir + "/run_trial.log";
+  options.own_group = true;
+  options.env = {{"COGRASP_BUILD", COGRASP_BUILD_DIR}, {"COGRASP_TEST_STALL", "a2"}};
+  ASSERT_EQ(RunToEnd({"bash", kRunTrial, "--out", dir + "/out", "--domain", "210", "--security",
+                      keystore, trial},
+                     options, seconds(240), SIGTERM, seconds(5)),
+            0)
+      << TrialLogs(dir);
+  const std::string a2 = ReadFile(dir + "/out/logs/agent-a2.log");
+  EXPECT_TRUE(Contains(a2,
+                       "DDS Security handshake with cograsp-agent-a1 (COGRASP_TEST_STALL) pending "
+                       "for 8 s; rejoining the domain as a new participant (1 of 2)"))
+      << a2;
+  EXPECT_FALSE(Contains(a2, "(2 of 2)")) << a2;
+  EXPECT_FALSE(Contains(ReadFile(dir + "/out/logs/agent-a1.log"), "rejoining")) << TrialLogs(dir);
+  EXPECT_FALSE(Contains(ReadFile(dir + "/out/logs/referee.log"), "rejoining")) << TrialLogs(dir);
+  ExpectSameAnswer(ReadJson(dir + "/out/agent-rejoined-trial/result.json"), InProcess(dir, trial));
+}
+
 // The live view under DDS Security: its own read-only enclave "watch" sees the
 // agents, their hypotheses and the result of a secure trial, and publishes nothing.
 // The agents start first and the referee only once the watch has seen both:

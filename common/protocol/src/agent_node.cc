@@ -1,6 +1,7 @@
 #include "cograsp/protocol/agent_node.h"
 
 #include <algorithm>
+#include <cstdlib>
 
 #include <spdlog/spdlog.h>
 
@@ -22,7 +23,17 @@ constexpr milliseconds kDuplicateWindow{300};
 // it published (a vanished referee never will).
 constexpr milliseconds kShutdownAckBudget{1000};
 
+// At a rejoin, how long the agent waits for the readers of its old participant
+// to acknowledge its SHUTDOWN (so that none takes the old process for lost).
+constexpr milliseconds kRejoinAckBudget{1000};
+
 Clock::time_point Deadline(double seconds) { return After(Clock::now(), seconds); }
+
+std::int64_t WallClockMs() {
+  return std::chrono::duration_cast<milliseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
 
 }  // namespace
 
@@ -42,13 +53,19 @@ AgentNode::AgentNode(AgentOptions options, dds::ShutdownSignal* shutdown)
     : options_(std::move(options)),
       shutdown_(shutdown),
       hand_(LoadHand(options_.hand_path)),
-      started_ms_(std::chrono::duration_cast<std::chrono::milliseconds>(
-                      std::chrono::system_clock::now().time_since_epoch())
-                      .count()) {
+      started_ms_(WallClockMs()) {
   if (!options_.cache_dir.empty()) {
     cache_.closed_grasps()->PersistIn(options_.cache_dir,
                                       [](const std::string& w) { spdlog::warn("{}", w); });
   }
+  const char* test_stall = std::getenv("COGRASP_TEST_STALL");
+  test_stall_.armed = test_stall != nullptr && options_.id == test_stall;
+  JoinDomain();
+}
+
+AgentNode::~AgentNode() { LeaveDomain(); }
+
+void AgentNode::JoinDomain() {
   dds::ParticipantOptions p;
   p.domain_id = options_.domain;
   p.transport = options_.transport;
@@ -69,14 +86,14 @@ AgentNode::AgentNode(AgentOptions options, dds::ShutdownSignal* shutdown)
   observation_reader_ =
       std::make_unique<dds::Reader<msg::Observation>>(*participant_, dds::ReliableQos());
   result_reader_ = std::make_unique<dds::Reader<msg::TrialResult>>(*participant_, dds::ResultQos());
-  // Pump takes every sample of these four readers (not their losses).
+  // Pump takes every sample of these four readers (and the status reader's
+  // losses, which wake no wait).
   news_ = std::make_unique<dds::WaitSet>(*participant_, *spec_reader_, *status_reader_,
                                          *observation_reader_, *result_reader_);
 }
 
-AgentNode::~AgentNode() {
-  // The wait set, readers and writers first, then the participant (RAII order
-  // made explicit).
+// The wait set, readers and writers first, then the participant.
+void AgentNode::LeaveDomain() {
   news_.reset();
   result_reader_.reset();
   observation_reader_.reset();
@@ -88,6 +105,72 @@ AgentNode::~AgentNode() {
   status_writer_.reset();
   interrupt_on_signal_ = {};
   participant_.reset();
+}
+
+// A rejoin is allowed with security on, fewer than dds::kMaxRejoins times,
+// while the agent is idle with no spec pending and every trial it served is
+// finished (its result arrived): then it holds no sample any node still needs.
+// The referee announces a trial only once its agents hear each other
+// (hearing.h), so a stall between two agents of a trial is found before that.
+bool AgentNode::MayRejoin() const {
+  if (!participant_->secure() || rejoins_ >= dds::kMaxRejoins || pending_spec_) return false;
+  return std::all_of(served_.begin(), served_.end(), [&](const auto& trial) {
+    const auto done = finished_.find(trial.first);
+    return done != finished_.end() && done->second == trial.second;
+  });
+}
+
+// Agents whose DDS Security handshake with this participant has been pending
+// for dds::kHandshakeStall (Fast DDS 2.9.1 sometimes leaves one pending for
+// good, docs/security.md), when a rejoin is allowed; else empty.
+std::vector<std::string> AgentNode::StalledAgents() const {
+  if (!MayRejoin()) return {};
+  std::vector<std::string> stalled =
+      participant_->StalledHandshakes(dds::kHandshakeStall, "cograsp-agent-");
+  if (test_stall_.peer && Clock::now() - test_stall_.since >= dds::kHandshakeStall) {
+    stalled.push_back(test_stall_.name + " (COGRASP_TEST_STALL)");
+  }
+  return stalled;
+}
+
+// A new participant with new readers and writers. To the other nodes it is a
+// new process of this agent (a new started_ms: their ledgers bind a process to
+// one participant); the old participant says SHUTDOWN first, so that no node
+// takes the old process for lost. What the old readers heard is forgotten (the
+// statuses, specs and results are transient-local: the new readers get them
+// again); the trials served and finished are kept.
+void AgentNode::Rejoin(const std::vector<std::string>& stalled) {
+  ++rejoins_;
+  Log(dds::RejoinLine(stalled, rejoins_));
+  PublishStatus(msg::AGENT_SHUTDOWN, "", 0, "rejoining the domain");
+  if (!status_writer_->WaitForAcknowledgments(kRejoinAckBudget)) {
+    Log("the SHUTDOWN before the rejoin was not acknowledged by every reader within 1 s");
+  }
+  LeaveDomain();
+  ledger_ = wire::SampleLedger();
+  reached_.clear();
+  heard_ = HeardAgents();
+  test_stall_ = TestStall();
+  started_ms_ = std::max(WallClockMs(), started_ms_ + 1);
+  JoinDomain();
+  // A new duplicate-id window, as at the start.
+  PublishStatus(msg::AGENT_STARTING, "", 0);
+  window_open_ = true;
+  window_end_ = Clock::now() + kDuplicateWindow;
+}
+
+// COGRASP_TEST_STALL: true for a sample from the participant taken as stalled,
+// the participant of the first status of another agent (@p status_of: the
+// agent a status claims, "" for other samples).
+bool AgentNode::TestStallDrops(const dds::WriterHandle& writer, const std::string& status_of) {
+  if (!test_stall_.armed) return false;
+  const dds::ParticipantKey from = wire::ParticipantOf(writer);
+  if (!test_stall_.peer && !status_of.empty() && status_of != options_.id) {
+    test_stall_.peer = from;
+    test_stall_.name = "cograsp-agent-" + status_of.substr(0, 64);
+    test_stall_.since = Clock::now();
+  }
+  return test_stall_.peer == from;
 }
 
 void AgentNode::Log(const std::string& line) const {
@@ -106,6 +189,8 @@ void AgentNode::PublishStatus(msg::AgentState state, const std::string& trial_id
   s.attempt(attempt);
   s.started_ms(started_ms_);
   s.participant(wire::ParticipantOf(status_writer_->handle()));
+  s.heard(heard_.List());
+  heard_changed_ = false;
   s.report(report);
   s.message(message);
   if (!status_writer_->Write(s)) Log("warning: status not published");
@@ -115,6 +200,7 @@ void AgentNode::Pump() {
   const auto log = [this](const std::string& line) { Log(line); };
   for (auto& sample : status_reader_->TakeAll()) {
     const msg::AgentStatus& s = sample.data;
+    if (TestStallDrops(sample.meta.writer, s.agent_id())) continue;
     if (!wire::Accept(s, log, [&] { return wire::CheckSample(s); },
                       [&] { return ledger_.Admit(s, sample.meta.writer); })) {
       continue;
@@ -128,10 +214,18 @@ void AgentNode::Pump() {
       }
       continue;
     }
+    if (s.agent_id() != options_.id) {
+      heard_changed_ |= heard_.Status(wire::ParticipantOf(sample.meta.writer), s.state());
+    }
     // The furthest state each agent reached in each trial: a status of another
     // trial, arriving late, does not hide that an agent is ready for this one.
     int& reached = reached_[{s.agent_id(), s.trial_id(), s.attempt()}];
     reached = std::max(reached, static_cast<int>(s.state()));
+  }
+  while (auto lost = status_reader_->TakeWriterLost()) {
+    if (lost->kind == dds::WriterLossKind::kUnmatched) {
+      heard_changed_ |= heard_.Left(wire::ParticipantOf(lost->writer));
+    }
   }
   for (auto& sample : result_reader_->TakeAll()) {
     const msg::TrialResult& r = sample.data;
@@ -152,6 +246,7 @@ void AgentNode::Pump() {
   for (auto& sample : observation_reader_->TakeAll()) {
     const msg::Observation& o = sample.data;
     if (o.recipient() != options_.id) continue;  // another agent's mail.
+    if (TestStallDrops(sample.meta.writer, "")) continue;
     if (!wire::Accept(o, log, [&] { return wire::CheckSample(o); },
                       [&]() -> wire::Problem {
                         if (!trial_context_) {
@@ -205,7 +300,23 @@ Clock::time_point AgentNode::IdleWakeUp(Clock::time_point idle_since) const {
   if (options_.idle_timeout_s > 0) {
     until = std::min(until, After(idle_since, options_.idle_timeout_s) + milliseconds(1));
   }
+  if (MayRejoin()) until = std::min(until, Clock::now() + dds::kStallCheck);
   return until;
+}
+
+// While idle: a stalled handshake with another agent makes the agent rejoin
+// (true); else, under DDS Security, a change in whom it hears is published
+// (the referee announces a trial once its agents hear each other).
+bool AgentNode::TendTeam() {
+  const std::vector<std::string> stalled = StalledAgents();
+  if (!stalled.empty()) {
+    Rejoin(stalled);
+    return true;
+  }
+  if (heard_changed_ && !window_open_ && participant_->secure()) {
+    PublishStatus(msg::AGENT_IDLE, "", 0);
+  }
+  return false;
 }
 
 bool AgentNode::Abandoned(const Trial& trial) const {
@@ -410,6 +521,7 @@ int AgentNode::Run() {
       idle_since = Clock::now();
       continue;
     }
+    if (TendTeam()) continue;
     if (options_.idle_timeout_s > 0 && Seconds(Clock::now() - idle_since) > options_.idle_timeout_s) {
       Log("no trial announced for " + std::to_string(options_.idle_timeout_s) + " s: leaving");
       code = kAgentIdleTimeout;

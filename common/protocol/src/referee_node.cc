@@ -13,6 +13,7 @@
 #include "cograsp/planning/referee.h"
 #include "cograsp/planning/trial_session.h"
 #include "cograsp/planning/worker_pool.h"
+#include "cograsp/protocol/hearing.h"
 #include "node_timing.h"
 #include "referee_replay.h"
 
@@ -29,9 +30,6 @@ constexpr milliseconds kReportGrace{2000};
 // At the end of a run, how long at most the referee waits for the agents to
 // acknowledge the last result (they do not need it; it ends once acknowledged).
 constexpr milliseconds kResultAckGrace{300};
-// While a rejoin is allowed, the discovery phase looks for a stalled handshake
-// (dds::kHandshakeStall) this often.
-constexpr milliseconds kStallCheck{1000};
 
 // The first agent of @p spec (turn order) that @p have has no entry for, or "".
 template <class Map>
@@ -243,10 +241,13 @@ void RefereeNode::NoteStatus(Live* live, const dds::WriterHandle& writer,
                              const msg::AgentStatus& s) {
   const TrialSpec& spec = live->trial->spec;
   const auto known = live->status_writer.find(s.agent_id());
-  if (known != live->status_writer.end() && known->second != writer &&
-      live->status.count(s.agent_id()) &&
+  const auto present = present_.find(s.agent_id());
+  const bool known_present = known != live->status_writer.end() && present != present_.end() &&
+                             present->second.count(known->second) > 0;
+  if (known_present && known->second != writer && live->status.count(s.agent_id()) &&
       live->status[s.agent_id()].state() != msg::AGENT_SHUTDOWN) {
-    // A restarted agent replaces a lost one; two live ones are an error.
+    // A restarted (or rejoined) agent replaces a lost or shut-down one; two
+    // live ones are an error.
     if (!live->executed.count(s.agent_id()) && s.state() != msg::AGENT_STARTING) {
       live->abort_reason = "two agent processes claim id '" + s.agent_id() + "'";
     }
@@ -385,9 +386,23 @@ bool RefereeNode::Await(Live* live, const std::function<bool()>& done, Clock::ti
   }
 }
 
+// Why the trial cannot be announced yet ("" once it can): an agent of it is
+// not here, or, under DDS Security, one does not hear another yet (its status
+// does not list the other's participant: their handshake may have stalled, and
+// the agents rejoin before any of them holds a sample of the trial; hearing.h).
+std::string RefereeNode::NotYetTeam(const Live& live) const {
+  const std::string missing = FirstMissing(live.trial->spec, present_);
+  if (!missing.empty()) return "agent " + missing + " did not appear";
+  if (!participant_->secure()) return {};
+  const auto unheard = FirstUnheard(live.context.agents, live.status);
+  if (!unheard) return {};
+  return "agent " + unheard->first + " did not hear agent " + unheard->second;
+}
+
 // Discovery, then the announcement: the spec is published once every agent of
-// the trial is here (agents heard in an earlier trial count at once), within
-// the discovery time-out from the trial's start.
+// the trial is here (agents heard in an earlier trial count at once) and, under
+// DDS Security, hears every other, within the discovery time-out from the
+// trial's start.
 bool RefereeNode::Announce(Live* live, TrialRecord* record) {
   const TrialSpec& spec = live->trial->spec;
   for (const AgentSpec& a : spec.agents) {
@@ -397,17 +412,16 @@ bool RefereeNode::Announce(Live* live, TrialRecord* record) {
   }
   const double discovery = spec.timeouts.discovery;
   const Clock::time_point deadline = After(live->start, discovery);
-  // With a rejoin allowed, the wait ends every kStallCheck to look for stalled
+  // With a rejoin allowed, the wait ends every dds::kStallCheck to look for stalled
   // handshakes (they wake no wait); a check's end is no time-out.
   for (;;) {
     const Clock::time_point until =
-        MayRejoin() ? std::min(deadline, Clock::now() + kStallCheck) : deadline;
+        MayRejoin() ? std::min(deadline, Clock::now() + dds::kStallCheck) : deadline;
     if (Await(
-            live, [&] { return FirstMissing(spec, present_).empty() && !ForcedRejoinDue(); }, until,
+            live, [&] { return NotYetTeam(*live).empty() && !ForcedRejoinDue(); }, until,
             [&]() -> std::string {
               if (Clock::now() < deadline) return {};
-              return "agent " + FirstMissing(spec, present_) + " did not appear within " +
-                     std::to_string(discovery) + " s";
+              return NotYetTeam(*live) + " within " + std::to_string(discovery) + " s";
             })) {
       break;
     }

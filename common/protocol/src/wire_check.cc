@@ -192,6 +192,7 @@ Problem CheckSample(const msg::AgentStatus& m) {
         return "state: " + std::to_string(state) + " is not an AgentState";
       },
       [&] { return BadIdOrEmpty(m.trial_id(), "trial_id"); },
+      [&] { return TooMany(m.heard().size(), kMaxHeard, "heard"); },
       [&] { return NotFinite(r.score(), "report.score"); },
       [&] { return NotFinite(r.preplan_s(), "report.preplan_s"); },
       [&] { return NotFinite(r.decide_s(), "report.decide_s"); },

@@ -23,6 +23,9 @@ using ParticipantKey = std::array<std::uint8_t, 12>;
 constexpr std::chrono::milliseconds kHandshakeStall{8000};
 /// How many times a process joins the domain again as a new participant.
 constexpr int kMaxRejoins = 2;
+/// While a rejoin is allowed, a process looks for a stalled handshake this
+/// often (a stall wakes no wait).
+constexpr std::chrono::milliseconds kStallCheck{1000};
 
 /// The one log line of a rejoin: "DDS Security handshake with NAMES pending for
 /// 8 s; rejoining the domain as a new participant (REJOIN of 2)".

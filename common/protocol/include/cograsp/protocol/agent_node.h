@@ -23,6 +23,7 @@
 #include "cograsp/planning/trial_cache.h"
 #include "cograsp/planning/worker_pool.h"
 #include "cograsp/protocol/convert.h"
+#include "cograsp/protocol/hearing.h"
 #include "cograsp/protocol/wire_check.h"
 
 namespace cograsp {
@@ -60,6 +61,12 @@ class AgentNode {
  private:
   struct Trial;  // one trial being served.
 
+  void JoinDomain();
+  void LeaveDomain();
+  bool MayRejoin() const;
+  std::vector<std::string> StalledAgents() const;
+  void Rejoin(const std::vector<std::string>& stalled);
+  bool TestStallDrops(const dds::WriterHandle& writer, const std::string& status_of);
   void Log(const std::string& line) const;
   void PublishStatus(msg::AgentState state, const std::string& trial_id, std::uint32_t attempt,
                      const std::string& message = "",
@@ -71,6 +78,7 @@ class AgentNode {
   std::chrono::steady_clock::time_point IdleWakeUp(
       std::chrono::steady_clock::time_point idle_since) const;
   void Pump();
+  bool TendTeam();
   bool Abandoned(const Trial& trial) const;
   void Serve(const msg::TrialSpec& message);
   bool WaitForReadyTeam(const Trial& trial, std::chrono::steady_clock::time_point deadline);
@@ -80,7 +88,9 @@ class AgentNode {
   AgentOptions options_;
   dds::ShutdownSignal* shutdown_;
   Hand hand_;
-  std::int64_t started_ms_;  // wall-clock start, to decide which of two same-id agents stays.
+  // Wall-clock start (of the process, or of its participant after a rejoin),
+  // to decide which of two same-id agents stays.
+  std::int64_t started_ms_;
   bool duplicate_ = false; // an earlier-started process has this agent's id.
   // The duplicate-id window: until it closes the agent publishes nothing but
   // STARTING (it may already pre-plan a trial announced meanwhile).
@@ -105,6 +115,23 @@ class AgentNode {
   std::map<std::tuple<std::string, std::string, std::uint32_t>, int> reached_;
   // Samples accepted so far: refuses duplicates and statuses out of order.
   wire::SampleLedger ledger_;
+  // The other agents' participants this participant hears (its statuses'
+  // `heard`), and whether they changed since the last status published.
+  HeardAgents heard_;
+  bool heard_changed_ = false;
+  // Rejoins of the domain so far (see StalledAgents).
+  int rejoins_ = 0;
+  // COGRASP_TEST_STALL=<this agent's id>: until its first rejoin the agent
+  // takes its handshake with the first other agent it hears as stalled: it
+  // drops that participant's samples, and reports the stall
+  // dds::kHandshakeStall after the first (TestStallDrops, StalledAgents).
+  struct TestStall {
+    bool armed = false;
+    std::optional<dds::ParticipantKey> peer;
+    std::string name;  // "cograsp-agent-ID" of the peer
+    std::chrono::steady_clock::time_point since;
+  };
+  TestStall test_stall_;
   // The trial served last (from the start of its Serve until the next one):
   // observations are admitted for it only, so a late one is still named a
   // duplicate rather than a sample of an unknown trial.

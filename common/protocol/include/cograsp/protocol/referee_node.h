@@ -87,6 +87,7 @@ class RefereeNode {
   std::vector<std::string> StalledAgents() const;
   void Rejoin(const std::vector<std::string>& stalled);
   TrialRecord RunTrial(const LoadedTrial& trial);
+  std::string NotYetTeam(const Live& live) const;
   bool Announce(Live* live, TrialRecord* record);
   bool FollowTrial(Live* live);
   bool Await(Live* live, const std::function<bool()>& done,

@@ -81,6 +81,9 @@ inline constexpr std::size_t kMaxContacts = 1024;
 inline constexpr std::size_t kMaxStandoffs = 16;
 /// Bytes of any free text (paths, checksums, names, messages, reasons).
 inline constexpr std::size_t kMaxText = 4096;
+/// Participants an AgentStatus lists as heard (AgentStatus.heard; hearing.h):
+/// the other agents on the domain, eight trials' worth.
+inline constexpr std::size_t kMaxHeard = 256;
 
 /// Why a sample is refused; empty when it is acceptable.
 using Problem = std::optional<std::string>;
