@@ -60,7 +60,9 @@ endif()
 # compiled up to 16 at a time as one file, so the headers they share (Eigen,
 # nlohmann/json, Fast DDS) are parsed, and their inline functions compiled and
 # instrumented, once per batch instead of once per file (docs/build_speed.md).
-# Programs and tests (one source each, mostly) compile as before. OFF by default,
+# The unit tests of each test directory likewise become one program built as a
+# unity build (cograsp_gtest, cmake/CograspHelpers.cmake), with the same ctest
+# tests; the other programs and tests compile as before. OFF by default,
 # so that a normal build (the demo's, a developer's) compiles every file alone
 # and a missing #include shows there; run_tests.sh turns it on for its three
 # trees (setup.sh --unity for the Release tree).

@@ -19,6 +19,9 @@
 #include "cograsp/test_support/support.h"
 
 namespace cograsp {
+// This file's own namespace: the suite compiles the experiment unit tests as one unity
+// build (cmake/CograspHelpers.cmake), where file-local names must not clash.
+namespace experiment_report_test {
 namespace {
 
 const std::string kRoot = COGRASP_SOURCE_DIR;
@@ -495,4 +498,5 @@ TEST_F(ReportTablesTest, TablesIIAndIIIBesideThePaperMatchAHandComputation) {
 }
 
 }  // namespace
+}  // namespace experiment_report_test
 }  // namespace cograsp

@@ -13,6 +13,9 @@
 #include "cograsp/test_support/support.h"
 
 namespace cograsp {
+// This file's own namespace: the suite compiles the experiment unit tests as one unity
+// build (cmake/CograspHelpers.cmake), where file-local names must not clash.
+namespace experiment_runner_test {
 namespace {
 
 const std::string kRoot = COGRASP_SOURCE_DIR;
@@ -203,4 +206,5 @@ TEST(ExperimentRunner, OneRecordPerTrialWithTaskQualities) {
 }
 
 }  // namespace
+}  // namespace experiment_runner_test
 }  // namespace cograsp

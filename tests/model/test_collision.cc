@@ -7,6 +7,9 @@
 #include "cograsp/test_support/support.h"
 
 namespace cograsp {
+// This file's own namespace: the suite compiles the model unit tests as one unity
+// build (cmake/CograspHelpers.cmake), where file-local names must not clash.
+namespace collision_test {
 namespace {
 
 using Eigen::Isometry3d;
@@ -72,4 +75,5 @@ TEST_F(CollisionTest, HandsSideBySideHaveTheAnalyticGap) {
 }
 
 }  // namespace
+}  // namespace collision_test
 }  // namespace cograsp

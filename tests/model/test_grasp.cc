@@ -14,6 +14,9 @@
 #include "cograsp/test_support/support.h"
 
 namespace cograsp {
+// This file's own namespace: the suite compiles the model unit tests as one unity
+// build (cmake/CograspHelpers.cmake), where file-local names must not clash.
+namespace grasp_test {
 namespace {
 
 using Eigen::Isometry3d;
@@ -522,4 +525,5 @@ TEST_F(GraspTest, TwoThreadsGetTheSameAnswersAsOne) {
 }
 
 }  // namespace
+}  // namespace grasp_test
 }  // namespace cograsp

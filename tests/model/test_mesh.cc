@@ -16,6 +16,9 @@
 #include "cograsp/test_support/support.h"
 
 namespace cograsp {
+// This file's own namespace: the suite compiles the model unit tests as one unity
+// build (cmake/CograspHelpers.cmake), where file-local names must not clash.
+namespace mesh_test {
 namespace {
 
 using Eigen::Vector3d;
@@ -548,4 +551,5 @@ TEST(MeshFile, MalformedFilesAreRefusedWithOneLineNamingTheFile) {
 }
 
 }  // namespace
+}  // namespace mesh_test
 }  // namespace cograsp

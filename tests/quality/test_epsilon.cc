@@ -12,6 +12,9 @@
 #include "quality_test_util.h"
 
 namespace cograsp {
+// This file's own namespace: the suite compiles the quality unit tests as one unity
+// build (cmake/CograspHelpers.cmake), where file-local names must not clash.
+namespace epsilon_test {
 namespace {
 
 using test::BoxPairContacts;
@@ -507,4 +510,5 @@ TEST(ExpandingPolytope, SupportSetIsSmallAndSpansTheAnswer) {
 }
 
 }  // namespace
+}  // namespace epsilon_test
 }  // namespace cograsp

@@ -12,6 +12,9 @@
 #include "quality_test_util.h"
 
 namespace cograsp {
+// This file's own namespace: the suite compiles the quality unit tests as one unity
+// build (cmake/CograspHelpers.cmake), where file-local names must not clash.
+namespace qdistance_test {
 namespace {
 
 using test::ClpDistancePlus;
@@ -881,4 +884,5 @@ TEST(SolveVertexGauges, StartsFromASubsetsBasesGiveTheColdGauges) {
 }
 
 }  // namespace
+}  // namespace qdistance_test
 }  // namespace cograsp

@@ -7,6 +7,9 @@
 #include "quality_test_util.h"
 
 namespace cograsp {
+// This file's own namespace: the suite compiles the quality unit tests as one unity
+// build (cmake/CograspHelpers.cmake), where file-local names must not clash.
+namespace report_test {
 namespace {
 
 TaskLibrary Standard() {
@@ -71,4 +74,5 @@ TEST(ToJson, Layout) {
 }
 
 }  // namespace
+}  // namespace report_test
 }  // namespace cograsp
