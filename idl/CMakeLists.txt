@@ -12,6 +12,11 @@ file(MAKE_DIRECTORY ${gen_dir})
 
 # One fastddsgen run for every file: it also regenerates the files an IDL
 # includes, so separate runs per file would race on Common.*.
+# -t: its preprocessed copies of the IDL files (NAME.idl.cc) go to this tree's
+# own directory; by default they are /tmp/NAME.idl.cc, shared with every other
+# tree's fastddsgen run (run_tests.sh builds three trees at once).
+set(gen_tmp ${CMAKE_CURRENT_BINARY_DIR}/fastddsgen-tmp)
+file(MAKE_DIRECTORY ${gen_tmp})
 set(idl_files)
 set(generated_sources)
 foreach(name ${COGRASP_IDL_FILES})
@@ -22,7 +27,7 @@ foreach(name ${COGRASP_IDL_FILES})
 endforeach()
 add_custom_command(
   OUTPUT ${generated_sources}
-  COMMAND ${FASTDDSGEN_EXECUTABLE} -typeros2 -replace
+  COMMAND ${FASTDDSGEN_EXECUTABLE} -typeros2 -replace -t ${gen_tmp}
           -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${gen_dir} ${idl_files}
   DEPENDS ${idl_files}
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
