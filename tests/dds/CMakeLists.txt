@@ -53,6 +53,6 @@ cograsp_gtest(test_hearing SOURCES test_hearing.cc LIBS cograsp_protocol)
 # The handshake table that tells a stalled DDS Security handshake (no DDS participants).
 cograsp_gtest(test_handshakes SOURCES test_handshakes.cc LIBS cograsp_dds)
 # Compiled alone, not in the unity batch of this directory's unit tests
-# (COGRASP_UNITY_BUILD, cmake/CograspHelpers.cmake): its file-local Case is also
-# test_wire_check.cc's.
+# (COGRASP_UNITY_BUILD, cmake/CograspHelpers.cmake): its file-local Case and Event
+# are also test_wire_check.cc's and test_hearing.cc's.
 set_source_files_properties(test_handshakes.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
