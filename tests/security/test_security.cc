@@ -641,22 +641,33 @@ TEST(Security, TheWatchSeesASecureTrialWithItsReadOnlyEnclave) {
     state = state_now();
   }
   ASSERT_EQ(statuses_of(state), both) << state << "\n--- watch\n" << watch.Log();
+  // The referee runs the watched trial, then waits in the discovery phase of a
+  // second trial for an agent that never comes, so that it stays on the domain
+  // (its result writer with it: results are transient-local) until the watch
+  // has the first trial's result, however late its handshake with the referee
+  // ends; then the test stops it. A referee that left right after a sub-second
+  // trial could leave before the watch matched it.
+  std::string held = TrialText("watch-hold");
+  held.replace(held.find("{id: a2"), 7, "{id: a3");
+  const std::string hold = scratch.Write("hold.yaml", held);
   const std::string results_dir = dir + "/out";
   ChildOptions referee_options;
   referee_options.log_path = dir + "/referee.log";
-  ASSERT_EQ(RunToEnd({COGRASP_REFEREE, "--trial", trial, "--results", results_dir, "--domain",
-                      domain, "--security", keystore},
-                     referee_options, seconds(240), SIGTERM, seconds(5)),
-            0)
-      << ReadFile(dir + "/referee.log") << "--- a1\n"
-      << agents[0]->Log() << "--- a2\n"
-      << agents[1]->Log() << "--- watch\n"
-      << watch.Log();
-  // The result is published last; give the watch's reader a moment to take it.
-  for (int attempt = 0; attempt < 50 && !Contains(state, "\"result\""); ++attempt) {
+  ChildProcess referee({COGRASP_REFEREE, "--trial", trial, hold, "--results", results_dir,
+                        "--domain", domain, "--security", keystore},
+                       referee_options);
+  const auto logs = [&] {
+    return ReadFile(dir + "/referee.log") + "--- a1\n" + agents[0]->Log() + "--- a2\n" +
+           agents[1]->Log() + "--- watch\n" + watch.Log();
+  };
+  ASSERT_TRUE(referee.WaitForLog("trial watched-trial: ok", seconds(120))) << logs();
+  for (int attempt = 0; attempt < 150 && !Contains(state, "\"result\""); ++attempt) {
     state = state_now();
     if (!Contains(state, "\"result\"")) std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
+  referee.Signal(SIGTERM);
+  EXPECT_TRUE(referee.Wait(seconds(30)).has_value()) << logs();
+  EXPECT_EQ(ReadJson(results_dir + "/watched-trial/result.json")["status"], "ok") << logs();
   for (auto& agent : agents) {
     agent->Signal(SIGTERM);
     EXPECT_EQ(agent->Wait(seconds(30)), 0) << agent->Log();
