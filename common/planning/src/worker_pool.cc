@@ -72,20 +72,18 @@ void WorkerPool::RunIndices() {
 void WorkerPool::WorkerLoop() {
   long seen = 0;
   for (;;) {
-    SpinUntil([&] { return published_.load(std::memory_order_acquire) != seen; });
+    SpinUntil([&] { return generation_.load(std::memory_order_acquire) != seen; });
     {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
       if (stop_) return;
       seen = generation_;
       ++active_;
-      running_.store(active_, std::memory_order_release);
     }
     RunIndices();
     {
       std::lock_guard<std::mutex> lock(mutex_);
       --active_;
-      running_.store(active_, std::memory_order_release);
     }
     done_.notify_all();
   }
@@ -111,11 +109,10 @@ void WorkerPool::ParallelFor(int n, const std::function<void(int)>& body) {
     error_ = nullptr;
     stopping_.store(false, std::memory_order_release);
     ++generation_;
-    published_.store(generation_, std::memory_order_release);
   }
   wake_.notify_all();
   RunIndices();
-  SpinUntil([&] { return running_.load(std::memory_order_acquire) == 0; });
+  SpinUntil([&] { return active_.load(std::memory_order_acquire) == 0; });
   std::exception_ptr error;
   {
     std::unique_lock<std::mutex> lock(mutex_);

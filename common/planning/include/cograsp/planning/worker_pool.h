@@ -43,15 +43,14 @@ class WorkerPool {
   std::mutex mutex_;
   std::condition_variable wake_, done_;
   const std::function<void(int)>* body_ = nullptr;
-  int n_ = 0, next_ = 0, active_ = 0;
-  long generation_ = 0;
+  int n_ = 0, next_ = 0;
+  // Written under mutex_; atomic because threads poll them before they wait on
+  // wake_ / done_ (a new loop often starts within microseconds).
+  std::atomic<int> active_{0};
+  std::atomic<long> generation_{0};
   bool stop_ = false;
   std::exception_ptr error_;
   std::atomic<bool> stopping_{false};
-  // Copies of generation_ and active_, written under mutex_, that threads poll
-  // before they wait on wake_ / done_ (a new loop often starts within microseconds).
-  std::atomic<long> published_{0};
-  std::atomic<int> running_{0};
 };
 
 }  // namespace cograsp
