@@ -150,20 +150,23 @@ class Spy {
   std::unique_ptr<ChildProcess> process_;
 };
 
-// run_trial.sh on @p trial over UDP (the capture sees every byte), with
-// @p keystore when given; results in DIR/out, log DIR/run_trial.log; its exit code
-// (empty on time-out).
+// run_trial.sh on @p trial over @p transport (UDP by default: a capture sees
+// every byte), with @p keystore when given and @p env added to its environment;
+// results in DIR/out, log DIR/run_trial.log; its exit code (empty on time-out).
 std::optional<int> RunTrialScript(const std::string& dir, int domain, const std::string& keystore,
-                                  const std::string& trial) {
+                                  const std::string& trial,
+                                  const std::vector<std::pair<std::string, std::string>>& env = {},
+                                  const std::string& transport = "udp") {
   std::vector<std::string> argv{"bash",        kRunTrial,  "--out",
                                 dir + "/out",  "--domain", std::to_string(domain),
-                                "--transport", "udp"};
+                                "--transport", transport};
   if (!keystore.empty()) argv.insert(argv.end(), {"--security", keystore});
   argv.push_back(trial);
   ChildOptions options;
   options.log_path = dir + "/run_trial.log";
   options.own_group = true;
   options.env = {{"COGRASP_BUILD", COGRASP_BUILD_DIR}};
+  options.env.insert(options.env.end(), env.begin(), env.end());
   return RunToEnd(argv, options, seconds(240), SIGTERM, seconds(5));
 }
 
@@ -536,14 +539,7 @@ TEST(Security, TheRefereeRejoinsWhenAHandshakeStalls) {
   const std::string keystore = dir + "/keystore";
   MakeKeystore(keystore, {"referee", "a1", "a2"}, dir + "/keystore.log");
   const std::string trial = scratch.Write("trial.yaml", TrialText("rejoined-trial"));
-  ChildOptions options;
-  options.log_path = dir + "/run_trial.log";
-  options.own_group = true;
-  options.env = {{"COGRASP_BUILD", COGRASP_BUILD_DIR}, {"COGRASP_TEST_REJOIN", "1"}};
-  ASSERT_EQ(RunToEnd({"bash", kRunTrial, "--out", dir + "/out", "--domain", "209", "--security",
-                      keystore, trial},
-                     options, seconds(240), SIGTERM, seconds(5)),
-            0)
+  ASSERT_EQ(RunTrialScript(dir, 209, keystore, trial, {{"COGRASP_TEST_REJOIN", "1"}}, "default"), 0)
       << TrialLogs(dir);
   const std::string log = ReadFile(dir + "/out/logs/referee.log");
   EXPECT_TRUE(Contains(log, "rejoining the domain as a new participant (1 of 2)")) << log;
@@ -564,14 +560,7 @@ TEST(Security, AnAgentRejoinsWhenItsHandshakeWithAnotherStalls) {
   const std::string keystore = dir + "/keystore";
   MakeKeystore(keystore, {"referee", "a1", "a2"}, dir + "/keystore.log");
   const std::string trial = scratch.Write("trial.yaml", TrialText("agent-rejoined-trial"));
-  ChildOptions options;
-  options.log_path = dir + "/run_trial.log";
-  options.own_group = true;
-  options.env = {{"COGRASP_BUILD", COGRASP_BUILD_DIR}, {"COGRASP_TEST_STALL", "a2"}};
-  ASSERT_EQ(RunToEnd({"bash", kRunTrial, "--out", dir + "/out", "--domain", "210", "--security",
-                      keystore, trial},
-                     options, seconds(240), SIGTERM, seconds(5)),
-            0)
+  ASSERT_EQ(RunTrialScript(dir, 210, keystore, trial, {{"COGRASP_TEST_STALL", "a2"}}, "default"), 0)
       << TrialLogs(dir);
   const std::string a2 = ReadFile(dir + "/out/logs/agent-a2.log");
   EXPECT_TRUE(Contains(a2,
