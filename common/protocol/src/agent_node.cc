@@ -29,12 +29,6 @@ constexpr milliseconds kRejoinAckBudget{1000};
 
 Clock::time_point Deadline(double seconds) { return After(Clock::now(), seconds); }
 
-std::int64_t WallClockMs() {
-  return std::chrono::duration_cast<milliseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
-
 }  // namespace
 
 /// One trial being served: the spec, this agent's planner and what it measured.

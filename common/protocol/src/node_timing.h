@@ -1,8 +1,10 @@
 #pragma once
-// Internal: the clock arithmetic both protocol nodes use for their waits.
+// Internal: the clock arithmetic both protocol nodes use for their waits and
+// process time stamps.
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 
 #include "cograsp/dds/endpoint.h"
 #include "cograsp/dds/waitset.h"
@@ -16,6 +18,13 @@ using Clock = std::chrono::steady_clock;
 /// idle without an idle time-out); every event, signal or deadline ends a wait
 /// sooner, this only bounds it.
 inline constexpr std::chrono::milliseconds kLongestWait{1000};
+
+/// Wall-clock time in milliseconds since the epoch.
+inline std::int64_t WallClockMs() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
 
 /// A duration in seconds.
 inline double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }

@@ -43,9 +43,7 @@ std::string FirstMissing(const TrialSpec& spec, const Map& have) {
 // A unique attempt number per referee run, so that a restarted referee's
 // re-run of a trial is never confused with the interrupted one.
 std::uint32_t NewAttempt() {
-  const auto now = std::chrono::system_clock::now().time_since_epoch();
-  return static_cast<std::uint32_t>(
-      std::chrono::duration_cast<std::chrono::milliseconds>(now).count() & 0x7fffffff);
+  return static_cast<std::uint32_t>(WallClockMs() & 0x7fffffff);
 }
 
 }  // namespace
